@@ -1,0 +1,21 @@
+# engine/: the reusable engine. It knows nothing of cars or sketching.
+spatial_module(engine_core
+  SOURCES core/assert.cpp)
+
+spatial_module(engine_ecs
+  SOURCES ecs/registry.cpp ecs/command_buffer.cpp
+  DEPS engine_core)
+
+spatial_module(engine_frame
+  SOURCES frame/frame_graph.cpp frame/worker_pool.cpp
+  DEPS engine_ecs Threads::Threads
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+
+spatial_module(engine_cli
+  SOURCES cli/program.cpp
+  DEPS engine_core
+  PRIVATE_DEPS CLI11::CLI11)
+
+add_library(engine_input INTERFACE)
+target_include_directories(engine_input INTERFACE ${PROJECT_SOURCE_DIR})
+target_link_libraries(engine_input INTERFACE engine_core third_party::glm)

@@ -1,0 +1,33 @@
+#pragma once
+// PenState: the pen as the interaction phase sees it, a frame resource.
+//
+// Written in the input/registration phases (by the tracker and registration
+// systems; by a scripted source in the smoke run) and read by tools. Positions
+// are in the screen frame, millimetres (docs/ARCHITECTURE.md, "Coordinates").
+#include <cstdint>
+#include <string_view>
+
+#include <glm/vec3.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace spatial::input {
+
+enum PenButton : std::uint32_t {
+  kPenPrimary = 1u << 0,
+  kPenSecondary = 1u << 1,
+  kAuxPrimary = 1u << 2,
+};
+
+struct PenState {
+  static constexpr std::string_view kTypeName = "input.PenState";
+
+  glm::dvec3 position_mm{0.0};
+  glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
+  std::uint32_t buttons = 0;
+  bool tracked = false;
+  double sample_time_s = 0.0;
+
+  [[nodiscard]] bool pressed(std::uint32_t button) const { return (buttons & button) != 0; }
+};
+
+}  // namespace spatial::input

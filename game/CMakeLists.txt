@@ -1,0 +1,25 @@
+# game/: the sketch application built on the engine.
+spatial_module(game_core
+  SOURCES core/tool_registry.cpp
+  DEPS engine_frame)
+
+# Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs
+# no edit here.
+file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*)
+list(SORT tool_dirs)
+foreach(dir ${tool_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+spatial_module(game_app
+  SOURCES app/scripted_pen.cpp app/smoke_command.cpp
+  DEPS game_core engine_input engine_cli
+  PRIVATE_DEPS CLI11::CLI11)
+
+spatial_executable(spatial-sketch
+  SOURCES app/main.cpp
+  DEPS engine_cli
+  WHOLE game_app)
+spatial_link_all_tools(spatial-sketch)

@@ -1,0 +1,76 @@
+# Tests mirror the source tree: engine/ecs/registry.cpp -> tests/engine/ecs/registry_test.cpp.
+# Labels: unit, gpu, golden, e2e. Every test has a timeout.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# spatial_test(NAME SOURCES ... DEPS ... [LABELS ...] [WHOLE ...] [TIMEOUT s])
+function(spatial_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS;WHOLE" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock
+                                        spatial::warnings spatial::sanitizers)
+  if(ARG_WHOLE)
+    spatial_link_whole(${name} ${ARG_WHOLE})
+  endif()
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+endfunction()
+
+spatial_test(engine_core_test
+  SOURCES engine/core/result_test.cpp engine/core/type_name_test.cpp
+  DEPS engine_core)
+
+spatial_test(engine_ecs_test
+  SOURCES engine/ecs/sparse_set_test.cpp engine/ecs/registry_test.cpp engine/ecs/view_test.cpp
+          engine/ecs/command_buffer_test.cpp
+  DEPS engine_ecs)
+
+spatial_test(engine_frame_test
+  SOURCES engine/frame/frame_graph_test.cpp engine/frame/worker_pool_test.cpp
+  DEPS engine_frame nlohmann_json::nlohmann_json)
+
+spatial_test(game_tools_pen_trail_test
+  SOURCES game/tools/pen_trail/pen_trail_test.cpp
+  DEPS game_core engine_input
+  WHOLE game_tool_pen_trail)
+
+# End-to-end checks of the command-line programs.
+add_test(NAME e2e.cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh
+         $<TARGET_FILE:spatial-sketch> $<TARGET_FILE:spatial-calib> ${CMAKE_CURRENT_BINARY_DIR}/e2e_cli)
+set_tests_properties(e2e.cli PROPERTIES LABELS e2e TIMEOUT 120)
+
+if(SPATIAL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+# The typed frame::Context refuses undeclared access at compile time: each case
+# compiles a small file and expects the static_assert's message; CHECK_OK makes
+# sure the file itself is fine.
+set(compile_check_src ${CMAKE_CURRENT_SOURCE_DIR}/engine/frame/compile_checks/undeclared_access.cpp)
+set(compile_check_flags -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR} -I${PROJECT_BINARY_DIR}/generated)
+add_test(NAME engine.frame.compile_check.ok
+         COMMAND ${CMAKE_CXX_COMPILER} ${compile_check_flags} -DCHECK_OK ${compile_check_src})
+foreach(case_and_message
+    "WRITE_OF_READ_ONLY|write access to a type the system does not list in Writes"
+    "UNDECLARED_READ|read access to a type the system lists in neither Reads nor Writes"
+    "UNDECLARED_EMPLACE|emplace<T>: the system must list T in Writes")
+  string(REPLACE "|" ";" parts "${case_and_message}")
+  list(GET parts 0 check_case)
+  list(GET parts 1 check_message)
+  string(TOLOWER ${check_case} check_name)
+  add_test(NAME engine.frame.compile_check.${check_name}
+           COMMAND ${CMAKE_CXX_COMPILER} ${compile_check_flags} -DCHECK_${check_case} ${compile_check_src})
+  set_tests_properties(engine.frame.compile_check.${check_name} PROPERTIES PASS_REGULAR_EXPRESSION "${check_message}")
+endforeach()
+set_tests_properties(engine.frame.compile_check.ok engine.frame.compile_check.write_of_read_only
+  engine.frame.compile_check.undeclared_read engine.frame.compile_check.undeclared_emplace
+  PROPERTIES LABELS unit TIMEOUT 120)

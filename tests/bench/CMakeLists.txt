@@ -1,0 +1,14 @@
+# Google Benchmark programs: built with the project, never run by ctest.
+# Run them with scripts/bench.sh (docs/PERFORMANCE.md has the figures).
+find_package(benchmark REQUIRED)
+
+function(spatial_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} benchmark::benchmark benchmark::benchmark_main spatial::warnings)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endfunction()
+
+spatial_benchmark(bench_ecs SOURCES ecs_bench.cpp DEPS engine_ecs)
+spatial_benchmark(bench_frame_graph SOURCES frame_graph_bench.cpp DEPS engine_frame)

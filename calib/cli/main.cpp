@@ -4,7 +4,8 @@
 
 int main(int argc, char** argv) {
   return spatial::cli::run_program(
-      {"spatial-calib", "Spatial Sketch calibration: magnetic tracker correction, screen registration, eye points, "
-                        "perceptual depth correction"},
+      {"spatial-calib",
+       "Spatial Sketch calibration: magnetic tracker correction, screen registration, eye points, "
+       "perceptual depth correction"},
       argc, argv);
 }

@@ -59,11 +59,11 @@ int run_program(const ProgramInfo& program, int argc, char** argv);
 
 #define SPATIAL_CLI_CONCAT_INNER(a, b) a##b
 #define SPATIAL_CLI_CONCAT(a, b) SPATIAL_CLI_CONCAT_INNER(a, b)
-#define SPATIAL_REGISTER_SUBCOMMAND(program, name, summary, Class)                                      \
-  namespace {                                                                                          \
-  [[maybe_unused]] const bool SPATIAL_CLI_CONCAT(spatial_subcommand_registered_, __LINE__) =           \
-      ::spatial::cli::SubcommandRegistry::add(                                                          \
-          {program, name, summary, []() -> std::unique_ptr<::spatial::cli::Subcommand> {                \
-             return std::make_unique<Class>();                                                          \
-           }});                                                                                         \
+#define SPATIAL_REGISTER_SUBCOMMAND(program, name, summary, Class)                                   \
+  namespace {                                                                                        \
+  [[maybe_unused]] const bool SPATIAL_CLI_CONCAT(spatial_subcommand_registered_, __LINE__) =         \
+      ::spatial::cli::SubcommandRegistry::add({program, name, summary,                               \
+                                               []() -> std::unique_ptr<::spatial::cli::Subcommand> { \
+                                                 return std::make_unique<Class>();                   \
+                                               }});                                                  \
   }

@@ -15,9 +15,9 @@ namespace spatial::core {
 
 }  // namespace spatial::core
 
-#define SPATIAL_ASSERT(cond, message)                                 \
-  do {                                                                \
-    if (!(cond)) [[unlikely]] {                                       \
-      ::spatial::core::contract_violation(#cond, (message));          \
-    }                                                                 \
+#define SPATIAL_ASSERT(cond, message)                        \
+  do {                                                       \
+    if (!(cond)) [[unlikely]] {                              \
+      ::spatial::core::contract_violation(#cond, (message)); \
+    }                                                        \
   } while (false)

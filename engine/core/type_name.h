@@ -31,13 +31,17 @@ template <class T>
 struct TypeName;  // specialise, or give T a static kTypeName member
 
 template <class T>
-  requires requires { { T::kTypeName } -> std::convertible_to<std::string_view>; }
+requires requires {
+  { T::kTypeName } -> std::convertible_to<std::string_view>;
+}
 struct TypeName<T> {
   static constexpr std::string_view value = T::kTypeName;
 };
 
 template <class T>
-concept Named = requires { { TypeName<std::remove_cvref_t<T>>::value } -> std::convertible_to<std::string_view>; };
+concept Named = requires {
+  { TypeName<std::remove_cvref_t<T>>::value } -> std::convertible_to<std::string_view>;
+};
 
 template <Named T>
 constexpr std::string_view type_name() {
@@ -51,8 +55,8 @@ constexpr TypeId type_id() {
 
 }  // namespace spatial::core
 
-#define SPATIAL_TYPE_NAME(Type, Name)                    \
-  template <>                                            \
-  struct spatial::core::TypeName<Type> {                 \
-    static constexpr std::string_view value = Name;      \
+#define SPATIAL_TYPE_NAME(Type, Name)               \
+  template <>                                       \
+  struct spatial::core::TypeName<Type> {            \
+    static constexpr std::string_view value = Name; \
   }

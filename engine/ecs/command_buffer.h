@@ -52,9 +52,8 @@ class CommandBuffer {
 
   template <class T>
   void emplace(Target target, T value) {
-    ops_.push_back(Op{Kind::Emplace, target, [v = std::move(value)](Registry& r, Entity e) mutable {
-                        emplace_into<T>(r, e, std::move(v));
-                      }});
+    ops_.push_back(Op{Kind::Emplace, target,
+                      [v = std::move(value)](Registry& r, Entity e) mutable { emplace_into<T>(r, e, std::move(v)); }});
   }
   template <class T>
   void remove(Target target) {

@@ -19,9 +19,7 @@ class Entity {
   [[nodiscard]] constexpr std::uint32_t index() const { return index_; }
   [[nodiscard]] constexpr std::uint32_t version() const { return version_; }
   [[nodiscard]] constexpr bool is_null() const { return index_ == kNullIndex; }
-  [[nodiscard]] constexpr std::uint64_t raw() const {
-    return (static_cast<std::uint64_t>(version_) << 32) | index_;
-  }
+  [[nodiscard]] constexpr std::uint64_t raw() const { return (static_cast<std::uint64_t>(version_) << 32) | index_; }
   static constexpr Entity from_raw(std::uint64_t raw) {
     return Entity(static_cast<std::uint32_t>(raw & 0xffffffffu), static_cast<std::uint32_t>(raw >> 32));
   }

@@ -20,8 +20,7 @@ using core::TypeId;
 // what views and tools need to inspect a pool without knowing its type.
 class PoolBase {
  public:
-  PoolBase(TypeId id, std::string_view name, std::size_t value_size)
-      : id_(id), name_(name), value_size_(value_size) {}
+  PoolBase(TypeId id, std::string_view name, std::size_t value_size) : id_(id), name_(name), value_size_(value_size) {}
   virtual ~PoolBase() = default;
   PoolBase(const PoolBase&) = delete;
   PoolBase& operator=(const PoolBase&) = delete;

@@ -15,11 +15,13 @@ Registry::~Registry() {
 }
 
 void Registry::check_structural(const char* operation, std::string_view type) const {
-  if (!structure_lock_.locked()) [[likely]] return;
+  if (!structure_lock_.locked()) [[likely]]
+    return;
   std::string message = std::string("structural change (") + operation;
   if (!type.empty()) message += " " + std::string(type);
-  message += ") while the registry is being iterated or a frame-graph phase is running; "
-             "record it in an ecs::CommandBuffer and let the sync point apply it";
+  message +=
+      ") while the registry is being iterated or a frame-graph phase is running; "
+      "record it in an ecs::CommandBuffer and let the sync point apply it";
   core::contract_violation("!structure_locked()", message);
 }
 
@@ -66,8 +68,8 @@ void Registry::copy_components(Entity src, Entity dst) {
 }
 
 void Registry::pool_type_mismatch(const PoolBase& pool, std::string_view name) {
-  core::contract_violation("pool type matches", "component type '" + std::string(name) +
-                                                    "' maps to the pool of '" + std::string(pool.name()) +
+  core::contract_violation("pool type matches", "component type '" + std::string(name) + "' maps to the pool of '" +
+                                                    std::string(pool.name()) +
                                                     "' (same name hash or one name used for two types)");
 }
 
@@ -85,9 +87,9 @@ PoolBase& Registry::add_pool(std::unique_ptr<PoolBase> pool) {
   SPATIAL_ASSERT(pool != nullptr, "add_pool(nullptr)");
   check_structural("add pool", pool->name());
   if (PoolBase* existing = find_pool(pool->id())) {
-    SPATIAL_ASSERT(existing->name() == pool->name(),
-                   "two component types hash to the same id: '" + std::string(existing->name()) + "' and '" +
-                       std::string(pool->name()) + "'; rename one");
+    SPATIAL_ASSERT(existing->name() == pool->name(), "two component types hash to the same id: '" +
+                                                         std::string(existing->name()) + "' and '" +
+                                                         std::string(pool->name()) + "'; rename one");
     SPATIAL_ASSERT(existing->value_size() == pool->value_size(),
                    "component name '" + std::string(pool->name()) + "' is used by two different types");
     return *existing;

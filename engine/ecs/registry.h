@@ -143,9 +143,13 @@ class Registry {
 
   // --- observers ----------------------------------------------------------------
   template <class T>
-  Signal& on_construct() { return ensure_pool<T>().on_construct; }
+  Signal& on_construct() {
+    return ensure_pool<T>().on_construct;
+  }
   template <class T>
-  Signal& on_destroy() { return ensure_pool<T>().on_destroy; }
+  Signal& on_destroy() {
+    return ensure_pool<T>().on_destroy;
+  }
 
   // --- structure lock ---------------------------------------------------------
   // Nested; thread-safe (several views may iterate concurrently).

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <tuple>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "engine/ecs/pool.h"
 #include "engine/ecs/structure_lock.h"
@@ -39,6 +41,9 @@ class View {
   }
 
  private:
+  template <class F, std::size_t... I>
+  void each_from(const PoolBase* lead, F& f, std::index_sequence<I...>) const;
+
   [[nodiscard]] const PoolBase* leading_pool() const {
     const PoolBase* lead = nullptr;
     bool missing = false;
@@ -56,38 +61,35 @@ class View {
   std::tuple<PoolPtrFor<C>...> pools_;
 };
 
-
 template <class... C>
 template <class F>
 void View<C...>::each(F&& f) const {
   const PoolBase* lead = leading_pool();
   if (lead == nullptr) return;
   const StructureLock::Scope locked(*lock_);
+  each_from(lead, f, std::index_sequence_for<C...>{});
+}
 
+template <class... C>
+template <class F, std::size_t... I>
+void View<C...>::each_from(const PoolBase* lead, F& f, std::index_sequence<I...>) const {
   const std::vector<Entity>& entities = lead->entities();
   const std::size_t n = entities.size();
+  // Which pool leads is decided once; inside the loop only the others are looked up.
+  const std::array<bool, sizeof...(C)> is_lead = {(static_cast<const PoolBase*>(std::get<I>(pools_)) == lead)...};
   for (std::size_t i = 0; i < n; ++i) {
     const Entity e = entities[i];
-    std::array<std::uint32_t, sizeof...(C)> positions{};
-    bool all = true;
-    std::size_t k = 0;
-    std::apply(
-        [&](auto*... p) {
-          ((all = all && ((static_cast<const PoolBase*>(p) == lead)
-                              ? (positions[k] = static_cast<std::uint32_t>(i), true)
-                              : ((positions[k] = p->set().find(e)) != SparseSet::kAbsent)),
-            ++k),
-           ...);
-        },
-        pools_);
+    std::array<std::uint32_t, sizeof...(C)> pos;
+    const bool all =
+        ((pos[I] = is_lead[I] ? static_cast<std::uint32_t>(i) : std::get<I>(pools_)->set().find(e),
+          pos[I] != SparseSet::kAbsent) &&
+         ...);
     if (!all) continue;
-    [&]<std::size_t... I>(std::index_sequence<I...>) {
-      if constexpr (std::is_invocable_v<F&, Entity, decltype(std::get<I>(pools_)->at_position(0))...>) {
-        f(e, std::get<I>(pools_)->at_position(positions[I])...);
-      } else {
-        f(std::get<I>(pools_)->at_position(positions[I])...);
-      }
-    }(std::index_sequence_for<C...>{});
+    if constexpr (std::is_invocable_v<F&, Entity, decltype(std::get<I>(pools_)->at_position(0))...>) {
+      f(e, std::get<I>(pools_)->at_position(pos[I])...);
+    } else {
+      f(std::get<I>(pools_)->at_position(pos[I])...);
+    }
   }
 }
 

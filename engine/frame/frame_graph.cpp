@@ -60,9 +60,10 @@ struct FrameGraph::Impl {
     std::uint32_t registration = 0;
   };
   struct PhasePlan {
-    std::uint32_t begin = 0, end = 0;  // range in nodes (serial order)
+    std::uint32_t begin = 0, end = 0;                    // range in nodes (serial order)
     std::vector<std::vector<std::uint32_t>> successors;  // local indices
     std::vector<std::uint32_t> indegree;
+    double last_work_us = -1.0;  // summed system time last frame; < 0 before the first
   };
   struct Edge {
     std::uint32_t from, to;  // indices in nodes
@@ -76,6 +77,7 @@ struct FrameGraph::Impl {
   std::vector<ecs::CommandBuffer> buffers;
   std::unique_ptr<WorkerPool> pool;
   unsigned worker_threads = 0;
+  double min_parallel_phase_us = 0.0;
 
   std::size_t window = 512;
   std::vector<std::vector<double>> system_us;  // [node][ring]
@@ -102,7 +104,7 @@ void FrameGraph::run_frame(ecs::Registry& registry, Resources& resources, const 
       for (const AccessEntry& e : *list)
         if (e.make_pool != nullptr && registry.find_pool(e.id) == nullptr) registry.add_pool(e.make_pool());
 
-  for (const Impl::PhasePlan& plan : g.phases) {
+  for (Impl::PhasePlan& plan : g.phases) {
     const std::uint32_t count = plan.end - plan.begin;
     if (count == 0) continue;
     auto run_system = [&](std::uint32_t local) {
@@ -115,13 +117,17 @@ void FrameGraph::run_frame(ecs::Registry& registry, Resources& resources, const 
     };
     {
       const ecs::StructureLock::Scope locked(registry.structure_lock());
-      if (g.pool && count > 1) {
+      const bool worth_parallel = plan.last_work_us < 0.0 || plan.last_work_us >= g.min_parallel_phase_us;
+      if (g.pool && count > 1 && worth_parallel) {
         const std::function<void(std::uint32_t)> task = run_system;
         g.pool->run_graph(plan.successors, plan.indegree, task);
       } else {
         for (std::uint32_t local = 0; local < count; ++local) run_system(local);
       }
     }
+    double work_us = 0.0;
+    for (std::uint32_t index = plan.begin; index < plan.end; ++index) work_us += g.system_us[index][g.frames % g.window];
+    plan.last_work_us = work_us;
     // Sync point: structural changes in the serial order.
     for (std::uint32_t index = plan.begin; index < plan.end; ++index)
       if (!g.buffers[index].empty()) (void)g.buffers[index].apply(registry);
@@ -243,8 +249,7 @@ Result<FrameGraph> FrameGraphBuilder::compile(const CompileOptions& options) {
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::string& name = entries[i].desc.name;
     if (name.empty()) return make_error("frame graph: system #" + std::to_string(i) + " has no name");
-    if (!by_name.emplace(name, i).second)
-      return make_error("frame graph: two systems are named '" + name + "'");
+    if (!by_name.emplace(name, i).second) return make_error("frame graph: two systems are named '" + name + "'");
   }
 
   // Explicit constraints: after[i] holds j when i must run after j (same phase).
@@ -258,8 +263,7 @@ Result<FrameGraph> FrameGraphBuilder::compile(const CompileOptions& options) {
       const SystemDesc& o = entries[it->second].desc;
       if (o.phase > d.phase)
         return make_error("frame graph: system '" + d.name + "' (phase " + std::string(phase_name(d.phase)) +
-                          ") cannot run after '" + other + "' of the later phase " +
-                          std::string(phase_name(o.phase)));
+                          ") cannot run after '" + other + "' of the later phase " + std::string(phase_name(o.phase)));
       if (it->second == i) return make_error("frame graph: system '" + d.name + "' runs after itself");
       if (o.phase == d.phase) after[i].insert(it->second);
     }
@@ -296,8 +300,10 @@ Result<FrameGraph> FrameGraphBuilder::compile(const CompileOptions& options) {
         const bool i_after_j = after[i].contains(j);
         std::vector<std::string> ww, forward, backward;  // forward: i writes, j reads
         for (const AccessEntry& w : di.writes) {
-          if (declares(dj.writes, w.id)) ww.push_back(w.name);
-          else if (declares(dj.reads, w.id)) forward.push_back(w.name);
+          if (declares(dj.writes, w.id))
+            ww.push_back(w.name);
+          else if (declares(dj.reads, w.id))
+            forward.push_back(w.name);
         }
         for (const AccessEntry& w : dj.writes)
           if (!declares(di.writes, w.id) && declares(di.reads, w.id)) backward.push_back(w.name);
@@ -318,9 +324,9 @@ Result<FrameGraph> FrameGraphBuilder::compile(const CompileOptions& options) {
           continue;
         }
         if (!forward.empty() && !backward.empty())
-          return make_error("frame graph: cycle between systems '" + di.name + "' and '" + dj.name + "': '" +
-                            di.name + "' writes '" + forward.front() + "' which '" + dj.name + "' reads, and '" +
-                            dj.name + "' writes '" + backward.front() + "' which '" + di.name + "' reads");
+          return make_error("frame graph: cycle between systems '" + di.name + "' and '" + dj.name + "': '" + di.name +
+                            "' writes '" + forward.front() + "' which '" + dj.name + "' reads, and '" + dj.name +
+                            "' writes '" + backward.front() + "' which '" + di.name + "' reads");
         for (const std::string& item : forward) add_edge(i, j, item);
         for (const std::string& item : backward) add_edge(j, i, item);
         note_all(i, j, forward, "data flow", false);
@@ -419,6 +425,7 @@ Result<FrameGraph> FrameGraphBuilder::compile(const CompileOptions& options) {
   impl->system_us.assign(n, std::vector<double>(impl->window, 0.0));
   impl->frame_us.assign(impl->window, 0.0);
   impl->worker_threads = options.worker_threads;
+  impl->min_parallel_phase_us = options.min_parallel_phase_us;
   if (options.worker_threads > 0) impl->pool = std::make_unique<WorkerPool>(options.worker_threads);
   return FrameGraph(std::move(impl));
 }

@@ -47,14 +47,19 @@ struct CompileOptions {
   unsigned worker_threads = 1;
   // Per-system timing samples kept for percentiles.
   std::size_t timing_window = 512;
+  // A phase is handed to the worker pool only when the summed time of its
+  // systems in the previous frame reached this (handing off costs about half a
+  // microsecond per system); the first frame always runs in parallel. 0 means
+  // always parallel. The result is the same either way.
+  double min_parallel_phase_us = 50.0;
 };
 
 // How the order of one conflicting pair was decided.
 struct OrderingNote {
-  std::string first;    // runs first
-  std::string second;   // runs second
-  std::string item;     // the conflicting component/resource
-  std::string reason;   // "phase", "after", "data flow"
+  std::string first;       // runs first
+  std::string second;      // runs second
+  std::string item;        // the conflicting component/resource
+  std::string reason;      // "phase", "after", "data flow"
   bool ambiguous = false;  // data flow reversed registration order
 };
 

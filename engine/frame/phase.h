@@ -19,18 +19,23 @@ enum class Phase : std::uint8_t {
 
 inline constexpr std::size_t kPhaseCount = 6;
 
-inline constexpr std::array<Phase, kPhaseCount> kAllPhases = {Phase::Input,    Phase::Registration,
-                                                              Phase::Interaction, Phase::Modeling,
-                                                              Phase::RenderPrep,  Phase::Render};
+inline constexpr std::array<Phase, kPhaseCount> kAllPhases = {Phase::Input,    Phase::Registration, Phase::Interaction,
+                                                              Phase::Modeling, Phase::RenderPrep,   Phase::Render};
 
 constexpr std::string_view phase_name(Phase p) {
   switch (p) {
-    case Phase::Input: return "input";
-    case Phase::Registration: return "registration";
-    case Phase::Interaction: return "interaction";
-    case Phase::Modeling: return "modeling";
-    case Phase::RenderPrep: return "render-prep";
-    case Phase::Render: return "render";
+    case Phase::Input:
+      return "input";
+    case Phase::Registration:
+      return "registration";
+    case Phase::Interaction:
+      return "interaction";
+    case Phase::Modeling:
+      return "modeling";
+    case Phase::RenderPrep:
+      return "render-prep";
+    case Phase::Render:
+      return "render";
   }
   return "?";
 }

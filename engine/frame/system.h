@@ -91,8 +91,7 @@ class SystemContext {
       return false;
     };
     if constexpr (std::is_const_v<C>) {
-      if (!declared(desc_->reads) && !declared(desc_->writes))
-        undeclared("reads", core::type_name<C>());
+      if (!declared(desc_->reads) && !declared(desc_->writes)) undeclared("reads", core::type_name<C>());
     } else {
       if (!declared(desc_->writes)) undeclared("writes", core::type_name<C>());
     }
@@ -176,7 +175,7 @@ struct AfterOf {
   static std::vector<std::string> names() { return {}; }
 };
 template <class S>
-  requires requires { typename S::After; }
+requires requires { typename S::After; }
 struct AfterOf<S> {
   template <class... T>
   static std::vector<std::string> from(TypeList<T...>) {

@@ -5,10 +5,9 @@
 // systems; by a scripted source in the smoke run) and read by tools. Positions
 // are in the screen frame, millimetres (docs/ARCHITECTURE.md, "Coordinates").
 #include <cstdint>
-#include <string_view>
-
-#include <glm/vec3.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+#include <string_view>
 
 namespace spatial::input {
 

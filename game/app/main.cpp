@@ -4,6 +4,7 @@
 
 int main(int argc, char** argv) {
   return spatial::cli::run_program(
-      {"spatial-sketch", "Spatial Sketch: draw 3D lines and surfaces in space at a stereo wall, refine them into NURBS"},
+      {"spatial-sketch",
+       "Spatial Sketch: draw 3D lines and surfaces in space at a stereo wall, refine them into NURBS"},
       argc, argv);
 }

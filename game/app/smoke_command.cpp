@@ -20,8 +20,7 @@ class SmokeCommand final : public cli::Subcommand {
   void configure(CLI::App& app) override {
     app.add_option("--frames", frames_, "Frames to run")->check(CLI::Range(1, 10'000'000));
     app.add_option("--rate", rate_hz_, "Virtual frame rate in Hz")->check(CLI::Range(1.0, 10'000.0));
-    app.add_option("--threads", threads_, "Worker threads besides the main one (0 = serial)")
-        ->check(CLI::Range(0, 64));
+    app.add_option("--threads", threads_, "Worker threads besides the main one (0 = serial)")->check(CLI::Range(0, 64));
     app.add_option("--dump-frame-graph", dot_path_, "Write the compiled frame graph as Graphviz DOT");
     app.add_option("--timings", timings_path_, "Write per-system timings as JSON");
   }
@@ -60,8 +59,7 @@ class SmokeCommand final : public cli::Subcommand {
       std::printf("  %-24s %-12s mean %8.2f us  p95 %8.2f us\n", s.name.c_str(),
                   std::string(frame::phase_name(s.phase)).c_str(), s.mean_us, s.p95_us);
     }
-    if (!timings_path_.empty() &&
-        !write_file(timings_path_, [&](std::ostream& o) { graph->write_timings_json(o); })) {
+    if (!timings_path_.empty() && !write_file(timings_path_, [&](std::ostream& o) { graph->write_timings_json(o); })) {
       return cli::kExitFailure;
     }
     return cli::kExitOk;

@@ -32,8 +32,9 @@ void install_all_tools(frame::FrameGraphBuilder& graph, frame::Resources& resour
 
 #define SPATIAL_TOOL_CONCAT_INNER(a, b) a##b
 #define SPATIAL_TOOL_CONCAT(a, b) SPATIAL_TOOL_CONCAT_INNER(a, b)
-#define SPATIAL_REGISTER_TOOL(name, summary, install_fn)                                        \
-  namespace {                                                                                   \
-  [[maybe_unused]] const bool SPATIAL_TOOL_CONCAT(spatial_tool_registered_, __LINE__) =         \
-      ::spatial::game::ToolRegistry::add({name, summary, install_fn});                          \
+#define SPATIAL_REGISTER_TOOL(name, summary, install_fn)                                                         \
+  namespace {                                                                                                    \
+  [[maybe_unused]] const bool SPATIAL_TOOL_CONCAT(spatial_tool_registered_,                                      \
+                                                  __LINE__) = ::spatial::game::ToolRegistry::add({name, summary, \
+                                                                                                  install_fn});  \
   }

@@ -5,9 +5,8 @@
 // tool has (components, a settings resource, systems in two phases, structural
 // changes through the command buffer, self-registration), and
 // docs/ARCHITECTURE.md walks through it.
-#include <string_view>
-
 #include <glm/vec3.hpp>
+#include <string_view>
 
 #include "engine/frame/frame_graph.h"
 #include "engine/input/pen_state.h"

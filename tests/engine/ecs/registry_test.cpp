@@ -93,8 +93,8 @@ TEST(Registry, ObserversFireOnConstructAndDestroy) {
   Registry r;
   std::vector<std::string> log;
   r.on_construct<Label>().connect([&](Registry& reg, Entity e) { log.push_back("+" + reg.get<Label>(e).text); });
-  const auto conn = r.on_destroy<Label>().connect(
-      [&](Registry& reg, Entity e) { log.push_back("-" + reg.get<Label>(e).text); });
+  const auto conn =
+      r.on_destroy<Label>().connect([&](Registry& reg, Entity e) { log.push_back("-" + reg.get<Label>(e).text); });
   const Entity a = r.create();
   r.emplace<Label>(a, Label{"a"});
   r.emplace<Label>(a, Label{"a2"});  // a replace is not a construct

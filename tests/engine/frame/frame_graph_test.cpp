@@ -83,8 +83,7 @@ TEST(FrameGraph, UnorderedConflictingWritesAreRefusedNamingBoth) {
   b.add(desc("snap", Phase::Modeling, {}, {access_entry<A>()}), noop());
   auto g = b.compile();
   ASSERT_FALSE(g);
-  EXPECT_NE(g.error().message.find("'mirror' and 'snap' both write 'test.A'"), std::string::npos)
-      << g.error().message;
+  EXPECT_NE(g.error().message.find("'mirror' and 'snap' both write 'test.A'"), std::string::npos) << g.error().message;
 }
 
 TEST(FrameGraph, ConflictingWritesInDifferentPhasesAreFine) {
@@ -230,7 +229,7 @@ FrameGraphBuilder make_busy_graph() {
   for (int k = 0; k < 4; ++k) {
     b.add(desc("bump" + std::to_string(k), Phase::Modeling, {}, {access_entry<B>()},
                k == 0 ? std::vector<std::string>{} : std::vector<std::string>{"bump" + std::to_string(k - 1)}),
-          [k](SystemContext& ctx) { ctx.view<B>().each([&](B& v) { v.value = v.value * 3 + k; }); });
+          [k](SystemContext& ctx) { ctx.view<B>().each([&](B& v) { v.value = (v.value * 3 + k) % 1000003; }); });
   }
   b.add(desc("parallel_a", Phase::RenderPrep, {access_entry<A>()}, {}), [](SystemContext&) {});
   b.add(desc("parallel_b", Phase::RenderPrep, {access_entry<B>()}, {}), [](SystemContext&) {});
@@ -253,7 +252,7 @@ TEST(FrameGraph, ParallelExecutionGivesTheSerialResult) {
   ecs::Registry serial_world, parallel_world;
   Resources serial_res, parallel_res;
   auto serial = make_busy_graph().compile({.worker_threads = 0});
-  auto parallel = make_busy_graph().compile({.worker_threads = 3});
+  auto parallel = make_busy_graph().compile({.worker_threads = 3, .min_parallel_phase_us = 0.0});
   ASSERT_TRUE(serial) << serial.error().message;
   ASSERT_TRUE(parallel) << parallel.error().message;
   EXPECT_EQ(serial->execution_order(), parallel->execution_order());
@@ -277,12 +276,16 @@ TEST(FrameGraph, IndependentSystemsRunConcurrently) {
   FrameGraphBuilder b;
   b.add(desc("left", Phase::RenderPrep, {access_entry<A>()}, {access_entry<B>()}), rendezvous);
   b.add(desc("right", Phase::RenderPrep, {access_entry<A>()}, {access_entry<C>()}), rendezvous);
-  auto g = b.compile({.worker_threads = 1});
+  auto g = b.compile({.worker_threads = 1, .min_parallel_phase_us = 0.0});
   ASSERT_TRUE(g);
   ecs::Registry r;
   Resources res;
-  g->run_frame(r, res, {});
-  EXPECT_EQ(saw_both.load(), 2) << "both systems were inside at the same time";
+  for (int frame = 0; frame < 3; ++frame) {
+    saw_both = 0;
+    inside = 0;
+    g->run_frame(r, res, {});
+    EXPECT_EQ(saw_both.load(), 2) << "both systems were inside at the same time, frame " << frame;
+  }
 }
 
 TEST(FrameGraphDeathTest, StructuralChangeInsideASystemIsRefused) {

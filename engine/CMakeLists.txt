@@ -19,3 +19,9 @@ spatial_module(engine_cli
 add_library(engine_input INTERFACE)
 target_include_directories(engine_input INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(engine_input INTERFACE engine_core third_party::glm)
+
+spatial_module(engine_geom
+  SOURCES geom/basis.cpp geom/nurbs_curve.cpp geom/nurbs_surface.cpp geom/curve_edit.cpp geom/curve_query.cpp geom/fit.cpp
+          geom/surface_construct.cpp
+  DEPS engine_core third_party::glm
+  PRIVATE_DEPS Eigen3::Eigen)

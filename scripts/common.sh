@@ -29,6 +29,7 @@ PACKAGES=(
   libglfw3-dev libglm-dev libosd-dev libhidapi-dev libstb-dev
   nlohmann-json3-dev libcli11-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev libtbb-dev
   xvfb xauth
 )
 

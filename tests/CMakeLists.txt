@@ -74,3 +74,7 @@ endforeach()
 set_tests_properties(engine.frame.compile_check.ok engine.frame.compile_check.write_of_read_only
   engine.frame.compile_check.undeclared_read engine.frame.compile_check.undeclared_emplace
   PROPERTIES LABELS unit TIMEOUT 120)
+
+spatial_test(engine_geom_test
+  SOURCES engine/geom/basis_test.cpp engine/geom/nurbs_curve_test.cpp
+  DEPS engine_geom)

@@ -1,0 +1,427 @@
+#include "engine/geom/curve_edit.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/core/assert.h"
+
+namespace spatial::geom {
+
+namespace {
+
+std::size_t sz(int i) { return static_cast<std::size_t>(i); }
+
+int multiplicity(std::span<const double> knots, double u) {
+  return static_cast<int>(std::count(knots.begin(), knots.end(), u));
+}
+
+double binomial(int n, int k) {
+  if (k < 0 || k > n) return 0.0;
+  double r = 1.0;
+  for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;
+  return r;
+}
+
+// Knot insertion into a copy that may sit anywhere in [U[0], U[m]] (used
+// internally by split and clamp_ends, where u can be a domain end).
+HomogeneousCurve insert_raw(const HomogeneousCurve& c, double u, int r) {
+  const int p = c.degree;
+  const std::span<const double> U = c.knots;
+  const int n = static_cast<int>(c.points.size()) - 1;
+  const int m = n + p + 1;
+  // k: the last index with U[k] <= u, so the s copies of u already present
+  // end at k (this also holds at an unclamped domain end, u == U[n+1]).
+  int k = static_cast<int>(std::upper_bound(U.begin(), U.end(), u) - U.begin()) - 1;
+  k = std::clamp(k, p, m - 1);
+  const int s = multiplicity(U, u);
+  r = std::min(r, p - s);
+  if (r <= 0) return c;
+  HomogeneousCurve q;
+  q.degree = p;
+  q.knots.resize(sz(m + r + 1));
+  q.points.resize(sz(n + r + 1));
+  for (int i = 0; i <= k; ++i) q.knots[sz(i)] = U[sz(i)];
+  for (int i = 1; i <= r; ++i) q.knots[sz(k + i)] = u;
+  for (int i = k + 1; i <= m; ++i) q.knots[sz(i + r)] = U[sz(i)];
+  for (int i = 0; i <= k - p; ++i) q.points[sz(i)] = c.points[sz(i)];
+  for (int i = k - s; i <= n; ++i) q.points[sz(i + r)] = c.points[sz(i)];
+  std::vector<Vec4> rw(sz(p - s + 1));
+  for (int i = 0; i <= p - s; ++i) rw[sz(i)] = c.points[sz(k - p + i)];
+  int L = k - p;
+  for (int j = 1; j <= r; ++j) {
+    L = k - p + j;
+    for (int i = 0; i <= p - j - s; ++i) {
+      const double alpha = (u - U[sz(L + i)]) / (U[sz(i + k + 1)] - U[sz(L + i)]);
+      rw[sz(i)] = alpha * rw[sz(i + 1)] + (1.0 - alpha) * rw[sz(i)];
+    }
+    q.points[sz(L)] = rw[0];
+    q.points[sz(k + r - j - s)] = rw[sz(p - j - s)];
+  }
+  for (int i = L + 1; i < k - s; ++i) q.points[sz(i)] = rw[sz(i - L)];
+  return q;
+}
+
+// Splits at u (U[0] <= u <= U[m]) after raising its multiplicity to p. Either
+// side may be empty (zero control points) when u is at that end.
+std::pair<HomogeneousCurve, HomogeneousCurve> split_raw(const HomogeneousCurve& c, double u) {
+  const int p = c.degree;
+  HomogeneousCurve q = insert_raw(c, u, p);
+  const int f = static_cast<int>(std::lower_bound(q.knots.begin(), q.knots.end(), u) - q.knots.begin());
+  const int total = static_cast<int>(q.points.size());
+  HomogeneousCurve left, right;
+  left.degree = right.degree = p;
+  const int nl = std::clamp(f, 0, total);
+  left.points.assign(q.points.begin(), q.points.begin() + nl);
+  left.knots.assign(q.knots.begin(), q.knots.begin() + f);
+  left.knots.insert(left.knots.end(), sz(p + 1), u);
+  const int first_right = std::max(f - 1, 0);
+  right.points.assign(q.points.begin() + first_right, q.points.end());
+  right.knots.assign(sz(p + 1), u);
+  const int after = f + p;  // first knot past the p copies of u
+  for (int i = after; i < static_cast<int>(q.knots.size()); ++i)
+    if (q.knots[sz(i)] != u) right.knots.push_back(q.knots[sz(i)]);
+  return {std::move(left), std::move(right)};
+}
+
+template <class Op>
+NurbsSurface along(const NurbsSurface& s, Direction dir, Op&& op) {
+  const bool u_dir = dir == Direction::U;
+  const int lines = u_dir ? s.count_v : s.count_u;
+  const int len = u_dir ? s.count_u : s.count_v;
+  const std::vector<Vec4> pw = homogeneous_points(s);
+  std::vector<HomogeneousCurve> out;
+  out.reserve(sz(lines));
+  for (int line = 0; line < lines; ++line) {
+    HomogeneousCurve c;
+    c.degree = u_dir ? s.degree_u : s.degree_v;
+    c.knots = u_dir ? s.knots_u : s.knots_v;
+    c.points.resize(sz(len));
+    for (int k = 0; k < len; ++k) c.points[sz(k)] = u_dir ? pw[s.index(k, line)] : pw[s.index(line, k)];
+    out.push_back(op(c));
+  }
+  NurbsSurface r = s;
+  const int new_len = static_cast<int>(out.front().points.size());
+  if (u_dir) {
+    r.degree_u = out.front().degree;
+    r.knots_u = out.front().knots;
+    r.count_u = new_len;
+  } else {
+    r.degree_v = out.front().degree;
+    r.knots_v = out.front().knots;
+    r.count_v = new_len;
+  }
+  std::vector<Vec4> npw(sz(r.count_u * r.count_v));
+  for (int line = 0; line < lines; ++line)
+    for (int k = 0; k < new_len; ++k) (u_dir ? npw[r.index(k, line)] : npw[r.index(line, k)]) = out[sz(line)].points[sz(k)];
+  set_homogeneous_points(r, npw);
+  return r;
+}
+
+}  // namespace
+
+HomogeneousCurve to_homogeneous_curve(const NurbsCurve& c) { return {c.degree, c.knots, homogeneous_points(c)}; }
+
+NurbsCurve to_nurbs_curve(HomogeneousCurve c) { return curve_from_homogeneous(c.degree, std::move(c.knots), c.points); }
+
+bool is_clamped(std::span<const double> knots, int degree) {
+  const std::size_t p = sz(degree);
+  for (std::size_t i = 1; i <= p; ++i)
+    if (knots[i] != knots[0] || knots[knots.size() - 1 - i] != knots.back()) return false;
+  return true;
+}
+
+HomogeneousCurve insert_knot(const HomogeneousCurve& c, double u, int times) {
+  const Domain d = knot_domain(c.knots, c.degree);
+  SPATIAL_ASSERT(u >= d.lo && u <= d.hi, "insert_knot: parameter outside the domain");
+  return insert_raw(c, u, times);
+}
+
+HomogeneousCurve refine_knots(const HomogeneousCurve& c, std::span<const double> X) {
+  if (X.empty()) return c;
+  SPATIAL_ASSERT(std::is_sorted(X.begin(), X.end()), "refine_knots: knots to insert must be sorted");
+  const int p = c.degree;
+  const std::span<const double> U = c.knots;
+  const int n = static_cast<int>(c.points.size()) - 1;
+  const int m = n + p + 1;
+  const int r = static_cast<int>(X.size()) - 1;
+  const Domain d = knot_domain(U, p);
+  SPATIAL_ASSERT(X.front() >= d.lo && X.back() <= d.hi, "refine_knots: knot outside the domain");
+  const int a = find_span(U, p, X.front());
+  const int b = find_span(U, p, X.back()) + 1;
+  HomogeneousCurve q;
+  q.degree = p;
+  q.points.resize(sz(n + r + 2));
+  q.knots.resize(sz(m + r + 2));
+  for (int j = 0; j <= a - p; ++j) q.points[sz(j)] = c.points[sz(j)];
+  for (int j = b - 1; j <= n; ++j) q.points[sz(j + r + 1)] = c.points[sz(j)];
+  for (int j = 0; j <= a; ++j) q.knots[sz(j)] = U[sz(j)];
+  for (int j = b + p; j <= m; ++j) q.knots[sz(j + r + 1)] = U[sz(j)];
+  int i = b + p - 1, k = b + p + r;
+  for (int j = r; j >= 0; --j) {
+    while (X[sz(j)] <= U[sz(i)] && i > a) {
+      q.points[sz(k - p - 1)] = c.points[sz(i - p - 1)];
+      q.knots[sz(k)] = U[sz(i)];
+      --k;
+      --i;
+    }
+    q.points[sz(k - p - 1)] = q.points[sz(k - p)];
+    for (int l = 1; l <= p; ++l) {
+      const int ind = k - p + l;
+      double alpha = q.knots[sz(k + l)] - X[sz(j)];
+      if (alpha == 0.0) {
+        q.points[sz(ind - 1)] = q.points[sz(ind)];
+      } else {
+        alpha /= q.knots[sz(k + l)] - U[sz(i - p + l)];
+        q.points[sz(ind - 1)] = alpha * q.points[sz(ind - 1)] + (1.0 - alpha) * q.points[sz(ind)];
+      }
+    }
+    q.knots[sz(k)] = X[sz(j)];
+    --k;
+  }
+  return q;
+}
+
+HomogeneousCurve clamp_ends(const HomogeneousCurve& c) {
+  if (is_clamped(c.knots, c.degree)) return c;
+  const Domain d = knot_domain(c.knots, c.degree);
+  HomogeneousCurve r = split_raw(c, d.lo).second;
+  return split_raw(r, d.hi).first;
+}
+
+HomogeneousCurve elevate_degree(const HomogeneousCurve& input, int t) {
+  if (t <= 0) return input;
+  const HomogeneousCurve c = clamp_ends(input);
+  const int p = c.degree;
+  const std::span<const double> U = c.knots;
+  const std::span<const Vec4> Pw = c.points;
+  const int n = static_cast<int>(Pw.size()) - 1;
+  const int m = n + p + 1;
+  const int ph = p + t, ph2 = ph / 2;
+  // Bezier degree-elevation coefficients (eq. 5.36).
+  std::vector<std::vector<double>> bezalfs(sz(ph + 1), std::vector<double>(sz(p + 1), 0.0));
+  bezalfs[0][0] = bezalfs[sz(ph)][sz(p)] = 1.0;
+  for (int i = 1; i <= ph2; ++i) {
+    const double inv = 1.0 / binomial(ph, i);
+    for (int j = std::max(0, i - t); j <= std::min(p, i); ++j) bezalfs[sz(i)][sz(j)] = inv * binomial(p, j) * binomial(t, i - j);
+  }
+  for (int i = ph2 + 1; i <= ph - 1; ++i)
+    for (int j = std::max(0, i - t); j <= std::min(p, i); ++j) bezalfs[sz(i)][sz(j)] = bezalfs[sz(ph - i)][sz(p - j)];
+
+  const int distinct = static_cast<int>(knot_multiplicities(U).size());
+  std::vector<double> Uh(sz(m + 1 + t * distinct), 0.0);
+  std::vector<Vec4> Qw(sz(n + 1 + t * distinct), Vec4(0.0));
+  std::vector<Vec4> bpts(sz(p + 1)), ebpts(sz(ph + 1)), next(sz(std::max(p - 1, 1)));
+  std::vector<double> alfs(sz(std::max(p - 1, 1)));
+  int mh = ph, kind = ph + 1, r = -1, a = p, b = p + 1, cind = 1;
+  double ua = U[0];
+  Qw[0] = Pw[0];
+  for (int i = 0; i <= ph; ++i) Uh[sz(i)] = ua;
+  for (int i = 0; i <= p; ++i) bpts[sz(i)] = Pw[sz(i)];
+  while (b < m) {
+    int i = b;
+    while (b < m && U[sz(b)] == U[sz(b + 1)]) ++b;
+    const int mul = b - i + 1;
+    mh += mul + t;
+    const double ub = U[sz(b)];
+    const int oldr = r;
+    r = p - mul;
+    const int lbz = oldr > 0 ? (oldr + 2) / 2 : 1;
+    const int rbz = r > 0 ? ph - (r + 1) / 2 : ph;
+    if (r > 0) {  // insert ub r times to isolate the Bezier segment
+      const double numer = ub - ua;
+      for (int k = p; k > mul; --k) alfs[sz(k - mul - 1)] = numer / (U[sz(a + k)] - ua);
+      for (int j = 1; j <= r; ++j) {
+        const int save = r - j, s = mul + j;
+        for (int k = p; k >= s; --k) bpts[sz(k)] = alfs[sz(k - s)] * bpts[sz(k)] + (1.0 - alfs[sz(k - s)]) * bpts[sz(k - 1)];
+        next[sz(save)] = bpts[sz(p)];
+      }
+    }
+    for (int k = lbz; k <= ph; ++k) {  // elevate the Bezier segment
+      ebpts[sz(k)] = Vec4(0.0);
+      for (int j = std::max(0, k - t); j <= std::min(p, k); ++j) ebpts[sz(k)] += bezalfs[sz(k)][sz(j)] * bpts[sz(j)];
+    }
+    if (oldr > 1) {  // remove ua oldr times
+      int first = kind - 2, last = kind;
+      const double den = ub - ua;
+      const double bet = (ub - Uh[sz(kind - 1)]) / den;
+      for (int tr = 1; tr < oldr; ++tr) {
+        int ii = first, jj = last, kj = jj - kind + 1;
+        while (jj - ii > tr) {
+          if (ii < cind) {
+            const double alf = (ub - Uh[sz(ii)]) / (ua - Uh[sz(ii)]);
+            Qw[sz(ii)] = alf * Qw[sz(ii)] + (1.0 - alf) * Qw[sz(ii - 1)];
+          }
+          if (jj >= lbz) {
+            if (jj - tr <= kind - ph + oldr) {
+              const double gam = (ub - Uh[sz(jj - tr)]) / den;
+              ebpts[sz(kj)] = gam * ebpts[sz(kj)] + (1.0 - gam) * ebpts[sz(kj + 1)];
+            } else {
+              ebpts[sz(kj)] = bet * ebpts[sz(kj)] + (1.0 - bet) * ebpts[sz(kj + 1)];
+            }
+          }
+          ++ii;
+          --jj;
+          --kj;
+        }
+        --first;
+        ++last;
+      }
+    }
+    if (a != p)
+      for (int k = 0; k < ph - oldr; ++k) Uh[sz(kind++)] = ua;
+    for (int j = lbz; j <= rbz; ++j) Qw[sz(cind++)] = ebpts[sz(j)];
+    if (b < m) {
+      for (int j = 0; j < r; ++j) bpts[sz(j)] = next[sz(j)];
+      for (int j = r; j <= p; ++j) bpts[sz(j)] = Pw[sz(b - p + j)];
+      a = b;
+      ++b;
+      ua = ub;
+    } else {
+      for (int k = 0; k <= ph; ++k) Uh[sz(kind + k)] = ub;
+    }
+  }
+  const int nh = mh - ph - 1;
+  HomogeneousCurve q;
+  q.degree = ph;
+  q.knots.assign(Uh.begin(), Uh.begin() + mh + 1);
+  q.points.assign(Qw.begin(), Qw.begin() + nh + 1);
+  return q;
+}
+
+NurbsCurve insert_knot(const NurbsCurve& c, double u, int times) {
+  return to_nurbs_curve(insert_knot(to_homogeneous_curve(c), u, times));
+}
+NurbsCurve refine_knots(const NurbsCurve& c, std::span<const double> X) {
+  return to_nurbs_curve(refine_knots(to_homogeneous_curve(c), X));
+}
+NurbsCurve elevate_degree(const NurbsCurve& c, int times) {
+  return to_nurbs_curve(elevate_degree(to_homogeneous_curve(c), times));
+}
+NurbsCurve clamp_ends(const NurbsCurve& c) { return to_nurbs_curve(clamp_ends(to_homogeneous_curve(c))); }
+
+Result<std::pair<NurbsCurve, NurbsCurve>> split(const NurbsCurve& c, double u) {
+  const Domain d = c.domain();
+  if (!(u > d.lo && u < d.hi))
+    return make_error("split: parameter " + std::to_string(u) + " is not inside the domain (" + std::to_string(d.lo) +
+                      ", " + std::to_string(d.hi) + ")");
+  auto [l, r] = split_raw(clamp_ends(to_homogeneous_curve(c)), u);
+  return std::pair{to_nurbs_curve(std::move(l)), to_nurbs_curve(std::move(r))};
+}
+
+NurbsCurve reverse(const NurbsCurve& c) {
+  NurbsCurve r = c;
+  const Domain d = c.domain();
+  const std::size_t m = c.knots.size() - 1;
+  for (std::size_t i = 0; i <= m; ++i) r.knots[i] = d.lo + d.hi - c.knots[m - i];
+  // Keep the domain ends exact (lo + hi - hi may round).
+  r.knots[sz(c.degree)] = d.lo;
+  r.knots[m - sz(c.degree)] = d.hi;
+  for (std::size_t i = 0; i <= m; ++i) {
+    if (c.knots[m - i] == d.hi) r.knots[i] = d.lo;
+    if (c.knots[m - i] == d.lo) r.knots[i] = d.hi;
+  }
+  std::reverse(r.points.begin(), r.points.end());
+  std::reverse(r.weights.begin(), r.weights.end());
+  return r;
+}
+
+NurbsCurve reparameterize(const NurbsCurve& c, double lo, double hi) {
+  NurbsCurve r = c;
+  const Domain d = c.domain();
+  const double scale = (hi - lo) / (d.hi - d.lo);
+  for (double& k : r.knots) {
+    if (k == d.lo) k = lo;
+    else if (k == d.hi) k = hi;
+    else k = lo + (k - d.lo) * scale;
+  }
+  return r;
+}
+
+NurbsCurve transform(const NurbsCurve& c, const Mat4& m) {
+  NurbsCurve r = c;
+  for (Vec3& p : r.points) p = Vec3(m * Vec4(p, 1.0));
+  return r;
+}
+
+NurbsSurface insert_knot(const NurbsSurface& s, Direction dir, double t, int times) {
+  return along(s, dir, [&](const HomogeneousCurve& c) { return insert_knot(c, t, times); });
+}
+NurbsSurface refine_knots(const NurbsSurface& s, Direction dir, std::span<const double> X) {
+  return along(s, dir, [&](const HomogeneousCurve& c) { return refine_knots(c, X); });
+}
+NurbsSurface elevate_degree(const NurbsSurface& s, Direction dir, int times) {
+  return along(s, dir, [&](const HomogeneousCurve& c) { return elevate_degree(c, times); });
+}
+
+Result<std::pair<NurbsSurface, NurbsSurface>> split(const NurbsSurface& s, Direction dir, double t) {
+  const Domain d = dir == Direction::U ? s.domain_u() : s.domain_v();
+  if (!(t > d.lo && t < d.hi)) return make_error("split: parameter " + std::to_string(t) + " is not inside the domain");
+  NurbsSurface left = along(s, dir, [&](const HomogeneousCurve& c) { return split_raw(clamp_ends(c), t).first; });
+  NurbsSurface right = along(s, dir, [&](const HomogeneousCurve& c) { return split_raw(clamp_ends(c), t).second; });
+  return std::pair{std::move(left), std::move(right)};
+}
+
+NurbsSurface reverse(const NurbsSurface& s, Direction dir) {
+  return along(s, dir, [&](const HomogeneousCurve& c) {
+    NurbsCurve r = reverse(to_nurbs_curve(c));
+    return to_homogeneous_curve(r);
+  });
+}
+
+NurbsSurface swap_uv(const NurbsSurface& s) {
+  NurbsSurface r;
+  r.degree_u = s.degree_v;
+  r.degree_v = s.degree_u;
+  r.count_u = s.count_v;
+  r.count_v = s.count_u;
+  r.knots_u = s.knots_v;
+  r.knots_v = s.knots_u;
+  r.points.resize(s.points.size());
+  if (s.rational()) r.weights.resize(s.weights.size());
+  for (int i = 0; i < s.count_u; ++i)
+    for (int j = 0; j < s.count_v; ++j) {
+      r.points[r.index(j, i)] = s.point(i, j);
+      if (s.rational()) r.weights[r.index(j, i)] = s.weight(i, j);
+    }
+  return r;
+}
+
+NurbsSurface transform(const NurbsSurface& s, const Mat4& m) {
+  NurbsSurface r = s;
+  for (Vec3& p : r.points) p = Vec3(m * Vec4(p, 1.0));
+  return r;
+}
+
+std::vector<HomogeneousCurve> make_compatible(std::span<const NurbsCurve> curves) {
+  std::vector<HomogeneousCurve> out;
+  int degree = 1;
+  for (const NurbsCurve& c : curves) degree = std::max(degree, c.degree);
+  for (const NurbsCurve& c : curves) {
+    HomogeneousCurve h = to_homogeneous_curve(reparameterize(clamp_ends(c), 0.0, 1.0));
+    out.push_back(elevate_degree(h, degree - h.degree));
+  }
+  // The union of knots, values within a relative 1e-10 taken as one.
+  constexpr double kSame = 1e-10;
+  std::vector<KnotMultiplicity> merged;
+  for (const HomogeneousCurve& h : out)
+    for (const KnotMultiplicity& km : knot_multiplicities(h.knots)) {
+      auto it = std::find_if(merged.begin(), merged.end(), [&](auto& e) { return std::abs(e.value - km.value) <= kSame; });
+      if (it == merged.end()) merged.push_back(km);
+      else it->multiplicity = std::max(it->multiplicity, km.multiplicity);
+    }
+  std::sort(merged.begin(), merged.end(), [](auto& a, auto& b) { return a.value < b.value; });
+  for (HomogeneousCurve& h : out) {
+    for (double& k : h.knots)
+      for (const KnotMultiplicity& e : merged)
+        if (std::abs(e.value - k) <= kSame) k = e.value;
+    std::vector<double> missing;
+    for (const KnotMultiplicity& e : merged) {
+      const int have = multiplicity(h.knots, e.value);
+      for (int i = have; i < e.multiplicity; ++i) missing.push_back(e.value);
+    }
+    h = refine_knots(h, missing);
+  }
+  return out;
+}
+
+}  // namespace spatial::geom

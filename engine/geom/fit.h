@@ -22,7 +22,7 @@ struct InterpolationOptions {
   int degree = 3;  // lowered automatically when there are too few points
   Parameterization parameterization = Parameterization::Centripetal;
   // End tangent directions (any length; scaled to the chord length).
-  std::optional<Vec3> start_tangent, end_tangent;
+  std::optional<Vec3> start_tangent{}, end_tangent{};
 };
 
 // The clamped B-spline of the requested degree through every point at its

@@ -22,6 +22,7 @@ target_link_libraries(engine_input INTERFACE engine_core third_party::glm)
 
 spatial_module(engine_geom
   SOURCES geom/basis.cpp geom/nurbs_curve.cpp geom/nurbs_surface.cpp geom/curve_edit.cpp geom/curve_query.cpp geom/fit.cpp
-          geom/surface_construct.cpp
+          geom/surface_construct.cpp geom/surface_grid.cpp geom/tessellate.cpp
+          geom/subdivision_surface.cpp
   DEPS engine_core third_party::glm
-  PRIVATE_DEPS Eigen3::Eigen)
+  PRIVATE_DEPS Eigen3::Eigen third_party::opensubdiv)

@@ -78,4 +78,5 @@ set_tests_properties(engine.frame.compile_check.ok engine.frame.compile_check.wr
 spatial_test(engine_geom_test
   SOURCES engine/geom/basis_test.cpp engine/geom/nurbs_curve_test.cpp engine/geom/nurbs_surface_test.cpp
           engine/geom/fit_test.cpp engine/geom/surface_construct_test.cpp
+          engine/geom/tessellate_test.cpp engine/geom/subdivision_surface_test.cpp
   DEPS engine_geom)

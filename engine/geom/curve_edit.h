@@ -50,7 +50,6 @@ HomogeneousCurve elevate_degree(const HomogeneousCurve& curve, int times);
 HomogeneousCurve clamp_ends(const HomogeneousCurve& curve);
 
 // Surfaces: the same operations along one parameter direction.
-enum class Direction { U, V };
 NurbsSurface insert_knot(const NurbsSurface& surface, Direction dir, double t, int times = 1);
 NurbsSurface refine_knots(const NurbsSurface& surface, Direction dir, std::span<const double> sorted_knots);
 NurbsSurface elevate_degree(const NurbsSurface& surface, Direction dir, int times = 1);

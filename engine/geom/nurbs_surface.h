@@ -15,6 +15,9 @@
 
 namespace spatial::geom {
 
+// A surface parameter direction.
+enum class Direction { U, V };
+
 struct NurbsSurface {
   int degree_u = 3, degree_v = 3;
   int count_u = 0, count_v = 0;

@@ -1,5 +1,6 @@
 #pragma once
 // Shared shapes and random inputs for the geometry kernel's tests.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>

@@ -26,3 +26,9 @@ spatial_module(engine_geom
           geom/subdivision_surface.cpp
   DEPS engine_core third_party::glm
   PRIVATE_DEPS Eigen3::Eigen third_party::opensubdiv)
+
+# The kernel's subcommand (`spatial-sketch nurbs eval`), linked whole into the program.
+spatial_module(engine_geom_cli
+  SOURCES geom/cli/nurbs_command.cpp
+  DEPS engine_geom engine_cli
+  PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -21,5 +21,5 @@ spatial_module(game_app
 spatial_executable(spatial-sketch
   SOURCES app/main.cpp
   DEPS engine_cli
-  WHOLE game_app)
+  WHOLE game_app engine_geom_cli)
 spatial_link_all_tools(spatial-sketch)

@@ -80,3 +80,7 @@ spatial_test(engine_geom_test
           engine/geom/fit_test.cpp engine/geom/surface_construct_test.cpp
           engine/geom/tessellate_test.cpp engine/geom/subdivision_surface_test.cpp
   DEPS engine_geom)
+
+add_test(NAME e2e.nurbs_eval COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/nurbs_eval_test.sh
+         $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/nurbs_eval ${CMAKE_CURRENT_BINARY_DIR}/e2e_nurbs_eval)
+set_tests_properties(e2e.nurbs_eval PROPERTIES LABELS e2e TIMEOUT 120)

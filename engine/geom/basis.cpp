@@ -1,3 +1,4 @@
+#include "engine/core/format.h"
 #include "engine/geom/basis.h"
 
 #include <algorithm>
@@ -20,8 +21,8 @@ Status validate_knots(std::span<const double> knots, int degree, int count, cons
   for (std::size_t i = 0; i < knots.size(); ++i) {
     if (!std::isfinite(knots[i])) return make_error(what + "[" + std::to_string(i) + "] is not a finite number");
     if (i > 0 && knots[i] < knots[i - 1])
-      return make_error(what + " decrease at index " + std::to_string(i) + " (" + std::to_string(knots[i - 1]) +
-                        " then " + std::to_string(knots[i]) + ")");
+      return make_error(what + " decrease at index " + std::to_string(i) + " (" + format_number(knots[i - 1]) +
+                        " then " + format_number(knots[i]) + ")");
   }
   // Multiplicities: interior <= p (else the curve breaks apart), ends <= p+1.
   std::size_t run_start = 0;
@@ -31,7 +32,7 @@ Status validate_knots(std::span<const double> knots, int degree, int count, cons
     const bool at_end = run_start == 0 || i == knots.size();
     const int limit = at_end ? degree + 1 : degree;
     if (mult > limit)
-      return make_error(what + ": value " + std::to_string(knots[run_start]) + " at index " +
+      return make_error(what + ": value " + format_number(knots[run_start]) + " at index " +
                         std::to_string(run_start) + " repeats " + std::to_string(mult) + " times (at most " +
                         std::to_string(limit) + (at_end ? " at an end" : " inside") + ")");
     run_start = i;

@@ -1,3 +1,4 @@
+#include "engine/core/format.h"
 #include "engine/geom/curve_edit.h"
 
 #include <algorithm>
@@ -302,8 +303,8 @@ NurbsCurve clamp_ends(const NurbsCurve& c) { return to_nurbs_curve(clamp_ends(to
 Result<std::pair<NurbsCurve, NurbsCurve>> split(const NurbsCurve& c, double u) {
   const Domain d = c.domain();
   if (!(u > d.lo && u < d.hi))
-    return make_error("split: parameter " + std::to_string(u) + " is not inside the domain (" + std::to_string(d.lo) +
-                      ", " + std::to_string(d.hi) + ")");
+    return make_error("split: parameter " + format_number(u) + " is not inside the domain (" + format_number(d.lo) +
+                      ", " + format_number(d.hi) + ")");
   auto [l, r] = split_raw(clamp_ends(to_homogeneous_curve(c)), u);
   return std::pair{to_nurbs_curve(std::move(l)), to_nurbs_curve(std::move(r))};
 }
@@ -355,7 +356,7 @@ NurbsSurface elevate_degree(const NurbsSurface& s, Direction dir, int times) {
 
 Result<std::pair<NurbsSurface, NurbsSurface>> split(const NurbsSurface& s, Direction dir, double t) {
   const Domain d = dir == Direction::U ? s.domain_u() : s.domain_v();
-  if (!(t > d.lo && t < d.hi)) return make_error("split: parameter " + std::to_string(t) + " is not inside the domain");
+  if (!(t > d.lo && t < d.hi)) return make_error("split: parameter " + format_number(t) + " is not inside the domain");
   NurbsSurface left = along(s, dir, [&](const HomogeneousCurve& c) { return split_raw(clamp_ends(c), t).first; });
   NurbsSurface right = along(s, dir, [&](const HomogeneousCurve& c) { return split_raw(clamp_ends(c), t).second; });
   return std::pair{std::move(left), std::move(right)};

@@ -1,3 +1,4 @@
+#include "engine/core/format.h"
 #include "engine/geom/nurbs_curve.h"
 
 #include <array>
@@ -32,7 +33,7 @@ Status validate(const NurbsCurve& c, const std::string& what) {
                         std::to_string(c.points.size()) + " points");
     for (std::size_t i = 0; i < c.weights.size(); ++i)
       if (!std::isfinite(c.weights[i]) || !(c.weights[i] > 0.0))
-        return make_error(what + ": weight " + std::to_string(i) + " is " + std::to_string(c.weights[i]) +
+        return make_error(what + ": weight " + std::to_string(i) + " is " + format_number(c.weights[i]) +
                           " (weights must be finite and > 0)");
   }
   return {};

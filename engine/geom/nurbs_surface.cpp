@@ -1,3 +1,4 @@
+#include "engine/core/format.h"
 #include "engine/geom/nurbs_surface.h"
 
 #include <array>
@@ -40,7 +41,7 @@ Status validate(const NurbsSurface& s, const std::string& what) {
         const double w = s.weight(i, j);
         if (!std::isfinite(w) || !(w > 0.0))
           return make_error(what + ": weight [" + std::to_string(i) + "][" + std::to_string(j) + "] is " +
-                            std::to_string(w) + " (weights must be finite and > 0)");
+                            format_number(w) + " (weights must be finite and > 0)");
       }
   }
   return {};

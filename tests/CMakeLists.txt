@@ -84,3 +84,13 @@ spatial_test(engine_geom_test
 add_test(NAME e2e.nurbs_eval COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/nurbs_eval_test.sh
          $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/nurbs_eval ${CMAKE_CURRENT_BINARY_DIR}/e2e_nurbs_eval)
 set_tests_properties(e2e.nurbs_eval PROPERTIES LABELS e2e TIMEOUT 120)
+
+# Cross-checks against OpenCASCADE (a test-only reference; scripts/common.sh installs it).
+include(${CMAKE_CURRENT_SOURCE_DIR}/reference/occt.cmake)
+if(TARGET spatial::reference_occt)
+  spatial_test(engine_geom_occt_reference_test
+    SOURCES engine/geom/occt_reference_test.cpp
+    DEPS engine_geom spatial::reference_occt)
+else()
+  message(FATAL_ERROR "OpenCASCADE (libocct-modeling-data-dev) is missing: it is the kernel's test reference; run scripts/test.sh to install it")
+endif()

@@ -29,7 +29,8 @@ NurbsCurve to_nurbs_curve(HomogeneousCurve curve);
 NurbsCurve insert_knot(const NurbsCurve& curve, double u, int times = 1);
 // Inserts every value of `sorted_knots` (non-decreasing, inside the domain) (Algorithm A5.4).
 NurbsCurve refine_knots(const NurbsCurve& curve, std::span<const double> sorted_knots);
-// Raises the degree by `times` (Algorithm A5.9); unclamped ends are clamped first.
+// Raises the degree by `times` (exactly: collocation on the knot vector with
+// every multiplicity raised by `times`); unclamped ends are clamped first.
 NurbsCurve elevate_degree(const NurbsCurve& curve, int times = 1);
 // The two pieces at u, each clamped, with u strictly inside the domain.
 Result<std::pair<NurbsCurve, NurbsCurve>> split(const NurbsCurve& curve, double u);

@@ -58,27 +58,42 @@ GridRect SurfaceGridEvaluator::set_control_point(int i, int j, const Vec3& point
 }
 
 void SurfaceGridEvaluator::evaluate(const GridRect& rect) {
-  for (int a = rect.row_begin; a < rect.row_end; ++a)
-    for (int b = rect.col_begin; b < rect.col_end; ++b) evaluate_sample(a, b);
+  if (rect.empty()) return;
+  const int p = surface_.degree_u, q = surface_.degree_v;
+  // Columns of control points the rectangle's v spans touch.
+  const int j_lo = vspan_[sz(rect.col_begin)] - q, j_hi = vspan_[sz(rect.col_end - 1)];
+  const int width = j_hi - j_lo + 1;
+  row_.resize(sz(width));
+  row_du_.resize(sz(width));
+  for (int a = rect.row_begin; a < rect.row_end; ++a) {
+    // The row's u sums, shared by every sample of the row: R[j] = sum_k N_k(u) Pw[i0+k][j]
+    // and its u derivative.
+    const double* nu = ubasis_.data() + sz(a) * sz(2 * (p + 1));
+    const int i0 = uspan_[sz(a)] - p;
+    for (int j = 0; j < width; ++j) row_[sz(j)] = row_du_[sz(j)] = Vec4(0.0);
+    for (int k = 0; k <= p; ++k) {
+      const Vec4* src = pw_.data() + surface_.index(i0 + k, j_lo);
+      const double n0 = nu[k], n1 = nu[p + 1 + k];
+      for (int j = 0; j < width; ++j) {
+        row_[sz(j)] += n0 * src[j];
+        row_du_[sz(j)] += n1 * src[j];
+      }
+    }
+    for (int b = rect.col_begin; b < rect.col_end; ++b) {
+      const double* nv = vbasis_.data() + sz(b) * sz(2 * (q + 1));
+      const int j0 = vspan_[sz(b)] - q - j_lo;
+      Vec4 pt(0.0), du(0.0), dv(0.0);
+      for (int l = 0; l <= q; ++l) {
+        pt += nv[l] * row_[sz(j0 + l)];
+        dv += nv[q + 1 + l] * row_[sz(j0 + l)];
+        du += nv[l] * row_du_[sz(j0 + l)];
+      }
+      store(a, b, pt, du, dv);
+    }
+  }
 }
 
-void SurfaceGridEvaluator::evaluate_sample(int a, int b) {
-  const int p = surface_.degree_u, q = surface_.degree_v;
-  const double* nu = ubasis_.data() + sz(a) * sz(2 * (p + 1));
-  const double* nv = vbasis_.data() + sz(b) * sz(2 * (q + 1));
-  const int i0 = uspan_[sz(a)] - p, j0 = vspan_[sz(b)] - q;
-  Vec4 s(0.0), su(0.0), sv(0.0);
-  for (int k = 0; k <= p; ++k) {
-    const Vec4* row = pw_.data() + surface_.index(i0 + k, j0);
-    Vec4 r(0.0), rv(0.0);
-    for (int l = 0; l <= q; ++l) {
-      r += nv[l] * row[l];
-      rv += nv[q + 1 + l] * row[l];
-    }
-    s += nu[k] * r;
-    su += nu[p + 1 + k] * r;
-    sv += nu[k] * rv;
-  }
+void SurfaceGridEvaluator::store(int a, int b, const Vec4& s, const Vec4& su, const Vec4& sv) {
   const Vec3 point = Vec3(s) / s.w;
   const Vec3 du = (Vec3(su) - su.w * point) / s.w;
   const Vec3 dv = (Vec3(sv) - sv.w * point) / s.w;
@@ -91,15 +106,15 @@ void SurfaceGridEvaluator::evaluate_sample(int a, int b) {
   // arbitrary direction, so the test is relative, not len > 0.
   if (len > 1e-8 * (glm::dot(du, du) + glm::dot(dv, dv))) {
     normals_[index] = n / len;
-  } else {
-    // Degenerate (a pole or a collapsed edge): the normal of a point nudged
-    // toward the middle of the domain, which tends to the limit normal there.
-    const Domain ud = surface_.domain_u(), vd = surface_.domain_v();
-    const double u = us_[sz(a)], v = vs_[sz(b)];
-    const double nu_ = u + (u < 0.5 * (ud.lo + ud.hi) ? 1.0 : -1.0) * 1e-5 * (ud.hi - ud.lo);
-    const double nv_ = v + (v < 0.5 * (vd.lo + vd.hi) ? 1.0 : -1.0) * 1e-5 * (vd.hi - vd.lo);
-    normals_[index] = derivatives(surface_, nu_, nv_).normal();
+    return;
   }
+  // The normal of a point nudged toward the middle of the domain, which
+  // tends to the limit normal there.
+  const Domain ud = surface_.domain_u(), vd = surface_.domain_v();
+  const double u = us_[sz(a)], v = vs_[sz(b)];
+  const double nu = u + (u < 0.5 * (ud.lo + ud.hi) ? 1.0 : -1.0) * 1e-5 * (ud.hi - ud.lo);
+  const double nv = v + (v < 0.5 * (vd.lo + vd.hi) ? 1.0 : -1.0) * 1e-5 * (vd.hi - vd.lo);
+  normals_[index] = derivatives(surface_, nu, nv).normal();
 }
 
 }  // namespace spatial::geom

@@ -47,7 +47,7 @@ class SurfaceGridEvaluator {
   void evaluate_all() { evaluate({0, rows(), 0, columns()}); }
 
  private:
-  void evaluate_sample(int a, int b);
+  void store(int a, int b, const Vec4& s, const Vec4& su, const Vec4& sv);
 
   NurbsSurface surface_;
   std::vector<Vec4> pw_;
@@ -55,6 +55,7 @@ class SurfaceGridEvaluator {
   std::vector<int> uspan_, vspan_;
   std::vector<double> ubasis_, vbasis_;  // per sample: (p+1) values then (p+1) first derivatives
   std::vector<Vec3> points_, normals_;
+  std::vector<Vec4> row_, row_du_;  // scratch: one row's u sums
 };
 
 }  // namespace spatial::geom

@@ -12,3 +12,6 @@ endfunction()
 
 spatial_benchmark(bench_ecs SOURCES ecs_bench.cpp DEPS engine_ecs)
 spatial_benchmark(bench_frame_graph SOURCES frame_graph_bench.cpp DEPS engine_frame)
+
+include(${PROJECT_SOURCE_DIR}/tests/reference/occt.cmake)
+spatial_benchmark(bench_geom SOURCES geom_bench.cpp DEPS engine_geom spatial::reference_occt third_party::opensubdiv)

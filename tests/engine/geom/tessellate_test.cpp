@@ -50,7 +50,7 @@ TEST(TessellateSurface, SphereMeetsTolerancesAndHasOutwardNormals) {
     EXPECT_NEAR(glm::length(mesh.positions[k]), 100.0, 1e-9);
     EXPECT_NEAR(glm::length(mesh.normals[k]), 1.0, 1e-9);
     EXPECT_GT(std::abs(glm::dot(mesh.normals[k], glm::normalize(mesh.positions[k]))), 0.999) << k;
-    EXPECT_EQ(evaluate(s, mesh.uvs[k].x, mesh.uvs[k].y), mesh.positions[k]);
+    EXPECT_LE(glm::length(evaluate(s, mesh.uvs[k].x, mesh.uvs[k].y) - mesh.positions[k]), 1e-12 * 100.0);
   }
   // Every triangle's centroid is within the tolerance of the sphere (the
   // centroid is the triangle point farthest from a convex surface's vertices).

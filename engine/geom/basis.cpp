@@ -1,4 +1,3 @@
-#include "engine/core/format.h"
 #include "engine/geom/basis.h"
 
 #include <algorithm>
@@ -6,6 +5,7 @@
 #include <cmath>
 
 #include "engine/core/assert.h"
+#include "engine/core/format.h"
 
 namespace spatial::geom {
 
@@ -32,9 +32,9 @@ Status validate_knots(std::span<const double> knots, int degree, int count, cons
     const bool at_end = run_start == 0 || i == knots.size();
     const int limit = at_end ? degree + 1 : degree;
     if (mult > limit)
-      return make_error(what + ": value " + format_number(knots[run_start]) + " at index " +
-                        std::to_string(run_start) + " repeats " + std::to_string(mult) + " times (at most " +
-                        std::to_string(limit) + (at_end ? " at an end" : " inside") + ")");
+      return make_error(what + ": value " + format_number(knots[run_start]) + " at index " + std::to_string(run_start) +
+                        " repeats " + std::to_string(mult) + " times (at most " + std::to_string(limit) +
+                        (at_end ? " at an end" : " inside") + ")");
     run_start = i;
   }
   const double lo = knots[static_cast<std::size_t>(degree)];

@@ -38,8 +38,7 @@ void basis_functions(std::span<const double> knots, int degree, int span, double
 
 // Basis functions and their derivatives up to `order`: out[k * (p+1) + j] is
 // the k-th derivative of N[span-p+j] (Algorithm A2.3). out has (order+1)*(p+1) values.
-void basis_derivatives(std::span<const double> knots, int degree, int span, double u, int order,
-                       std::span<double> out);
+void basis_derivatives(std::span<const double> knots, int degree, int span, double u, int order, std::span<double> out);
 
 // A single basis function N[i,p](u), for tests and references (Algorithm A2.4).
 double basis_function(std::span<const double> knots, int degree, int i, double u);

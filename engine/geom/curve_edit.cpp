@@ -1,10 +1,10 @@
-#include "engine/core/format.h"
 #include "engine/geom/curve_edit.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "engine/core/assert.h"
+#include "engine/core/format.h"
 
 namespace spatial::geom {
 
@@ -106,7 +106,8 @@ NurbsSurface along(const NurbsSurface& s, Direction dir, Op&& op) {
   }
   std::vector<Vec4> npw(sz(r.count_u * r.count_v));
   for (int line = 0; line < lines; ++line)
-    for (int k = 0; k < new_len; ++k) (u_dir ? npw[r.index(k, line)] : npw[r.index(line, k)]) = out[sz(line)].points[sz(k)];
+    for (int k = 0; k < new_len; ++k)
+      (u_dir ? npw[r.index(k, line)] : npw[r.index(line, k)]) = out[sz(line)].points[sz(k)];
   set_homogeneous_points(r, npw);
   return r;
 }
@@ -292,9 +293,12 @@ NurbsCurve reparameterize(const NurbsCurve& c, double lo, double hi) {
   const Domain d = c.domain();
   const double scale = (hi - lo) / (d.hi - d.lo);
   for (double& k : r.knots) {
-    if (k == d.lo) k = lo;
-    else if (k == d.hi) k = hi;
-    else k = lo + (k - d.lo) * scale;
+    if (k == d.lo)
+      k = lo;
+    else if (k == d.hi)
+      k = hi;
+    else
+      k = lo + (k - d.lo) * scale;
   }
   return r;
 }
@@ -367,9 +371,12 @@ std::vector<HomogeneousCurve> make_compatible(std::span<const NurbsCurve> curves
   std::vector<KnotMultiplicity> merged;
   for (const HomogeneousCurve& h : out)
     for (const KnotMultiplicity& km : knot_multiplicities(h.knots)) {
-      auto it = std::find_if(merged.begin(), merged.end(), [&](auto& e) { return std::abs(e.value - km.value) <= kSame; });
-      if (it == merged.end()) merged.push_back(km);
-      else it->multiplicity = std::max(it->multiplicity, km.multiplicity);
+      auto it =
+          std::find_if(merged.begin(), merged.end(), [&](auto& e) { return std::abs(e.value - km.value) <= kSame; });
+      if (it == merged.end())
+        merged.push_back(km);
+      else
+        it->multiplicity = std::max(it->multiplicity, km.multiplicity);
     }
   std::sort(merged.begin(), merged.end(), [](auto& a, auto& b) { return a.value < b.value; });
   for (HomogeneousCurve& h : out) {

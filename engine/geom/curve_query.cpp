@@ -150,8 +150,10 @@ CurvePoint closest_point(const NurbsCurve& c, const Vec3& target) {
       const Vec3 r = d[0] - target;
       const double f = glm::dot(r, d[1]);
       const double df = glm::dot(d[1], d[1]) + glm::dot(r, d[2]);
-      if (f < 0.0) lo = u;
-      else hi = u;
+      if (f < 0.0)
+        lo = u;
+      else
+        hi = u;
       double next = (df > 0.0) ? u - f / df : 0.5 * (lo + hi);
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // safeguard: stay in the bracket
       if (std::abs(next - u) <= 1e-15 * scale) {
@@ -218,7 +220,8 @@ SurfacePoint closest_point(const NurbsSurface& s, const Vec3& target) {
           break;
         }
       }
-      if (!moved || (std::abs(t * step_u) <= 1e-15 * (du.hi - du.lo) && std::abs(t * step_v) <= 1e-15 * (dv.hi - dv.lo)))
+      if (!moved ||
+          (std::abs(t * step_u) <= 1e-15 * (du.hi - du.lo) && std::abs(t * step_v) <= 1e-15 * (dv.hi - dv.lo)))
         break;
     }
     if (current < best.distance) best = {u, v, evaluate(s, u, v), current};

@@ -63,7 +63,8 @@ std::vector<double> parameterize(std::span<const Vec3> points, Parameterization 
 }
 
 Result<NurbsCurve> interpolate(std::span<const Vec3> points, const InterpolationOptions& options) {
-  if (points.size() < 2) return make_error("interpolate: needs at least 2 points, got " + std::to_string(points.size()));
+  if (points.size() < 2)
+    return make_error("interpolate: needs at least 2 points, got " + std::to_string(points.size()));
   if (options.degree < 1) return make_error("interpolate: degree must be at least 1");
   if (Status s = check_points(points, "interpolate: point"); !s) return s.error();
   const double scale = extent(points);
@@ -181,7 +182,8 @@ LsqFit fit_fixed_ends(std::span<const Vec3> q, std::span<const double> t, int p,
       for (int a = 0; a < 3; ++a) {
         const int i = idx[sz(a)] - 1;
         if (i < 0 || i >= unknowns) continue;
-        R(i, 0) -= lambda * w[sz(a)] * known.x, R(i, 1) -= lambda * w[sz(a)] * known.y, R(i, 2) -= lambda * w[sz(a)] * known.z;
+        R(i, 0) -= lambda * w[sz(a)] * known.x, R(i, 1) -= lambda * w[sz(a)] * known.y,
+            R(i, 2) -= lambda * w[sz(a)] * known.z;
         for (int b2 = 0; b2 < 3; ++b2) {
           const int j = idx[sz(b2)] - 1;
           if (j >= 0 && j < unknowns) N(i, j) += lambda * w[sz(a)] * w[sz(b2)];
@@ -192,7 +194,8 @@ LsqFit fit_fixed_ends(std::span<const Vec3> q, std::span<const double> t, int p,
     for (int i = 0; i < unknowns; ++i) c.points[sz(i + 1)] = Vec3(x(i, 0), x(i, 1), x(i, 2));
   }
   LsqFit fit{std::move(c), 0.0};
-  for (int k = 0; k < M; ++k) fit.max_error = std::max(fit.max_error, glm::length(evaluate(fit.curve, t[sz(k)]) - q[sz(k)]));
+  for (int k = 0; k < M; ++k)
+    fit.max_error = std::max(fit.max_error, glm::length(evaluate(fit.curve, t[sz(k)]) - q[sz(k)]));
   return fit;
 }
 
@@ -331,8 +334,8 @@ void StrokeFitter::refit() {
       for (int b = 0; b <= p; ++b) add(i, span - p + b - first_active, basis[sz(a)] * basis[sz(b)]);
     }
   }
-  const double lambda = std::max(options_.smoothing, 1e-9) *
-                        std::max(1.0, static_cast<double>(last_samples_) / (unknowns + 2));
+  const double lambda =
+      std::max(options_.smoothing, 1e-9) * std::max(1.0, static_cast<double>(last_samples_) / (unknowns + 2));
   for (int c0 = std::max(1, first_active - 1); c0 <= last_active + 1 && c0 + 1 < count; ++c0) {
     const std::array<int, 3> idx = {c0 - 1, c0, c0 + 1};
     const std::array<double, 3> w = {1.0, -2.0, 1.0};
@@ -342,7 +345,8 @@ void StrokeFitter::refit() {
     for (int a = 0; a < 3; ++a) {
       const int i = idx[sz(a)] - first_active;
       if (i < 0 || i >= unknowns) continue;
-      R(i, 0) -= lambda * w[sz(a)] * known.x, R(i, 1) -= lambda * w[sz(a)] * known.y, R(i, 2) -= lambda * w[sz(a)] * known.z;
+      R(i, 0) -= lambda * w[sz(a)] * known.x, R(i, 1) -= lambda * w[sz(a)] * known.y,
+          R(i, 2) -= lambda * w[sz(a)] * known.z;
       for (int b = 0; b < 3; ++b) add(i, idx[sz(b)] - first_active, lambda * w[sz(a)] * w[sz(b)]);
     }
   }

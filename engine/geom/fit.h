@@ -42,9 +42,9 @@ struct ApproximationOptions {
 
 struct Approximation {
   NurbsCurve curve;
-  double max_error = 0.0;       // max |C(t_k) - Q_k| over samples (an upper bound of the distance)
-  std::vector<double> params;   // per kept sample
-  int samples_used = 0;         // after dropping repeated samples
+  double max_error = 0.0;      // max |C(t_k) - Q_k| over samples (an upper bound of the distance)
+  std::vector<double> params;  // per kept sample
+  int samples_used = 0;        // after dropping repeated samples
 };
 
 // Least squares with both end samples interpolated, the fewest control points

@@ -1,10 +1,10 @@
-#include "engine/core/format.h"
 #include "engine/geom/nurbs_curve.h"
 
 #include <array>
 #include <cmath>
 
 #include "engine/core/assert.h"
+#include "engine/core/format.h"
 
 namespace spatial::geom {
 
@@ -46,7 +46,8 @@ void derivatives(const NurbsCurve& c, double u, int order, std::span<Vec3> out) 
   const int span = find_span(c.knots, p, u);
   const int du = std::min(order, p);
   std::array<double, (kMaxDegree + 1) * (kMaxDegree + 1)> nders{};
-  basis_derivatives(c.knots, p, span, u, du, std::span<double>(nders.data(), static_cast<std::size_t>((du + 1) * (p + 1))));
+  basis_derivatives(c.knots, p, span, u, du,
+                    std::span<double>(nders.data(), static_cast<std::size_t>((du + 1) * (p + 1))));
   std::array<Vec4, kMaxDegree + 2> aders{};
   for (int k = 0; k <= du; ++k) {
     Vec4 sum(0.0);
@@ -58,7 +59,8 @@ void derivatives(const NurbsCurve& c, double u, int order, std::span<Vec3> out) 
     aders[static_cast<std::size_t>(k)] = sum;
   }
   if (!c.rational()) {
-    for (int k = 0; k <= order; ++k) out[static_cast<std::size_t>(k)] = k <= du ? Vec3(aders[static_cast<std::size_t>(k)]) : Vec3(0.0);
+    for (int k = 0; k <= order; ++k)
+      out[static_cast<std::size_t>(k)] = k <= du ? Vec3(aders[static_cast<std::size_t>(k)]) : Vec3(0.0);
     return;
   }
   // Algorithm A4.2: C(k) = (A(k) - sum_{i=1..k} bin(k,i) w(i) C(k-i)) / w.
@@ -95,7 +97,8 @@ CurveDerivatives derivatives(const NurbsCurve& c, double u) {
 
 std::vector<Vec4> homogeneous_points(const NurbsCurve& c) {
   std::vector<Vec4> out(c.points.size());
-  for (int i = 0; i < c.count(); ++i) out[static_cast<std::size_t>(i)] = to_homogeneous(c.points[static_cast<std::size_t>(i)], c.weight(i));
+  for (int i = 0; i < c.count(); ++i)
+    out[static_cast<std::size_t>(i)] = to_homogeneous(c.points[static_cast<std::size_t>(i)], c.weight(i));
   return out;
 }
 

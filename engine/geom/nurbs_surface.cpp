@@ -1,10 +1,10 @@
-#include "engine/core/format.h"
 #include "engine/geom/nurbs_surface.h"
 
 #include <array>
 #include <cmath>
 
 #include "engine/core/assert.h"
+#include "engine/core/format.h"
 
 namespace spatial::geom {
 
@@ -76,8 +76,10 @@ SurfaceDerivatives derivatives(const NurbsSurface& s, double u, double v) {
   const int su = find_span(s.knots_u, p, u), sv = find_span(s.knots_v, q, v);
   const int ou = std::min(2, p), ov = std::min(2, q);
   std::array<double, 3 * (kMaxDegree + 1)> nu{}, nv{};
-  basis_derivatives(s.knots_u, p, su, u, ou, std::span<double>(nu.data(), static_cast<std::size_t>((ou + 1) * (p + 1))));
-  basis_derivatives(s.knots_v, q, sv, v, ov, std::span<double>(nv.data(), static_cast<std::size_t>((ov + 1) * (q + 1))));
+  basis_derivatives(s.knots_u, p, su, u, ou,
+                    std::span<double>(nu.data(), static_cast<std::size_t>((ou + 1) * (p + 1))));
+  basis_derivatives(s.knots_v, q, sv, v, ov,
+                    std::span<double>(nv.data(), static_cast<std::size_t>((ov + 1) * (q + 1))));
   // Homogeneous derivatives A[k][l] = d^(k+l) Sw / du^k dv^l, k + l <= 2 (Algorithm A3.6).
   Vec4 a[3][3] = {};
   for (int k = 0; k <= ou; ++k) {
@@ -120,7 +122,9 @@ void evaluate_grid(const NurbsSurface& s, std::span<const double> us, std::span<
   for (std::size_t b = 0; b < nvs; ++b) {
     const double v = clamp_to_domain(s.knots_v, q, vs[b]);
     vspan[b] = find_span(s.knots_v, q, v);
-    basis_functions(s.knots_v, q, vspan[b], v, std::span<double>(vbasis.data() + b * static_cast<std::size_t>(q + 1), static_cast<std::size_t>(q + 1)));
+    basis_functions(
+        s.knots_v, q, vspan[b], v,
+        std::span<double>(vbasis.data() + b * static_cast<std::size_t>(q + 1), static_cast<std::size_t>(q + 1)));
   }
   const std::vector<Vec4> pw = homogeneous_points(s);
   std::vector<Vec4> row(static_cast<std::size_t>(s.count_v));
@@ -180,7 +184,8 @@ NurbsCurve iso_curve_u(const NurbsSurface& s, double u) {
   std::vector<Vec4> pw(static_cast<std::size_t>(s.count_v), Vec4(0.0));
   for (int k = 0; k <= p; ++k)
     for (int j = 0; j < s.count_v; ++j)
-      pw[static_cast<std::size_t>(j)] += nu[static_cast<std::size_t>(k)] * to_homogeneous(s.point(su - p + k, j), s.weight(su - p + k, j));
+      pw[static_cast<std::size_t>(j)] +=
+          nu[static_cast<std::size_t>(k)] * to_homogeneous(s.point(su - p + k, j), s.weight(su - p + k, j));
   return curve_from_homogeneous(s.degree_v, s.knots_v, pw);
 }
 
@@ -193,7 +198,8 @@ NurbsCurve iso_curve_v(const NurbsSurface& s, double v) {
   std::vector<Vec4> pw(static_cast<std::size_t>(s.count_u), Vec4(0.0));
   for (int i = 0; i < s.count_u; ++i)
     for (int l = 0; l <= q; ++l)
-      pw[static_cast<std::size_t>(i)] += nv[static_cast<std::size_t>(l)] * to_homogeneous(s.point(i, sv - q + l), s.weight(i, sv - q + l));
+      pw[static_cast<std::size_t>(i)] +=
+          nv[static_cast<std::size_t>(l)] * to_homogeneous(s.point(i, sv - q + l), s.weight(i, sv - q + l));
   return curve_from_homogeneous(s.degree_u, s.knots_u, pw);
 }
 

@@ -40,8 +40,8 @@ SubdivisionCage grid_cage(int rows, int columns, std::vector<Vec3> points) {
   for (int r = 0; r + 1 < rows; ++r)
     for (int c = 0; c + 1 < columns; ++c) {
       cage.face_sizes.push_back(4);
-      cage.face_indices.insert(cage.face_indices.end(),
-                               {r * columns + c, (r + 1) * columns + c, (r + 1) * columns + c + 1, r * columns + c + 1});
+      cage.face_indices.insert(cage.face_indices.end(), {r * columns + c, (r + 1) * columns + c,
+                                                         (r + 1) * columns + c + 1, r * columns + c + 1});
     }
   return cage;
 }
@@ -102,7 +102,8 @@ bool SubdivisionSurface::has_limit(int face) const { return impl_->surfaces[stat
 
 SubdivisionSurface::LimitPoint SubdivisionSurface::evaluate(int face, double u, double v) const {
   const auto f = static_cast<std::size_t>(face);
-  SPATIAL_ASSERT(face >= 0 && f < impl_->surfaces.size() && impl_->surfaces[f].IsValid(), "evaluate: face has no limit surface");
+  SPATIAL_ASSERT(face >= 0 && f < impl_->surfaces.size() && impl_->surfaces[f].IsValid(),
+                 "evaluate: face has no limit surface");
   const double uv[2] = {u, v};
   LimitPoint out;
   impl_->surfaces[f].Evaluate(uv, impl_->patch_points[f].data(), osd::Bfr::Surface<double>::PointDescriptor(3),

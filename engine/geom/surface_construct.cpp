@@ -62,7 +62,8 @@ Result<std::pair<std::vector<double>, std::vector<std::vector<Vec4>>>> interpola
   const Eigen::MatrixXd X = lu.solve(B);
   std::vector<std::vector<Vec4>> out(sz(K), std::vector<Vec4>(sz(L)));
   for (int k = 0; k < K; ++k)
-    for (int l = 0; l < L; ++l) out[sz(k)][sz(l)] = Vec4(X(k, 4 * l), X(k, 4 * l + 1), X(k, 4 * l + 2), X(k, 4 * l + 3));
+    for (int l = 0; l < L; ++l)
+      out[sz(k)][sz(l)] = Vec4(X(k, 4 * l), X(k, 4 * l + 1), X(k, 4 * l + 2), X(k, 4 * l + 3));
   return std::pair{std::move(V), std::move(out)};
 }
 
@@ -92,13 +93,17 @@ void make_surfaces_compatible(std::vector<NurbsSurface>& surfaces) {
   for (Direction dir : {Direction::U, Direction::V}) {
     int degree = 1;
     for (const NurbsSurface& s : surfaces) degree = std::max(degree, dir == Direction::U ? s.degree_u : s.degree_v);
-    for (NurbsSurface& s : surfaces) s = elevate_degree(s, dir, degree - (dir == Direction::U ? s.degree_u : s.degree_v));
+    for (NurbsSurface& s : surfaces)
+      s = elevate_degree(s, dir, degree - (dir == Direction::U ? s.degree_u : s.degree_v));
     std::vector<KnotMultiplicity> merged;
     for (const NurbsSurface& s : surfaces)
       for (const KnotMultiplicity& km : knot_multiplicities(dir == Direction::U ? s.knots_u : s.knots_v)) {
-        auto it = std::find_if(merged.begin(), merged.end(), [&](auto& e) { return std::abs(e.value - km.value) <= 1e-10; });
-        if (it == merged.end()) merged.push_back(km);
-        else it->multiplicity = std::max(it->multiplicity, km.multiplicity);
+        auto it =
+            std::find_if(merged.begin(), merged.end(), [&](auto& e) { return std::abs(e.value - km.value) <= 1e-10; });
+        if (it == merged.end())
+          merged.push_back(km);
+        else
+          it->multiplicity = std::max(it->multiplicity, km.multiplicity);
       }
     std::sort(merged.begin(), merged.end(), [](auto& a, auto& b) { return a.value < b.value; });
     for (NurbsSurface& s : surfaces) {
@@ -254,8 +259,8 @@ Result<NurbsSurface> t_type_surface(const NurbsCurve& profile, const NurbsCurve&
   }
   const double gap = glm::length(evaluate(profile, u) - on_rail.point);
   if (gap > options.crossing_tolerance)
-    return make_error("T-type surface: the profile and the rail do not cross (closest " + mm(gap) + " apart, tolerance " +
-                      mm(options.crossing_tolerance) + ")");
+    return make_error("T-type surface: the profile and the rail do not cross (closest " + mm(gap) +
+                      " apart, tolerance " + mm(options.crossing_tolerance) + ")");
   const Vec3 x = on_rail.point;
   NurbsSurface s;
   s.degree_u = profile.degree;
@@ -271,11 +276,13 @@ Result<NurbsSurface> t_type_surface(const NurbsCurve& profile, const NurbsCurve&
 }
 
 Result<NurbsSurface> coons_surface(std::span<const NurbsCurve> boundaries, const CoonsOptions& options) {
-  if (boundaries.size() != 4) return make_error("Coons surface: needs 4 boundary curves, got " + std::to_string(boundaries.size()));
+  if (boundaries.size() != 4)
+    return make_error("Coons surface: needs 4 boundary curves, got " + std::to_string(boundaries.size()));
   if (Status s = check_curves(boundaries, "Coons surface: boundary"); !s) return s.error();
   for (std::size_t i = 0; i < 4; ++i)
     if (boundaries[i].rational())
-      return make_error("Coons surface: boundary " + std::to_string(i) + " is rational (only non-rational boundaries are supported)");
+      return make_error("Coons surface: boundary " + std::to_string(i) +
+                        " is rational (only non-rational boundaries are supported)");
   // Chain the curves end to end: loop[0] from A to B, loop[1] B to C, loop[2] C to D, loop[3] D to A.
   std::vector<NurbsCurve> loop{boundaries[0]};
   std::vector<int> used{0};
@@ -292,19 +299,20 @@ Result<NurbsSurface> coons_surface(std::span<const NurbsCurve> boundaries, const
     }
     if (gap > options.corner_tolerance)
       return make_error("Coons surface: corners do not meet: the end of boundary " + std::to_string(used.back()) +
-                        " is " + mm(gap) + " from the nearest free end (tolerance " + mm(options.corner_tolerance) + ")");
+                        " is " + mm(gap) + " from the nearest free end (tolerance " + mm(options.corner_tolerance) +
+                        ")");
     used.push_back(pick);
     loop.push_back(flip ? reverse(boundaries[sz(pick)]) : boundaries[sz(pick)]);
   }
   const double closing = glm::length(end_point(loop[3]) - start_point(loop[0]));
   if (closing > options.corner_tolerance)
-    return make_error("Coons surface: corners do not meet: boundary " + std::to_string(used[3]) + " ends " + mm(closing) +
-                      " from the start of boundary " + std::to_string(used[0]) + " (tolerance " +
+    return make_error("Coons surface: corners do not meet: boundary " + std::to_string(used[3]) + " ends " +
+                      mm(closing) + " from the start of boundary " + std::to_string(used[0]) + " (tolerance " +
                       mm(options.corner_tolerance) + ")");
-  const NurbsCurve& c0 = loop[0];             // v = 0, u from 0 to 1
-  const NurbsCurve c1 = reverse(loop[2]);     // v = 1
-  const NurbsCurve d0 = reverse(loop[3]);     // u = 0, v from 0 to 1
-  const NurbsCurve& d1 = loop[1];             // u = 1
+  const NurbsCurve& c0 = loop[0];          // v = 0, u from 0 to 1
+  const NurbsCurve c1 = reverse(loop[2]);  // v = 1
+  const NurbsCurve d0 = reverse(loop[3]);  // u = 0, v from 0 to 1
+  const NurbsCurve& d1 = loop[1];          // u = 1
   auto rc = ruled_surface(c0, c1);
   auto rd = ruled_surface(d0, d1);
   if (!rc || !rd) return make_error("Coons surface: " + (!rc ? rc.error().message : rd.error().message));
@@ -315,7 +323,8 @@ Result<NurbsSurface> coons_surface(std::span<const NurbsCurve> boundaries, const
   std::vector<NurbsSurface> parts{*rc, swap_uv(*rd), bilinear};
   make_surfaces_compatible(parts);
   NurbsSurface out = parts[0];
-  for (std::size_t k = 0; k < out.points.size(); ++k) out.points[k] = parts[0].points[k] + parts[1].points[k] - parts[2].points[k];
+  for (std::size_t k = 0; k < out.points.size(); ++k)
+    out.points[k] = parts[0].points[k] + parts[1].points[k] - parts[2].points[k];
   return out;
 }
 

@@ -42,7 +42,8 @@ struct TTypeOptions {
 // The paper's T-type surface: the profile slid along a rail that crosses it,
 // S(u, v) = profile(u) + rail(v) - X, X the crossing point. Exact (a tensor
 // product of the two control polygons). Both curves must be non-rational.
-Result<NurbsSurface> t_type_surface(const NurbsCurve& profile, const NurbsCurve& rail, const TTypeOptions& options = {});
+Result<NurbsSurface> t_type_surface(const NurbsCurve& profile, const NurbsCurve& rail,
+                                    const TTypeOptions& options = {});
 
 struct CoonsOptions {
   double corner_tolerance = 0.5;  // mm: how far boundary ends may miss each other
@@ -61,6 +62,7 @@ Result<NurbsSurface> extrude(const NurbsCurve& curve, const Vec3& offset);
 struct Frame {
   Vec3 origin, tangent, normal, binormal;
 };
-std::vector<Frame> rotation_minimizing_frames(const NurbsCurve& path, std::span<const double> params, const Vec3& first_normal);
+std::vector<Frame> rotation_minimizing_frames(const NurbsCurve& path, std::span<const double> params,
+                                              const Vec3& first_normal);
 
 }  // namespace spatial::geom

@@ -48,7 +48,8 @@ GridRect SurfaceGridEvaluator::support(int i, int j) const {
 }
 
 GridRect SurfaceGridEvaluator::set_control_point(int i, int j, const Vec3& point, double weight) {
-  SPATIAL_ASSERT(i >= 0 && i < surface_.count_u && j >= 0 && j < surface_.count_v, "set_control_point: index out of range");
+  SPATIAL_ASSERT(i >= 0 && i < surface_.count_u && j >= 0 && j < surface_.count_v,
+                 "set_control_point: index out of range");
   surface_.point(i, j) = point;
   if (surface_.rational() && weight > 0.0) surface_.weights[surface_.index(i, j)] = weight;
   pw_[surface_.index(i, j)] = to_homogeneous(point, surface_.weight(i, j));

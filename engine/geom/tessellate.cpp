@@ -109,7 +109,8 @@ int span_segments(const NurbsSurface& s, Direction dir, int span, const Tessella
   return segments_for(b - a, m2, rate, half);
 }
 
-std::vector<double> params_from(std::span<const double> knots, const std::vector<int>& spans, const std::vector<int>& segments) {
+std::vector<double> params_from(std::span<const double> knots, const std::vector<int>& spans,
+                                const std::vector<int>& segments) {
   std::vector<double> out;
   for (std::size_t k = 0; k < spans.size(); ++k) {
     const double a = knots[sz(spans[k])], b = knots[sz(spans[k] + 1)];
@@ -193,7 +194,8 @@ TessellationPlan plan_tessellation(const NurbsSurface& s, const TessellationTole
     for (int a = 0; a + 1 < R; ++a)
       for (int b = 0; b + 1 < C; ++b) {
         const std::size_t i00 = sz(a * C + b), i11 = sz((a + 1) * C + b + 1);
-        const Vec3 centre = evaluate(s, 0.5 * (plan.us[sz(a)] + plan.us[sz(a + 1)]), 0.5 * (plan.vs[sz(b)] + plan.vs[sz(b + 1)]));
+        const Vec3 centre =
+            evaluate(s, 0.5 * (plan.us[sz(a)] + plan.us[sz(a + 1)]), 0.5 * (plan.vs[sz(b)] + plan.vs[sz(b + 1)]));
         // Distance of the surface from the cell's triangles, measured along the
         // cell normal (in-plane offsets of a non-uniform parameterisation do not count).
         const Vec3 p00 = grid.points()[i00], p11 = grid.points()[i11];
@@ -227,7 +229,9 @@ SurfaceMesh tessellate(const NurbsSurface& s, const TessellationTolerance& tol) 
 }
 
 SurfaceTessellator::SurfaceTessellator(NurbsSurface surface, TessellationTolerance tolerance)
-    : tolerance_(tolerance), plan_(plan_tessellation(surface, tolerance)), grid_(std::move(surface), plan_.us, plan_.vs) {
+    : tolerance_(tolerance),
+      plan_(plan_tessellation(surface, tolerance)),
+      grid_(std::move(surface), plan_.us, plan_.vs) {
   build_mesh();
 }
 
@@ -262,7 +266,8 @@ SurfaceTessellator::Update SurfaceTessellator::move_control_point(int i, int j, 
   NurbsSurface moved = grid_.surface();
   moved.point(i, j) = point;
   // The spans the point influences: knot spans i..i+p along u, j..j+q along v.
-  const std::vector<int> su = nonempty_spans(moved.knots_u, moved.degree_u), sv = nonempty_spans(moved.knots_v, moved.degree_v);
+  const std::vector<int> su = nonempty_spans(moved.knots_u, moved.degree_u),
+                         sv = nonempty_spans(moved.knots_v, moved.degree_v);
   bool keep = true;
   for (std::size_t k = 0; k < su.size() && keep; ++k)
     if (su[k] >= i && su[k] <= i + moved.degree_u) {

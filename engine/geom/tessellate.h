@@ -18,7 +18,7 @@
 namespace spatial::geom {
 
 struct TessellationTolerance {
-  double chord = 0.1;                  // max distance between the mesh and the surface, mm
+  double chord = 0.1;                 // max distance between the mesh and the surface, mm
   double angle = 0.1745329251994330;  // max normal (or tangent) turn per segment, radians (10 degrees)
   int max_segments_per_span = 512;
 };
@@ -33,7 +33,7 @@ struct SurfaceMesh {
   int rows = 0, columns = 0;  // grid size: rows along u, columns along v
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;
-  std::vector<glm::dvec2> uvs;     // surface parameters of each vertex
+  std::vector<glm::dvec2> uvs;         // surface parameters of each vertex
   std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from the normal side
 };
 

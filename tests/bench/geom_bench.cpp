@@ -5,6 +5,9 @@
 //  - tessellation of a 16x16 bicubic surface to 0.1 mm, and re-tessellation after a drag;
 //  - fitting an 84-sample stroke (0.7 s at 120 Hz).
 #include <benchmark/benchmark.h>
+#include <opensubdiv/far/stencilTableFactory.h>
+#include <opensubdiv/far/topologyDescriptor.h>
+#include <opensubdiv/far/topologyRefinerFactory.h>
 
 #include <Geom_BSplineSurface.hxx>
 #include <TColStd_Array1OfInteger.hxx>
@@ -13,9 +16,6 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
-#include <opensubdiv/far/stencilTableFactory.h>
-#include <opensubdiv/far/topologyDescriptor.h>
-#include <opensubdiv/far/topologyRefinerFactory.h>
 #include <random>
 #include <vector>
 
@@ -151,7 +151,8 @@ OsdStencils make_stencils() {
   static std::vector<double> s_coords, t_coords;  // must outlive Create
   s_coords.clear(), t_coords.clear();
   for (int a = 0; a < kPerFace; ++a)
-    for (int b = 0; b < kPerFace; ++b) s_coords.push_back(static_cast<double>(a) / kPerFace), t_coords.push_back(static_cast<double>(b) / kPerFace);
+    for (int b = 0; b < kPerFace; ++b)
+      s_coords.push_back(static_cast<double>(a) / kPerFace), t_coords.push_back(static_cast<double>(b) / kPerFace);
   using LimitFactory = osd::Far::LimitStencilTableFactoryReal<double>;
   LimitFactory::LocationArrayVec locations;
   // Face order matches our grid: rows (u) by face row, then columns.

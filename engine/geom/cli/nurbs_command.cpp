@@ -17,8 +17,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/core/format.h"
 #include "engine/cli/subcommand.h"
+#include "engine/core/format.h"
 #include "engine/geom/nurbs_curve.h"
 #include "engine/geom/nurbs_surface.h"
 
@@ -141,7 +141,8 @@ CurveResult eval_curve(const json& j, const std::string& path) {
   c.degree = degree(j, "degree", path);
   c.knots = numbers(member(j, "knots", path), path + ".knots");
   const json& pts = array(member(j, "points", path), path + ".points");
-  for (std::size_t i = 0; i < pts.size(); ++i) c.points.push_back(point3(pts[i], path + ".points[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    c.points.push_back(point3(pts[i], path + ".points[" + std::to_string(i) + "]"));
   c.weights = weights(j, c.points.size(), path);
   if (Status s = validate(c, path); !s) fail(s.error().message);
   CurveResult r;
@@ -167,7 +168,8 @@ SurfaceResult eval_surface(const json& j, const std::string& path) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string row_path = path + ".points[" + std::to_string(i) + "]";
     array(rows[i], row_path, static_cast<std::size_t>(s.count_v));
-    for (std::size_t k = 0; k < rows[i].size(); ++k) s.points.push_back(point3(rows[i][k], row_path + "[" + std::to_string(k) + "]"));
+    for (std::size_t k = 0; k < rows[i].size(); ++k)
+      s.points.push_back(point3(rows[i][k], row_path + "[" + std::to_string(k) + "]"));
   }
   if (const auto it = j.find("weights"); it != j.end() && !it->is_null()) {
     const std::string wp = path + ".weights";
@@ -224,7 +226,8 @@ class NurbsCommand final : public cli::Subcommand {
     try {
       if (!doc.is_object()) fail("the top level must be an object with \"curves\" and/or \"surfaces\"");
       if (auto it = doc.find("curves"); it != doc.end())
-        for (std::size_t i = 0; i < array(*it, "curves").size(); ++i) curves.push_back(eval_curve((*it)[i], "curves[" + std::to_string(i) + "]"));
+        for (std::size_t i = 0; i < array(*it, "curves").size(); ++i)
+          curves.push_back(eval_curve((*it)[i], "curves[" + std::to_string(i) + "]"));
       if (auto it = doc.find("surfaces"); it != doc.end())
         for (std::size_t i = 0; i < array(*it, "surfaces").size(); ++i)
           surfaces.push_back(eval_surface((*it)[i], "surfaces[" + std::to_string(i) + "]"));
@@ -264,5 +267,6 @@ class NurbsCommand final : public cli::Subcommand {
 }  // namespace
 }  // namespace spatial::geom
 
-SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "nurbs", "NURBS kernel tools (eval: evaluate curves and surfaces from JSON)",
+SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "nurbs",
+                            "NURBS kernel tools (eval: evaluate curves and surfaces from JSON)",
                             spatial::geom::NurbsCommand)

@@ -11,9 +11,7 @@ namespace spatial::geom {
 namespace {
 
 // A smooth 3D stroke shape (mm): a swoosh 400 mm long.
-Vec3 swoosh(double t) {
-  return {400.0 * t, 80.0 * std::sin(2.0 * std::numbers::pi * t), 30.0 * t * t};
-}
+Vec3 swoosh(double t) { return {400.0 * t, 80.0 * std::sin(2.0 * std::numbers::pi * t), 30.0 * t * t}; }
 
 // `count` samples over the stroke with tracker noise (Gaussian, sigma
 // `noise` mm) and, optionally, hand tremor: a 9 Hz wobble of `tremor` mm

@@ -55,7 +55,8 @@ inline std::vector<double> random_knots(std::mt19937& rng, int p, int count, dou
   const int n_interior = count - p - 1;
   while (static_cast<int>(interior.size()) < n_interior) {
     const double k = lo + (hi - lo) * (0.05 + 0.9 * unit(rng));
-    const int times = std::min<int>(n_interior - static_cast<int>(interior.size()), unit(rng) < 0.2 ? std::min(p, 2) : 1);
+    const int times =
+        std::min<int>(n_interior - static_cast<int>(interior.size()), unit(rng) < 0.2 ? std::min(p, 2) : 1);
     for (int t = 0; t < times; ++t) interior.push_back(k);
   }
   std::sort(interior.begin(), interior.end());

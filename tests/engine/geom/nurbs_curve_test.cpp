@@ -42,7 +42,8 @@ TEST(NurbsCurve, DerivativesMatchFiniteDifferences) {
       const double u = pick(rng), h = 1e-6;
       // Stay inside one span so the difference quotient is smooth there.
       const int span = find_span(c.knots, p, u);
-      if (u - h < c.knots[static_cast<std::size_t>(span)] || u + h > c.knots[static_cast<std::size_t>(span + 1)]) continue;
+      if (u - h < c.knots[static_cast<std::size_t>(span)] || u + h > c.knots[static_cast<std::size_t>(span + 1)])
+        continue;
       const CurveDerivatives d = derivatives(c, u);
       const Vec3 fd1 = (evaluate(c, u + h) - evaluate(c, u - h)) / (2 * h);
       const CurveDerivatives dp = derivatives(c, u + h), dm = derivatives(c, u - h);

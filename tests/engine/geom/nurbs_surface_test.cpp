@@ -70,12 +70,16 @@ TEST(NurbsSurface, DerivativesMatchFiniteDifferences) {
     for (int k = 0; k < 8; ++k) {
       const double u = pu(rng), v = pv(rng), h = 1e-6;
       const int su = find_span(s.knots_u, p, u), sv = find_span(s.knots_v, q, v);
-      if (u - h < s.knots_u[static_cast<std::size_t>(su)] || u + h > s.knots_u[static_cast<std::size_t>(su + 1)]) continue;
-      if (v - h < s.knots_v[static_cast<std::size_t>(sv)] || v + h > s.knots_v[static_cast<std::size_t>(sv + 1)]) continue;
+      if (u - h < s.knots_u[static_cast<std::size_t>(su)] || u + h > s.knots_u[static_cast<std::size_t>(su + 1)])
+        continue;
+      if (v - h < s.knots_v[static_cast<std::size_t>(sv)] || v + h > s.knots_v[static_cast<std::size_t>(sv + 1)])
+        continue;
       const SurfaceDerivatives d = derivatives(s, u, v);
       const SurfaceDerivatives up = derivatives(s, u + h, v), um = derivatives(s, u - h, v);
       const SurfaceDerivatives vp = derivatives(s, u, v + h), vm = derivatives(s, u, v - h);
-      auto close = [](const Vec3& a, const Vec3& b, double rel) { return glm::length(a - b) <= rel * (1 + glm::length(a)); };
+      auto close = [](const Vec3& a, const Vec3& b, double rel) {
+        return glm::length(a - b) <= rel * (1 + glm::length(a));
+      };
       EXPECT_TRUE(close(d.du, (up.point - um.point) / (2 * h), 1e-5));
       EXPECT_TRUE(close(d.dv, (vp.point - vm.point) / (2 * h), 1e-5));
       EXPECT_TRUE(close(d.duu, (up.du - um.du) / (2 * h), 1e-4));

@@ -96,7 +96,8 @@ TEST(OcctReference, CurvesAgreeOnRandomRationalInputs) {
         // Both elevated curves stay on the original (OpenCASCADE's own rounding
         // is of the same order as ours, so each is compared with the source).
         const Vec3 original = evaluate(c, u);
-        EXPECT_LT(rel(evaluate(e, u), original), 1e-13) << trial << " p=" << p << " n=" << c.count() << " lo=" << lo << " hi=" << hi << " rational=" << c.rational();
+        EXPECT_LT(rel(evaluate(e, u), original), 1e-13) << trial << " p=" << p << " n=" << c.count() << " lo=" << lo
+                                                        << " hi=" << hi << " rational=" << c.rational();
         EXPECT_LT(rel(evaluate(e, u), to_vec(re->Value(u))), 1e-10) << trial;
         worst_ours = std::max(worst_ours, rel(evaluate(e, u), original));
         worst_occt = std::max(worst_occt, rel(to_vec(re->Value(u)), original));

@@ -56,7 +56,9 @@ TEST(TessellateSurface, SphereMeetsTolerancesAndHasOutwardNormals) {
   // centroid is the triangle point farthest from a convex surface's vertices).
   double worst = 0.0;
   for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
-    const Vec3 c = (mesh.positions[mesh.indices[t]] + mesh.positions[mesh.indices[t + 1]] + mesh.positions[mesh.indices[t + 2]]) / 3.0;
+    const Vec3 c =
+        (mesh.positions[mesh.indices[t]] + mesh.positions[mesh.indices[t + 1]] + mesh.positions[mesh.indices[t + 2]]) /
+        3.0;
     worst = std::max(worst, 100.0 - glm::length(c));
   }
   EXPECT_LE(worst, 0.1);
@@ -73,13 +75,15 @@ TEST(TessellateSurface, IsCrackFreeAndConsistentlyOriented) {
     const bool boundary = !edges.count({edge.second, edge.first});
     if (boundary) {
       const glm::dvec2 a = mesh.uvs[edge.first], b = mesh.uvs[edge.second];
-      const bool on_border = (a.x == 0 && b.x == 0) || (a.x == 1 && b.x == 1) || (a.y == 0 && b.y == 0) || (a.y == 1 && b.y == 1);
+      const bool on_border =
+          (a.x == 0 && b.x == 0) || (a.x == 1 && b.x == 1) || (a.y == 0 && b.y == 0) || (a.y == 1 && b.y == 1);
       EXPECT_TRUE(on_border);
     }
   }
   // Triangle normals agree with the surface normals.
   for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
-    const Vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]], c = mesh.positions[mesh.indices[t + 2]];
+    const Vec3 a = mesh.positions[mesh.indices[t]], b = mesh.positions[mesh.indices[t + 1]],
+               c = mesh.positions[mesh.indices[t + 2]];
     EXPECT_GT(glm::dot(glm::cross(b - a, c - a), mesh.normals[mesh.indices[t]]), 0.0);
   }
 }
@@ -113,7 +117,8 @@ TEST(SurfaceTessellator, DraggingAControlPointUpdatesOnlyItsSupport) {
     for (int b = 0; b < m.columns; ++b) {
       const std::size_t k = static_cast<std::size_t>(a * m.columns + b);
       EXPECT_LE(glm::length(m.positions[k] - evaluate(edited, m.uvs[k].x, m.uvs[k].y)), 1e-10);
-      const bool inside = a >= up.rect.row_begin && a < up.rect.row_end && b >= up.rect.col_begin && b < up.rect.col_end;
+      const bool inside =
+          a >= up.rect.row_begin && a < up.rect.row_end && b >= up.rect.col_begin && b < up.rect.col_end;
       if (!inside) {
         EXPECT_EQ(m.positions[k], before.positions[k]);
       }

@@ -202,4 +202,32 @@ std::vector<KnotMultiplicity> knot_multiplicities(std::span<const double> knots)
   return out;
 }
 
+std::vector<KnotMultiplicity> merge_knots(std::span<const std::span<const double>> knot_vectors, double same) {
+  std::vector<KnotMultiplicity> merged;
+  for (std::span<const double> knots : knot_vectors)
+    for (const KnotMultiplicity& km : knot_multiplicities(knots)) {
+      auto it =
+          std::find_if(merged.begin(), merged.end(), [&](auto& e) { return std::abs(e.value - km.value) <= same; });
+      if (it == merged.end())
+        merged.push_back(km);
+      else
+        it->multiplicity = std::max(it->multiplicity, km.multiplicity);
+    }
+  std::sort(merged.begin(), merged.end(), [](auto& a, auto& b) { return a.value < b.value; });
+  return merged;
+}
+
+std::vector<double> knots_to_insert(std::vector<double>& knots, const std::vector<KnotMultiplicity>& merged,
+                                    double same) {
+  for (double& k : knots)
+    for (const KnotMultiplicity& e : merged)
+      if (std::abs(e.value - k) <= same) k = e.value;
+  std::vector<double> missing;
+  for (const KnotMultiplicity& e : merged) {
+    const int have = static_cast<int>(std::count(knots.begin(), knots.end(), e.value));
+    for (int i = have; i < e.multiplicity; ++i) missing.push_back(e.value);
+  }
+  return missing;
+}
+
 }  // namespace spatial::geom

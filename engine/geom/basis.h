@@ -53,4 +53,15 @@ struct KnotMultiplicity {
 };
 std::vector<KnotMultiplicity> knot_multiplicities(std::span<const double> knots);
 
+// Knot merging, for making curves or surfaces compatible: the union of the
+// knot vectors' distinct values (values within `same` of each other count as
+// one) with the largest multiplicity each has anywhere.
+inline constexpr double kSameKnot = 1e-10;  // on a domain normalised to [0, 1]
+std::vector<KnotMultiplicity> merge_knots(std::span<const std::span<const double>> knot_vectors,
+                                          double same = kSameKnot);
+// Snaps `knots` onto the merged values and returns the sorted knots that must
+// be inserted to turn it into the merged vector.
+std::vector<double> knots_to_insert(std::vector<double>& knots, const std::vector<KnotMultiplicity>& merged,
+                                    double same = kSameKnot);
+
 }  // namespace spatial::geom

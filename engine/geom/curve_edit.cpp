@@ -367,27 +367,11 @@ std::vector<HomogeneousCurve> make_compatible(std::span<const NurbsCurve> curves
     out.push_back(elevate_degree(h, degree - h.degree));
   }
   // The union of knots, values within a relative 1e-10 taken as one.
-  constexpr double kSame = 1e-10;
-  std::vector<KnotMultiplicity> merged;
-  for (const HomogeneousCurve& h : out)
-    for (const KnotMultiplicity& km : knot_multiplicities(h.knots)) {
-      auto it =
-          std::find_if(merged.begin(), merged.end(), [&](auto& e) { return std::abs(e.value - km.value) <= kSame; });
-      if (it == merged.end())
-        merged.push_back(km);
-      else
-        it->multiplicity = std::max(it->multiplicity, km.multiplicity);
-    }
-  std::sort(merged.begin(), merged.end(), [](auto& a, auto& b) { return a.value < b.value; });
+  std::vector<std::span<const double>> all;
+  for (const HomogeneousCurve& h : out) all.emplace_back(h.knots);
+  const std::vector<KnotMultiplicity> merged = merge_knots(all);
   for (HomogeneousCurve& h : out) {
-    for (double& k : h.knots)
-      for (const KnotMultiplicity& e : merged)
-        if (std::abs(e.value - k) <= kSame) k = e.value;
-    std::vector<double> missing;
-    for (const KnotMultiplicity& e : merged) {
-      const int have = multiplicity(h.knots, e.value);
-      for (int i = have; i < e.multiplicity; ++i) missing.push_back(e.value);
-    }
+    const std::vector<double> missing = knots_to_insert(h.knots, merged);
     h = refine_knots(h, missing);
   }
   return out;

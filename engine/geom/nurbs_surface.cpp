@@ -47,6 +47,25 @@ Status validate(const NurbsSurface& s, const std::string& what) {
   return {};
 }
 
+namespace {
+// sum_k sum_l N_k(u) M_l(v) Pw[su-p+k][sv-q+l] for the given basis rows.
+Vec4 tensor_sum(const NurbsSurface& s, int su, int sv, const double* nu, const double* nv) {
+  const int p = s.degree_u, q = s.degree_v;
+  Vec4 sum(0.0);
+  for (int k = 0; k <= p; ++k) {
+    const int i = su - p + k;
+    Vec4 row(0.0);
+    for (int l = 0; l <= q; ++l) {
+      const int j = sv - q + l;
+      const double w = s.weight(i, j);
+      row += nv[l] * Vec4(s.point(i, j) * w, w);
+    }
+    sum += nu[k] * row;
+  }
+  return sum;
+}
+}  // namespace
+
 Vec3 evaluate(const NurbsSurface& s, double u, double v) {
   const int p = s.degree_u, q = s.degree_v;
   u = clamp_to_domain(s.knots_u, p, u);
@@ -55,17 +74,7 @@ Vec3 evaluate(const NurbsSurface& s, double u, double v) {
   std::array<double, kMaxDegree + 1> nu{}, nv{};
   basis_functions(s.knots_u, p, su, u, nu);
   basis_functions(s.knots_v, q, sv, v, nv);
-  Vec4 sum(0.0);
-  for (int k = 0; k <= p; ++k) {
-    const int i = su - p + k;
-    Vec4 row(0.0);
-    for (int l = 0; l <= q; ++l) {
-      const int j = sv - q + l;
-      const double w = s.weight(i, j);
-      row += nv[static_cast<std::size_t>(l)] * Vec4(s.point(i, j) * w, w);
-    }
-    sum += nu[static_cast<std::size_t>(k)] * row;
-  }
+  const Vec4 sum = tensor_sum(s, su, sv, nu.data(), nv.data());
   return Vec3(sum) / sum.w;
 }
 
@@ -82,22 +91,9 @@ SurfaceDerivatives derivatives(const NurbsSurface& s, double u, double v) {
                     std::span<double>(nv.data(), static_cast<std::size_t>((ov + 1) * (q + 1))));
   // Homogeneous derivatives A[k][l] = d^(k+l) Sw / du^k dv^l, k + l <= 2 (Algorithm A3.6).
   Vec4 a[3][3] = {};
-  for (int k = 0; k <= ou; ++k) {
-    for (int l = 0; l + k <= 2 && l <= ov; ++l) {
-      Vec4 sum(0.0);
-      for (int r = 0; r <= p; ++r) {
-        const int i = su - p + r;
-        Vec4 row(0.0);
-        for (int t = 0; t <= q; ++t) {
-          const int j = sv - q + t;
-          const double w = s.weight(i, j);
-          row += nv[static_cast<std::size_t>(l * (q + 1) + t)] * Vec4(s.point(i, j) * w, w);
-        }
-        sum += nu[static_cast<std::size_t>(k * (p + 1) + r)] * row;
-      }
-      a[k][l] = sum;
-    }
-  }
+  for (int k = 0; k <= ou; ++k)
+    for (int l = 0; l + k <= 2 && l <= ov; ++l)
+      a[k][l] = tensor_sum(s, su, sv, nu.data() + k * (p + 1), nv.data() + l * (q + 1));
   // Rational derivatives (Algorithm A4.4) for k + l <= 2.
   const double w = a[0][0].w;
   auto A = [&](int k, int l) { return Vec3(a[k][l]); };

@@ -95,27 +95,11 @@ void make_surfaces_compatible(std::vector<NurbsSurface>& surfaces) {
     for (const NurbsSurface& s : surfaces) degree = std::max(degree, dir == Direction::U ? s.degree_u : s.degree_v);
     for (NurbsSurface& s : surfaces)
       s = elevate_degree(s, dir, degree - (dir == Direction::U ? s.degree_u : s.degree_v));
-    std::vector<KnotMultiplicity> merged;
-    for (const NurbsSurface& s : surfaces)
-      for (const KnotMultiplicity& km : knot_multiplicities(dir == Direction::U ? s.knots_u : s.knots_v)) {
-        auto it =
-            std::find_if(merged.begin(), merged.end(), [&](auto& e) { return std::abs(e.value - km.value) <= 1e-10; });
-        if (it == merged.end())
-          merged.push_back(km);
-        else
-          it->multiplicity = std::max(it->multiplicity, km.multiplicity);
-      }
-    std::sort(merged.begin(), merged.end(), [](auto& a, auto& b) { return a.value < b.value; });
+    std::vector<std::span<const double>> all;
+    for (const NurbsSurface& s : surfaces) all.emplace_back(dir == Direction::U ? s.knots_u : s.knots_v);
+    const std::vector<KnotMultiplicity> merged = merge_knots(all);
     for (NurbsSurface& s : surfaces) {
-      std::vector<double>& knots = dir == Direction::U ? s.knots_u : s.knots_v;
-      for (double& k : knots)
-        for (const KnotMultiplicity& e : merged)
-          if (std::abs(e.value - k) <= 1e-10) k = e.value;
-      std::vector<double> missing;
-      for (const KnotMultiplicity& e : merged) {
-        const int have = static_cast<int>(std::count(knots.begin(), knots.end(), e.value));
-        for (int i = have; i < e.multiplicity; ++i) missing.push_back(e.value);
-      }
+      const std::vector<double> missing = knots_to_insert(dir == Direction::U ? s.knots_u : s.knots_v, merged);
       s = refine_knots(s, dir, missing);
     }
   }

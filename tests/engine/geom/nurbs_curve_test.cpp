@@ -201,3 +201,42 @@ TEST(CurveQuery, ArcLengthOfAStraightLine) {
 
 }  // namespace
 }  // namespace spatial::geom
+
+namespace spatial::geom {
+namespace {
+
+TEST(NurbsCurve, ParametersAtAndNearBothEndsWithKnotsFarFromUnitInterval) {
+  // Domain [1e5, 1e5 + 10] with a double interior knot: an absolute epsilon
+  // against knot values (tinynurbs' bug) would misplace spans here.
+  NurbsCurve c;
+  c.degree = 3;
+  const double o = 1e5;
+  c.knots = {o, o, o, o, o + 2.5, o + 5, o + 5, o + 10, o + 10, o + 10, o + 10};
+  c.points = {{0, 0, 0}, {10, 30, 0}, {30, 35, 5}, {50, 0, 10}, {70, -20, 0}, {90, 0, 0}, {100, 10, 5}};
+  c.weights = {1, 2, 0.5, 1, 1.5, 1, 1};
+  ASSERT_TRUE(validate(c));
+  EXPECT_EQ(evaluate(c, o), c.points.front());
+  EXPECT_LE(glm::length(evaluate(c, o + 10) - c.points.back()), 1e-12);
+  // Near the ends the curve moves by the end speed times the (representable) step.
+  const double speed0 = glm::length(derivatives(c, o).d1), speed1 = glm::length(derivatives(c, o + 10).d1);
+  EXPECT_LE(glm::length(evaluate(c, std::nextafter(o + 10, 0.0)) - c.points.back()), 1e-9);
+  for (double eps : {1e-12, 1e-9, 1e-6}) {
+    const double step_hi = (o + 10) - (o + 10 - eps), step_lo = (o + eps) - o;
+    EXPECT_LE(glm::length(evaluate(c, o + 10 - eps) - evaluate(c, o + 10)), 1.01 * speed1 * step_hi + 1e-12);
+    EXPECT_LE(glm::length(evaluate(c, o + eps) - evaluate(c, o)), 1.01 * speed0 * step_lo + 1e-12);
+  }
+  // Continuity across the double knot (C1 there): both sides agree.
+  const Vec3 left = evaluate(c, std::nextafter(o + 5, 0.0)), right = evaluate(c, o + 5);
+  EXPECT_LE(glm::length(left - right), 1e-9);
+  // A parameter a rounding error outside the domain is clamped, not a crash.
+  EXPECT_EQ(evaluate(c, std::nextafter(o, 0.0)), evaluate(c, o));
+  EXPECT_EQ(evaluate(c, std::nextafter(o + 10, 1e9)), evaluate(c, o + 10));
+  // Derivatives at the ends match one-sided differences.
+  const double h = 1e-6;
+  const CurveDerivatives d0 = derivatives(c, o), d1 = derivatives(c, o + 10);
+  EXPECT_LE(glm::length(d0.d1 - (evaluate(c, o + h) - evaluate(c, o)) / h), 1e-3 * (1 + glm::length(d0.d1)));
+  EXPECT_LE(glm::length(d1.d1 - (evaluate(c, o + 10) - evaluate(c, o + 10 - h)) / h), 1e-3 * (1 + glm::length(d1.d1)));
+}
+
+}  // namespace
+}  // namespace spatial::geom

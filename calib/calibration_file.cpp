@@ -1,0 +1,61 @@
+#include "calib/calibration_file.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace spatial::calib {
+
+nlohmann::json fit_report_json(const FitReport& report, const std::string& requested) {
+  nlohmann::json cands = nlohmann::json::array();
+  for (const CandidateScore& c : report.candidates) cands.push_back({{"label", c.label}, {"cv_mean_mm", c.cv_mean}, {"cv_eye_mm", c.cv_eye}, {"cv_pen_mm", c.cv_pen}});
+  return {{"requested", requested}, {"chosen", report.chosen}, {"candidates", cands}};
+}
+
+Status write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return make_error("cannot write '" + tmp + "'");
+    out << text;
+    out.flush();
+    if (!out) return make_error("cannot write '" + tmp + "' (disk full?)");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    return make_error("cannot replace '" + path + "'");
+  }
+  return {};
+}
+
+Result<nlohmann::json> read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return make_error("cannot open '" + path + "'");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  try {
+    return nlohmann::json::parse(buffer.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    return make_error("'" + path + "' is not valid JSON: " + e.what());
+  }
+}
+
+Status write_calibration(const std::string& path, const CalibrationFile& file) {
+  nlohmann::json j = {{"format", "spatial-sketch-calibration"}, {"version", 1}, {"correction", file.correction}};
+  if (!file.fit_report.is_null()) j["fit"] = file.fit_report;
+  return write_file_atomically(path, j.dump(2) + "\n");
+}
+
+Result<CalibrationFile> read_calibration(const std::string& path) {
+  auto j = read_json_file(path);
+  if (!j) return j.error();
+  if (!j->is_object() || j->value("format", "") != "spatial-sketch-calibration")
+    return make_error("'" + path + "' is not a calibration file (no \"format\": \"spatial-sketch-calibration\")");
+  if (!j->contains("correction")) return make_error("'" + path + "' has no \"correction\"");
+  CalibrationFile file;
+  file.correction = (*j)["correction"];
+  if (j->contains("fit")) file.fit_report = (*j)["fit"];
+  return file;
+}
+
+}  // namespace spatial::calib

@@ -94,3 +94,8 @@ if(TARGET spatial::reference_occt)
 else()
   message(FATAL_ERROR "OpenCASCADE (libocct-modeling-data-dev) is missing: it is the kernel's test reference; run scripts/test.sh to install it")
 endif()
+
+spatial_test(calib_test
+  SOURCES calib/correction_test.cpp calib/simulator_test.cpp calib/registration_test.cpp
+  DEPS calib
+  TIMEOUT 300)

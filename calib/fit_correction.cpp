@@ -124,7 +124,15 @@ Fitter mixed_fitter(std::vector<RegionFitter> options, const FitOptions& o) {
     if (!e) return make_error("eye region: " + e.error().message);
     auto p = fit_region(pen, options, inner);
     if (!p) return make_error("pen region: " + p.error().message);
-    return std::unique_ptr<PositionCorrection>(new MixedCorrection(std::move(*e), std::move(*p), o.s, o.t));
+    // Blend in the gap between the two data sets, so neither flexible fit is
+    // used far outside its points (an affine matrix extrapolates gently, an
+    // RBF or a polynomial does not). Without a gap, the paper's shell.
+    double eye_max = 0.0, pen_min = std::numeric_limits<double>::infinity();
+    for (const PointPair& q : eye) eye_max = std::max(eye_max, glm::length(q.magnetic));
+    for (const PointPair& q : pen) pen_min = std::min(pen_min, glm::length(q.magnetic));
+    const bool gap = pen_min > eye_max + 1.0;
+    const double s = gap ? eye_max : o.s, t = gap ? pen_min - eye_max : o.t;
+    return std::unique_ptr<PositionCorrection>(new MixedCorrection(std::move(*e), std::move(*p), s, t));
   };
 }
 

@@ -26,13 +26,15 @@ TrackerSimulator::TrackerSimulator(SimulatorOptions options) : options_(options)
 }
 
 Vec3 TrackerSimulator::distort(const Vec3& x) const {
+  // d(x) = D [ (r/500)^4 (M x/r + w(x)) + floor w(x) ]: smooth everywhere
+  // ((r^4) x / r = r^3 x), steep far from the source, and with a smooth
+  // wave part w that does not vanish near it.
   const double r = glm::length(x);
-  if (r == 0.0) return x;
-  const double grow = options_.distortion_at_500mm * (std::pow(r / 500.0, 4.0) + options_.distortion_floor);
-  const Vec3 dir = x / r;
-  Vec3 d = mix_ * dir;
-  for (int c = 0; c < 3; ++c) d[c] += 0.4 * std::sin(glm::dot(wave_[c], x) + phase_[c]);
-  Vec3 out = x + grow * d;
+  const double grow = std::pow(r / 500.0, 4.0);
+  Vec3 waves(0.0);
+  for (int c = 0; c < 3; ++c) waves[c] = 0.4 * std::sin(glm::dot(wave_[c], x) + phase_[c]);
+  const Vec3 radial = r > 0.0 ? mix_ * (x / r) : Vec3(0.0);
+  Vec3 out = x + options_.distortion_at_500mm * (grow * (radial + waves) + options_.distortion_floor * waves);
   if (options_.metal) {
     const Vec3 rel = x - metal_centre_;
     const double w = 150.0;

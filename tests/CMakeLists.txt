@@ -99,3 +99,7 @@ spatial_test(calib_test
   SOURCES calib/correction_test.cpp calib/simulator_test.cpp calib/registration_test.cpp
   DEPS calib
   TIMEOUT 300)
+
+add_test(NAME e2e.calib_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/calib_cli_test.sh
+         $<TARGET_FILE:spatial-calib> ${CMAKE_CURRENT_BINARY_DIR}/e2e_calib_cli)
+set_tests_properties(e2e.calib_cli PROPERTIES LABELS e2e TIMEOUT 300)

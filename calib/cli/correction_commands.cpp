@@ -60,7 +60,10 @@ class FitCommand final : public cli::Subcommand {
   FitOptions options_;
 };
 
-nlohmann::json stats_json(const ErrorStats& s) { return {{"n", s.n}, {"mean", s.mean}, {"rms", s.rms}, {"max", s.max}}; }
+// Key order as documented: {"n", "mean", "rms", "max"}; regions eye, pen, all.
+nlohmann::ordered_json stats_json(const ErrorStats& s) {
+  return {{"n", s.n}, {"mean", s.mean}, {"rms", s.rms}, {"max", s.max}};
+}
 
 class EvalCommand final : public cli::Subcommand {
  public:
@@ -83,7 +86,7 @@ class EvalCommand final : public cli::Subcommand {
     }
     const ErrorStats se = error_stats(**correction, eye), sp = error_stats(**correction, pen), sa = error_stats(**correction, all);
     if (json_) {
-      std::cout << nlohmann::json{{"eye", stats_json(se)}, {"pen", stats_json(sp)}, {"all", stats_json(sa)}}.dump() << "\n";
+      std::cout << nlohmann::ordered_json{{"eye", stats_json(se)}, {"pen", stats_json(sp)}, {"all", stats_json(sa)}}.dump() << "\n";
       return cli::kExitOk;
     }
     std::printf("%s on %s (errors in mm)\n", (*correction)->method().c_str(), test_.c_str());

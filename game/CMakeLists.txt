@@ -3,6 +3,11 @@ spatial_module(game_core
   SOURCES core/tool_registry.cpp
   DEPS engine_frame)
 
+# The registration phase: raw tracker readings to screen-frame state (calib/).
+spatial_module(game_registration
+  SOURCES registration/registration_system.cpp
+  DEPS engine_frame engine_input calib)
+
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs
 # no edit here.
 file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*)

@@ -103,3 +103,7 @@ spatial_test(calib_test
 add_test(NAME e2e.calib_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/calib_cli_test.sh
          $<TARGET_FILE:spatial-calib> ${CMAKE_CURRENT_BINARY_DIR}/e2e_calib_cli)
 set_tests_properties(e2e.calib_cli PROPERTIES LABELS e2e TIMEOUT 300)
+
+spatial_test(game_registration_test
+  SOURCES game/registration/registration_system_test.cpp
+  DEPS game_registration)

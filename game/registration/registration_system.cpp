@@ -1,0 +1,38 @@
+#include "game/registration/registration_system.h"
+
+namespace spatial::game {
+
+void RegistrationSystem::run(frame::Context<RegistrationSystem>& ctx) {
+  const input::RawTrackerFrame& raw = ctx.resource<const input::RawTrackerFrame>();
+  const calib::Registration& reg = *ctx.resource<const RegistrationSettings>().registration;
+  input::PenState& pen = ctx.resource<input::PenState>();
+  input::EyePoints& eyes = ctx.resource<input::EyePoints>();
+  pen.buttons = raw.pen_buttons;
+  for (const input::SensorReading& r : raw.readings) {
+    if (r.sensor == input::Sensor::Pen) {
+      pen.tracked = r.tracked;
+      if (!r.tracked) continue;  // keep the last good pose; tools see tracked = false
+      const calib::Pose p = reg.to_screen({r.position_mm, r.orientation});
+      pen.position_mm = p.position;
+      pen.orientation = p.orientation;
+      pen.sample_time_s = r.time_s;
+    } else if (r.sensor == input::Sensor::Head) {
+      eyes.tracked = r.tracked;
+      if (!r.tracked) continue;
+      const calib::StereoEyes e = reg.eye_points({r.position_mm, r.orientation});
+      eyes.left_mm = e.left;
+      eyes.right_mm = e.right;
+      eyes.screen_offset_mm = e.screen_offset;
+    }
+  }
+}
+
+void install_registration(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
+  if (!resources.has<RegistrationSettings>()) resources.emplace<RegistrationSettings>();
+  if (!resources.has<input::RawTrackerFrame>()) resources.emplace<input::RawTrackerFrame>();
+  if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
+  if (!resources.has<input::EyePoints>()) resources.emplace<input::EyePoints>();
+  graph.add(RegistrationSystem{});
+}
+
+}  // namespace spatial::game

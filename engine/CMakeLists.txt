@@ -16,9 +16,9 @@ spatial_module(engine_cli
   DEPS engine_core
   PRIVATE_DEPS CLI11::CLI11)
 
-add_library(engine_input INTERFACE)
-target_include_directories(engine_input INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(engine_input INTERFACE engine_core third_party::glm)
+spatial_module(engine_input
+  SOURCES input/trace.cpp input/sample_guard.cpp input/one_euro_filter.cpp
+  DEPS engine_core third_party::glm)
 
 spatial_module(engine_geom
   SOURCES geom/basis.cpp geom/nurbs_curve.cpp geom/nurbs_surface.cpp geom/curve_edit.cpp geom/curve_query.cpp geom/fit.cpp

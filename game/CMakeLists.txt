@@ -8,6 +8,11 @@ spatial_module(game_registration
   SOURCES registration/registration_system.cpp
   DEPS engine_frame engine_input calib)
 
+# Clean Up drag gestures (move, copy, delete) and their data generator.
+spatial_module(game_gesture
+  SOURCES gesture/gesture_classifier.cpp gesture/gesture_generator.cpp
+  DEPS engine_input)
+
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs
 # no edit here.
 file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*)

@@ -1,0 +1,62 @@
+#pragma once
+// Trace files: everything the trackers delivered, for replay and bug reports.
+//
+//   # frame: screen            (optional: poses already registered)
+//   t,sensor,x,y,z,qw,qx,qy,qz,buttons
+//   0.000,pen,12.5,-3.0,250.0,1,0,0,0,1
+//
+// t in seconds, non-decreasing; sensor head, pen, aux or nav; poses in mm with
+// a unit quaternion (w first) in the tracker's raw frame unless the comment
+// `# frame: screen` says otherwise; for nav rows x,y,z are the translation
+// axes and qx,qy,qz the rotation axes in [-1, 1] (qw ignored); buttons is a
+// bitmask (bit 0 pen primary, bit 1 pen secondary, bit 2 aux primary, bits 8
+// and up nav buttons). Lines starting with '#' are comments. Values are not
+// judged here (NaN is kept for the sample guard to catch); a malformed line
+// is an error naming its line number.
+#include <cstdint>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/core/result.h"
+
+namespace spatial::input {
+
+enum class TraceSensor : std::uint8_t { Head, Pen, Aux, Nav };
+std::string_view sensor_name(TraceSensor s);
+
+struct TraceSample {
+  double t = 0.0;
+  TraceSensor sensor = TraceSensor::Pen;
+  glm::dvec3 position{0.0};                    // mm (nav: translation axes)
+  glm::dquat orientation{1.0, 0.0, 0.0, 0.0};  // (nav: x, y, z are the rotation axes)
+  std::uint32_t buttons = 0;
+};
+
+struct Trace {
+  bool screen_frame = false;  // `# frame: screen`
+  std::vector<TraceSample> samples;
+};
+
+inline constexpr std::string_view kTraceHeader = "t,sensor,x,y,z,qw,qx,qy,qz,buttons";
+
+Result<Trace> parse_trace(std::string_view text, const std::string& name);
+Result<Trace> read_trace(const std::string& path);
+
+// Appends samples in the same format; flushes every `flush_every` samples so a
+// crash loses little.
+class TraceWriter {
+ public:
+  explicit TraceWriter(std::ostream& out, bool screen_frame = false, int flush_every = 64);
+  void write(const TraceSample& s);
+  void flush();
+
+ private:
+  std::ostream& out_;
+  int flush_every_, pending_ = 0;
+};
+
+}  // namespace spatial::input

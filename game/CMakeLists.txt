@@ -12,6 +12,10 @@ spatial_module(game_registration
 spatial_module(game_gesture
   SOURCES gesture/gesture_classifier.cpp gesture/gesture_generator.cpp
   DEPS engine_input)
+spatial_module(game_gesture_cli
+  SOURCES gesture/gesture_commands.cpp
+  DEPS game_gesture engine_cli
+  PRIVATE_DEPS CLI11::CLI11)
 
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs
 # no edit here.
@@ -31,5 +35,5 @@ spatial_module(game_app
 spatial_executable(spatial-sketch
   SOURCES app/main.cpp
   DEPS engine_cli
-  WHOLE game_app engine_geom_cli)
+  WHOLE game_app engine_geom_cli game_gesture_cli)
 spatial_link_all_tools(spatial-sketch)

@@ -107,3 +107,15 @@ set_tests_properties(e2e.calib_cli PROPERTIES LABELS e2e TIMEOUT 300)
 spatial_test(game_registration_test
   SOURCES game/registration/registration_system_test.cpp
   DEPS game_registration)
+
+spatial_test(engine_input_test
+  SOURCES engine/input/trace_test.cpp engine/input/sample_guard_test.cpp
+  DEPS engine_input)
+
+spatial_test(game_gesture_test
+  SOURCES game/gesture/gesture_classifier_test.cpp
+  DEPS game_gesture)
+
+add_test(NAME e2e.gesture_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/gesture_cli_test.sh
+         $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_BINARY_DIR}/e2e_gesture_cli)
+set_tests_properties(e2e.gesture_cli PROPERTIES LABELS e2e TIMEOUT 120)

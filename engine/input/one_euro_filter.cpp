@@ -20,12 +20,14 @@ double step(double t, double last, double frequency) {
 
 double OneEuroFilter::filter(double x, double t) {
   if (!initialised_) {
-    initialised_ = true, x_ = x, dx_ = 0.0, t_ = t;
+    initialised_ = true, x_ = x, raw_ = x, dx_ = 0.0, t_ = t;
     return x;
   }
   const double dt = step(t, t_, p_.frequency);
   t_ = t;
-  const double dx = (x - x_) / dt;
+  // As the authors' reference implementation: the derivative of the raw signal.
+  const double dx = (x - raw_) / dt;
+  raw_ = x;
   dx_ += one_euro_alpha(p_.d_cutoff, dt) * (dx - dx_);
   const double cutoff = p_.min_cutoff + p_.beta * std::abs(dx_);
   x_ += one_euro_alpha(cutoff, dt) * (x - x_);
@@ -34,12 +36,13 @@ double OneEuroFilter::filter(double x, double t) {
 
 glm::dvec3 OneEuroFilter3::filter(const glm::dvec3& x, double t) {
   if (!initialised_) {
-    initialised_ = true, x_ = x, dx_ = glm::dvec3(0.0), t_ = t;
+    initialised_ = true, x_ = x, raw_ = x, dx_ = glm::dvec3(0.0), t_ = t;
     return x;
   }
   const double dt = step(t, t_, p_.frequency);
   t_ = t;
-  const glm::dvec3 dx = (x - x_) / dt;
+  const glm::dvec3 dx = (x - raw_) / dt;
+  raw_ = x;
   dx_ += one_euro_alpha(p_.d_cutoff, dt) * (dx - dx_);
   const double cutoff = p_.min_cutoff + p_.beta * glm::length(dx_);
   x_ += one_euro_alpha(cutoff, dt) * (x - x_);

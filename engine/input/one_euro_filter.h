@@ -2,11 +2,13 @@
 // The 1€ filter (Casiez, Roussel, Vogel, CHI 2012): a low-pass filter whose
 // cutoff rises with speed, so a still pen does not jitter and a fast one does
 // not lag.
-//   cutoff = min_cutoff + beta * |filtered derivative|
+//   cutoff = min_cutoff + beta * |filtered derivative of the raw signal|
 //   alpha(c, dt) = 1 / (1 + tau / dt), tau = 1 / (2 pi c)
-// Parameters: min_cutoff (Hz) sets the jitter at rest, beta (s/unit... per
-// unit of speed) how fast the cutoff rises, d_cutoff (Hz) the derivative's
-// low-pass. `frequency` is only the rate assumed for the first sample; later
+// (as in the authors' reference C++ implementation, which takes the
+// derivative of the raw samples and the rate from the timestamps).
+// Parameters: min_cutoff (Hz) sets the jitter at rest, beta (Hz per unit of
+// speed, e.g. per mm/s) how fast the cutoff rises, d_cutoff (Hz) the
+// derivative's low-pass. `frequency` is only the rate assumed for the first sample; later
 // ones use their timestamps.
 //
 // OneEuroFilter filters a scalar; OneEuroFilter3 a position with one cutoff
@@ -35,7 +37,7 @@ class OneEuroFilter {
  private:
   OneEuroParams p_;
   bool initialised_ = false;
-  double x_ = 0.0, dx_ = 0.0, t_ = 0.0;
+  double x_ = 0.0, raw_ = 0.0, dx_ = 0.0, t_ = 0.0;
 };
 
 class OneEuroFilter3 {
@@ -47,7 +49,7 @@ class OneEuroFilter3 {
  private:
   OneEuroParams p_;
   bool initialised_ = false;
-  glm::dvec3 x_{0.0}, dx_{0.0};
+  glm::dvec3 x_{0.0}, raw_{0.0}, dx_{0.0};
   double t_ = 0.0;
 };
 

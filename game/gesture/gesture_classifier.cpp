@@ -79,7 +79,7 @@ Gesture GestureClassifier::add(double t, const glm::dvec3& raw) {
     }
   }
   // Decide by the deadline: now, if the next sample would come after it.
-  if (features_.elapsed_s + last_dt_ > options_.decide_by_s) decide(late_rule());
+  if (features_.elapsed_s + 1.25 * last_dt_ > options_.decide_by_s) decide(late_rule());
   return decision_;
 }
 

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# End-to-end checks of `spatial-sketch gesture`: generated traces classified
+# as their label, malformed files and traces without a drag reported per
+# file, exit code 1 after all files.
+# Usage: gesture_cli_test.sh SPATIAL_SKETCH WORK_DIR
+set -u
+sketch="$1"; work="$2"
+rm -rf "$work"; mkdir -p "$work"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+"$sketch" gesture-generate --out "$work/traces" --users 4 --per-class 3 --seed 99 >/dev/null || fail "gesture-generate failed"
+"$sketch" gesture "$work"/traces/*.csv >"$work/out.txt" 2>"$work/err.txt"
+rc=$?
+[ "$rc" -eq 0 ] || fail "classifying good traces: exit $rc: $(cat "$work/err.txt")"
+[ "$(wc -l <"$work/out.txt")" -eq 36 ] || fail "expected 36 lines, got $(wc -l <"$work/out.txt")"
+wrong=0
+while IFS=$'\t' read -r file label; do
+  want="$(basename "$file" | cut -d_ -f1)"
+  [ "$label" = "$want" ] || wrong=$((wrong + 1))
+done <"$work/out.txt"
+[ "$wrong" -le 1 ] || fail "$wrong of 36 generated drags misclassified"
+
+printf 't,sensor,x,y,z,qw,qx,qy,qz,buttons\n0,pen,1,2,3,1,0,0,0,0\n0.01,pen,1,2,3,1,0,0,0,0\n' >"$work/nodrag.csv"
+printf 't,sensor,x,y,z,qw,qx,qy,qz,buttons\n0,pen,1,2,3,1,0,0,0,1\n0.01,pen,1,two,3,1,0,0,0,1\n' >"$work/bad.csv"
+"$sketch" gesture "$work/traces/move_0000_000.csv" "$work/nodrag.csv" "$work/bad.csv" "$work/missing.csv" >"$work/out2.txt" 2>&1
+rc=$?
+[ "$rc" -eq 1 ] || fail "bad files: exit $rc, expected 1"
+grep -q "^$work/traces/move_0000_000.csv	move$" "$work/out2.txt" || fail "the good file is not classified first: $(cat "$work/out2.txt")"
+grep -q "^$work/nodrag.csv	error: no pen drag" "$work/out2.txt" || fail "no-drag message: $(cat "$work/out2.txt")"
+grep -q "^$work/bad.csv	error: line 3: y is not a number ('two')" "$work/out2.txt" || fail "malformed-line message: $(cat "$work/out2.txt")"
+grep -q "^$work/missing.csv	error: cannot open" "$work/out2.txt" || fail "missing-file message: $(cat "$work/out2.txt")"
+
+if [ "$failures" -ne 0 ]; then echo "$failures check(s) failed"; exit 1; fi
+echo "gesture: all checks passed"

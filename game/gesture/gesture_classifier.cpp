@@ -48,6 +48,11 @@ void GestureClassifier::decide(Gesture g) {
 
 Gesture GestureClassifier::late_rule() const {
   if (features_.reversals >= 2) return Gesture::Delete;
+  // A short shake: it went back and forth (path twice its reach) through at
+  // least one clear reversal. Moves travel about as far as their path.
+  if (features_.reversals >= 1 && features_.path_mm >= options_.shake_path_ratio * features_.reach_mm &&
+      features_.turning_deg < options_.loop_deg_late)
+    return Gesture::Delete;
   if (features_.turning_deg >= options_.loop_deg_late && features_.reversals == 0)
     return roundness() >= options_.min_loop_roundness ? Gesture::Copy : Gesture::Delete;
   return Gesture::Move;
@@ -74,6 +79,7 @@ Gesture GestureClassifier::add(double t, const glm::dvec3& raw) {
       if (len < options_.step_mm) break;
       points_.push_back(points_.back() + d * (options_.step_mm / len));
       features_.path_mm += options_.step_mm;
+      features_.reach_mm = std::max(features_.reach_mm, glm::length(points_.back() - points_.front()));
       on_resampled();
       if (decision_ != Gesture::Undecided) return decision_;
     }

@@ -21,7 +21,8 @@
 // Rules: delete at `reversals_for_delete` reversals; copy when the turning
 // reaches `loop_deg` with no reversal and a round path (a flat one deletes); move once the path is `move_path_mm`
 // long while turning less than `move_turn_deg` without reversals; at the
-// deadline (or the release): 2+ reversals delete, `loop_deg_late` of turning
+// deadline (or the release): 2+ reversals delete, so does one reversal on a
+// path 1.8x longer than its reach (a short shake), `loop_deg_late` of turning
 // copies, anything else moves (the harmless default: a move can be undone
 // with no loss, a deletion is only taken on clear evidence).
 #include <glm/vec3.hpp>
@@ -41,7 +42,8 @@ struct GestureOptions {
   int reversals_for_delete = 3;
   double loop_deg = 300.0;
   double loop_deg_late = 240.0;
-  double min_loop_roundness = 0.4;  // minor / major spread of a loop's path (a circle: 1)
+  double min_loop_roundness = 0.4;
+  double shake_path_ratio = 1.8;  // late rule: path / reach of a short shake  // minor / major spread of a loop's path (a circle: 1)
   double move_path_mm = 130.0;
   double move_turn_deg = 40.0;
   double decide_by_s = 0.7;
@@ -51,6 +53,7 @@ struct GestureOptions {
 struct GestureFeatures {
   double elapsed_s = 0.0;
   double path_mm = 0.0;
+  double reach_mm = 0.0;  // farthest distance from the start
   double turning_deg = 0.0;
   int reversals = 0;
   int resampled = 0;

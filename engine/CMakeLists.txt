@@ -17,8 +17,10 @@ spatial_module(engine_cli
   PRIVATE_DEPS CLI11::CLI11)
 
 spatial_module(engine_input
-  SOURCES input/trace.cpp input/sample_guard.cpp input/one_euro_filter.cpp
-  DEPS engine_core third_party::glm)
+  SOURCES input/trace.cpp input/sample_guard.cpp input/one_euro_filter.cpp input/dtrack.cpp input/nav_device.cpp
+          input/hidapi_backend.cpp
+  DEPS engine_core third_party::glm
+  PRIVATE_DEPS third_party::hidapi)
 
 spatial_module(engine_geom
   SOURCES geom/basis.cpp geom/nurbs_curve.cpp geom/nurbs_surface.cpp geom/curve_edit.cpp geom/curve_query.cpp geom/fit.cpp

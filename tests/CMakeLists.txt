@@ -109,7 +109,8 @@ spatial_test(game_registration_test
   DEPS game_registration)
 
 spatial_test(engine_input_test
-  SOURCES engine/input/trace_test.cpp engine/input/sample_guard_test.cpp
+  SOURCES engine/input/trace_test.cpp engine/input/sample_guard_test.cpp engine/input/dtrack_test.cpp
+          engine/input/nav_device_test.cpp
   DEPS engine_input)
 
 spatial_test(game_gesture_test

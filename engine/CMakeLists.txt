@@ -18,7 +18,7 @@ spatial_module(engine_cli
 
 spatial_module(engine_input
   SOURCES input/trace.cpp input/sample_guard.cpp input/one_euro_filter.cpp input/dtrack.cpp input/nav_device.cpp
-          input/hidapi_backend.cpp
+          input/hidapi_backend.cpp input/trace_replay.cpp input/desktop_pen.cpp
   DEPS engine_core third_party::glm
   PRIVATE_DEPS third_party::hidapi)
 

@@ -17,6 +17,11 @@ spatial_module(game_gesture_cli
   DEPS game_gesture engine_cli
   PRIVATE_DEPS CLI11::CLI11)
 
+# Mode and tool switching by where the designer clicks.
+spatial_module(game_switching
+  SOURCES switching/command_switcher.cpp
+  DEPS engine_input)
+
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs
 # no edit here.
 file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*)

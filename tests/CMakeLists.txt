@@ -110,7 +110,7 @@ spatial_test(game_registration_test
 
 spatial_test(engine_input_test
   SOURCES engine/input/trace_test.cpp engine/input/sample_guard_test.cpp engine/input/dtrack_test.cpp
-          engine/input/nav_device_test.cpp
+          engine/input/nav_device_test.cpp engine/input/trace_replay_test.cpp
   DEPS engine_input)
 
 spatial_test(game_gesture_test
@@ -120,3 +120,7 @@ spatial_test(game_gesture_test
 add_test(NAME e2e.gesture_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/gesture_cli_test.sh
          $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_BINARY_DIR}/e2e_gesture_cli)
 set_tests_properties(e2e.gesture_cli PROPERTIES LABELS e2e TIMEOUT 120)
+
+spatial_test(game_switching_test
+  SOURCES game/switching/command_switcher_test.cpp
+  DEPS game_switching)

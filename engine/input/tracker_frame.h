@@ -26,8 +26,10 @@ struct SensorReading {
 
 struct RawTrackerFrame {
   static constexpr std::string_view kTypeName = "input.RawTrackerFrame";
-  std::vector<SensorReading> readings;  // the latest reading per sensor, any order
+  std::vector<SensorReading> readings;  // the readings of this frame, any order (several per sensor allowed)
   std::uint32_t pen_buttons = 0;        // PenButton bits
+  bool screen_frame = false;            // readings are already registered (desktop source, `# frame: screen` traces)
+  double time_s = 0.0;                  // the newest reading's time
 };
 
 // The eye points the stereo pass renders with: screen frame, with the

@@ -4,7 +4,9 @@ namespace spatial::game {
 
 void RegistrationSystem::run(frame::Context<RegistrationSystem>& ctx) {
   const input::RawTrackerFrame& raw = ctx.resource<const input::RawTrackerFrame>();
-  const calib::Registration& reg = *ctx.resource<const RegistrationSettings>().registration;
+  // Readings already in the screen frame (desktop, screen-frame traces) skip A and B.
+  static const calib::Registration identity;
+  const calib::Registration& reg = raw.screen_frame ? identity : *ctx.resource<const RegistrationSettings>().registration;
   input::PenState& pen = ctx.resource<input::PenState>();
   input::EyePoints& eyes = ctx.resource<input::EyePoints>();
   pen.buttons = raw.pen_buttons;

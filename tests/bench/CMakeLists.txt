@@ -16,3 +16,4 @@ spatial_benchmark(bench_frame_graph SOURCES frame_graph_bench.cpp DEPS engine_fr
 include(${PROJECT_SOURCE_DIR}/tests/reference/occt.cmake)
 spatial_benchmark(bench_geom SOURCES geom_bench.cpp DEPS engine_geom spatial::reference_occt third_party::opensubdiv)
 spatial_benchmark(bench_calib SOURCES calib_bench.cpp DEPS calib)
+spatial_benchmark(bench_input SOURCES input_bench.cpp DEPS engine_input game_gesture)

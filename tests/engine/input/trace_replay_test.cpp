@@ -1,0 +1,83 @@
+#include "engine/input/trace_replay.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "engine/input/desktop_pen.h"
+#include "engine/input/pen_state.h"
+
+namespace spatial::input {
+namespace {
+
+const char* kTrace =
+    "t,sensor,x,y,z,qw,qx,qy,qz,buttons\n"
+    "0.00,head,0,0,800,1,0,0,0,0\n0.00,pen,1,2,3,1,0,0,0,0\n"
+    "0.01,pen,2,2,3,1,0,0,0,1\n0.01,nav,0.5,0,0,0,0,0.25,0,256\n"
+    "0.02,pen,3,2,3,1,0,0,0,1\n";
+
+TEST(TraceReplay, RealTimeAndAsFastAsPossible) {
+  auto trace = parse_trace(kTrace, "t.csv");
+  ASSERT_TRUE(trace);
+  TraceReplay replay(*trace);
+  RawTrackerFrame frame;
+  NavState nav;
+  replay.advance_to(0.005, frame, nav);
+  EXPECT_EQ(frame.readings.size(), 2u);
+  replay.advance_to(0.015, frame, nav);
+  ASSERT_EQ(frame.readings.size(), 1u);
+  EXPECT_EQ(frame.pen_buttons, kPenPrimary);
+  EXPECT_TRUE(nav.connected);
+  EXPECT_EQ(nav.translation.x, 0.5);
+  EXPECT_EQ(nav.rotation.y, 0.25);
+  EXPECT_EQ(nav.buttons, 1u);
+  replay.advance_to(1.0, frame, nav);
+  EXPECT_TRUE(replay.finished());
+
+  TraceReplay fast(*trace);
+  std::vector<double> times;
+  while (!fast.finished()) times.push_back(fast.advance_one(frame, nav));
+  EXPECT_EQ(times, (std::vector<double>{0.0, 0.01, 0.02}));
+}
+
+TEST(TraceRecorder, RecordingReplaysExactly) {
+  auto trace = parse_trace(kTrace, "t.csv");
+  TraceReplay replay(*trace);
+  std::ostringstream out;
+  TraceRecorder rec(out, false);
+  RawTrackerFrame frame;
+  NavState nav;
+  while (!replay.finished()) {
+    const double t = replay.advance_one(frame, nav);
+    rec.record(frame, nav.connected ? &nav : nullptr, t);
+    nav.connected = false;
+  }
+  rec.flush();
+  auto again = parse_trace(out.str(), "rec.csv");
+  ASSERT_TRUE(again) << again.error().message;
+  ASSERT_EQ(again->samples.size(), trace->samples.size());
+  for (std::size_t k = 0; k < trace->samples.size(); ++k) {
+    EXPECT_EQ(again->samples[k].t, trace->samples[k].t);
+    EXPECT_EQ(again->samples[k].sensor, trace->samples[k].sensor);
+    EXPECT_EQ(again->samples[k].position, trace->samples[k].position);
+  }
+}
+
+TEST(DesktopPen, MouseOnAPlaneWheelForDepthKeysForButtons) {
+  DesktopPen pen;
+  RawTrackerFrame f;
+  pen.update({.cursor_x = 960, .cursor_y = 540, .window_width = 1920, .window_height = 1080, .primary = true}, 0.0, f);
+  ASSERT_EQ(f.readings.size(), 2u);
+  EXPECT_TRUE(f.screen_frame);
+  EXPECT_EQ(f.readings[0].position_mm, glm::dvec3(250.0, 0.0, 0.0));  // the centre, 250 mm in front
+  EXPECT_EQ(f.pen_buttons, kPenPrimary);
+  pen.update({.cursor_x = 1920, .cursor_y = 0, .window_width = 1920, .window_height = 1080, .wheel_notches = 3}, 0.1, f);
+  EXPECT_EQ(f.readings[0].position_mm, glm::dvec3(280.0, 1000.0, 750.0));  // top right, 3 notches nearer
+  EXPECT_EQ(f.pen_buttons, 0u);
+  const EyePoints e = pen.eye_points();
+  EXPECT_NEAR(glm::length(e.right_mm - e.left_mm), 63.0, 1e-12);
+  EXPECT_TRUE(e.tracked);
+}
+
+}  // namespace
+}  // namespace spatial::input

@@ -16,11 +16,6 @@ spatial_module(engine_cli
   DEPS engine_core
   PRIVATE_DEPS CLI11::CLI11)
 
-spatial_module(engine_input
-  SOURCES input/trace.cpp input/sample_guard.cpp input/one_euro_filter.cpp input/dtrack.cpp input/nav_device.cpp
-          input/hidapi_backend.cpp input/trace_replay.cpp input/desktop_pen.cpp
-  DEPS engine_core third_party::glm
-  PRIVATE_DEPS third_party::hidapi)
 
 spatial_module(engine_geom
   SOURCES geom/basis.cpp geom/nurbs_curve.cpp geom/nurbs_surface.cpp geom/curve_edit.cpp geom/curve_query.cpp geom/fit.cpp
@@ -34,3 +29,9 @@ spatial_module(engine_geom_cli
   SOURCES geom/cli/nurbs_command.cpp
   DEPS engine_geom engine_cli
   PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+spatial_module(engine_input
+  SOURCES input/trace.cpp input/sample_guard.cpp input/one_euro_filter.cpp input/dtrack.cpp input/nav_device.cpp
+          input/hidapi_backend.cpp input/trace_replay.cpp input/desktop_pen.cpp input/tracker_source.cpp
+  DEPS engine_core engine_frame third_party::glm
+  PRIVATE_DEPS third_party::hidapi)

@@ -10,8 +10,8 @@ spatial_module(game_registration
 
 # Clean Up drag gestures (move, copy, delete) and their data generator.
 spatial_module(game_gesture
-  SOURCES gesture/gesture_classifier.cpp gesture/gesture_generator.cpp
-  DEPS engine_input)
+  SOURCES gesture/gesture_classifier.cpp gesture/gesture_generator.cpp gesture/drag_gesture_system.cpp
+  DEPS engine_input engine_frame)
 spatial_module(game_gesture_cli
   SOURCES gesture/gesture_commands.cpp
   DEPS game_gesture engine_cli
@@ -33,8 +33,8 @@ foreach(dir ${tool_dirs})
 endforeach()
 
 spatial_module(game_app
-  SOURCES app/scripted_pen.cpp app/smoke_command.cpp
-  DEPS game_core engine_input engine_cli
+  SOURCES app/scripted_pen.cpp app/smoke_command.cpp app/replay_command.cpp
+  DEPS game_core engine_input engine_cli game_registration game_gesture
   PRIVATE_DEPS CLI11::CLI11)
 
 spatial_executable(spatial-sketch

@@ -124,3 +124,8 @@ set_tests_properties(e2e.gesture_cli PROPERTIES LABELS e2e TIMEOUT 120)
 spatial_test(game_switching_test
   SOURCES game/switching/command_switcher_test.cpp
   DEPS game_switching)
+
+spatial_test(game_input_chain_test
+  SOURCES game/input/input_chain_test.cpp
+  DEPS game_registration game_gesture game_core
+  WHOLE game_tool_pen_trail)

@@ -13,17 +13,25 @@ void RegistrationSystem::run(frame::Context<RegistrationSystem>& ctx) {
   for (const input::SensorReading& r : raw.readings) {
     if (r.sensor == input::Sensor::Pen) {
       pen.tracked = r.tracked;
-      if (!r.tracked) continue;  // keep the last good pose; tools see tracked = false
+      if (!r.tracked) {  // keep the last good pose; tools see tracked = false
+        pen_position_.reset();
+        pen_rotation_.reset();
+        continue;
+      }
       const calib::Pose p = reg.to_screen({r.position_mm, r.orientation});
-      pen.position_mm = p.position;
-      pen.orientation = p.orientation;
+      pen.position_mm = pen_position_.filter(p.position, r.time_s);
+      pen.orientation = pen_rotation_.filter(p.orientation, r.time_s);
       pen.sample_time_s = r.time_s;
     } else if (r.sensor == input::Sensor::Head) {
       eyes.tracked = r.tracked;
-      if (!r.tracked) continue;
+      if (!r.tracked) {
+        left_eye_.reset();
+        right_eye_.reset();
+        continue;
+      }
       const calib::StereoEyes e = reg.eye_points({r.position_mm, r.orientation});
-      eyes.left_mm = e.left;
-      eyes.right_mm = e.right;
+      eyes.left_mm = left_eye_.filter(e.left, r.time_s);
+      eyes.right_mm = right_eye_.filter(e.right, r.time_s);
       eyes.screen_offset_mm = e.screen_offset;
     }
   }

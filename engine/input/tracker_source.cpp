@@ -1,0 +1,193 @@
+#include "engine/input/tracker_source.h"
+
+#include <charconv>
+
+#include "engine/input/dtrack.h"
+
+namespace spatial::input {
+
+Result<TrackerSpec> parse_tracker_spec(std::string_view text) {
+  TrackerSpec s;
+  auto after = [&](std::string_view prefix) { return text.substr(prefix.size()); };
+  if (text == "desktop") return s;
+  if (text.starts_with("replay:") || text.starts_with("replay-fast:")) {
+    s.kind = text.starts_with("replay:") ? TrackerSpec::Kind::Replay : TrackerSpec::Kind::ReplayFast;
+    s.file = std::string(after(s.kind == TrackerSpec::Kind::Replay ? "replay:" : "replay-fast:"));
+    if (s.file.empty()) return make_error("--tracker replay: needs a file (replay:FILE)");
+    return s;
+  }
+  if (text.starts_with("dtrack:")) {
+    const std::string_view p = after("dtrack:");
+    unsigned port = 0;
+    const auto [ptr, ec] = std::from_chars(p.data(), p.data() + p.size(), port);
+    if (ec != std::errc() || ptr != p.data() + p.size() || port == 0 || port > 65535)
+      return make_error("--tracker dtrack: needs a UDP port 1..65535 (dtrack:PORT), got '" + std::string(p) + "'");
+    s.kind = TrackerSpec::Kind::DTrack;
+    s.port = static_cast<std::uint16_t>(port);
+    return s;
+  }
+  return make_error("--tracker must be replay:FILE, replay-fast:FILE, dtrack:PORT or desktop, got '" + std::string(text) + "'");
+}
+
+Result<bool> parse_nav_spec(std::string_view text) {
+  if (text == "hid") return true;
+  if (text == "none") return false;
+  return make_error("--nav must be hid or none, got '" + std::string(text) + "'");
+}
+
+namespace {
+
+class ReplaySource final : public TrackerSource {
+ public:
+  ReplaySource(Trace trace, bool fast) : replay_(std::move(trace)), fast_(fast) {}
+  void poll(double now, RawTrackerFrame& out, NavState& nav) override {
+    if (!fast_) {
+      replay_.advance_to(replay_.start_time() + now, out, nav);
+      out.time_s = replay_.start_time() + now;
+      return;
+    }
+    // As fast as possible, but a gap in the trace longer than a dropout gets
+    // one empty frame inside it, so the dropout is seen as it would be live.
+    if (!replay_.finished() && replay_.next_time() - last_t_ > kGapFrameAfter && !gap_frame_) {
+      out.readings.clear();
+      out.time_s = last_t_ + kGapFrameAfter;
+      gap_frame_ = true;
+      return;
+    }
+    gap_frame_ = false;
+    last_t_ = replay_.advance_one(out, nav);
+    out.time_s = last_t_;
+  }
+  bool finished() const override { return replay_.finished(); }
+  bool drives_clock() const override { return fast_; }
+  std::string describe() const override { return fast_ ? "trace replay (as fast as possible)" : "trace replay (real time)"; }
+
+ private:
+  static constexpr double kGapFrameAfter = 0.15;  // > the guards' dropout timeout (0.1 s)
+  TraceReplay replay_;
+  bool fast_;
+  double last_t_ = -1e300;
+  bool gap_frame_ = false;
+};
+
+class DTrackSource final : public TrackerSource {
+ public:
+  DTrackSource(DTrackReceiver rx, std::array<int, 3> ids) : rx_(std::move(rx)), ids_(ids) {}
+  void poll(double now, RawTrackerFrame& out, NavState&) override {
+    out.readings.clear();
+    out.screen_frame = false;
+    auto got = rx_.receive(0);
+    if (!got) {
+      ++malformed_;  // logged by the HUD; the stream goes on
+      return;
+    }
+    if (!got->has_value()) return;
+    const DTrackFrame& f = **got;
+    for (const DTrackBody& b : f.bodies)
+      for (int k = 0; k < 3; ++k)
+        if (b.id == ids_[static_cast<std::size_t>(k)])
+          out.readings.push_back({static_cast<Sensor>(k), now, b.position_mm, b.orientation, b.tracked()});
+    out.time_s = now;
+  }
+  std::string describe() const override { return "ART DTrack on UDP port " + std::to_string(rx_.port()); }
+
+ private:
+  DTrackReceiver rx_;
+  std::array<int, 3> ids_;
+  int malformed_ = 0;
+};
+
+class DesktopSource final : public TrackerSource {
+ public:
+  DesktopSource(std::function<DesktopInput()> input, DesktopPenOptions o) : input_(std::move(input)), pen_(o) {}
+  void poll(double now, RawTrackerFrame& out, NavState&) override { pen_.update(input_(), now, out); }  // stamps now
+  std::string describe() const override { return "desktop mouse (pen on a plane in front of the screen)"; }
+
+ private:
+  std::function<DesktopInput()> input_;
+  DesktopPen pen_;
+};
+
+}  // namespace
+
+std::unique_ptr<TrackerSource> make_replay_source(Trace trace, bool fast) {
+  return std::make_unique<ReplaySource>(std::move(trace), fast);
+}
+
+Result<std::unique_ptr<TrackerSource>> make_dtrack_source(std::uint16_t port, std::array<int, 3> ids) {
+  auto rx = DTrackReceiver::open(port);
+  if (!rx) return rx.error();
+  return std::unique_ptr<TrackerSource>(new DTrackSource(std::move(*rx), ids));
+}
+
+std::unique_ptr<TrackerSource> make_desktop_source(std::function<DesktopInput()> input, DesktopPenOptions options) {
+  return std::make_unique<DesktopSource>(std::move(input), options);
+}
+
+Result<std::unique_ptr<TrackerSource>> make_tracker_source(const TrackerSpec& spec) {
+  switch (spec.kind) {
+    case TrackerSpec::Kind::Replay:
+    case TrackerSpec::Kind::ReplayFast: {
+      auto trace = read_trace(spec.file);
+      if (!trace) return trace.error();
+      return make_replay_source(std::move(*trace), spec.kind == TrackerSpec::Kind::ReplayFast);
+    }
+    case TrackerSpec::Kind::DTrack: return make_dtrack_source(spec.port);
+    case TrackerSpec::Kind::Desktop:
+      // Without a window the desktop pen rests at the screen centre.
+      return make_desktop_source([] { return DesktopInput{.cursor_x = 0.5, .cursor_y = 0.5}; });
+  }
+  return make_error("unknown tracker source");
+}
+
+void TrackerInputSystem::run(frame::Context<TrackerInputSystem>& ctx) {
+  TrackerInput& in = ctx.resource<TrackerInput>();
+  RawTrackerFrame& raw = ctx.resource<RawTrackerFrame>();
+  NavInput& nav = ctx.resource<NavInput>();
+  const double now = ctx.frame().time_s;
+  if (in.nav) {
+    in.nav->poll(now);
+    nav.state = in.nav->state();
+  }
+  if (!in.source) return;
+  in.source->poll(now, raw, nav.state);
+  // Guard every reading; a rejected one is dropped, a sensor silent for the
+  // timeout is reported untracked once.
+  std::vector<SensorReading> kept;
+  std::array<bool, 3> seen{};
+  for (const SensorReading& r : raw.readings) {
+    const auto k = static_cast<std::size_t>(r.sensor);
+    if (!r.tracked) {
+      kept.push_back(r);
+      seen[k] = true;
+      continue;
+    }
+    const SampleVerdict v = guards_[k].check(r.time_s, r.position_mm, r.orientation);
+    if (v == SampleVerdict::Accepted || v == SampleVerdict::Reacquired) {
+      kept.push_back(r);
+      seen[k] = true;
+      lost_reported_[k] = false;
+    } else {
+      ++in.rejected;
+    }
+  }
+  const double t = raw.time_s;  // every source stamps its frame
+  for (std::size_t k = 0; k < 3; ++k)
+    if (!seen[k] && !guards_[k].tracked(t) && !lost_reported_[k]) {
+      kept.push_back({static_cast<Sensor>(k), t, glm::dvec3(0.0), glm::dquat(1, 0, 0, 0), false});
+      lost_reported_[k] = true;
+    }
+  raw.readings = std::move(kept);
+}
+
+void install_tracker_input(frame::FrameGraphBuilder& graph, frame::Resources& resources, std::shared_ptr<TrackerSource> source,
+                           std::shared_ptr<NavDevice> nav) {
+  TrackerInput& in = resources.has<TrackerInput>() ? resources.get<TrackerInput>() : resources.emplace<TrackerInput>();
+  in.source = std::move(source);
+  in.nav = std::move(nav);
+  if (!resources.has<RawTrackerFrame>()) resources.emplace<RawTrackerFrame>();
+  if (!resources.has<NavInput>()) resources.emplace<NavInput>();
+  graph.add(TrackerInputSystem{});
+}
+
+}  // namespace spatial::input

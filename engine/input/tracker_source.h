@@ -1,0 +1,89 @@
+#pragma once
+// Tracker sources and the input phase's systems.
+//
+// A source is chosen explicitly, never switched automatically:
+//   --tracker replay:FILE | replay-fast:FILE | dtrack:PORT | desktop
+//   --nav hid | none
+// TrackerInputSystem (phase Input) polls the source into RawTrackerFrame,
+// passing every reading through a per-sensor SampleGuard: NaN, non-unit
+// quaternions and jumps faster than a hand never reach the registration
+// phase, and a sensor with no good sample for the dropout timeout is
+// reported untracked (so a stroke ends cleanly where tracking was lost).
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "engine/core/result.h"
+#include "engine/frame/frame_graph.h"
+#include "engine/input/desktop_pen.h"
+#include "engine/input/nav_device.h"
+#include "engine/input/sample_guard.h"
+#include "engine/input/trace_replay.h"
+#include "engine/input/tracker_frame.h"
+
+namespace spatial::input {
+
+class TrackerSource {
+ public:
+  virtual ~TrackerSource() = default;
+  // Fills `out` with the readings that arrived by `now` (frame clock, s).
+  virtual void poll(double now, RawTrackerFrame& out, NavState& nav) = 0;
+  // For replay: no more samples.
+  virtual bool finished() const { return false; }
+  // As fast as possible: the time of the next frame to run (replay-fast only).
+  virtual bool drives_clock() const { return false; }
+  virtual std::string describe() const = 0;
+};
+
+struct TrackerSpec {
+  enum class Kind { Replay, ReplayFast, DTrack, Desktop } kind = Kind::Desktop;
+  std::string file;
+  std::uint16_t port = 0;
+};
+// Parses the --tracker value; errors say what is accepted.
+Result<TrackerSpec> parse_tracker_spec(std::string_view text);
+Result<bool> parse_nav_spec(std::string_view text);  // true: hid
+
+// Replay of a trace file in real time (the frame clock is the trace's clock,
+// shifted so the first sample is at 0) or as fast as possible.
+std::unique_ptr<TrackerSource> make_replay_source(Trace trace, bool as_fast_as_possible);
+// DTrack bodies: id 0 head, 1 pen, 2 aux unless mapped otherwise.
+Result<std::unique_ptr<TrackerSource>> make_dtrack_source(std::uint16_t port, std::array<int, 3> head_pen_aux = {0, 1, 2});
+// Desktop: `input` is asked for the window's mouse state every frame.
+std::unique_ptr<TrackerSource> make_desktop_source(std::function<DesktopInput()> input, DesktopPenOptions options = {});
+Result<std::unique_ptr<TrackerSource>> make_tracker_source(const TrackerSpec& spec);
+
+// The source and the guards; a resource.
+struct TrackerInput {
+  static constexpr std::string_view kTypeName = "input.TrackerInput";
+  std::shared_ptr<TrackerSource> source;
+  std::shared_ptr<NavDevice> nav;  // null: --nav none (replayed nav rows still arrive)
+  int rejected = 0;  // readings dropped by the guards so far
+};
+
+// The 3D mouse's state this frame; a resource.
+struct NavInput {
+  static constexpr std::string_view kTypeName = "input.NavInput";
+  NavState state;
+};
+
+struct TrackerInputSystem {
+  static constexpr std::string_view kName = "input.tracker";
+  static constexpr frame::Phase kPhase = frame::Phase::Input;
+  using Reads = frame::TypeList<>;
+  using Writes = frame::TypeList<TrackerInput, RawTrackerFrame, NavInput>;
+
+  void run(frame::Context<TrackerInputSystem>& ctx);
+
+ private:
+  std::array<SampleGuard, 3> guards_{SampleGuard{}, SampleGuard{}, SampleGuard{}};
+  std::array<bool, 3> lost_reported_{};
+};
+
+// Adds the system and its resources (the source must be set in TrackerInput).
+void install_tracker_input(frame::FrameGraphBuilder& graph, frame::Resources& resources, std::shared_ptr<TrackerSource> source,
+                           std::shared_ptr<NavDevice> nav = nullptr);
+
+}  // namespace spatial::input

@@ -24,6 +24,7 @@ class TraceReplay {
   // that time (the caller runs the frame at it).
   double advance_one(RawTrackerFrame& out, NavState& nav);
   bool finished() const { return next_ >= trace_.samples.size(); }
+  bool screen_frame() const { return trace_.screen_frame; }
   double next_time() const { return finished() ? end_time() : trace_.samples[next_].t; }
   double start_time() const { return trace_.samples.empty() ? 0.0 : trace_.samples.front().t; }
   double end_time() const { return trace_.samples.empty() ? 0.0 : trace_.samples.back().t; }

@@ -42,19 +42,22 @@ class ReplaySource final : public TrackerSource {
   ReplaySource(Trace trace, bool fast) : replay_(std::move(trace)), fast_(fast) {}
   void poll(double now, RawTrackerFrame& out, NavState& nav) override {
     if (!fast_) {
+      out.screen_frame = replay_.screen_frame();
       replay_.advance_to(replay_.start_time() + now, out, nav);
       out.time_s = replay_.start_time() + now;
       return;
     }
     // As fast as possible, but a gap in the trace longer than a dropout gets
     // one empty frame inside it, so the dropout is seen as it would be live.
-    if (!replay_.finished() && replay_.next_time() - last_t_ > kGapFrameAfter && !gap_frame_) {
+    out.screen_frame = replay_.screen_frame();
+    if (started_ && !replay_.finished() && replay_.next_time() - last_t_ > kGapFrameAfter && !gap_frame_) {
       out.readings.clear();
       out.time_s = last_t_ + kGapFrameAfter;
       gap_frame_ = true;
       return;
     }
     gap_frame_ = false;
+    started_ = true;
     last_t_ = replay_.advance_one(out, nav);
     out.time_s = last_t_;
   }
@@ -66,8 +69,8 @@ class ReplaySource final : public TrackerSource {
   static constexpr double kGapFrameAfter = 0.15;  // > the guards' dropout timeout (0.1 s)
   TraceReplay replay_;
   bool fast_;
-  double last_t_ = -1e300;
-  bool gap_frame_ = false;
+  double last_t_ = 0.0;
+  bool gap_frame_ = false, started_ = false;
 };
 
 class DTrackSource final : public TrackerSource {

@@ -31,5 +31,16 @@ grep -q "^$work/nodrag.csv	error: no pen drag" "$work/out2.txt" || fail "no-drag
 grep -q "^$work/bad.csv	error: line 3: y is not a number ('two')" "$work/out2.txt" || fail "malformed-line message: $(cat "$work/out2.txt")"
 grep -q "^$work/missing.csv	error: cannot open" "$work/out2.txt" || fail "missing-file message: $(cat "$work/out2.txt")"
 
+# The replay command runs the whole chain on a trace and can record it.
+"$sketch" replay "$work/traces/copy_0000_001.csv" --fast --record "$work/rec.csv" >"$work/replay.txt" 2>&1 ||
+  fail "replay failed: $(cat "$work/replay.txt")"
+grep -q "drag .*: copy" "$work/replay.txt" || fail "replay did not classify the drag as a copy: $(cat "$work/replay.txt")"
+grep -q "^# frame: screen" "$work/rec.csv" || fail "the recording lost the screen-frame marker"
+"$sketch" replay "$work/rec.csv" --fast >"$work/replay2.txt" 2>&1 || fail "replaying the recording failed"
+[ "$(grep drag "$work/replay.txt")" = "$(grep drag "$work/replay2.txt")" ] || fail "the recording does not replay to the same result"
+"$sketch" replay "$work/bad.csv" >"$work/replay3.txt" 2>&1
+[ $? -eq 1 ] || fail "replay of a malformed trace: expected exit 1"
+grep -q "bad.csv:3: y is not a number" "$work/replay3.txt" || fail "replay error message: $(cat "$work/replay3.txt")"
+
 if [ "$failures" -ne 0 ]; then echo "$failures check(s) failed"; exit 1; fi
 echo "gesture: all checks passed"

@@ -81,3 +81,31 @@ TEST(DesktopPen, MouseOnAPlaneWheelForDepthKeysForButtons) {
 
 }  // namespace
 }  // namespace spatial::input
+
+#include "engine/input/tracker_source.h"
+
+namespace spatial::input {
+namespace {
+
+TEST(TrackerSpec, ParsesEachSourceAndNamesBadOnes) {
+  EXPECT_EQ(parse_tracker_spec("desktop")->kind, TrackerSpec::Kind::Desktop);
+  auto r = parse_tracker_spec("replay:/tmp/a.csv");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->kind, TrackerSpec::Kind::Replay);
+  EXPECT_EQ(r->file, "/tmp/a.csv");
+  EXPECT_EQ(parse_tracker_spec("replay-fast:x.csv")->kind, TrackerSpec::Kind::ReplayFast);
+  auto d = parse_tracker_spec("dtrack:5000");
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->port, 5000);
+  EXPECT_NE(parse_tracker_spec("dtrack:99999").error().message.find("1..65535"), std::string::npos);
+  EXPECT_NE(parse_tracker_spec("replay:").error().message.find("needs a file"), std::string::npos);
+  EXPECT_NE(parse_tracker_spec("vrpn:pen@host").error().message.find("replay:FILE, replay-fast:FILE, dtrack:PORT or desktop"),
+            std::string::npos);
+  EXPECT_TRUE(*parse_nav_spec("hid"));
+  EXPECT_FALSE(*parse_nav_spec("none"));
+  EXPECT_FALSE(parse_nav_spec("spacemouse"));
+  EXPECT_NE(make_tracker_source(*parse_tracker_spec("replay:/nonexistent.csv")).error().message.find("cannot open"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace spatial::input

@@ -8,7 +8,8 @@ namespace spatial::calib {
 
 nlohmann::json fit_report_json(const FitReport& report, const std::string& requested) {
   nlohmann::json cands = nlohmann::json::array();
-  for (const CandidateScore& c : report.candidates) cands.push_back({{"label", c.label}, {"cv_mean_mm", c.cv_mean}, {"cv_eye_mm", c.cv_eye}, {"cv_pen_mm", c.cv_pen}});
+  for (const CandidateScore& c : report.candidates)
+    cands.push_back({{"label", c.label}, {"cv_mean_mm", c.cv_mean}, {"cv_eye_mm", c.cv_eye}, {"cv_pen_mm", c.cv_pen}});
   return {{"requested", requested}, {"chosen", report.chosen}, {"candidates", cands}};
 }
 

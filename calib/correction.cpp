@@ -26,7 +26,8 @@ Mat3 nearest_rotation(const Mat3& m) {
 Pose PositionCorrection::correct(const Pose& magnetic) const {
   Pose out;
   out.position = apply(magnetic.position);
-  out.orientation = glm::normalize(glm::quat_cast(nearest_rotation(jacobian(magnetic.position))) * magnetic.orientation);
+  out.orientation =
+      glm::normalize(glm::quat_cast(nearest_rotation(jacobian(magnetic.position))) * magnetic.orientation);
   return out;
 }
 
@@ -75,7 +76,8 @@ Result<std::unique_ptr<PositionCorrection>> correction_from_json(const nlohmann:
     if (!j.is_object() || !j.contains("method") || !j["method"].is_string())
       throw JsonError("the correction has no \"method\"");
     const std::string method = j["method"];
-    if (method == "affine") return std::unique_ptr<PositionCorrection>(new AffineCorrection(matrix(j.at("matrix"), "matrix")));
+    if (method == "affine")
+      return std::unique_ptr<PositionCorrection>(new AffineCorrection(matrix(j.at("matrix"), "matrix")));
     if (method == "paper")
       return std::unique_ptr<PositionCorrection>(
           new PaperCorrection(matrix(j.at("A1"), "A1"), matrix(j.at("A2"), "A2"), number(j, "s"), number(j, "t")));
@@ -93,18 +95,22 @@ Result<std::unique_ptr<PositionCorrection>> correction_from_json(const nlohmann:
         throw JsonError("rbf: kernel must be thin_plate, cubic or multiquadric");
       std::vector<Vec3> nodes = vec3s(j.at("nodes"), "nodes"), weights = vec3s(j.at("weights"), "weights");
       const std::vector<Vec3> aff = vec3s(j.at("affine"), "affine");
-      if (nodes.size() != weights.size() || aff.size() != 4) throw JsonError("rbf: nodes, weights and affine do not match");
+      if (nodes.size() != weights.size() || aff.size() != 4)
+        throw JsonError("rbf: nodes, weights and affine do not match");
       return std::unique_ptr<PositionCorrection>(new RbfCorrection(
-          kernel == "cubic" ? RbfKernel::Cubic : kernel == "multiquadric" ? RbfKernel::Multiquadric : RbfKernel::ThinPlate,
-          j.value("shape", 0.5), number(j, "lambda"), vec3(j.at("centre"), "centre"),
-          number(j, "scale"), std::move(nodes), std::move(weights), {aff[0], aff[1], aff[2], aff[3]}));
+          kernel == "cubic"          ? RbfKernel::Cubic
+          : kernel == "multiquadric" ? RbfKernel::Multiquadric
+                                     : RbfKernel::ThinPlate,
+          j.value("shape", 0.5), number(j, "lambda"), vec3(j.at("centre"), "centre"), number(j, "scale"),
+          std::move(nodes), std::move(weights), {aff[0], aff[1], aff[2], aff[3]}));
     }
     if (method == "mixed") {
       auto eye = correction_from_json(j.at("eye"));
       if (!eye) throw JsonError("mixed: eye: " + eye.error().message);
       auto pen = correction_from_json(j.at("pen"));
       if (!pen) throw JsonError("mixed: pen: " + pen.error().message);
-      return std::unique_ptr<PositionCorrection>(new MixedCorrection(std::move(*eye), std::move(*pen), number(j, "s"), number(j, "t")));
+      return std::unique_ptr<PositionCorrection>(
+          new MixedCorrection(std::move(*eye), std::move(*pen), number(j, "s"), number(j, "t")));
     }
     throw JsonError("unknown method '" + method + "' (affine, paper, poly, rbf or mixed)");
   } catch (const JsonError& e) {

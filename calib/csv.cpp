@@ -74,7 +74,8 @@ Result<CsvTable> read_csv(const std::string& path) {
   return parse_csv(buffer.str(), path);
 }
 
-Result<std::vector<std::vector<double>>> numeric_columns(const CsvTable& table, std::span<const std::string_view> names) {
+Result<std::vector<std::vector<double>>> numeric_columns(const CsvTable& table,
+                                                         std::span<const std::string_view> names) {
   std::vector<std::size_t> index;
   for (std::string_view n : names) {
     auto c = table.column(n);

@@ -25,6 +25,7 @@ Result<CsvTable> parse_csv(std::string_view text, std::string name);
 Result<CsvTable> read_csv(const std::string& path);
 
 // The named columns as finite numbers, rows x names.size().
-Result<std::vector<std::vector<double>>> numeric_columns(const CsvTable& table, std::span<const std::string_view> names);
+Result<std::vector<std::vector<double>>> numeric_columns(const CsvTable& table,
+                                                         std::span<const std::string_view> names);
 
 }  // namespace spatial::calib

@@ -15,7 +15,8 @@ Result<std::vector<DepthSample>> read_depth_samples(const std::string& path) {
   auto values = numeric_columns(*table, cols);
   if (!values) return values.error();
   std::vector<DepthSample> out;
-  for (const auto& r : *values) out.push_back({{r[0], r[1], r[2]}, {r[3], r[4], r[5]}, {r[6], r[7], r[8]}, {r[9], r[10], r[11]}});
+  for (const auto& r : *values)
+    out.push_back({{r[0], r[1], r[2]}, {r[3], r[4], r[5]}, {r[6], r[7], r[8]}, {r[9], r[10], r[11]}});
   return out;
 }
 
@@ -53,7 +54,8 @@ Result<DepthFit> fit_depth_correction(std::span<const DepthSample> samples) {
     if (glm::length(s.left - s.right) < 20.0)
       return make_error("depth: sample " + std::to_string(k) + ": the eye points are less than 20 mm apart");
     if (s.left.x <= s.target.x || s.right.x <= s.target.x)
-      return make_error("depth: sample " + std::to_string(k) + ": the target is not between the screen side and the eyes");
+      return make_error("depth: sample " + std::to_string(k) +
+                        ": the target is not between the screen side and the eyes");
     xmin = std::min(xmin, s.target.x), xmax = std::max(xmax, s.target.x);
   }
   if (xmax - xmin < 50.0) return make_error("depth: the targets must spread at least 50 mm in depth (X)");

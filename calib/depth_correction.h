@@ -43,7 +43,8 @@ struct DepthCorrection {
 
 // The two image points on the physical screen (X = 0) for a renderer using
 // eyes l + correction.left_offset, r + correction.right_offset and plane X = s.
-std::pair<Vec3, Vec3> screen_images(const DepthCorrection& correction, const Vec3& l, const Vec3& r, const Vec3& target);
+std::pair<Vec3, Vec3> screen_images(const DepthCorrection& correction, const Vec3& l, const Vec3& r,
+                                    const Vec3& target);
 // What a viewer with true eyes (tl, tr) who sees the screen at X = sigma
 // perceives from two image points of the physical screen.
 Vec3 fuse(const Vec3& tl, const Vec3& tr, const Vec3& image_l, const Vec3& image_r, double sigma = 0.0);

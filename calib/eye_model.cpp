@@ -28,7 +28,8 @@ Result<Vec3> mark_in_head(std::span<const EyeMarkSample> samples, const char* wh
   double worst = 0.0;
   for (const Vec3& p : local) worst = std::max(worst, glm::length(p - mean));
   if (worst > 3.0)
-    return make_error(std::string("eye points: the ") + which + " mark's readings scatter by " + format_number(std::round(worst * 10) / 10) +
+    return make_error(std::string("eye points: the ") + which + " mark's readings scatter by " +
+                      format_number(std::round(worst * 10) / 10) +
                       " mm (the pen or the glasses moved); repeat the step");
   return mean;
 }
@@ -36,7 +37,8 @@ Result<Vec3> mark_in_head(std::span<const EyeMarkSample> samples, const char* wh
 
 Result<EyeModel> fit_eye_model(std::span<const EyeMarkSample> left, std::span<const EyeMarkSample> right,
                                const EyeFitOptions& o) {
-  if (!(o.ipd >= 40.0 && o.ipd <= 85.0)) return make_error("eye points: interpupillary distance " + format_number(o.ipd) + " mm is outside 40..85 mm");
+  if (!(o.ipd >= 40.0 && o.ipd <= 85.0))
+    return make_error("eye points: interpupillary distance " + format_number(o.ipd) + " mm is outside 40..85 mm");
   auto l = mark_in_head(left, "left");
   if (!l) return l.error();
   auto r = mark_in_head(right, "right");

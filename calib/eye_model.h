@@ -19,8 +19,8 @@
 namespace spatial::calib {
 
 struct EyeModel {
-  double ipd = 63.0;                // mm
-  Vec3 midpoint_in_head{0.0};       // between the eye centres, head-sensor frame
+  double ipd = 63.0;                 // mm
+  Vec3 midpoint_in_head{0.0};        // between the eye centres, head-sensor frame
   Vec3 axis_in_head{0.0, 1.0, 0.0};  // unit, from the left eye to the right eye
 };
 
@@ -28,13 +28,13 @@ struct EyeModel {
 std::pair<Vec3, Vec3> eye_points(const EyeModel& model, const Pose& head);
 
 struct EyeMarkSample {
-  Pose head;      // head sensor pose (corrected, same frame as pen_tip)
-  Vec3 pen_tip;   // the pen tip on the mark
+  Pose head;     // head sensor pose (corrected, same frame as pen_tip)
+  Vec3 pen_tip;  // the pen tip on the mark
 };
 
 struct EyeFitOptions {
-  double ipd = 63.0;                 // the user's, to 0.5 mm
-  double eye_relief = 12.0;          // mm from the lens mark back to the eye's centre of rotation
+  double ipd = 63.0;         // the user's, to 0.5 mm
+  double eye_relief = 12.0;  // mm from the lens mark back to the eye's centre of rotation
   Vec3 forward_in_head{1.0, 0.0, 0.0};
 };
 

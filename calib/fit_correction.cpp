@@ -15,7 +15,8 @@ namespace spatial::calib {
 
 namespace {
 
-using Fitter = std::function<Result<std::unique_ptr<PositionCorrection>>(std::span<const PointPair>, std::span<const PointPair>)>;
+using Fitter =
+    std::function<Result<std::unique_ptr<PositionCorrection>>(std::span<const PointPair>, std::span<const PointPair>)>;
 
 std::vector<PointPair> concat(std::span<const PointPair> a, std::span<const PointPair> b) {
   std::vector<PointPair> out(a.begin(), a.end());
@@ -31,14 +32,17 @@ struct CvScore {
   double score() const { return 0.5 * (eye + pen); }
 };
 
-Result<CvScore> cross_validate(std::span<const PointPair> eye, std::span<const PointPair> pen, int folds, const Fitter& fit) {
+Result<CvScore> cross_validate(std::span<const PointPair> eye, std::span<const PointPair> pen, int folds,
+                               const Fitter& fit) {
   double sum_e = 0.0, sum_p = 0.0;
   std::size_t n_e = 0, n_p = 0;
   const auto k = static_cast<std::size_t>(folds);
   for (int f = 0; f < folds; ++f) {
     std::vector<PointPair> eye_train, pen_train, eye_test, pen_test;
-    for (std::size_t i = 0; i < eye.size(); ++i) (static_cast<int>(i % k) == f ? eye_test : eye_train).push_back(eye[i]);
-    for (std::size_t i = 0; i < pen.size(); ++i) (static_cast<int>(i % k) == f ? pen_test : pen_train).push_back(pen[i]);
+    for (std::size_t i = 0; i < eye.size(); ++i)
+      (static_cast<int>(i % k) == f ? eye_test : eye_train).push_back(eye[i]);
+    for (std::size_t i = 0; i < pen.size(); ++i)
+      (static_cast<int>(i % k) == f ? pen_test : pen_train).push_back(pen[i]);
     if (eye_test.empty() && pen_test.empty()) continue;
     auto c = fit(eye_train, pen_train);
     if (!c) return c.error();
@@ -60,8 +64,8 @@ struct Candidate {
 // within that region's points, then fitted on all of them.
 using RegionFitter = std::function<Result<std::unique_ptr<PositionCorrection>>(std::span<const PointPair>)>;
 
-Result<std::unique_ptr<PositionCorrection>> fit_region(std::span<const PointPair> pts, const std::vector<RegionFitter>& options,
-                                                       int folds) {
+Result<std::unique_ptr<PositionCorrection>> fit_region(std::span<const PointPair> pts,
+                                                       const std::vector<RegionFitter>& options, int folds) {
   double best = std::numeric_limits<double>::infinity();
   const RegionFitter* chosen = nullptr;
   for (const RegionFitter& f : options) {
@@ -70,7 +74,8 @@ Result<std::unique_ptr<PositionCorrection>> fit_region(std::span<const PointPair
     bool ok = true;
     for (int k = 0; k < folds && ok; ++k) {
       std::vector<PointPair> train, test;
-      for (std::size_t i = 0; i < pts.size(); ++i) (static_cast<int>(i % static_cast<std::size_t>(folds)) == k ? test : train).push_back(pts[i]);
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        (static_cast<int>(i % static_cast<std::size_t>(folds)) == k ? test : train).push_back(pts[i]);
       auto c = f(train);
       if (!c) {
         ok = false;
@@ -79,7 +84,8 @@ Result<std::unique_ptr<PositionCorrection>> fit_region(std::span<const PointPair
       for (const PointPair& p : test) total += glm::length((*c)->apply(p.magnetic) - p.optical);
       count += test.size();
     }
-    if (ok && count && total / static_cast<double>(count) < best) best = total / static_cast<double>(count), chosen = &f;
+    if (ok && count && total / static_cast<double>(count) < best)
+      best = total / static_cast<double>(count), chosen = &f;
   }
   if (!chosen) return make_error("no candidate could be fitted on " + std::to_string(pts.size()) + " points");
   return (*chosen)(pts);
@@ -88,7 +94,9 @@ Result<std::unique_ptr<PositionCorrection>> fit_region(std::span<const PointPair
 struct RbfShape {
   RbfKernel kernel;
   double c = 0.0;
-  std::string label() const { return kernel_name(kernel) + (kernel == RbfKernel::Multiquadric ? " c " + format_number(c) : ""); }
+  std::string label() const {
+    return kernel_name(kernel) + (kernel == RbfKernel::Multiquadric ? " c " + format_number(c) : "");
+  }
 };
 std::vector<RbfShape> rbf_shapes() {
   return {{RbfKernel::ThinPlate}, {RbfKernel::Cubic}, {RbfKernel::Multiquadric, 0.3}, {RbfKernel::Multiquadric, 1.0}};
@@ -146,11 +154,12 @@ std::vector<Candidate> candidates_for(Method m, const FitOptions& o) {
                    }});
   if (m == Method::Polynomial || m == Method::Best)
     for (int d = 2; d <= 4; ++d)
-      out.push_back({"poly degree " + std::to_string(d), [d](auto eye, auto pen) -> Result<std::unique_ptr<PositionCorrection>> {
-                       auto c = fit_polynomial(concat(eye, pen), d);
-                       if (!c) return c.error();
-                       return std::unique_ptr<PositionCorrection>(new PolynomialCorrection(*c));
-                     }});
+      out.push_back(
+          {"poly degree " + std::to_string(d), [d](auto eye, auto pen) -> Result<std::unique_ptr<PositionCorrection>> {
+             auto c = fit_polynomial(concat(eye, pen), d);
+             if (!c) return c.error();
+             return std::unique_ptr<PositionCorrection>(new PolynomialCorrection(*c));
+           }});
   if (m == Method::Rbf || m == Method::Best)
     for (const RbfShape& shape : rbf_shapes())
       for (double lambda : {0.0, 1e-4, 1e-3, 1e-2, 1e-1, 1.0})
@@ -161,8 +170,10 @@ std::vector<Candidate> candidates_for(Method m, const FitOptions& o) {
                          return std::unique_ptr<PositionCorrection>(new RbfCorrection(*c));
                        }});
   // Per-region fits mixed like the paper's matrices (regional smoothing chosen by inner CV).
-  if (m == Method::Polynomial || m == Method::Best) out.push_back({"mixed poly (per-region degree)", mixed_fitter(poly_region_options(), o)});
-  if (m == Method::Rbf || m == Method::Best) out.push_back({"mixed rbf (per-region kernel and lambda)", mixed_fitter(rbf_region_options(), o)});
+  if (m == Method::Polynomial || m == Method::Best)
+    out.push_back({"mixed poly (per-region degree)", mixed_fitter(poly_region_options(), o)});
+  if (m == Method::Rbf || m == Method::Best)
+    out.push_back({"mixed rbf (per-region kernel and lambda)", mixed_fitter(rbf_region_options(), o)});
   return out;
 }
 
@@ -178,10 +189,14 @@ Result<Method> parse_method(const std::string& name) {
 
 std::string method_name(Method m) {
   switch (m) {
-    case Method::Paper: return "paper";
-    case Method::Polynomial: return "poly";
-    case Method::Rbf: return "rbf";
-    case Method::Best: return "best";
+    case Method::Paper:
+      return "paper";
+    case Method::Polynomial:
+      return "poly";
+    case Method::Rbf:
+      return "rbf";
+    case Method::Best:
+      return "best";
   }
   return "?";
 }

@@ -12,8 +12,8 @@ namespace spatial::calib {
 
 class MixedCorrection final : public PositionCorrection {
  public:
-  MixedCorrection(std::shared_ptr<const PositionCorrection> eye, std::shared_ptr<const PositionCorrection> pen, double s,
-                  double t)
+  MixedCorrection(std::shared_ptr<const PositionCorrection> eye, std::shared_ptr<const PositionCorrection> pen,
+                  double s, double t)
       : eye_(std::move(eye)), pen_(std::move(pen)), s_(s), t_(t) {}
   Vec3 apply(const Vec3& magnetic) const override;
   Mat3 jacobian(const Vec3& magnetic) const override;

@@ -2,8 +2,8 @@
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "calib/point_set.h"
 
@@ -74,7 +74,8 @@ nlohmann::json PaperCorrection::to_json() const {
 
 Result<PaperCorrection> fit_paper(std::span<const PointPair> eye, std::span<const PointPair> pen, double s, double t) {
   if (!(s >= 0.0) || !(t > 0.0) || !std::isfinite(s) || !std::isfinite(t))
-    return make_error("paper method: s must be >= 0 and t > 0 (got s = " + std::to_string(s) + ", t = " + std::to_string(t) + ")");
+    return make_error("paper method: s must be >= 0 and t > 0 (got s = " + std::to_string(s) +
+                      ", t = " + std::to_string(t) + ")");
   auto a1 = fit_affine(eye, "eye points (A1)");
   if (!a1) return a1.error();
   auto a2 = fit_affine(pen, "pen points (A2)");

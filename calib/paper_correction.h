@@ -31,7 +31,8 @@ class AffineCorrection final : public PositionCorrection {
 
 class PaperCorrection final : public PositionCorrection {
  public:
-  PaperCorrection(const Mat4& a1, const Mat4& a2, double s = 250.0, double t = 100.0) : a1_(a1), a2_(a2), s_(s), t_(t) {}
+  PaperCorrection(const Mat4& a1, const Mat4& a2, double s = 250.0, double t = 100.0)
+      : a1_(a1), a2_(a2), s_(s), t_(t) {}
   Vec3 apply(const Vec3& magnetic) const override;
   Mat3 jacobian(const Vec3& magnetic) const override;
   std::string method() const override { return "paper"; }

@@ -38,7 +38,8 @@ Result<std::vector<LabeledPair>> read_labeled_pairs(const std::string& path) {
   for (std::size_t k = 0; k < cols->size(); ++k) {
     const std::string& name = table->rows[k][*region];
     if (name != "eye" && name != "pen")
-      return make_error(path + ":" + std::to_string(table->lines[k]) + ": region must be 'eye' or 'pen', got '" + name + "'");
+      return make_error(path + ":" + std::to_string(table->lines[k]) + ": region must be 'eye' or 'pen', got '" + name +
+                        "'");
     out.push_back({name == "eye" ? Region::Eye : Region::Pen, pair_from((*cols)[k])});
   }
   return out;
@@ -72,10 +73,12 @@ Status check_point_pairs(std::span<const PointPair> pairs, std::size_t min_count
   // Repeated readings: the same magnetic position twice (relative to the spread).
   std::vector<std::size_t> order(pairs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return pairs[a].magnetic.x < pairs[b].magnetic.x; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return pairs[a].magnetic.x < pairs[b].magnetic.x; });
   const double same = 1e-9 * std::max(sv.x, 1.0);
   for (std::size_t a = 0; a < order.size(); ++a)
-    for (std::size_t b = a + 1; b < order.size() && pairs[order[b]].magnetic.x - pairs[order[a]].magnetic.x <= same; ++b)
+    for (std::size_t b = a + 1; b < order.size() && pairs[order[b]].magnetic.x - pairs[order[a]].magnetic.x <= same;
+         ++b)
       if (glm::length(pairs[order[a]].magnetic - pairs[order[b]].magnetic) <= same)
         return make_error(what + ": points " + std::to_string(std::min(order[a], order[b])) + " and " +
                           std::to_string(std::max(order[a], order[b])) + " are the same magnetic reading");

@@ -34,8 +34,13 @@ std::vector<std::array<int, 3>> PolynomialCorrection::exponents(int degree) {
 }
 
 PolynomialCorrection::PolynomialCorrection(int degree, Vec3 centre, double scale, std::vector<Vec3> coefficients)
-    : degree_(degree), centre_(centre), scale_(scale), coefficients_(std::move(coefficients)), exponents_(exponents(degree)) {
-  SPATIAL_ASSERT(coefficients_.size() == exponents_.size(), "PolynomialCorrection: coefficient count does not match the degree");
+    : degree_(degree),
+      centre_(centre),
+      scale_(scale),
+      coefficients_(std::move(coefficients)),
+      exponents_(exponents(degree)) {
+  SPATIAL_ASSERT(coefficients_.size() == exponents_.size(),
+                 "PolynomialCorrection: coefficient count does not match the degree");
 }
 
 Vec3 PolynomialCorrection::apply(const Vec3& magnetic) const {
@@ -71,14 +76,20 @@ Mat3 PolynomialCorrection::jacobian(const Vec3& magnetic) const {
 nlohmann::json PolynomialCorrection::to_json() const {
   nlohmann::json coeffs = nlohmann::json::array();
   for (const Vec3& c : coefficients_) coeffs.push_back({c.x, c.y, c.z});
-  return {{"method", "poly"}, {"degree", degree_}, {"centre", {centre_.x, centre_.y, centre_.z}}, {"scale", scale_},
+  return {{"method", "poly"},
+          {"degree", degree_},
+          {"centre", {centre_.x, centre_.y, centre_.z}},
+          {"scale", scale_},
           {"coefficients", coeffs}};
 }
 
 Result<PolynomialCorrection> fit_polynomial(std::span<const PointPair> pairs, int degree) {
-  if (degree < 1 || degree > 4) return make_error("polynomial correction: degree " + std::to_string(degree) + " is outside 1..4");
+  if (degree < 1 || degree > 4)
+    return make_error("polynomial correction: degree " + std::to_string(degree) + " is outside 1..4");
   const auto exps = PolynomialCorrection::exponents(degree);
-  if (Status s = check_point_pairs(pairs, 2 * exps.size(), "points for a degree-" + std::to_string(degree) + " polynomial"); !s)
+  if (Status s =
+          check_point_pairs(pairs, 2 * exps.size(), "points for a degree-" + std::to_string(degree) + " polynomial");
+      !s)
     return s.error();
   const auto [centre, scale] = normalisation(pairs);
   const auto n = static_cast<Eigen::Index>(pairs.size()), terms = static_cast<Eigen::Index>(exps.size());

@@ -10,9 +10,12 @@ namespace spatial::calib {
 namespace {
 double phi(RbfKernel k, double c, double r) {
   switch (k) {
-    case RbfKernel::ThinPlate: return r;
-    case RbfKernel::Cubic: return r * r * r;
-    case RbfKernel::Multiquadric: return std::sqrt(r * r + c * c);
+    case RbfKernel::ThinPlate:
+      return r;
+    case RbfKernel::Cubic:
+      return r * r * r;
+    case RbfKernel::Multiquadric:
+      return std::sqrt(r * r + c * c);
   }
   return r;
 }
@@ -20,9 +23,12 @@ double phi(RbfKernel k, double c, double r) {
 Vec3 grad_phi(RbfKernel k, double c, const Vec3& d) {
   const double r = glm::length(d);
   switch (k) {
-    case RbfKernel::ThinPlate: return r == 0.0 ? Vec3(0.0) : d / r;
-    case RbfKernel::Cubic: return 3.0 * r * d;
-    case RbfKernel::Multiquadric: return d / std::sqrt(r * r + c * c);
+    case RbfKernel::ThinPlate:
+      return r == 0.0 ? Vec3(0.0) : d / r;
+    case RbfKernel::Cubic:
+      return 3.0 * r * d;
+    case RbfKernel::Multiquadric:
+      return d / std::sqrt(r * r + c * c);
   }
   return Vec3(0.0);
 }
@@ -30,17 +36,26 @@ Vec3 grad_phi(RbfKernel k, double c, const Vec3& d) {
 
 std::string kernel_name(RbfKernel k) {
   switch (k) {
-    case RbfKernel::ThinPlate: return "thin_plate";
-    case RbfKernel::Cubic: return "cubic";
-    case RbfKernel::Multiquadric: return "multiquadric";
+    case RbfKernel::ThinPlate:
+      return "thin_plate";
+    case RbfKernel::Cubic:
+      return "cubic";
+    case RbfKernel::Multiquadric:
+      return "multiquadric";
   }
   return "?";
 }
 
-RbfCorrection::RbfCorrection(RbfKernel kernel, double shape, double lambda, Vec3 centre, double scale, std::vector<Vec3> nodes,
-                             std::vector<Vec3> weights, std::array<Vec3, 4> affine)
-    : kernel_(kernel), shape_(shape), lambda_(lambda), centre_(centre), scale_(scale), nodes_(std::move(nodes)),
-      weights_(std::move(weights)), affine_(affine) {
+RbfCorrection::RbfCorrection(RbfKernel kernel, double shape, double lambda, Vec3 centre, double scale,
+                             std::vector<Vec3> nodes, std::vector<Vec3> weights, std::array<Vec3, 4> affine)
+    : kernel_(kernel),
+      shape_(shape),
+      lambda_(lambda),
+      centre_(centre),
+      scale_(scale),
+      nodes_(std::move(nodes)),
+      weights_(std::move(weights)),
+      affine_(affine) {
   SPATIAL_ASSERT(nodes_.size() == weights_.size(), "RbfCorrection: one weight per node");
 }
 
@@ -54,7 +69,8 @@ Vec3 RbfCorrection::apply(const Vec3& magnetic) const {
 Mat3 RbfCorrection::jacobian(const Vec3& magnetic) const {
   const Vec3 x = (magnetic - centre_) / scale_;
   Mat3 j(affine_[0], affine_[1], affine_[2]);
-  for (std::size_t i = 0; i < nodes_.size(); ++i) j += glm::outerProduct(weights_[i], grad_phi(kernel_, shape_, x - nodes_[i]));
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    j += glm::outerProduct(weights_[i], grad_phi(kernel_, shape_, x - nodes_[i]));
   return j / scale_;
 }
 
@@ -66,8 +82,15 @@ nlohmann::json RbfCorrection::to_json() const {
   };
   nlohmann::json aff = nlohmann::json::array();
   for (const Vec3& p : affine_) aff.push_back({p.x, p.y, p.z});
-  return {{"method", "rbf"},   {"kernel", kernel_name(kernel_)}, {"shape", shape_}, {"lambda", lambda_},      {"centre", {centre_.x, centre_.y, centre_.z}},
-          {"scale", scale_},   {"nodes", vecs(nodes_)},          {"weights", vecs(weights_)}, {"affine", aff}};
+  return {{"method", "rbf"},
+          {"kernel", kernel_name(kernel_)},
+          {"shape", shape_},
+          {"lambda", lambda_},
+          {"centre", {centre_.x, centre_.y, centre_.z}},
+          {"scale", scale_},
+          {"nodes", vecs(nodes_)},
+          {"weights", vecs(weights_)},
+          {"affine", aff}};
 }
 
 Result<RbfCorrection> fit_rbf(std::span<const PointPair> pairs, RbfKernel kernel, double lambda, double shape) {
@@ -85,7 +108,8 @@ Result<RbfCorrection> fit_rbf(std::span<const PointPair> pairs, RbfKernel kernel
   Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n + 4, 3);
   for (Eigen::Index i = 0; i < n; ++i) {
     const Vec3& xi = nodes[static_cast<std::size_t>(i)];
-    for (Eigen::Index k = 0; k < n; ++k) A(i, k) = phi(kernel, shape, glm::length(xi - nodes[static_cast<std::size_t>(k)]));
+    for (Eigen::Index k = 0; k < n; ++k)
+      A(i, k) = phi(kernel, shape, glm::length(xi - nodes[static_cast<std::size_t>(k)]));
     A(i, i) += lambda;
     A(i, n) = A(n, i) = xi.x;
     A(i, n + 1) = A(n + 1, i) = xi.y;

@@ -32,8 +32,8 @@ class RbfCorrection final : public PositionCorrection {
   double lambda_;
   Vec3 centre_;
   double scale_;
-  std::vector<Vec3> nodes_;    // normalised
-  std::vector<Vec3> weights_;  // per node
+  std::vector<Vec3> nodes_;     // normalised
+  std::vector<Vec3> weights_;   // per node
   std::array<Vec3, 4> affine_;  // x, y, z and constant coefficients
 };
 

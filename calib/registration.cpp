@@ -11,11 +11,14 @@ Registration::Registration() = default;
 
 Registration::Registration(std::shared_ptr<const PositionCorrection> correction, const Mat4& optical_to_screen,
                            EyeModel eyes, DepthCorrection depth)
-    : correction_(std::move(correction)), optical_to_screen_(optical_to_screen),
-      screen_rotation_(glm::quat_cast(Mat3(optical_to_screen))), eyes_(eyes), depth_(depth) {}
+    : correction_(std::move(correction)),
+      optical_to_screen_(optical_to_screen),
+      screen_rotation_(glm::quat_cast(Mat3(optical_to_screen))),
+      eyes_(eyes),
+      depth_(depth) {}
 
-Result<Registration> Registration::load(const std::string& calibration, const std::string& screen, const std::string& eyes,
-                                        const std::string& depth) {
+Result<Registration> Registration::load(const std::string& calibration, const std::string& screen,
+                                        const std::string& eyes, const std::string& depth) {
   std::shared_ptr<const PositionCorrection> correction;
   if (!calibration.empty()) {
     auto file = read_calibration(calibration);
@@ -53,7 +56,8 @@ Result<Registration> Registration::load(const std::string& calibration, const st
 
 Pose Registration::to_screen(const Pose& tracker) const {
   const Pose optical = correction_ ? correction_->correct(tracker) : tracker;
-  return {Vec3(optical_to_screen_ * glm::dvec4(optical.position, 1.0)), glm::normalize(screen_rotation_ * optical.orientation)};
+  return {Vec3(optical_to_screen_ * glm::dvec4(optical.position, 1.0)),
+          glm::normalize(screen_rotation_ * optical.orientation)};
 }
 
 StereoEyes Registration::eye_points(const Pose& head_tracker) const {

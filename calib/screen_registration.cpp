@@ -26,11 +26,13 @@ Result<std::vector<GridPoint>> read_grid_points(const std::string& path) {
 }
 
 Result<ScreenRegistration> fit_screen(std::span<const GridPoint> points, double step) {
-  if (points.size() < 4) return make_error("screen: " + std::to_string(points.size()) + " grid points, at least 4 needed");
+  if (points.size() < 4)
+    return make_error("screen: " + std::to_string(points.size()) + " grid points, at least 4 needed");
   if (!(step > 0.0)) return make_error("screen: the grid step must be positive");
   for (std::size_t k = 0; k < points.size(); ++k)
     for (int c = 0; c < 3; ++c)
-      if (!std::isfinite(points[k].optical[c])) return make_error("screen: grid point " + std::to_string(k) + " is not finite");
+      if (!std::isfinite(points[k].optical[c]))
+        return make_error("screen: grid point " + std::to_string(k) + " is not finite");
   // optical = O + i a + j b, by least squares.
   const auto n = static_cast<Eigen::Index>(points.size());
   Eigen::MatrixXd X(n, 3), Y(n, 3);
@@ -49,7 +51,8 @@ Result<ScreenRegistration> fit_screen(std::span<const GridPoint> points, double 
   s.step_y = glm::length(a);
   s.step_z = glm::length(b);
   if (!(s.step_y > 0.0) || !(s.step_z > 0.0)) return make_error("screen: degenerate grid (zero step)");
-  s.skew_deg = std::acos(std::clamp(glm::dot(a, b) / (s.step_y * s.step_z), -1.0, 1.0)) * 180.0 / std::numbers::pi - 90.0;
+  s.skew_deg =
+      std::acos(std::clamp(glm::dot(a, b) / (s.step_y * s.step_z), -1.0, 1.0)) * 180.0 / std::numbers::pi - 90.0;
   // Symmetric re-orthonormalisation: rotate both directions by half the skew.
   const Vec3 ya = a / s.step_y, zb = b / s.step_z;
   const Vec3 sum = glm::normalize(ya + zb), diff = glm::normalize(ya - zb);
@@ -81,12 +84,19 @@ Result<ScreenRegistration> fit_screen(std::span<const GridPoint> points, double 
 nlohmann::json to_json(const ScreenRegistration& s) {
   nlohmann::json rows = nlohmann::json::array();
   for (int r = 0; r < 4; ++r)
-    rows.push_back({s.optical_to_screen[0][r], s.optical_to_screen[1][r], s.optical_to_screen[2][r], s.optical_to_screen[3][r]});
+    rows.push_back(
+        {s.optical_to_screen[0][r], s.optical_to_screen[1][r], s.optical_to_screen[2][r], s.optical_to_screen[3][r]});
   auto v = [](const Vec3& p) { return nlohmann::json{p.x, p.y, p.z}; };
-  return {{"format", "spatial-sketch-screen"}, {"version", 1},     {"optical_to_screen", rows}, {"origin_mm", v(s.origin)},
-          {"x_axis", v(s.x_axis)},            {"y_axis", v(s.y_axis)}, {"z_axis", v(s.z_axis)},
+  return {{"format", "spatial-sketch-screen"},
+          {"version", 1},
+          {"optical_to_screen", rows},
+          {"origin_mm", v(s.origin)},
+          {"x_axis", v(s.x_axis)},
+          {"y_axis", v(s.y_axis)},
+          {"z_axis", v(s.z_axis)},
           {"residuals_mm", {{"n", s.n}, {"rms", s.rms}, {"max", s.max}, {"plane_rms", s.plane_rms}}},
-          {"measured_step_mm", {s.step_y, s.step_z}}, {"skew_deg", s.skew_deg}};
+          {"measured_step_mm", {s.step_y, s.step_z}},
+          {"skew_deg", s.skew_deg}};
 }
 
 Result<ScreenRegistration> screen_from_json(const nlohmann::json& j) {
@@ -94,7 +104,8 @@ Result<ScreenRegistration> screen_from_json(const nlohmann::json& j) {
     ScreenRegistration s;
     const auto& rows = j.at("optical_to_screen");
     for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) s.optical_to_screen[c][r] = rows.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
+      for (int c = 0; c < 4; ++c)
+        s.optical_to_screen[c][r] = rows.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
     return s;
   } catch (const nlohmann::json::exception& e) {
     return make_error(std::string("screen registration: ") + e.what());

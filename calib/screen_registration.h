@@ -25,13 +25,13 @@ struct GridPoint {
 Result<std::vector<GridPoint>> read_grid_points(const std::string& path);
 
 struct ScreenRegistration {
-  Mat4 optical_to_screen{1.0};  // rigid
-  Vec3 origin{0.0};             // the screen centre, optical frame
+  Mat4 optical_to_screen{1.0};                             // rigid
+  Vec3 origin{0.0};                                        // the screen centre, optical frame
   Vec3 x_axis{1, 0, 0}, y_axis{0, 1, 0}, z_axis{0, 0, 1};  // optical frame
-  double step_y = 0.0, step_z = 0.0;   // measured grid steps, mm (should be the nominal step)
-  double skew_deg = 0.0;               // measured angle between the grid directions minus 90
-  double rms = 0.0, max = 0.0;         // residuals against the ideal rigid grid, mm
-  double plane_rms = 0.0;              // distance of the points from the fitted plane, mm
+  double step_y = 0.0, step_z = 0.0;                       // measured grid steps, mm (should be the nominal step)
+  double skew_deg = 0.0;                                   // measured angle between the grid directions minus 90
+  double rms = 0.0, max = 0.0;                             // residuals against the ideal rigid grid, mm
+  double plane_rms = 0.0;                                  // distance of the points from the fitted plane, mm
   std::size_t n = 0;
 };
 

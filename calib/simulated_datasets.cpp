@@ -13,8 +13,9 @@ std::string csv_pairs(const std::vector<PointPair>& pairs, const char* region) {
   std::string out = region ? "region,mx,my,mz,ox,oy,oz\n" : "mx,my,mz,ox,oy,oz\n";
   char line[256];
   for (const PointPair& p : pairs) {
-    std::snprintf(line, sizeof line, "%s%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", region ? (std::string(region) + ",").c_str() : "",
-                  p.magnetic.x, p.magnetic.y, p.magnetic.z, p.optical.x, p.optical.y, p.optical.z);
+    std::snprintf(line, sizeof line, "%s%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n",
+                  region ? (std::string(region) + ",").c_str() : "", p.magnetic.x, p.magnetic.y, p.magnetic.z,
+                  p.optical.x, p.optical.y, p.optical.z);
     out += line;
   }
   return out;
@@ -71,7 +72,8 @@ Status write_simulated_datasets(const std::string& folder, const DatasetOptions&
   char line[160];
   for (int i = -9; i <= 9; ++i)
     for (int j = -7; j <= 7; ++j) {
-      const Vec3 p = origin + q * Vec3(0.0, 100.0 * i, 100.0 * j) + Vec3(optical_noise(rng), optical_noise(rng), optical_noise(rng));
+      const Vec3 p = origin + q * Vec3(0.0, 100.0 * i, 100.0 * j) +
+                     Vec3(optical_noise(rng), optical_noise(rng), optical_noise(rng));
       std::snprintf(line, sizeof line, "%d,%d,%.4f,%.4f,%.4f\n", i, j, p.x, p.y, p.z);
       grid += line;
     }
@@ -82,7 +84,8 @@ Status write_simulated_datasets(const std::string& folder, const DatasetOptions&
   for (const DepthSample& s : simulate_depth_samples(o.viewer, o.depth_samples, depth_rng)) {
     char buf[400];
     std::snprintf(buf, sizeof buf, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", s.left.x, s.left.y,
-                  s.left.z, s.right.x, s.right.y, s.right.z, s.target.x, s.target.y, s.target.z, s.pen.x, s.pen.y, s.pen.z);
+                  s.left.z, s.right.x, s.right.y, s.right.z, s.target.x, s.target.y, s.target.z, s.pen.x, s.pen.y,
+                  s.pen.z);
     depth += buf;
   }
   if (Status s = write_file_atomically(folder + "/depth.csv", depth); !s) return s;

@@ -16,7 +16,7 @@
 namespace spatial::calib {
 
 struct SimulatedViewer {
-  Vec3 left_error{2.5, -2.0, 1.0};   // true minus measured eye point, mm (screen frame)
+  Vec3 left_error{2.5, -2.0, 1.0};  // true minus measured eye point, mm (screen frame)
   Vec3 right_error{-1.5, 2.5, -0.5};
   double screen_depth_error = 6.0;  // where the viewer perceives the screen, mm along X
   double pen_noise = 1.0;           // mm, how precisely the user places the pen

@@ -21,8 +21,9 @@ TrackerSimulator::TrackerSimulator(SimulatorOptions options) : options_(options)
     for (int r = 0; r < 3; ++r) mix_[c][r] = (r == c ? 0.6 : 0.0) + 0.5 * unit(rng);
   for (Vec3& w : wave_) w = Vec3(unit(rng), unit(rng), unit(rng)) / 120.0;
   phase_ = Vec3(3.0 * unit(rng), 3.0 * unit(rng), 3.0 * unit(rng));
-  metal_centre_ = options_.pen_centre + Vec3(0.3 * options_.pen_size.x * unit(rng), 0.3 * options_.pen_size.y * unit(rng),
-                                             0.3 * options_.pen_size.z * unit(rng));
+  metal_centre_ =
+      options_.pen_centre + Vec3(0.3 * options_.pen_size.x * unit(rng), 0.3 * options_.pen_size.y * unit(rng),
+                                 0.3 * options_.pen_size.z * unit(rng));
 }
 
 Vec3 TrackerSimulator::distort(const Vec3& x) const {
@@ -75,7 +76,8 @@ Pose TrackerSimulator::measure_pose(const Pose& optical, std::mt19937& rng) cons
   return out;
 }
 
-std::vector<PointPair> TrackerSimulator::sample_box(const Vec3& centre, const Vec3& size, int count, std::mt19937& rng) const {
+std::vector<PointPair> TrackerSimulator::sample_box(const Vec3& centre, const Vec3& size, int count,
+                                                    std::mt19937& rng) const {
   std::uniform_real_distribution<double> unit(-0.5, 0.5);
   std::vector<PointPair> out;
   for (int k = 0; k < count; ++k) out.push_back(measure(centre + size * Vec3(unit(rng), unit(rng), unit(rng)), rng));

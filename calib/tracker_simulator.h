@@ -21,10 +21,10 @@ struct SimulatorOptions {
   std::uint32_t seed = 1;
   double distortion_at_500mm = 5.0;  // mm of displacement at 500 mm from the source (grows with r^4)
   double distortion_floor = 1.2;     // a part that does not fade near the source, as a fraction of the above
-  double noise_base = 0.05;           // mm (per axis, standard deviation) near the source
-  double noise_at_500mm = 0.2;        // mm added at 500 mm, growing with r^4
-  bool metal = false;                 // a metal object near the pen's working space
-  double metal_strength = 8.0;        // mm at the object's centre
+  double noise_base = 0.05;          // mm (per axis, standard deviation) near the source
+  double noise_at_500mm = 0.2;       // mm added at 500 mm, growing with r^4
+  bool metal = false;                // a metal object near the pen's working space
+  double metal_strength = 8.0;       // mm at the object's centre
   // Boxes in the magnetic frame (centre, full size), mm.
   Vec3 eye_centre{0.0, 40.0, 0.0}, eye_size{350.0, 250.0, 300.0};
   Vec3 pen_centre{0.0, 600.0, -150.0}, pen_size{500.0, 500.0, 300.0};
@@ -57,7 +57,7 @@ class TrackerSimulator {
  private:
   SimulatorOptions options_;
   Mat4 to_optical_{1.0}, to_magnetic_{1.0};
-  Mat3 mix_{1.0};           // the field's linear shape
+  Mat3 mix_{1.0};              // the field's linear shape
   Vec3 wave_[3], phase_{0.0};  // its smooth variation
   Vec3 metal_centre_{0.0};
 };

@@ -11,3 +11,13 @@ step "running the headless smoke run of the frame graph with the example tool"
   --dump-frame-graph "$OUT_DIR/frame_graph.dot" \
   --timings "$OUT_DIR/timings.json"
 echo "wrote $OUT_DIR/frame_graph.dot and $OUT_DIR/timings.json"
+
+step "replaying generated Clean Up drags (input, registration, gestures)"
+"$BUILD_DIR/bin/spatial-sketch" gesture-generate --out "$OUT_DIR/drags" --users 1 --per-class 1 --seed 7
+for trace in "$OUT_DIR"/drags/*.csv; do
+  "$BUILD_DIR/bin/spatial-sketch" replay "$trace" --fast | sed -n '2p'
+done
+
+step "calibrating a simulated magnetic tracker (the paper's Table 1 and better methods)"
+"$BUILD_DIR/bin/spatial-calib" simulate --out "$OUT_DIR/calib" --seed 1 >/dev/null
+"$BUILD_DIR/bin/spatial-calib" table --eye "$OUT_DIR/calib/eye.csv" --pen "$OUT_DIR/calib/pen.csv" "$OUT_DIR/calib/test.csv"

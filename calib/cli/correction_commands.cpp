@@ -50,7 +50,8 @@ class FitCommand final : public cli::Subcommand {
                 pen->size());
     std::printf("  cross-validated mean error, mm:   eye      pen    score  candidate\n");
     for (const CandidateScore& c : fit->candidates)
-      std::printf("                                %8.3f %8.3f %8.3f  %s\n", c.cv_eye, c.cv_pen, c.cv_mean, c.label.c_str());
+      std::printf("                                %8.3f %8.3f %8.3f  %s\n", c.cv_eye, c.cv_pen, c.cv_mean,
+                  c.label.c_str());
     std::printf("wrote %s\n", out_.c_str());
     return cli::kExitOk;
   }
@@ -84,9 +85,12 @@ class EvalCommand final : public cli::Subcommand {
       (p.region == Region::Eye ? eye : pen).push_back(p.pair);
       all.push_back(p.pair);
     }
-    const ErrorStats se = error_stats(**correction, eye), sp = error_stats(**correction, pen), sa = error_stats(**correction, all);
+    const ErrorStats se = error_stats(**correction, eye), sp = error_stats(**correction, pen),
+                     sa = error_stats(**correction, all);
     if (json_) {
-      std::cout << nlohmann::ordered_json{{"eye", stats_json(se)}, {"pen", stats_json(sp)}, {"all", stats_json(sa)}}.dump() << "\n";
+      std::cout
+          << nlohmann::ordered_json{{"eye", stats_json(se)}, {"pen", stats_json(sp)}, {"all", stats_json(sa)}}.dump()
+          << "\n";
       return cli::kExitOk;
     }
     std::printf("%s on %s (errors in mm)\n", (*correction)->method().c_str(), test_.c_str());
@@ -123,7 +127,8 @@ class TableCommand final : public cli::Subcommand {
     if (!table) return fail("table", table.error().message);
     if (json_) {
       nlohmann::json rows = nlohmann::json::array();
-      for (const TableRow& r : *table) rows.push_back({{"method", r.label}, {"near_eye", r.eye}, {"near_pen", r.pen}, {"all", r.all}});
+      for (const TableRow& r : *table)
+        rows.push_back({{"method", r.label}, {"near_eye", r.eye}, {"near_pen", r.pen}, {"all", r.all}});
       std::cout << rows.dump(2) << "\n";
       return cli::kExitOk;
     }
@@ -146,9 +151,11 @@ class SimulateCommand final : public cli::Subcommand {
     app.add_option("--seed", options_.tracker.seed, "Random seed (field shape, frames, noise)");
     app.add_option("--distortion", options_.tracker.distortion_at_500mm, "Distortion at 500 mm from the source, mm")
         ->check(CLI::Range(0.0, 1000.0));
-    app.add_option("--noise", options_.tracker.noise_at_500mm, "Noise (sigma) added at 500 mm, mm")->check(CLI::Range(0.0, 100.0));
+    app.add_option("--noise", options_.tracker.noise_at_500mm, "Noise (sigma) added at 500 mm, mm")
+        ->check(CLI::Range(0.0, 100.0));
     app.add_flag("--metal", options_.tracker.metal, "Add a metal object near the pen's working space");
-    app.add_option("--test-points", options_.test_points_per_region, "Held-out test points per region")->check(CLI::Range(1, 100000));
+    app.add_option("--test-points", options_.test_points_per_region, "Held-out test points per region")
+        ->check(CLI::Range(1, 100000));
   }
   int run() override {
     std::error_code ec;

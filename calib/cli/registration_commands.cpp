@@ -23,7 +23,8 @@ int fail(const char* command, const std::string& message) {
 class ScreenCommand final : public cli::Subcommand {
  public:
   void configure(CLI::App& app) override {
-    app.add_option("GRID", grid_, "Measured grid CSV (i,j,ox,oy,oz); (0,0) is the screen centre, i to the right, j up")->required();
+    app.add_option("GRID", grid_, "Measured grid CSV (i,j,ox,oy,oz); (0,0) is the screen centre, i to the right, j up")
+        ->required();
     app.add_option("--step", step_, "Grid step, mm")->check(CLI::Range(1.0, 10000.0));
     app.add_option("--out", out_, "Screen registration JSON to write")->required();
   }
@@ -32,11 +33,12 @@ class ScreenCommand final : public cli::Subcommand {
     if (!points) return fail("screen", points.error().message);
     auto screen = fit_screen(*points, step_);
     if (!screen) return fail("screen", screen.error().message);
-    if (Status s = write_file_atomically(out_, to_json(*screen).dump(2) + "\n"); !s) return fail("screen", s.error().message);
+    if (Status s = write_file_atomically(out_, to_json(*screen).dump(2) + "\n"); !s)
+      return fail("screen", s.error().message);
     std::printf("screen from %zu grid points: residual rms %.3f mm, max %.3f mm, off-plane rms %.3f mm\n", screen->n,
                 screen->rms, screen->max, screen->plane_rms);
-    std::printf("measured step %.3f x %.3f mm (nominal %.1f), skew %.4f deg\nwrote %s\n", screen->step_y, screen->step_z,
-                step_, screen->skew_deg, out_.c_str());
+    std::printf("measured step %.3f x %.3f mm (nominal %.1f), skew %.4f deg\nwrote %s\n", screen->step_y,
+                screen->step_z, step_, screen->skew_deg, out_.c_str());
     return cli::kExitOk;
   }
 
@@ -48,7 +50,8 @@ class ScreenCommand final : public cli::Subcommand {
 class DepthCommand final : public cli::Subcommand {
  public:
   void configure(CLI::App& app) override {
-    app.add_option("SAMPLES", samples_, "Samples CSV (lx,ly,lz,rx,ry,rz,tx,ty,tz,px,py,pz; screen frame, mm)")->required();
+    app.add_option("SAMPLES", samples_, "Samples CSV (lx,ly,lz,rx,ry,rz,tx,ty,tz,px,py,pz; screen frame, mm)")
+        ->required();
     app.add_option("--out", out_, "Depth correction JSON to write")->required();
   }
   int run() override {
@@ -56,12 +59,15 @@ class DepthCommand final : public cli::Subcommand {
     if (!samples) return fail("depth", samples.error().message);
     auto fit = fit_depth_correction(*samples);
     if (!fit) return fail("depth", fit.error().message);
-    if (Status s = write_file_atomically(out_, to_json(fit->correction).dump(2) + "\n"); !s) return fail("depth", s.error().message);
+    if (Status s = write_file_atomically(out_, to_json(fit->correction).dump(2) + "\n"); !s)
+      return fail("depth", s.error().message);
     const DepthCorrection& c = fit->correction;
     std::printf("depth correction from %zu samples: viewer model rms %.3f mm\n", fit->n, fit->model_rms);
-    std::printf("  left eye offset  %8.3f %8.3f %8.3f mm\n  right eye offset %8.3f %8.3f %8.3f mm\n  screen offset    %8.3f mm\n",
-                c.left_offset.x, c.left_offset.y, c.left_offset.z, c.right_offset.x, c.right_offset.y, c.right_offset.z,
-                c.screen_offset);
+    std::printf(
+        "  left eye offset  %8.3f %8.3f %8.3f mm\n  right eye offset %8.3f %8.3f %8.3f mm\n  screen offset    %8.3f "
+        "mm\n",
+        c.left_offset.x, c.left_offset.y, c.left_offset.z, c.right_offset.x, c.right_offset.y, c.right_offset.z,
+        c.screen_offset);
     std::printf("  mean depth difference of the samples %.3f mm; predicted after correction %.3f mm\nwrote %s\n",
                 fit->mean_depth_before, fit->mean_depth_after, out_.c_str());
     return cli::kExitOk;
@@ -82,7 +88,8 @@ Result<std::vector<EyeMarkSample>> read_marks(const std::string& path) {
     const auto& r = (*v)[k];
     const Quat q(r[3], r[4], r[5], r[6]);
     if (std::abs(glm::length(q) - 1.0) > 1e-3)
-      return make_error(path + ":" + std::to_string(table->lines[k]) + ": the head orientation (hqw,hqx,hqy,hqz) is not a unit quaternion");
+      return make_error(path + ":" + std::to_string(table->lines[k]) +
+                        ": the head orientation (hqw,hqx,hqy,hqz) is not a unit quaternion");
     out.push_back({{{r[0], r[1], r[2]}, glm::normalize(q)}, {r[7], r[8], r[9]}});
   }
   return out;
@@ -91,9 +98,12 @@ Result<std::vector<EyeMarkSample>> read_marks(const std::string& path) {
 class EyesCommand final : public cli::Subcommand {
  public:
   void configure(CLI::App& app) override {
-    app.add_option("LEFT", left_, "Readings with the pen on the left lens mark (hx,hy,hz,hqw,hqx,hqy,hqz,px,py,pz)")->required();
+    app.add_option("LEFT", left_, "Readings with the pen on the left lens mark (hx,hy,hz,hqw,hqx,hqy,hqz,px,py,pz)")
+        ->required();
     app.add_option("RIGHT", right_, "Readings with the pen on the right lens mark")->required();
-    app.add_option("--ipd", options_.ipd, "Interpupillary distance, mm (to 0.5 mm)")->required()->check(CLI::Range(40.0, 85.0));
+    app.add_option("--ipd", options_.ipd, "Interpupillary distance, mm (to 0.5 mm)")
+        ->required()
+        ->check(CLI::Range(40.0, 85.0));
     app.add_option("--eye-relief", options_.eye_relief, "Lens mark to eye centre, mm")->check(CLI::Range(0.0, 40.0));
     app.add_option("--out", out_, "Eye model JSON to write")->required();
   }
@@ -104,7 +114,8 @@ class EyesCommand final : public cli::Subcommand {
     if (!r) return fail("eyes", r.error().message);
     auto model = fit_eye_model(*l, *r, options_);
     if (!model) return fail("eyes", model.error().message);
-    if (Status s = write_file_atomically(out_, to_json(*model).dump(2) + "\n"); !s) return fail("eyes", s.error().message);
+    if (Status s = write_file_atomically(out_, to_json(*model).dump(2) + "\n"); !s)
+      return fail("eyes", s.error().message);
     std::printf("eye model: ipd %.1f mm, midpoint in head frame %.2f %.2f %.2f mm\nwrote %s\n", model->ipd,
                 model->midpoint_in_head.x, model->midpoint_in_head.y, model->midpoint_in_head.z, out_.c_str());
     return cli::kExitOk;
@@ -120,7 +131,8 @@ class EyesCommand final : public cli::Subcommand {
 
 SPATIAL_REGISTER_SUBCOMMAND("spatial-calib", "screen", "Fit the screen frame (matrix B) from a measured projected grid",
                             spatial::calib::ScreenCommand)
-SPATIAL_REGISTER_SUBCOMMAND("spatial-calib", "depth", "Fit the perceptual depth correction (C) from pen-on-target samples",
+SPATIAL_REGISTER_SUBCOMMAND("spatial-calib", "depth",
+                            "Fit the perceptual depth correction (C) from pen-on-target samples",
                             spatial::calib::DepthCommand)
 SPATIAL_REGISTER_SUBCOMMAND("spatial-calib", "eyes", "Fit the eye points from pen-on-lens-mark readings and the IPD",
                             spatial::calib::EyesCommand)

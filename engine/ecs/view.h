@@ -80,10 +80,9 @@ void View<C...>::each_from(const PoolBase* lead, F& f, std::index_sequence<I...>
   for (std::size_t i = 0; i < n; ++i) {
     const Entity e = entities[i];
     std::array<std::uint32_t, sizeof...(C)> pos;
-    const bool all =
-        ((pos[I] = is_lead[I] ? static_cast<std::uint32_t>(i) : std::get<I>(pools_)->set().find(e),
-          pos[I] != SparseSet::kAbsent) &&
-         ...);
+    const bool all = ((pos[I] = is_lead[I] ? static_cast<std::uint32_t>(i) : std::get<I>(pools_)->set().find(e),
+                       pos[I] != SparseSet::kAbsent) &&
+                      ...);
     if (!all) continue;
     if constexpr (std::is_invocable_v<F&, Entity, decltype(std::get<I>(pools_)->at_position(0))...>) {
       f(e, std::get<I>(pools_)->at_position(pos[I])...);

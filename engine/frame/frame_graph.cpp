@@ -126,7 +126,8 @@ void FrameGraph::run_frame(ecs::Registry& registry, Resources& resources, const 
       }
     }
     double work_us = 0.0;
-    for (std::uint32_t index = plan.begin; index < plan.end; ++index) work_us += g.system_us[index][g.frames % g.window];
+    for (std::uint32_t index = plan.begin; index < plan.end; ++index)
+      work_us += g.system_us[index][g.frames % g.window];
     plan.last_work_us = work_us;
     // Sync point: structural changes in the serial order.
     for (std::uint32_t index = plan.begin; index < plan.end; ++index)

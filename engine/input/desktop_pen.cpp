@@ -19,7 +19,8 @@ void DesktopPen::update(const DesktopInput& in, double t, RawTrackerFrame& out) 
   const glm::dquat into_screen = glm::angleAxis(-glm::half_pi<double>(), glm::dvec3(0, 1, 0));
   out.readings.push_back({Sensor::Pen, t, pen, into_screen, true});
   out.readings.push_back({Sensor::Head, t, options_.head_mm, glm::dquat(1, 0, 0, 0), true});
-  out.pen_buttons = (in.primary ? kPenPrimary : 0u) | (in.secondary ? kPenSecondary : 0u) | (in.aux_primary ? kAuxPrimary : 0u);
+  out.pen_buttons =
+      (in.primary ? kPenPrimary : 0u) | (in.secondary ? kPenSecondary : 0u) | (in.aux_primary ? kAuxPrimary : 0u);
 }
 
 EyePoints DesktopPen::eye_points() const {

@@ -12,8 +12,8 @@ namespace spatial::input {
 
 struct DesktopPenOptions {
   double screen_width_mm = 2000.0, screen_height_mm = 1500.0;  // the virtual screen the window shows
-  double plane_depth_mm = 250.0;        // the pen plane's distance in front of the screen (X)
-  double wheel_step_mm = 10.0;          // one wheel notch
+  double plane_depth_mm = 250.0;                               // the pen plane's distance in front of the screen (X)
+  double wheel_step_mm = 10.0;                                 // one wheel notch
   double min_depth_mm = 0.0, max_depth_mm = 900.0;
   glm::dvec3 head_mm{900.0, 0.0, 100.0};  // where the fixed head is
   double ipd_mm = 63.0;
@@ -22,7 +22,7 @@ struct DesktopPenOptions {
 struct DesktopInput {
   double cursor_x = 0.0, cursor_y = 0.0;  // window pixels, origin top-left
   int window_width = 1, window_height = 1;
-  double wheel_notches = 0.0;             // since the last frame
+  double wheel_notches = 0.0;                                    // since the last frame
   bool primary = false, secondary = false, aux_primary = false;  // left button / space, right button, shift+left
 };
 

@@ -51,7 +51,9 @@ Result<DTrackFrame> parse_dtrack(std::string_view text) {
     pos = end + 1;
     ++line_no;
     if (line.empty()) continue;
-    auto error = [&](const std::string& what) { return make_error("DTrack datagram line " + std::to_string(line_no) + ": " + what); };
+    auto error = [&](const std::string& what) {
+      return make_error("DTrack datagram line " + std::to_string(line_no) + ": " + what);
+    };
     const std::size_t sp = line.find(' ');
     const std::string_view kind = line.substr(0, sp);
     Cursor c{line, sp == std::string_view::npos ? line.size() : sp};
@@ -75,7 +77,8 @@ Result<DTrackFrame> parse_dtrack(std::string_view text) {
         if (!c.expect('[')) return error("6d body " + std::to_string(b) + ": expected [x y z eta theta phi]");
         for (double& x : v)
           if (!c.number(x)) return error("6d body " + std::to_string(b) + ": bad position or angle");
-        if (!c.expect(']') || !c.expect('[')) return error("6d body " + std::to_string(b) + ": expected the rotation matrix");
+        if (!c.expect(']') || !c.expect('['))
+          return error("6d body " + std::to_string(b) + ": expected the rotation matrix");
         for (double& x : m)
           if (!c.number(x)) return error("6d body " + std::to_string(b) + ": bad rotation matrix entry");
         if (!c.expect(']')) return error("6d body " + std::to_string(b) + ": unterminated rotation matrix");

@@ -3,7 +3,8 @@
 // labs. A datagram holds lines such as
 //   fr 21753
 //   ts 39596.024831
-//   6d 2 [0 1.000][326.8 -187.2 -49.8 -109.7 -60.7 125.9][-0.130 0.984 -0.125 0.353 0.163 0.921 0.927 0.071 -0.368] [1 -1.000][...][...]
+//   6d 2 [0 1.000][326.8 -187.2 -49.8 -109.7 -60.7 125.9][-0.130 0.984 -0.125 0.353 0.163 0.921 0.927 0.071 -0.368] [1
+//   -1.000][...][...]
 // 6d: the body count, then per body [id quality][x y z (mm) and three angles
 // (ignored)][the rotation matrix b0..b8, column by column]. Quality -1 means
 // not tracked. Other line kinds (6dcal, 3d, gl, 6df, ...) are skipped.

@@ -48,10 +48,10 @@ bool apply_nav_report(std::span<const std::uint8_t> r, const NavOptions& o, NavS
 }
 
 bool is_3dconnexion(std::uint16_t vendor, std::uint16_t product) {
-  if (vendor == 0x256f) return true;  // 3Dconnexion's own id: every product is a 3D mouse
+  if (vendor == 0x256f) return true;   // 3Dconnexion's own id: every product is a 3D mouse
   if (vendor != 0x046d) return false;  // Logitech: only the 3Dconnexion-era products
-  static constexpr std::uint16_t kLogitech3d[] = {0xc603, 0xc605, 0xc606, 0xc621, 0xc623, 0xc625, 0xc626,
-                                                  0xc627, 0xc628, 0xc629, 0xc62b, 0xc640};
+  static constexpr std::uint16_t kLogitech3d[] = {0xc603, 0xc605, 0xc606, 0xc621, 0xc623, 0xc625,
+                                                  0xc626, 0xc627, 0xc628, 0xc629, 0xc62b, 0xc640};
   return std::find(std::begin(kLogitech3d), std::end(kLogitech3d), product) != std::end(kLogitech3d);
 }
 

@@ -20,7 +20,8 @@ enum PenButton : std::uint32_t {
 struct PenState {
   static constexpr std::string_view kTypeName = "input.PenState";
 
-  glm::dvec3 position_mm{0.0};
+  glm::dvec3 position_mm{0.0};      // smoothed (1€) for drawing
+  glm::dvec3 raw_position_mm{0.0};  // registered and guarded, not smoothed (gesture recognition filters its own way)
   glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
   std::uint32_t buttons = 0;
   bool tracked = false;

@@ -7,11 +7,16 @@ namespace spatial::input {
 
 const char* verdict_name(SampleVerdict v) {
   switch (v) {
-    case SampleVerdict::Accepted: return "accepted";
-    case SampleVerdict::NonFinite: return "non-finite value";
-    case SampleVerdict::BadQuaternion: return "quaternion not unit length";
-    case SampleVerdict::Jump: return "jump faster than a hand";
-    case SampleVerdict::Reacquired: return "re-acquired";
+    case SampleVerdict::Accepted:
+      return "accepted";
+    case SampleVerdict::NonFinite:
+      return "non-finite value";
+    case SampleVerdict::BadQuaternion:
+      return "quaternion not unit length";
+    case SampleVerdict::Jump:
+      return "jump faster than a hand";
+    case SampleVerdict::Reacquired:
+      return "re-acquired";
   }
   return "?";
 }
@@ -26,7 +31,8 @@ SampleVerdict SampleGuard::check(double t, const glm::dvec3& p, const glm::dquat
     has_last_ = true, last_t_ = t, last_ = p, candidates_ = 0;
     return v;
   };
-  if (!has_last_ || t - last_t_ > options_.dropout_timeout_s) return accept(has_last_ ? SampleVerdict::Reacquired : SampleVerdict::Accepted);
+  if (!has_last_ || t - last_t_ > options_.dropout_timeout_s)
+    return accept(has_last_ ? SampleVerdict::Reacquired : SampleVerdict::Accepted);
   const double dt = std::max(t - last_t_, 1e-4);
   if (glm::length(p - last_) <= options_.max_speed_mm_s * dt) return accept(SampleVerdict::Accepted);
   // A jump: maybe this sample is wrong, maybe the last accepted one was.

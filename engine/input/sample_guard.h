@@ -11,10 +11,10 @@
 namespace spatial::input {
 
 struct SampleGuardOptions {
-  double max_speed_mm_s = 8000.0;    // hands peak around 5 m/s
-  double dropout_timeout_s = 0.1;    // no good sample for this long: lost
+  double max_speed_mm_s = 8000.0;      // hands peak around 5 m/s
+  double dropout_timeout_s = 0.1;      // no good sample for this long: lost
   double quaternion_tolerance = 0.05;  // | |q| - 1 | above this: bad
-  int reacquire_after = 3;           // consistent samples that override the last accepted one
+  int reacquire_after = 3;             // consistent samples that override the last accepted one
 };
 
 enum class SampleVerdict { Accepted, NonFinite, BadQuaternion, Jump, Reacquired };

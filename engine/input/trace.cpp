@@ -12,10 +12,14 @@ namespace spatial::input {
 
 std::string_view sensor_name(TraceSensor s) {
   switch (s) {
-    case TraceSensor::Head: return "head";
-    case TraceSensor::Pen: return "pen";
-    case TraceSensor::Aux: return "aux";
-    case TraceSensor::Nav: return "nav";
+    case TraceSensor::Head:
+      return "head";
+    case TraceSensor::Pen:
+      return "pen";
+    case TraceSensor::Aux:
+      return "aux";
+    case TraceSensor::Nav:
+      return "nav";
   }
   return "?";
 }
@@ -50,14 +54,18 @@ Result<Trace> parse_trace(std::string_view text, const std::string& name) {
     const std::string_view line = trim(text.substr(pos, end - pos));
     pos = end + 1;
     ++line_no;
-    auto error = [&](const std::string& what) { return make_error(name + ":" + std::to_string(line_no) + ": " + what); };
+    auto error = [&](const std::string& what) {
+      return make_error(name + ":" + std::to_string(line_no) + ": " + what);
+    };
     if (line.empty()) continue;
     if (line.front() == '#') {
       std::string_view c = trim(line.substr(1));
       if (c.starts_with("frame:")) {
         const std::string_view f = trim(c.substr(6));
-        if (f == "screen") trace.screen_frame = true;
-        else if (f != "tracker" && f != "raw") return error("unknown frame '" + std::string(f) + "' (screen or tracker)");
+        if (f == "screen")
+          trace.screen_frame = true;
+        else if (f != "tracker" && f != "raw")
+          return error("unknown frame '" + std::string(f) + "' (screen or tracker)");
       }
       continue;
     }
@@ -76,22 +84,29 @@ Result<Trace> parse_trace(std::string_view text, const std::string& name) {
         f.push_back(trim(line.substr(start, i - start)));
         start = i + 1;
       }
-    if (f.size() != 10) return error(std::to_string(f.size()) + " fields, expected 10 (" + std::string(kTraceHeader) + ")");
+    if (f.size() != 10)
+      return error(std::to_string(f.size()) + " fields, expected 10 (" + std::string(kTraceHeader) + ")");
     TraceSample s;
     if (!parse_double(f[0], s.t)) return error("t is not a number ('" + std::string(f[0]) + "')");
     if (!std::isfinite(s.t)) return error("t is not finite");
     if (s.t < last_t) return error("t goes backwards (" + std::string(f[0]) + " after an earlier, larger time)");
     last_t = s.t;
-    if (f[1] == "head") s.sensor = TraceSensor::Head;
-    else if (f[1] == "pen") s.sensor = TraceSensor::Pen;
-    else if (f[1] == "aux") s.sensor = TraceSensor::Aux;
-    else if (f[1] == "nav") s.sensor = TraceSensor::Nav;
-    else return error("unknown sensor '" + std::string(f[1]) + "' (head, pen, aux or nav)");
+    if (f[1] == "head")
+      s.sensor = TraceSensor::Head;
+    else if (f[1] == "pen")
+      s.sensor = TraceSensor::Pen;
+    else if (f[1] == "aux")
+      s.sensor = TraceSensor::Aux;
+    else if (f[1] == "nav")
+      s.sensor = TraceSensor::Nav;
+    else
+      return error("unknown sensor '" + std::string(f[1]) + "' (head, pen, aux or nav)");
     double v[7];
     static constexpr const char* kNames[] = {"x", "y", "z", "qw", "qx", "qy", "qz"};
     for (int k = 0; k < 7; ++k)
       if (!parse_double(f[static_cast<std::size_t>(k + 2)], v[k]))
-        return error(std::string(kNames[k]) + " is not a number ('" + std::string(f[static_cast<std::size_t>(k + 2)]) + "')");
+        return error(std::string(kNames[k]) + " is not a number ('" + std::string(f[static_cast<std::size_t>(k + 2)]) +
+                     "')");
     s.position = {v[0], v[1], v[2]};
     s.orientation = glm::dquat(v[3], v[4], v[5], v[6]);
     unsigned long long buttons = 0;

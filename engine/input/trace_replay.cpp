@@ -12,7 +12,9 @@ void TraceReplay::deliver(const TraceSample& s, RawTrackerFrame& out, NavState& 
     nav.buttons = s.buttons >> 8;
     return;
   }
-  const Sensor sensor = s.sensor == TraceSensor::Head ? Sensor::Head : s.sensor == TraceSensor::Pen ? Sensor::Pen : Sensor::Aux;
+  const Sensor sensor = s.sensor == TraceSensor::Head  ? Sensor::Head
+                        : s.sensor == TraceSensor::Pen ? Sensor::Pen
+                                                       : Sensor::Aux;
   out.readings.push_back({sensor, s.t, s.position, s.orientation, true});
   out.pen_buttons = s.buttons & 0xffu;
 }
@@ -33,11 +35,14 @@ double TraceReplay::advance_one(RawTrackerFrame& out, NavState& nav) {
 void TraceRecorder::record(const RawTrackerFrame& frame, const NavState* nav, double nav_time) {
   for (const SensorReading& r : frame.readings) {
     if (!r.tracked) continue;
-    const TraceSensor s = r.sensor == Sensor::Head ? TraceSensor::Head : r.sensor == Sensor::Pen ? TraceSensor::Pen : TraceSensor::Aux;
+    const TraceSensor s = r.sensor == Sensor::Head  ? TraceSensor::Head
+                          : r.sensor == Sensor::Pen ? TraceSensor::Pen
+                                                    : TraceSensor::Aux;
     writer_.write({r.time_s, s, r.position_mm, r.orientation, frame.pen_buttons});
   }
   if (nav && nav->connected)
-    writer_.write({nav_time, TraceSensor::Nav, nav->translation, glm::dquat(0.0, nav->rotation.x, nav->rotation.y, nav->rotation.z),
+    writer_.write({nav_time, TraceSensor::Nav, nav->translation,
+                   glm::dquat(0.0, nav->rotation.x, nav->rotation.y, nav->rotation.z),
                    (nav->buttons << 8) | frame.pen_buttons});
 }
 

@@ -26,7 +26,8 @@ Result<TrackerSpec> parse_tracker_spec(std::string_view text) {
     s.port = static_cast<std::uint16_t>(port);
     return s;
   }
-  return make_error("--tracker must be replay:FILE, replay-fast:FILE, dtrack:PORT or desktop, got '" + std::string(text) + "'");
+  return make_error("--tracker must be replay:FILE, replay-fast:FILE, dtrack:PORT or desktop, got '" +
+                    std::string(text) + "'");
 }
 
 Result<bool> parse_nav_spec(std::string_view text) {
@@ -63,7 +64,9 @@ class ReplaySource final : public TrackerSource {
   }
   bool finished() const override { return replay_.finished(); }
   bool drives_clock() const override { return fast_; }
-  std::string describe() const override { return fast_ ? "trace replay (as fast as possible)" : "trace replay (real time)"; }
+  std::string describe() const override {
+    return fast_ ? "trace replay (as fast as possible)" : "trace replay (real time)";
+  }
 
  private:
   static constexpr double kGapFrameAfter = 0.15;  // > the guards' dropout timeout (0.1 s)
@@ -135,7 +138,8 @@ Result<std::unique_ptr<TrackerSource>> make_tracker_source(const TrackerSpec& sp
       if (!trace) return trace.error();
       return make_replay_source(std::move(*trace), spec.kind == TrackerSpec::Kind::ReplayFast);
     }
-    case TrackerSpec::Kind::DTrack: return make_dtrack_source(spec.port);
+    case TrackerSpec::Kind::DTrack:
+      return make_dtrack_source(spec.port);
     case TrackerSpec::Kind::Desktop:
       // Without a window the desktop pen rests at the screen centre.
       return make_desktop_source([] { return DesktopInput{.cursor_x = 0.5, .cursor_y = 0.5}; });
@@ -183,8 +187,8 @@ void TrackerInputSystem::run(frame::Context<TrackerInputSystem>& ctx) {
   raw.readings = std::move(kept);
 }
 
-void install_tracker_input(frame::FrameGraphBuilder& graph, frame::Resources& resources, std::shared_ptr<TrackerSource> source,
-                           std::shared_ptr<NavDevice> nav) {
+void install_tracker_input(frame::FrameGraphBuilder& graph, frame::Resources& resources,
+                           std::shared_ptr<TrackerSource> source, std::shared_ptr<NavDevice> nav) {
   TrackerInput& in = resources.has<TrackerInput>() ? resources.get<TrackerInput>() : resources.emplace<TrackerInput>();
   in.source = std::move(source);
   in.nav = std::move(nav);

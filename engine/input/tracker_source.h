@@ -50,7 +50,8 @@ Result<bool> parse_nav_spec(std::string_view text);  // true: hid
 // shifted so the first sample is at 0) or as fast as possible.
 std::unique_ptr<TrackerSource> make_replay_source(Trace trace, bool as_fast_as_possible);
 // DTrack bodies: id 0 head, 1 pen, 2 aux unless mapped otherwise.
-Result<std::unique_ptr<TrackerSource>> make_dtrack_source(std::uint16_t port, std::array<int, 3> head_pen_aux = {0, 1, 2});
+Result<std::unique_ptr<TrackerSource>> make_dtrack_source(std::uint16_t port,
+                                                          std::array<int, 3> head_pen_aux = {0, 1, 2});
 // Desktop: `input` is asked for the window's mouse state every frame.
 std::unique_ptr<TrackerSource> make_desktop_source(std::function<DesktopInput()> input, DesktopPenOptions options = {});
 Result<std::unique_ptr<TrackerSource>> make_tracker_source(const TrackerSpec& spec);
@@ -60,7 +61,7 @@ struct TrackerInput {
   static constexpr std::string_view kTypeName = "input.TrackerInput";
   std::shared_ptr<TrackerSource> source;
   std::shared_ptr<NavDevice> nav;  // null: --nav none (replayed nav rows still arrive)
-  int rejected = 0;  // readings dropped by the guards so far
+  int rejected = 0;                // readings dropped by the guards so far
 };
 
 // The 3D mouse's state this frame; a resource.
@@ -83,7 +84,7 @@ struct TrackerInputSystem {
 };
 
 // Adds the system and its resources (the source must be set in TrackerInput).
-void install_tracker_input(frame::FrameGraphBuilder& graph, frame::Resources& resources, std::shared_ptr<TrackerSource> source,
-                           std::shared_ptr<NavDevice> nav = nullptr);
+void install_tracker_input(frame::FrameGraphBuilder& graph, frame::Resources& resources,
+                           std::shared_ptr<TrackerSource> source, std::shared_ptr<NavDevice> nav = nullptr);
 
 }  // namespace spatial::input

@@ -42,7 +42,8 @@ class ReplayCommand final : public cli::Subcommand {
 
     ecs::Registry registry;
     frame::Resources resources;
-    resources.emplace<RegistrationSettings>(RegistrationSettings{std::make_shared<calib::Registration>(std::move(*registration))});
+    resources.emplace<RegistrationSettings>(
+        RegistrationSettings{std::make_shared<calib::Registration>(std::move(*registration))});
     frame::FrameGraphBuilder builder;
     input::install_tracker_input(builder, resources, source);
     install_registration(builder, resources);
@@ -65,7 +66,8 @@ class ReplayCommand final : public cli::Subcommand {
     while (!source->finished() || frames == 0) {
       graph->run_frame(registry, resources, {frames, t, frames == 0 ? 0.0 : dt});
       const auto& raw = resources.get<input::RawTrackerFrame>();
-      if (record_file.is_open() && !recorder) recorder = std::make_unique<input::TraceRecorder>(record_file, raw.screen_frame);
+      if (record_file.is_open() && !recorder)
+        recorder = std::make_unique<input::TraceRecorder>(record_file, raw.screen_frame);
       if (recorder) recorder->record(raw, nullptr, raw.time_s);
       const bool tracked = resources.get<input::PenState>().tracked;
       if (was_tracked && !tracked) ++lost;
@@ -76,11 +78,12 @@ class ReplayCommand final : public cli::Subcommand {
     }
     if (recorder) recorder->flush();
     const auto& drag = resources.get<DragGesture>();
-    std::printf("replayed %s: %llu frames (%s), %d readings rejected by the guards, pen lost %d time(s)\n", trace_.c_str(),
-                static_cast<unsigned long long>(frames), fast_ ? "as fast as possible" : "real time",
+    std::printf("replayed %s: %llu frames (%s), %d readings rejected by the guards, pen lost %d time(s)\n",
+                trace_.c_str(), static_cast<unsigned long long>(frames), fast_ ? "as fast as possible" : "real time",
                 resources.get<input::TrackerInput>().rejected, lost);
     for (const auto& d : drag.history)
-      std::printf("  drag %.3f-%.3f s: %s (decided after %.3f s)\n", d.started_s, d.ended_s, gesture_name(d.gesture), d.decided_after_s);
+      std::printf("  drag %.3f-%.3f s: %s (decided after %.3f s)\n", d.started_s, d.ended_s, gesture_name(d.gesture),
+                  d.decided_after_s);
     std::printf("entities: %zu\n", registry.alive_count());
     return cli::kExitOk;
   }

@@ -13,6 +13,7 @@ void ScriptedPenSystem::run(frame::Context<ScriptedPenSystem>& ctx) {
   const double angle = 2.0 * std::numbers::pi * phase / kPeriodS;
   // Screen frame: X toward the viewer, Y horizontal, Z vertical.
   pen.position_mm = {kDepthMm, kRadiusMm * std::cos(angle), kRadiusMm * std::sin(angle)};
+  pen.raw_position_mm = pen.position_mm;
   pen.buttons = phase < kPressedS ? input::kPenPrimary : 0u;
   pen.tracked = true;
   pen.sample_time_s = t;

@@ -13,7 +13,7 @@ void DragGestureSystem::run(frame::Context<DragGestureSystem>& ctx) {
     classifier_.reset();
   }
   if (drag.dragging && down && pen.sample_time_s != last_sample_t_) {
-    drag.decision = classifier_.add(pen.sample_time_s, pen.position_mm);
+    drag.decision = classifier_.add(pen.sample_time_s, pen.raw_position_mm);
     last_sample_t_ = pen.sample_time_s;
   }
   if (drag.dragging && !down) {

@@ -18,10 +18,14 @@ double angle_between(const glm::dvec3& a, const glm::dvec3& b) {
 
 const char* gesture_name(Gesture g) {
   switch (g) {
-    case Gesture::Undecided: return "undecided";
-    case Gesture::Move: return "move";
-    case Gesture::Copy: return "copy";
-    case Gesture::Delete: return "delete";
+    case Gesture::Undecided:
+      return "undecided";
+    case Gesture::Move:
+      return "move";
+    case Gesture::Copy:
+      return "copy";
+    case Gesture::Delete:
+      return "delete";
   }
   return "?";
 }
@@ -118,7 +122,8 @@ void GestureClassifier::on_resampled() {
     features_.roundness = roundness();
     return decide(features_.roundness >= options_.min_loop_roundness ? Gesture::Copy : Gesture::Delete);
   }
-  if (features_.reversals == 0 && features_.path_mm >= options_.move_path_mm && features_.turning_deg < options_.move_turn_deg)
+  if (features_.reversals == 0 && features_.path_mm >= options_.move_path_mm &&
+      features_.turning_deg < options_.move_turn_deg)
     return decide(Gesture::Move);
 }
 

@@ -43,7 +43,8 @@ struct GestureOptions {
   double loop_deg = 300.0;
   double loop_deg_late = 240.0;
   double min_loop_roundness = 0.4;
-  double shake_path_ratio = 1.8;  // late rule: path / reach of a short shake  // minor / major spread of a loop's path (a circle: 1)
+  double shake_path_ratio =
+      1.8;  // late rule: path / reach of a short shake  // minor / major spread of a loop's path (a circle: 1)
   double move_path_mm = 130.0;
   double move_turn_deg = 40.0;
   double decide_by_s = 0.7;

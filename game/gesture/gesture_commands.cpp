@@ -39,7 +39,9 @@ Result<Gesture> classify_first_drag(const input::Trace& trace) {
 
 class GestureCommand final : public cli::Subcommand {
  public:
-  void configure(CLI::App& app) override { app.add_option("FILE", files_, "Trace files (CSV, see docs/GESTURES.md)")->required(); }
+  void configure(CLI::App& app) override {
+    app.add_option("FILE", files_, "Trace files (CSV, see docs/GESTURES.md)")->required();
+  }
   int run() override {
     bool failed = false;
     for (const std::string& f : files_) {
@@ -67,7 +69,8 @@ class GestureEvalCommand final : public cli::Subcommand {
  public:
   void configure(CLI::App& app) override {
     app.add_option("--seed", seed_, "Data set seed");
-    app.add_option("--users", users_, "Simulated users (all held out: the classifier has no trained part)")->check(CLI::Range(1, 100000));
+    app.add_option("--users", users_, "Simulated users (all held out: the classifier has no trained part)")
+        ->check(CLI::Range(1, 100000));
     app.add_option("--per-class", per_class_, "Drags of each kind per user")->check(CLI::Range(1, 10000));
   }
   int run() override {
@@ -78,11 +81,14 @@ class GestureEvalCommand final : public cli::Subcommand {
     std::printf("| true \\ decided | move | copy | delete | decided after (mean / max, s) |\n|---|---|---|---|---|\n");
     for (int i = 0; i < 3; ++i) {
       const auto& times = m.decision_times[i];
-      const double mean = times.empty() ? 0.0 : std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
+      const double mean =
+          times.empty() ? 0.0 : std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
       const double max = times.empty() ? 0.0 : *std::max_element(times.begin(), times.end());
-      std::printf("| %s | %d | %d | %d | %.3f / %.3f |\n", names[i], m.counts[i][0], m.counts[i][1], m.counts[i][2], mean, max);
+      std::printf("| %s | %d | %d | %d | %.3f / %.3f |\n", names[i], m.counts[i][0], m.counts[i][1], m.counts[i][2],
+                  mean, max);
     }
-    std::printf("\naccuracy %.2f%%, plain drags taken for a delete %.2f%%\n", 100.0 * m.accuracy(), 100.0 * m.moves_taken_for_delete());
+    std::printf("\naccuracy %.2f%%, plain drags taken for a delete %.2f%%\n", 100.0 * m.accuracy(),
+                100.0 * m.moves_taken_for_delete());
     return cli::kExitOk;
   }
 
@@ -110,7 +116,8 @@ class GestureGenerateCommand final : public cli::Subcommand {
     int k = 0;
     for (const LabelledDrag& d : data) {
       char name[96];
-      std::snprintf(name, sizeof name, "%s_%04d_%03d.csv", gesture_name(d.label), k / (3 * per_class_), k % (3 * per_class_));
+      std::snprintf(name, sizeof name, "%s_%04d_%03d.csv", gesture_name(d.label), k / (3 * per_class_),
+                    k % (3 * per_class_));
       ++k;
       std::ofstream out(out_ + "/" + name);
       input::TraceWriter writer(out, true);
@@ -137,7 +144,8 @@ class GestureGenerateCommand final : public cli::Subcommand {
 SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "gesture",
                             "Classify the first pen drag of each trace file: move, copy or delete",
                             spatial::game::GestureCommand)
-SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "gesture-eval", "Measure the gesture classifier on generated labelled drags",
+SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "gesture-eval",
+                            "Measure the gesture classifier on generated labelled drags",
                             spatial::game::GestureEvalCommand)
 SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "gesture-generate", "Write generated labelled drags as trace files",
                             spatial::game::GestureGenerateCommand)

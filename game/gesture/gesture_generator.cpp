@@ -45,7 +45,8 @@ LabelledDrag generate_drag(const UserStyle& u, Gesture label, std::mt19937& rng)
   // The motion as a function of time, in the gesture's own frame.
   std::vector<std::pair<double, glm::dvec3>> keys;  // dense path samples (t, local position)
   auto add_move = [&](double t_begin, const glm::dvec3& from, double length) {
-    const glm::dvec3 dir = glm::normalize(glm::dvec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -0.5, 0.5)));
+    const glm::dvec3 dir =
+        glm::normalize(glm::dvec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -0.5, 0.5)));
     const glm::dvec3 side = glm::normalize(glm::cross(dir, glm::dvec3(0, 0, 1)) + glm::dvec3(0, 0, 1e-3));
     const double bow = u.move_bow * uniform(rng, -1.0, 1.0) * length;
     const double duration = std::max(0.25, length / (450.0 * speed)) * uniform(rng, 0.9, 1.3);
@@ -98,7 +99,8 @@ LabelledDrag generate_drag(const UserStyle& u, Gesture label, std::mt19937& rng)
       local = glm::mix(keys[key].second, keys[key + 1].second, std::clamp(w, 0.0, 1.0));
     }
     const glm::dvec3 tremor = u.tremor_mm * glm::dvec3(std::sin(2 * kPi * tremor_hz * t + tremor_phase),
-                                                       std::cos(2 * kPi * tremor_hz * 1.1 * t), 0.5 * std::sin(2 * kPi * tremor_hz * 0.9 * t));
+                                                       std::cos(2 * kPi * tremor_hz * 1.1 * t),
+                                                       0.5 * std::sin(2 * kPi * tremor_hz * 0.9 * t));
     d.t.push_back(t);
     d.p.push_back(start + frame * local + tremor + glm::dvec3(noise(rng), noise(rng), noise(rng)));
   }

@@ -20,8 +20,8 @@ struct UserStyle {
   double loop_aspect = 1.2;   // ellipse axes ratio
   double loop_turns = 1.1;    // 1 = exactly one turn
   double shake_hz = 4.0;
-  double shake_mm = 20.0;     // amplitude
-  double move_bow = 0.1;      // lateral bow of moves, fraction of the length
+  double shake_mm = 20.0;  // amplitude
+  double move_bow = 0.1;   // lateral bow of moves, fraction of the length
   double tremor_mm = 0.3;
 };
 UserStyle random_user(std::mt19937& rng);

@@ -6,7 +6,8 @@ void RegistrationSystem::run(frame::Context<RegistrationSystem>& ctx) {
   const input::RawTrackerFrame& raw = ctx.resource<const input::RawTrackerFrame>();
   // Readings already in the screen frame (desktop, screen-frame traces) skip A and B.
   static const calib::Registration identity;
-  const calib::Registration& reg = raw.screen_frame ? identity : *ctx.resource<const RegistrationSettings>().registration;
+  const calib::Registration& reg =
+      raw.screen_frame ? identity : *ctx.resource<const RegistrationSettings>().registration;
   input::PenState& pen = ctx.resource<input::PenState>();
   input::EyePoints& eyes = ctx.resource<input::EyePoints>();
   pen.buttons = raw.pen_buttons;
@@ -19,6 +20,7 @@ void RegistrationSystem::run(frame::Context<RegistrationSystem>& ctx) {
         continue;
       }
       const calib::Pose p = reg.to_screen({r.position_mm, r.orientation});
+      pen.raw_position_mm = p.position;
       pen.position_mm = pen_position_.filter(p.position, r.time_s);
       pen.orientation = pen_rotation_.filter(p.orientation, r.time_s);
       pen.sample_time_s = r.time_s;

@@ -6,14 +6,22 @@ namespace spatial::game {
 
 const char* action_name(SwitchAction a) {
   switch (a) {
-    case SwitchAction::None: return "none";
-    case SwitchAction::ToggledMode: return "toggled mode";
-    case SwitchAction::ToggledTool: return "toggled tool";
-    case SwitchAction::StartedCurve: return "started curve";
-    case SwitchAction::AddedCurvePoint: return "added curve point";
-    case SwitchAction::FinishedCurve: return "finished curve";
-    case SwitchAction::Selected: return "selected";
-    case SwitchAction::Draw: return "draw";
+    case SwitchAction::None:
+      return "none";
+    case SwitchAction::ToggledMode:
+      return "toggled mode";
+    case SwitchAction::ToggledTool:
+      return "toggled tool";
+    case SwitchAction::StartedCurve:
+      return "started curve";
+    case SwitchAction::AddedCurvePoint:
+      return "added curve point";
+    case SwitchAction::FinishedCurve:
+      return "finished curve";
+    case SwitchAction::Selected:
+      return "selected";
+    case SwitchAction::Draw:
+      return "draw";
   }
   return "?";
 }
@@ -23,7 +31,8 @@ glm::dvec3 CommandSwitcher::shoulder(const input::EyePoints& eyes, bool dominant
   glm::dvec3 right = eyes.right_mm - eyes.left_mm;
   right = glm::length(right) > 0.0 ? glm::normalize(right) : glm::dvec3(0, 1, 0);
   const bool right_side = (options_.handedness == Handedness::Right) == dominant;
-  const glm::dvec3 up(0, 0, 1), back = glm::normalize(glm::cross(right, up));  // toward the viewer's back (+X when facing the screen)
+  const glm::dvec3 up(0, 0, 1),
+      back = glm::normalize(glm::cross(right, up));  // toward the viewer's back (+X when facing the screen)
   return mid - options_.shoulder_down_mm * up + (right_side ? 1.0 : -1.0) * options_.shoulder_side_mm * right +
          options_.shoulder_back_mm * back;
 }
@@ -44,7 +53,8 @@ SwitchAction CommandSwitcher::pen_click(const glm::dvec3& pen, double t, const i
     return SwitchAction::ToggledMode;
   }
   if (mode_ == Mode::RoughSketch) return SwitchAction::Draw;
-  const bool double_click = t - last_click_t_ <= options_.double_click_s && glm::length(pen - last_click_) <= options_.double_click_mm;
+  const bool double_click =
+      t - last_click_t_ <= options_.double_click_s && glm::length(pen - last_click_) <= options_.double_click_mm;
   last_click_t_ = t;
   last_click_ = pen;
   if (curve_points_ > 0) {

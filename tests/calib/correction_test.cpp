@@ -15,7 +15,8 @@
 namespace spatial::calib {
 namespace {
 
-std::vector<PointPair> field_pairs(int n, std::uint32_t seed, Vec3 centre, double size, const std::function<Vec3(const Vec3&)>& f) {
+std::vector<PointPair> field_pairs(int n, std::uint32_t seed, Vec3 centre, double size,
+                                   const std::function<Vec3(const Vec3&)>& f) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-0.5, 0.5);
   std::vector<PointPair> out;
@@ -55,7 +56,8 @@ TEST(Csv, ReportsFileLineAndColumn) {
   EXPECT_EQ(v.error().message, "data.csv:5: column 'my' is not a finite number ('x')");
   constexpr std::string_view missing[] = {"mz"};
   EXPECT_NE(numeric_columns(*t, missing).error().message.find("no column 'mz' (header: mx,my)"), std::string::npos);
-  EXPECT_NE(parse_csv("a,b\n1,2,3\n", "f.csv").error().message.find("f.csv:2: 3 fields, the header has 2"), std::string::npos);
+  EXPECT_NE(parse_csv("a,b\n1,2,3\n", "f.csv").error().message.find("f.csv:2: 3 fields, the header has 2"),
+            std::string::npos);
   auto nan = parse_csv("a\nnan\n", "n.csv");
   constexpr std::string_view a[] = {"a"};
   EXPECT_FALSE(numeric_columns(*nan, a));
@@ -64,10 +66,12 @@ TEST(Csv, ReportsFileLineAndColumn) {
 TEST(PointSet, RefusesDegenerateInput) {
   const auto good = field_pairs(10, 1, Vec3(0.0), 100.0, [](const Vec3& m) { return m; });
   EXPECT_TRUE(check_point_pairs(good, 4, "pts"));
-  EXPECT_NE(check_point_pairs(std::span(good).first(3), 4, "pts").error().message.find("3 points, at least 4"), std::string::npos);
+  EXPECT_NE(check_point_pairs(std::span(good).first(3), 4, "pts").error().message.find("3 points, at least 4"),
+            std::string::npos);
   auto dup = good;
   dup[7].magnetic = dup[2].magnetic;
-  EXPECT_NE(check_point_pairs(dup, 4, "pts").error().message.find("points 2 and 7 are the same magnetic reading"), std::string::npos);
+  EXPECT_NE(check_point_pairs(dup, 4, "pts").error().message.find("points 2 and 7 are the same magnetic reading"),
+            std::string::npos);
   auto nan = good;
   nan[4].optical.y = NAN;
   EXPECT_NE(check_point_pairs(nan, 4, "pts").error().message.find("point 4 is not finite"), std::string::npos);
@@ -83,7 +87,8 @@ TEST(PointSet, RefusesDegenerateInput) {
 
 TEST(PaperMethod, AffineFitIsExactOnAffineData) {
   const Mat4 a = some_affine();
-  const auto pairs = field_pairs(30, 2, Vec3(0, 100, 0), 300.0, [&](const Vec3& m) { return Vec3(a * glm::dvec4(m, 1.0)); });
+  const auto pairs =
+      field_pairs(30, 2, Vec3(0, 100, 0), 300.0, [&](const Vec3& m) { return Vec3(a * glm::dvec4(m, 1.0)); });
   auto fit = fit_affine(pairs);
   ASSERT_TRUE(fit);
   for (int c = 0; c < 4; ++c)
@@ -115,18 +120,21 @@ TEST(Polynomial, ReproducesAPolynomialField) {
   const auto pairs = field_pairs(120, 3, Vec3(0, 300, 0), 400.0, field);
   auto fit = fit_polynomial(pairs, 3);
   ASSERT_TRUE(fit) << fit.error().message;
-  for (const PointPair& p : field_pairs(20, 4, Vec3(0, 300, 0), 350.0, field)) EXPECT_LE(glm::length(fit->apply(p.magnetic) - p.optical), 1e-8);
+  for (const PointPair& p : field_pairs(20, 4, Vec3(0, 300, 0), 350.0, field))
+    EXPECT_LE(glm::length(fit->apply(p.magnetic) - p.optical), 1e-8);
   expect_jacobian_matches_differences(*fit, Vec3(30, 250, -40), 1e-6);
   EXPECT_FALSE(fit_polynomial(std::span(pairs).first(30), 4));  // 35 coefficients need 70 points
 }
 
 TEST(Rbf, ReproducesAffineFieldsExactlyAndInterpolatesWithoutSmoothing) {
   const Mat4 a = some_affine();
-  const auto pairs = field_pairs(50, 5, Vec3(0, 500, 0), 400.0, [&](const Vec3& m) { return Vec3(a * glm::dvec4(m, 1.0)); });
+  const auto pairs =
+      field_pairs(50, 5, Vec3(0, 500, 0), 400.0, [&](const Vec3& m) { return Vec3(a * glm::dvec4(m, 1.0)); });
   for (RbfKernel k : {RbfKernel::ThinPlate, RbfKernel::Cubic, RbfKernel::Multiquadric}) {
     auto fit = fit_rbf(pairs, k, 0.01);
     ASSERT_TRUE(fit);
-    for (const PointPair& p : field_pairs(10, 6, Vec3(0, 500, 0), 300.0, [&](const Vec3& m) { return Vec3(a * glm::dvec4(m, 1.0)); }))
+    for (const PointPair& p :
+         field_pairs(10, 6, Vec3(0, 500, 0), 300.0, [&](const Vec3& m) { return Vec3(a * glm::dvec4(m, 1.0)); }))
       EXPECT_LE(glm::length(fit->apply(p.magnetic) - p.optical), 1e-6) << kernel_name(k);
     expect_jacobian_matches_differences(*fit, Vec3(10, 520, 30), 1e-5);
   }
@@ -153,7 +161,8 @@ TEST(Corrections, JsonRoundTripGivesTheSameMap) {
     const nlohmann::json j = nlohmann::json::parse(c->to_json().dump());
     auto back = correction_from_json(j);
     ASSERT_TRUE(back) << c->method() << ": " << back.error().message;
-    for (const PointPair& p : std::span(pairs).first(20)) EXPECT_EQ((*back)->apply(p.magnetic), c->apply(p.magnetic)) << c->method();
+    for (const PointPair& p : std::span(pairs).first(20))
+      EXPECT_EQ((*back)->apply(p.magnetic), c->apply(p.magnetic)) << c->method();
   }
   EXPECT_FALSE(correction_from_json(nlohmann::json{{"method", "magic"}}));
   EXPECT_FALSE(correction_from_json(nlohmann::json{{"method", "paper"}, {"A1", 3}}));

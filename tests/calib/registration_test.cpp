@@ -18,7 +18,8 @@ TEST(Screen, RecoversTheScreenFrameFromANoisyGrid) {
   const Vec3 origin(250.0, 1800.0, -120.0);
   std::vector<GridPoint> grid;
   for (int i = -8; i <= 8; ++i)
-    for (int j = -6; j <= 6; ++j) grid.push_back({i, j, origin + q * Vec3(0, 100.0 * i, 100.0 * j) + Vec3(noise(rng), noise(rng), noise(rng))});
+    for (int j = -6; j <= 6; ++j)
+      grid.push_back({i, j, origin + q * Vec3(0, 100.0 * i, 100.0 * j) + Vec3(noise(rng), noise(rng), noise(rng))});
   auto s = fit_screen(grid);
   ASSERT_TRUE(s) << s.error().message;
   EXPECT_LT(glm::length(s->origin - origin), 0.2);
@@ -52,7 +53,8 @@ TEST(EyeModel, FromLensMarksAndTheIpd) {
   for (int k = 0; k < 6; ++k) {
     const Pose head{Vec3(900 + 10 * k, 5 * k, 120), glm::angleAxis(0.1 * k, glm::normalize(Vec3(0.2, 0.1, 1)))};
     left.push_back({head, head.position + head.orientation * left_mark + Vec3(jitter(rng), jitter(rng), jitter(rng))});
-    right.push_back({head, head.position + head.orientation * right_mark + Vec3(jitter(rng), jitter(rng), jitter(rng))});
+    right.push_back(
+        {head, head.position + head.orientation * right_mark + Vec3(jitter(rng), jitter(rng), jitter(rng))});
   }
   auto m = fit_eye_model(left, right, {.ipd = 63.4});
   ASSERT_TRUE(m) << m.error().message;
@@ -89,7 +91,8 @@ TEST_P(DepthCorrectionTest, LeavesAMeanDepthDifferenceBelowOneMillimetre) {
   for (const Vec3& t : depth_targets(n, rng)) {
     const auto [l, r] = measured_eyes(rng);
     const auto [il0, ir0] = screen_images(DepthCorrection{}, l, r, t);
-    before += std::abs(fuse(l + viewer.left_error, r + viewer.right_error, il0, ir0, viewer.screen_depth_error).x - t.x);
+    before +=
+        std::abs(fuse(l + viewer.left_error, r + viewer.right_error, il0, ir0, viewer.screen_depth_error).x - t.x);
     const auto [il, ir] = screen_images(fit->correction, l, r, t);
     after += std::abs(fuse(l + viewer.left_error, r + viewer.right_error, il, ir, viewer.screen_depth_error).x - t.x);
   }

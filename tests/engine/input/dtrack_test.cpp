@@ -34,8 +34,9 @@ TEST(DTrack, ParsesFrameTimestampAndBodies) {
 
 TEST(DTrack, MalformedDatagramsAreNamed) {
   EXPECT_NE(parse_dtrack("ts 1.0\n").error().message.find("without a frame counter"), std::string::npos);
-  EXPECT_NE(parse_dtrack("fr 1\n6d 1 [0 1.0][1 2 3 0 0 0][1 0 0 0 1 0 0 0]\n").error().message.find("line 2: 6d body 0"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_dtrack("fr 1\n6d 1 [0 1.0][1 2 3 0 0 0][1 0 0 0 1 0 0 0]\n").error().message.find("line 2: 6d body 0"),
+      std::string::npos);
   EXPECT_NE(parse_dtrack("fr 1\n6d 1 [0 1.0][1 2 x 0 0 0][1 0 0 0 1 0 0 0 1]\n").error().message.find("bad position"),
             std::string::npos);
 }
@@ -51,7 +52,8 @@ TEST(DTrack, ReceivesDatagramsOnLoopback) {
   to.sin_port = htons(rx->port());
   to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   auto send = [&](const std::string& s) {
-    ASSERT_EQ(::sendto(tx, s.data(), s.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to), static_cast<ssize_t>(s.size()));
+    ASSERT_EQ(::sendto(tx, s.data(), s.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to),
+              static_cast<ssize_t>(s.size()));
   };
   // Nothing yet: times out empty.
   auto none = rx->receive(10);

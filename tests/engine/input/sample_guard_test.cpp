@@ -20,7 +20,7 @@ TEST(SampleGuard, RejectsEachKindOfFault) {
   EXPECT_EQ(g.check(0.02, {NAN, 0, 0}, kId), SampleVerdict::NonFinite);
   EXPECT_EQ(g.check(0.02, {2, INFINITY, 0}, kId), SampleVerdict::NonFinite);
   EXPECT_EQ(g.check(0.03, {2, 0, 0}, glm::dquat(1.3, 0, 0, 0)), SampleVerdict::BadQuaternion);
-  EXPECT_EQ(g.check(0.04, {500, 0, 0}, kId), SampleVerdict::Jump);  // 50 m/s
+  EXPECT_EQ(g.check(0.04, {500, 0, 0}, kId), SampleVerdict::Jump);    // 50 m/s
   EXPECT_EQ(g.check(0.05, {3, 0, 0}, kId), SampleVerdict::Accepted);  // the jump was a glitch
   EXPECT_TRUE(g.tracked(0.06));
   EXPECT_FALSE(g.tracked(0.2));  // dropout: nothing good for longer than the timeout

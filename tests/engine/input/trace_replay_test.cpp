@@ -71,7 +71,8 @@ TEST(DesktopPen, MouseOnAPlaneWheelForDepthKeysForButtons) {
   EXPECT_TRUE(f.screen_frame);
   EXPECT_EQ(f.readings[0].position_mm, glm::dvec3(250.0, 0.0, 0.0));  // the centre, 250 mm in front
   EXPECT_EQ(f.pen_buttons, kPenPrimary);
-  pen.update({.cursor_x = 1920, .cursor_y = 0, .window_width = 1920, .window_height = 1080, .wheel_notches = 3}, 0.1, f);
+  pen.update({.cursor_x = 1920, .cursor_y = 0, .window_width = 1920, .window_height = 1080, .wheel_notches = 3}, 0.1,
+             f);
   EXPECT_EQ(f.readings[0].position_mm, glm::dvec3(280.0, 1000.0, 750.0));  // top right, 3 notches nearer
   EXPECT_EQ(f.pen_buttons, 0u);
   const EyePoints e = pen.eye_points();
@@ -99,12 +100,14 @@ TEST(TrackerSpec, ParsesEachSourceAndNamesBadOnes) {
   EXPECT_EQ(d->port, 5000);
   EXPECT_NE(parse_tracker_spec("dtrack:99999").error().message.find("1..65535"), std::string::npos);
   EXPECT_NE(parse_tracker_spec("replay:").error().message.find("needs a file"), std::string::npos);
-  EXPECT_NE(parse_tracker_spec("vrpn:pen@host").error().message.find("replay:FILE, replay-fast:FILE, dtrack:PORT or desktop"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_tracker_spec("vrpn:pen@host").error().message.find("replay:FILE, replay-fast:FILE, dtrack:PORT or desktop"),
+      std::string::npos);
   EXPECT_TRUE(*parse_nav_spec("hid"));
   EXPECT_FALSE(*parse_nav_spec("none"));
   EXPECT_FALSE(parse_nav_spec("spacemouse"));
-  EXPECT_NE(make_tracker_source(*parse_tracker_spec("replay:/nonexistent.csv")).error().message.find("cannot open"), std::string::npos);
+  EXPECT_NE(make_tracker_source(*parse_tracker_spec("replay:/nonexistent.csv")).error().message.find("cannot open"),
+            std::string::npos);
 }
 
 }  // namespace

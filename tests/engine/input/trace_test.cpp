@@ -27,11 +27,13 @@ TEST(Trace, MalformedLinesNameTheirLineNumber) {
   const std::string header = "t,sensor,x,y,z,qw,qx,qy,qz,buttons\n";
   auto err = [&](const std::string& body) { return parse_trace(header + body, "f.csv").error().message; };
   EXPECT_EQ(err("0,pen,1,2,3,1,0,0,0\n"), "f.csv:2: 9 fields, expected 10 (t,sensor,x,y,z,qw,qx,qy,qz,buttons)");
-  EXPECT_EQ(err("0,pen,1,2,3,1,0,0,0,1\n0,foot,1,2,3,1,0,0,0,1\n"), "f.csv:3: unknown sensor 'foot' (head, pen, aux or nav)");
+  EXPECT_EQ(err("0,pen,1,2,3,1,0,0,0,1\n0,foot,1,2,3,1,0,0,0,1\n"),
+            "f.csv:3: unknown sensor 'foot' (head, pen, aux or nav)");
   EXPECT_EQ(err("1,pen,1,2,3,1,0,0,0,1\n0.5,pen,1,2,3,1,0,0,0,1\n").substr(0, 20), "f.csv:3: t goes back");
   EXPECT_EQ(err("0,pen,1,abc,3,1,0,0,0,1\n"), "f.csv:2: y is not a number ('abc')");
   EXPECT_EQ(err("0,pen,1,2,3,1,0,0,0,-1\n"), "f.csv:2: buttons is not a non-negative integer bitmask ('-1')");
-  EXPECT_NE(parse_trace("0,pen,1,2,3,1,0,0,0,1\n", "g.csv").error().message.find("g.csv:1: expected the header"), std::string::npos);
+  EXPECT_NE(parse_trace("0,pen,1,2,3,1,0,0,0,1\n", "g.csv").error().message.find("g.csv:1: expected the header"),
+            std::string::npos);
   // Values are not judged here: NaN reaches the sample guard.
   auto nan = parse_trace(header + "0,pen,nan,2,3,1,0,0,0,1\n", "n.csv");
   ASSERT_TRUE(nan);

@@ -8,6 +8,7 @@
 #include "engine/ecs/registry.h"
 #include "engine/input/tracker_source.h"
 #include "game/gesture/drag_gesture_system.h"
+#include "game/gesture/gesture_generator.h"
 #include "game/registration/registration_system.h"
 #include "game/tools/pen_trail/pen_trail.h"
 
@@ -21,10 +22,10 @@ std::string faulty_trace() {
     const double time = k / 120.0;
     double x = 300.0, y = -100.0 + 2.0 * k, z = 0.0;
     std::string qw = "1";
-    if (k == 20) y = NAN;                    // a non-finite value
-    if (k == 30) y = 5000.0;                 // a jump no hand can make
-    if (k == 40) qw = "1.4";                 // a broken quaternion
-    if (k >= 60 && k < 90) continue;         // a 0.25 s dropout in the middle of the stroke
+    if (k == 20) y = NAN;             // a non-finite value
+    if (k == 30) y = 5000.0;          // a jump no hand can make
+    if (k == 40) qw = "1.4";          // a broken quaternion
+    if (k >= 60 && k < 90) continue;  // a 0.25 s dropout in the middle of the stroke
     t << time << ",pen," << x << "," << y << "," << z << "," << qw << ",0,0,0,1\n";
   }
   return t.str();
@@ -68,6 +69,30 @@ TEST(InputChain, FaultsNeverReachTheStrokeAndADropoutEndsIt) {
   // (still held at the end of the trace), instead of one drag streaking across.
   EXPECT_EQ(resources.get<DragGesture>().history.size(), 1u);
   EXPECT_TRUE(resources.get<DragGesture>().dragging);
+}
+
+TEST(InputChain, GeneratedDragsThroughTheWholeChainKeepTheirClass) {
+  // Replayed through input, registration (with its drawing smoothing) and
+  // the drag gesture system, exactly as the application runs.
+  const auto drags = generate_dataset(31, 10, 1);
+  int right = 0;
+  for (const LabelledDrag& d : drags) {
+    ecs::Registry registry;
+    frame::Resources resources;
+    frame::FrameGraphBuilder builder;
+    auto source = std::shared_ptr<input::TrackerSource>(input::make_replay_source(drag_trace(d), true));
+    input::install_tracker_input(builder, resources, source);
+    install_registration(builder, resources);
+    install_drag_gesture(builder, resources);
+    auto graph = builder.compile();
+    ASSERT_TRUE(graph);
+    std::uint64_t frame = 0;
+    while (!source->finished()) graph->run_frame(registry, resources, {frame++, 0.0, 0.0});
+    const auto& history = resources.get<DragGesture>().history;
+    ASSERT_EQ(history.size(), 1u);
+    right += history[0].gesture == d.label;
+  }
+  EXPECT_GE(right, 29) << "of " << drags.size();
 }
 
 }  // namespace

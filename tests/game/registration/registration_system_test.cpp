@@ -35,7 +35,8 @@ TEST(RegistrationSystem, TurnsRawReadingsIntoScreenFramePenAndEyes) {
   const glm::dvec3 pen_raw(100, 200, 300), head_raw(-50, 80, 400);
   const glm::dquat pen_q = glm::angleAxis(0.4, glm::dvec3(0, 1, 0));
   auto& raw = resources.get<input::RawTrackerFrame>();
-  raw.readings = {{input::Sensor::Pen, 1.0, pen_raw, pen_q, true}, {input::Sensor::Head, 1.0, head_raw, {1, 0, 0, 0}, true}};
+  raw.readings = {{input::Sensor::Pen, 1.0, pen_raw, pen_q, true},
+                  {input::Sensor::Head, 1.0, head_raw, {1, 0, 0, 0}, true}};
   raw.pen_buttons = input::kPenPrimary;
   ecs::Registry registry;
   graph->run_frame(registry, resources, {0, 1.0, 0.0});
@@ -45,7 +46,8 @@ TEST(RegistrationSystem, TurnsRawReadingsIntoScreenFramePenAndEyes) {
   EXPECT_TRUE(pen.pressed(input::kPenPrimary));
   const glm::dvec3 expect = glm::dvec3(b * (a * glm::dvec4(pen_raw, 1.0)));
   EXPECT_LE(glm::length(pen.position_mm - expect), 1e-9);
-  const glm::dquat expect_q = glm::quat_cast(calib::Mat3(b)) * glm::quat_cast(calib::nearest_rotation(calib::Mat3(a))) * pen_q;
+  const glm::dquat expect_q =
+      glm::quat_cast(calib::Mat3(b)) * glm::quat_cast(calib::nearest_rotation(calib::Mat3(a))) * pen_q;
   EXPECT_NEAR(std::abs(glm::dot(pen.orientation, expect_q)), 1.0, 1e-9);
 
   const auto& e = resources.get<input::EyePoints>();

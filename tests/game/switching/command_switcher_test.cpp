@@ -29,7 +29,8 @@ TEST(CommandSwitcher, ClickNearTheDominantShoulderTogglesTheMode) {
   // The other shoulder, drawing in front, or too far forward: no switch.
   EXPECT_EQ(s.pen_click(s.shoulder(eyes, false), 2.0, eyes, kNothing), SwitchAction::Draw);
   EXPECT_EQ(s.pen_click({400, 0, 100}, 3.0, eyes, kNothing), SwitchAction::Draw);
-  EXPECT_EQ(s.pen_click(right_shoulder - glm::dvec3(200, 0, 0), 4.0, eyes, kNothing), SwitchAction::Draw);  // 14 cm ahead of the eyes
+  EXPECT_EQ(s.pen_click(right_shoulder - glm::dvec3(200, 0, 0), 4.0, eyes, kNothing),
+            SwitchAction::Draw);  // 14 cm ahead of the eyes
   EXPECT_EQ(s.mode(), Mode::RoughSketch);
 }
 

@@ -33,7 +33,7 @@ foreach(dir ${tool_dirs})
 endforeach()
 
 spatial_module(game_app
-  SOURCES app/scripted_pen.cpp app/smoke_command.cpp app/replay_command.cpp
+  SOURCES app/scripted_pen.cpp app/smoke_command.cpp app/replay_command.cpp app/track_command.cpp
   DEPS game_core engine_input engine_cli game_registration game_gesture
   PRIVATE_DEPS CLI11::CLI11)
 

@@ -220,8 +220,12 @@ Result<NurbsSurface> sweep(const NurbsCurve& profile, const NurbsCurve& path, co
 Result<NurbsSurface> t_type_surface(const NurbsCurve& profile, const NurbsCurve& rail, const TTypeOptions& options) {
   const NurbsCurve both[] = {profile, rail};
   if (Status s = check_curves(both, "T-type surface: curve (0 profile, 1 rail)"); !s) return s.error();
-  if (profile.rational() || rail.rational())
-    return make_error("T-type surface: the profile and the rail must be non-rational B-splines");
+  // Exact when at most one curve is rational: with a rational profile,
+  // S = sum_ij w_i N_i M_j (P_i + R_j - X) / sum_i w_i N_i, i.e. weights w_i
+  // on every row (and likewise for a rational rail). Two rational curves
+  // would need a product of denominators, which no single NURBS has.
+  if (profile.rational() && rail.rational())
+    return make_error("T-type surface: the profile and the rail are both rational; at most one may be (convert one first)");
   // The crossing: the best of sampled profile points projected on the rail,
   // then alternating projections.
   const Domain dp = profile.domain();
@@ -256,6 +260,11 @@ Result<NurbsSurface> t_type_surface(const NurbsCurve& profile, const NurbsCurve&
   s.points.resize(sz(s.count_u * s.count_v));
   for (int i = 0; i < s.count_u; ++i)
     for (int j = 0; j < s.count_v; ++j) s.point(i, j) = profile.points[sz(i)] + rail.points[sz(j)] - x;
+  if (profile.rational() || rail.rational()) {
+    s.weights.resize(s.points.size());
+    for (int i = 0; i < s.count_u; ++i)
+      for (int j = 0; j < s.count_v; ++j) s.weights[s.index(i, j)] = profile.weight(i) * rail.weight(j);
+  }
   return s;
 }
 

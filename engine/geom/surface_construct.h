@@ -40,8 +40,9 @@ struct TTypeOptions {
   double crossing_tolerance = 2.0;  // mm: how close profile and rail must come
 };
 // The paper's T-type surface: the profile slid along a rail that crosses it,
-// S(u, v) = profile(u) + rail(v) - X, X the crossing point. Exact (a tensor
-// product of the two control polygons). Both curves must be non-rational.
+// S(u, v) = profile(u) + rail(v) - X, X the crossing point on the rail (so
+// S(u, v0) is the profile itself). Exact (a tensor product of the two control
+// polygons); at most one of the two curves may be rational.
 Result<NurbsSurface> t_type_surface(const NurbsCurve& profile, const NurbsCurve& rail,
                                     const TTypeOptions& options = {});
 

@@ -163,7 +163,20 @@ TEST(TType, RefusesCurvesThatDoNotCross) {
   ASSERT_FALSE(s);
   EXPECT_NE(s.error().message.find("do not cross (closest 30 mm apart"), std::string::npos) << s.error().message;
   EXPECT_TRUE(t_type_surface(a, b, {.crossing_tolerance = 31.0}));
-  EXPECT_FALSE(t_type_surface(circle(10.0), b));  // rational
+  EXPECT_FALSE(t_type_surface(circle(10.0), circle(10.0)));  // both rational
+}
+
+TEST(TType, RationalProfileIsExact) {
+  // A circular profile in the YZ plane slid along a straight rail through its rim: a cylinder.
+  NurbsCurve profile = circle(40.0);
+  profile = transform(profile, glm::dmat4(glm::dvec4(0, 1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(1, 0, 0, 0), glm::dvec4(0, 0, 0, 1)));
+  const NurbsCurve rail = line({0, 40, 0}, {200, 40, 0}, 2);
+  auto s = t_type_surface(profile, rail);
+  ASSERT_TRUE(s) << s.error().message;
+  for_grid(*s, 30, [](double, double v, const Vec3& p) {
+    EXPECT_NEAR(std::hypot(p.y, p.z), 40.0, 1e-10);
+    EXPECT_NEAR(p.x, 200.0 * v, 1e-10);
+  });
 }
 
 TEST(Coons, FourLinesGiveTheBilinearPatch) {

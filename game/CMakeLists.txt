@@ -22,6 +22,13 @@ spatial_module(game_switching
   SOURCES switching/command_switcher.cpp
   DEPS engine_input)
 
+# The design document: model, commands, history, files (docs/ARCHITECTURE.md).
+# Its commands register themselves: link it with spatial_link_whole.
+spatial_module(game_document
+  SOURCES document/document.cpp document/history.cpp document/editor.cpp document/builtin_commands.cpp
+          document/document_file.cpp
+  DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json)
+
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs
 # no edit here.
 file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*)

@@ -129,3 +129,8 @@ spatial_test(game_input_chain_test
   SOURCES game/input/input_chain_test.cpp
   DEPS game_registration game_gesture game_core
   WHOLE game_tool_pen_trail)
+
+spatial_test(game_document_test
+  SOURCES game/document/document_test.cpp
+  WHOLE game_document
+  TIMEOUT 300)

@@ -225,7 +225,8 @@ Result<NurbsSurface> t_type_surface(const NurbsCurve& profile, const NurbsCurve&
   // on every row (and likewise for a rational rail). Two rational curves
   // would need a product of denominators, which no single NURBS has.
   if (profile.rational() && rail.rational())
-    return make_error("T-type surface: the profile and the rail are both rational; at most one may be (convert one first)");
+    return make_error(
+        "T-type surface: the profile and the rail are both rational; at most one may be (convert one first)");
   // The crossing: the best of sampled profile points projected on the rail,
   // then alternating projections.
   const Domain dp = profile.domain();

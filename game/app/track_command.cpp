@@ -52,7 +52,8 @@ class TrackCommand final : public cli::Subcommand {
 
     ecs::Registry registry;
     frame::Resources resources;
-    resources.emplace<RegistrationSettings>(RegistrationSettings{std::make_shared<calib::Registration>(std::move(*registration))});
+    resources.emplace<RegistrationSettings>(
+        RegistrationSettings{std::make_shared<calib::Registration>(std::move(*registration))});
     frame::FrameGraphBuilder builder;
     input::install_tracker_input(builder, resources, src, nav);
     install_registration(builder, resources);
@@ -74,7 +75,8 @@ class TrackCommand final : public cli::Subcommand {
       if (t > seconds_ || (src->finished() && frame > 0)) break;
       graph->run_frame(registry, resources, {frame, t, 1.0 / rate_hz_});
       const auto& raw = resources.get<input::RawTrackerFrame>();
-      if (record_file.is_open() && !recorder) recorder = std::make_unique<input::TraceRecorder>(record_file, raw.screen_frame);
+      if (record_file.is_open() && !recorder)
+        recorder = std::make_unique<input::TraceRecorder>(record_file, raw.screen_frame);
       if (recorder) recorder->record(raw, nav ? &resources.get<input::NavInput>().state : nullptr, t);
       if (nav)
         if (auto hint = nav->take_hint()) std::fprintf(stderr, "3D mouse: %s\n", hint->c_str());
@@ -84,11 +86,13 @@ class TrackCommand final : public cli::Subcommand {
         const auto& eyes = resources.get<input::EyePoints>();
         const auto& ns = resources.get<input::NavInput>().state;
         std::printf("%6.1f s  pen %s (%.1f, %.1f, %.1f) buttons %u  eyes %s  nav %s  rejected %d\n", t,
-                    pen.tracked ? "tracked" : "LOST   ", pen.position_mm.x, pen.position_mm.y, pen.position_mm.z, pen.buttons,
-                    eyes.tracked ? "tracked" : "LOST", ns.connected ? "connected" : "-", resources.get<input::TrackerInput>().rejected);
+                    pen.tracked ? "tracked" : "LOST   ", pen.position_mm.x, pen.position_mm.y, pen.position_mm.z,
+                    pen.buttons, eyes.tracked ? "tracked" : "LOST", ns.connected ? "connected" : "-",
+                    resources.get<input::TrackerInput>().rejected);
         std::fflush(stdout);
       }
-      std::this_thread::sleep_until(start + std::chrono::duration_cast<clock::duration>(period * static_cast<double>(frame + 1)));
+      std::this_thread::sleep_until(
+          start + std::chrono::duration_cast<clock::duration>(period * static_cast<double>(frame + 1)));
     }
     if (recorder) recorder->flush();
     return cli::kExitOk;

@@ -169,7 +169,8 @@ TEST(TType, RefusesCurvesThatDoNotCross) {
 TEST(TType, RationalProfileIsExact) {
   // A circular profile in the YZ plane slid along a straight rail through its rim: a cylinder.
   NurbsCurve profile = circle(40.0);
-  profile = transform(profile, glm::dmat4(glm::dvec4(0, 1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(1, 0, 0, 0), glm::dvec4(0, 0, 0, 1)));
+  profile = transform(profile, glm::dmat4(glm::dvec4(0, 1, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(1, 0, 0, 0),
+                                          glm::dvec4(0, 0, 0, 1)));
   const NurbsCurve rail = line({0, 40, 0}, {200, 40, 0}, 2);
   auto s = t_type_surface(profile, rail);
   ASSERT_TRUE(s) << s.error().message;

@@ -1,0 +1,498 @@
+// The document's own commands. Parameters are JSON; ids are ObjectIds.
+// Each command checks its input and reports what is wrong; it changes the
+// document only through ctx.tx, so every one of them can be undone.
+#include <cmath>
+
+#include "engine/geom/curve_edit.h"
+#include "engine/geom/curve_query.h"
+#include "engine/geom/fit.h"
+#include "engine/geom/surface_construct.h"
+#include "game/document/editor.h"
+
+namespace spatial::document {
+namespace {
+
+using nlohmann::json;
+
+Result<json> object(CommandContext& ctx, ObjectId id, const char* expected_kind = nullptr) {
+  auto j = ctx.doc.get(id);
+  if (!j) return make_error("no object " + std::to_string(id));
+  if (expected_kind && (*j)["kind"] != expected_kind)
+    return make_error("object " + std::to_string(id) + " is a " + (*j)["kind"].get<std::string>() + ", not a " +
+                      expected_kind);
+  return *j;
+}
+
+std::vector<ObjectId> ids_param(const json& p, const char* key) {
+  std::vector<ObjectId> out;
+  const json& v = p.at(key);
+  if (v.is_array())
+    for (const json& x : v) out.push_back(x.get<ObjectId>());
+  else
+    out.push_back(v.get<ObjectId>());
+  return out;
+}
+
+geom::Vec3 vec3_param(const json& v) {
+  if (!v.is_array() || v.size() != 3) throw json::type_error::create(302, "expected [x, y, z]", &v);
+  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
+
+// The layer a new object goes on: the given one, else the active one, else a new "Layer 1".
+Result<ObjectId> target_layer(CommandContext& ctx) {
+  ObjectId layer = ctx.params.value("layer", ObjectId{0});
+  if (layer == 0) layer = ctx.doc.settings().active_layer;
+  if (layer == 0) {
+    layer = ctx.doc.allocate_id();
+    if (Status s =
+            ctx.tx.put({{"id", layer}, {"kind", kLayer}, {"name", "Layer 1"}, {"visible", true}, {"locked", false}});
+        !s)
+      return s.error();
+    json settings = ctx.doc.settings_json();
+    settings["active_layer"] = layer;
+    if (Status s = ctx.tx.set_settings(settings); !s) return s.error();
+    return layer;
+  }
+  auto l = object(ctx, layer, kLayer);
+  if (!l) return l.error();
+  if ((*l)["locked"].get<bool>()) return make_error("layer '" + (*l)["name"].get<std::string>() + "' is locked");
+  return layer;
+}
+
+json style_from(const json& p) {
+  json s = {{"colour", {0.1, 0.1, 0.1, 1.0}}, {"width_mm", 1.0}};
+  if (p.contains("colour")) s["colour"] = p["colour"];
+  if (p.contains("width_mm")) s["width_mm"] = p["width_mm"];
+  return s;
+}
+
+Status check_unlocked(CommandContext& ctx, const json& obj) {
+  if (!obj.contains("layer")) return {};
+  auto l = ctx.doc.get(obj["layer"].get<ObjectId>());
+  if (l && (*l).value("locked", false))
+    return make_error("object " + std::to_string(obj["id"].get<ObjectId>()) + " is on the locked layer '" +
+                      (*l)["name"].get<std::string>() + "'");
+  return {};
+}
+
+// --- layers -----------------------------------------------------------------
+
+Status layer_create(CommandContext& ctx) {
+  const ObjectId id = ctx.doc.allocate_id();
+  const std::string name = ctx.params.value("name", "Layer " + std::to_string(id));
+  if (Status s = ctx.tx.put({{"id", id}, {"kind", kLayer}, {"name", name}, {"visible", true}, {"locked", false}}); !s)
+    return s;
+  ctx.created.push_back(id);
+  if (ctx.doc.settings().active_layer == 0 || ctx.params.value("activate", true)) {
+    json settings = ctx.doc.settings_json();
+    settings["active_layer"] = id;
+    return ctx.tx.set_settings(settings);
+  }
+  return {};
+}
+
+Status layer_set(CommandContext& ctx, const char* field) {
+  auto l = object(ctx, ctx.params.at("layer").get<ObjectId>(), kLayer);
+  if (!l) return l.error();
+  json j = *l;
+  if (std::string(field) == "name") {
+    j["name"] = ctx.params.at("name").get<std::string>();
+  } else {
+    j[field] = ctx.params.at(field).get<bool>();
+  }
+  return ctx.tx.put(j);
+}
+Status layer_set_visible(CommandContext& ctx) { return layer_set(ctx, "visible"); }
+Status layer_set_locked(CommandContext& ctx) { return layer_set(ctx, "locked"); }
+Status layer_rename(CommandContext& ctx) { return layer_set(ctx, "name"); }
+
+Status layer_set_active(CommandContext& ctx) {
+  const ObjectId id = ctx.params.at("layer").get<ObjectId>();
+  if (auto l = object(ctx, id, kLayer); !l) return l.error();
+  json settings = ctx.doc.settings_json();
+  settings["active_layer"] = id;
+  return ctx.tx.set_settings(settings);
+}
+
+// --- strokes ----------------------------------------------------------------
+
+Result<std::vector<PenSample>> samples_param(const json& p) {
+  std::vector<PenSample> out;
+  for (const json& r : p.at("samples")) {
+    if (!r.is_array() || (r.size() != 4 && r.size() != 8))
+      return make_error("each sample is [t, x, y, z] or [t, x, y, z, qw, qx, qy, qz]");
+    PenSample s{r[0].get<double>(), {r[1].get<double>(), r[2].get<double>(), r[3].get<double>()}, {1, 0, 0, 0}};
+    if (r.size() == 8)
+      s.orientation = glm::dquat(r[4].get<double>(), r[5].get<double>(), r[6].get<double>(), r[7].get<double>());
+    out.push_back(s);
+  }
+  return out;
+}
+
+json samples_json(const std::vector<PenSample>& s) {
+  json a = json::array();
+  for (const PenSample& p : s)
+    a.push_back({p.t, p.position.x, p.position.y, p.position.z, p.orientation.w, p.orientation.x, p.orientation.y,
+                 p.orientation.z});
+  return a;
+}
+
+Result<json> stroke_object(ObjectId id, ObjectId layer, const json& style, const std::vector<PenSample>& samples,
+                           double tolerance) {
+  std::vector<geom::Vec3> pts;
+  for (const PenSample& s : samples) pts.push_back(s.position);
+  auto fit = geom::approximate(pts, {.tolerance = tolerance});
+  if (!fit) return fit.error();
+  return json{{"id", id},
+              {"kind", kStroke},
+              {"layer", layer},
+              {"style", style},
+              {"samples", samples_json(samples)},
+              {"curve", curve_to_json(fit->curve)},
+              {"fit_tolerance_mm", tolerance}};
+}
+
+Status stroke_draw(CommandContext& ctx) {
+  auto samples = samples_param(ctx.params);
+  if (!samples) return samples.error();
+  auto layer = target_layer(ctx);
+  if (!layer) return layer.error();
+  const ObjectId id = ctx.doc.allocate_id();
+  auto obj = stroke_object(id, *layer, style_from(ctx.params), *samples, ctx.params.value("tolerance_mm", 0.5));
+  if (!obj) return obj.error();
+  ctx.created.push_back(id);
+  return ctx.tx.put(*obj);
+}
+
+// Erases the samples of a stroke between two of its sample indices (the part
+// the eraser rubbed), keeping the pieces before and after as new strokes.
+Status stroke_erase_part(CommandContext& ctx) {
+  const ObjectId id = ctx.params.at("stroke").get<ObjectId>();
+  auto obj = object(ctx, id, kStroke);
+  if (!obj) return obj.error();
+  if (Status s = check_unlocked(ctx, *obj); !s) return s;
+  const std::size_t from = ctx.params.at("from").get<std::size_t>(), to = ctx.params.at("to").get<std::size_t>();
+  std::vector<PenSample> all;
+  for (const json& r : (*obj)["samples"])
+    all.push_back({r[0].get<double>(),
+                   {r[1].get<double>(), r[2].get<double>(), r[3].get<double>()},
+                   glm::dquat(r[4].get<double>(), r[5].get<double>(), r[6].get<double>(), r[7].get<double>())});
+  if (from > to || to >= all.size())
+    return make_error("erase range " + std::to_string(from) + ".." + std::to_string(to) + " is outside the stroke's " +
+                      std::to_string(all.size()) + " samples");
+  ctx.tx.erase(id);
+  const double tol = obj->value("fit_tolerance_mm", 0.5);
+  for (auto [b, e] : {std::pair{std::size_t{0}, from}, std::pair{to + 1, all.size()}}) {
+    if (e <= b || e - b < 2) continue;  // nothing left, or a single point
+    const ObjectId piece = ctx.doc.allocate_id();
+    auto p = stroke_object(piece, (*obj)["layer"].get<ObjectId>(), (*obj)["style"],
+                           std::vector<PenSample>(all.begin() + static_cast<std::ptrdiff_t>(b),
+                                                  all.begin() + static_cast<std::ptrdiff_t>(e)),
+                           tol);
+    if (!p) return p.error();
+    if (Status s = ctx.tx.put(*p); !s) return s;
+    ctx.created.push_back(piece);
+  }
+  return {};
+}
+
+// --- curves -----------------------------------------------------------------
+
+Result<json> curve_object(ObjectId id, ObjectId layer, const json& style, const std::vector<geom::Vec3>& passage,
+                          int degree) {
+  auto c = geom::interpolate(passage, {.degree = degree});
+  if (!c) return c.error();
+  return json{{"id", id},        {"kind", kCurve},           {"layer", layer},
+              {"style", style},  {"passage", json::array()}, {"curve", curve_to_json(*c)},
+              {"degree", degree}};
+}
+
+Status curve_create(CommandContext& ctx) {
+  std::vector<geom::Vec3> pts;
+  for (const json& p : ctx.params.at("points")) pts.push_back(vec3_param(p));
+  auto layer = target_layer(ctx);
+  if (!layer) return layer.error();
+  const ObjectId id = ctx.doc.allocate_id();
+  auto obj = curve_object(id, *layer, style_from(ctx.params), pts, ctx.params.value("degree", 3));
+  if (!obj) return obj.error();
+  for (const geom::Vec3& p : pts) (*obj)["passage"].push_back({p.x, p.y, p.z});
+  ctx.created.push_back(id);
+  return ctx.tx.put(*obj);
+}
+
+Status curve_move_point(CommandContext& ctx) {
+  const ObjectId id = ctx.params.at("curve").get<ObjectId>();
+  auto obj = object(ctx, id, kCurve);
+  if (!obj) return obj.error();
+  if (Status s = check_unlocked(ctx, *obj); !s) return s;
+  const std::size_t index = ctx.params.at("index").get<std::size_t>();
+  json& passage = (*obj)["passage"];
+  if (index >= passage.size())
+    return make_error("curve " + std::to_string(id) + " has no passage point " + std::to_string(index));
+  const geom::Vec3 p = vec3_param(ctx.params.at("position"));
+  passage[index] = {p.x, p.y, p.z};
+  std::vector<geom::Vec3> pts;
+  for (const json& q : passage) pts.push_back(vec3_param(q));
+  auto c = geom::interpolate(pts, {.degree = obj->value("degree", 3)});
+  if (!c) return c.error();
+  (*obj)["curve"] = curve_to_json(*c);
+  return ctx.tx.put(*obj);
+}
+
+// --- objects ----------------------------------------------------------------
+
+// Applies an affine map to every point-like field of an object's JSON.
+void transform_object(json& o, const glm::dmat4& m) {
+  auto point = [&](json& p) {
+    const glm::dvec4 v = m * glm::dvec4(p[0].get<double>(), p[1].get<double>(), p[2].get<double>(), 1.0);
+    p = {v.x, v.y, v.z};
+  };
+  const glm::dquat rot = glm::quat_cast(glm::dmat3(m));
+  if (o.contains("samples"))
+    for (json& s : o["samples"]) {
+      const glm::dvec4 v = m * glm::dvec4(s[1].get<double>(), s[2].get<double>(), s[3].get<double>(), 1.0);
+      const glm::dquat q = glm::normalize(
+          rot * glm::dquat(s[4].get<double>(), s[5].get<double>(), s[6].get<double>(), s[7].get<double>()));
+      s = {s[0], v.x, v.y, v.z, q.w, q.x, q.y, q.z};
+    }
+  for (const char* key : {"passage", "cage", "points"})
+    if (o.contains(key) && o[key].is_array())
+      for (json& p : o[key]) point(p);
+  if (o.contains("curve"))
+    for (json& p : o["curve"]["points"]) point(p);
+  if (o.contains("surface"))
+    for (json& p : o["surface"]["points"]) point(p);
+}
+
+Result<glm::dmat4> matrix_param(const json& p) {
+  glm::dmat4 m(1.0);
+  if (p.contains("offset")) {
+    const geom::Vec3 t = vec3_param(p["offset"]);
+    m[3] = glm::dvec4(t, 1.0);
+  } else if (p.contains("matrix")) {
+    const json& a = p["matrix"];
+    if (!a.is_array() || a.size() != 16) return make_error("matrix must be 16 numbers, column-major");
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m[c][r] = a[static_cast<std::size_t>(4 * c + r)].get<double>();
+  } else {
+    return make_error("needs an \"offset\" [x, y, z] or a \"matrix\" (16 numbers)");
+  }
+  return m;
+}
+
+Status object_transform(CommandContext& ctx) {
+  auto m = matrix_param(ctx.params);
+  if (!m) return m.error();
+  for (ObjectId id : ids_param(ctx.params, "objects")) {
+    auto obj = object(ctx, id);
+    if (!obj) return obj.error();
+    if ((*obj)["kind"] == kLayer) return make_error("object " + std::to_string(id) + " is a layer");
+    if (Status s = check_unlocked(ctx, *obj); !s) return s;
+    transform_object(*obj, *m);
+    if (Status s = ctx.tx.put(*obj); !s) return s;
+  }
+  return {};
+}
+
+Status object_copy(CommandContext& ctx) {
+  glm::dmat4 m(1.0);
+  if (ctx.params.contains("offset") || ctx.params.contains("matrix")) {
+    auto mm = matrix_param(ctx.params);
+    if (!mm) return mm.error();
+    m = *mm;
+  }
+  for (ObjectId id : ids_param(ctx.params, "objects")) {
+    auto obj = object(ctx, id);
+    if (!obj) return obj.error();
+    if ((*obj)["kind"] == kLayer) return make_error("object " + std::to_string(id) + " is a layer");
+    json copy = *obj;
+    copy["id"] = ctx.doc.allocate_id();
+    copy.erase("mirror_twin");
+    transform_object(copy, m);
+    if (Status s = ctx.tx.put(copy); !s) return s;
+    ctx.created.push_back(copy["id"].get<ObjectId>());
+  }
+  return {};
+}
+
+Status object_delete(CommandContext& ctx) {
+  for (ObjectId id : ids_param(ctx.params, "objects")) {
+    auto obj = object(ctx, id);
+    if (!obj) return obj.error();
+    if ((*obj)["kind"] == kLayer) {
+      // A layer goes with everything on it.
+      for (ObjectId other : ctx.doc.ids())
+        if (auto o = ctx.doc.get(other); o && o->value("layer", ObjectId{0}) == id) ctx.tx.erase(other);
+      if (ctx.doc.settings().active_layer == id) {
+        json settings = ctx.doc.settings_json();
+        settings["active_layer"] = 0;
+        if (Status s = ctx.tx.set_settings(settings); !s) return s;
+      }
+    } else if (Status s = check_unlocked(ctx, *obj); !s) {
+      return s;
+    }
+    ctx.tx.erase(id);
+  }
+  return {};
+}
+
+Status object_set_style(CommandContext& ctx) {
+  for (ObjectId id : ids_param(ctx.params, "objects")) {
+    auto obj = object(ctx, id);
+    if (!obj) return obj.error();
+    json& style = (*obj)["style"];
+    if (style.is_null()) style = style_from(json::object());
+    if (ctx.params.contains("colour")) style["colour"] = ctx.params["colour"];
+    if (ctx.params.contains("width_mm")) style["width_mm"] = ctx.params["width_mm"];
+    if (Status s = ctx.tx.put(*obj); !s) return s;
+  }
+  return {};
+}
+
+Status object_set_layer(CommandContext& ctx) {
+  const ObjectId layer = ctx.params.at("layer").get<ObjectId>();
+  if (auto l = object(ctx, layer, kLayer); !l) return l.error();
+  for (ObjectId id : ids_param(ctx.params, "objects")) {
+    auto obj = object(ctx, id);
+    if (!obj) return obj.error();
+    (*obj)["layer"] = layer;
+    if (Status s = ctx.tx.put(*obj); !s) return s;
+  }
+  return {};
+}
+
+// --- surfaces ---------------------------------------------------------------
+
+Result<geom::NurbsCurve> curve_of(CommandContext& ctx, ObjectId id) {
+  auto obj = object(ctx, id);
+  if (!obj) return obj.error();
+  if (!obj->contains("curve"))
+    return make_error("object " + std::to_string(id) + " (" + (*obj)["kind"].get<std::string>() + ") has no curve");
+  return curve_from_json((*obj)["curve"], "object " + std::to_string(id));
+}
+
+Status surface_create(CommandContext& ctx, const std::string& construction) {
+  std::vector<ObjectId> ids = ids_param(ctx.params, "curves");
+  std::vector<geom::NurbsCurve> curves;
+  for (ObjectId id : ids) {
+    auto c = curve_of(ctx, id);
+    if (!c) return c.error();
+    curves.push_back(std::move(*c));
+  }
+  auto need = [&](std::size_t n) -> Status {
+    if (curves.size() != n)
+      return make_error(construction + " takes " + std::to_string(n) + " curves, got " + std::to_string(curves.size()));
+    return {};
+  };
+  Result<geom::NurbsSurface> s = make_error("unknown construction");
+  if (construction == "ruled") {
+    if (Status st = need(2); !st) return st;
+    s = geom::ruled_surface(curves[0], curves[1]);
+  } else if (construction == "loft") {
+    auto l = geom::loft(curves, {.degree_v = ctx.params.value("degree_v", 3)});
+    if (!l) return l.error();
+    s = std::move(l->surface);
+  } else if (construction == "sweep") {
+    if (Status st = need(2); !st) return st;
+    s = geom::sweep(curves[0], curves[1]);
+  } else if (construction == "t_type") {
+    if (Status st = need(2); !st) return st;
+    s = geom::t_type_surface(curves[0], curves[1],
+                             {.crossing_tolerance = ctx.params.value("crossing_tolerance_mm", 2.0)});
+  } else if (construction == "coons") {
+    if (Status st = need(4); !st) return st;
+    s = geom::coons_surface(curves, {.corner_tolerance = ctx.params.value("corner_tolerance_mm", 0.5)});
+  } else if (construction == "extrude") {
+    if (Status st = need(1); !st) return st;
+    s = geom::extrude(curves[0], vec3_param(ctx.params.at("offset")));
+  }
+  if (!s) return s.error();
+  auto layer = target_layer(ctx);
+  if (!layer) return layer.error();
+  const ObjectId id = ctx.doc.allocate_id();
+  ctx.created.push_back(id);
+  json params = ctx.params;
+  params.erase("curves");
+  return ctx.tx.put({{"id", id},
+                     {"kind", kSurface},
+                     {"layer", *layer},
+                     {"style", style_from(ctx.params)},
+                     {"surface", surface_to_json(*s)},
+                     {"construction", construction},
+                     {"sources", ids},
+                     {"parameters", params}});
+}
+Status surface_ruled(CommandContext& c) { return surface_create(c, "ruled"); }
+Status surface_loft(CommandContext& c) { return surface_create(c, "loft"); }
+Status surface_sweep(CommandContext& c) { return surface_create(c, "sweep"); }
+Status surface_t_type(CommandContext& c) { return surface_create(c, "t_type"); }
+Status surface_coons(CommandContext& c) { return surface_create(c, "coons"); }
+Status surface_extrude(CommandContext& c) { return surface_create(c, "extrude"); }
+
+// --- document state -----------------------------------------------------------
+
+Status mirror_toggle(CommandContext& ctx) {
+  json settings = ctx.doc.settings_json();
+  settings["mirror"] = ctx.params.contains("on") ? ctx.params["on"].get<bool>() : !settings["mirror"].get<bool>();
+  return ctx.tx.set_settings(settings);
+}
+
+Status workspace_set(CommandContext& ctx) {
+  auto m = matrix_param(ctx.params);
+  if (!m) return m.error();
+  json settings = ctx.doc.settings_json();
+  json w = json::array();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) w.push_back((*m)[c][r]);
+  settings["workspace"] = w;
+  return ctx.tx.set_settings(settings);
+}
+
+Status guide_create(CommandContext& ctx) {
+  json pts = json::array();
+  for (const json& p : ctx.params.at("points")) {
+    const geom::Vec3 v = vec3_param(p);
+    pts.push_back({v.x, v.y, v.z});
+  }
+  if (pts.empty()) return make_error("a guide needs at least one point");
+  auto layer = target_layer(ctx);
+  if (!layer) return layer.error();
+  const ObjectId id = ctx.doc.allocate_id();
+  ctx.created.push_back(id);
+  return ctx.tx.put({{"id", id},
+                     {"kind", kGuide},
+                     {"layer", *layer},
+                     {"shape", ctx.params.value("shape", "polyline")},
+                     {"points", pts}});
+}
+
+}  // namespace
+}  // namespace spatial::document
+
+using namespace spatial::document;
+SPATIAL_REGISTER_COMMAND("layer.create", "Create a layer {name, activate}", layer_create)
+SPATIAL_REGISTER_COMMAND("layer.set_visible", "Show or hide a layer {layer, visible}", layer_set_visible)
+SPATIAL_REGISTER_COMMAND("layer.set_locked", "Lock or unlock a layer {layer, locked}", layer_set_locked)
+SPATIAL_REGISTER_COMMAND("layer.rename", "Rename a layer {layer, name}", layer_rename)
+SPATIAL_REGISTER_COMMAND("layer.set_active", "Choose the active layer {layer}", layer_set_active)
+SPATIAL_REGISTER_COMMAND("stroke.draw", "A rough-sketch line {samples, colour, width_mm, layer, tolerance_mm}",
+                         stroke_draw)
+SPATIAL_REGISTER_COMMAND("stroke.erase_part",
+                         "Rub out samples from..to of a stroke, keeping the rest {stroke, from, to}", stroke_erase_part)
+SPATIAL_REGISTER_COMMAND("curve.create", "An interpolating NURBS curve {points, degree, colour, width_mm, layer}",
+                         curve_create)
+SPATIAL_REGISTER_COMMAND("curve.move_point", "Move a passage point {curve, index, position}", curve_move_point)
+SPATIAL_REGISTER_COMMAND("object.move", "Move or transform objects {objects, offset | matrix}", object_transform)
+SPATIAL_REGISTER_COMMAND("object.copy", "Copy objects {objects, offset | matrix}", object_copy)
+SPATIAL_REGISTER_COMMAND("object.delete", "Delete objects (a layer with its contents) {objects}", object_delete)
+SPATIAL_REGISTER_COMMAND("object.set_style", "Colour and width {objects, colour, width_mm}", object_set_style)
+SPATIAL_REGISTER_COMMAND("object.set_layer", "Move objects to a layer {objects, layer}", object_set_layer)
+SPATIAL_REGISTER_COMMAND("surface.create_ruled", "Ruled surface {curves: [a, b]}", surface_ruled)
+SPATIAL_REGISTER_COMMAND("surface.create_loft", "Lofted surface {curves: [...], degree_v}", surface_loft)
+SPATIAL_REGISTER_COMMAND("surface.create_sweep", "Swept surface {curves: [profile, path]}", surface_sweep)
+SPATIAL_REGISTER_COMMAND("surface.create_t_type", "T-type surface {curves: [profile, rail]}", surface_t_type)
+SPATIAL_REGISTER_COMMAND("surface.create_coons", "Coons surface {curves: [4 boundaries]}", surface_coons)
+SPATIAL_REGISTER_COMMAND("surface.create_extrude", "Extrusion {curves: [curve], offset}", surface_extrude)
+SPATIAL_REGISTER_COMMAND("mirror.toggle", "Mirror drawing on or off {on}", mirror_toggle)
+SPATIAL_REGISTER_COMMAND("workspace.set", "The workspace transform {matrix}", workspace_set)
+SPATIAL_REGISTER_COMMAND("guide.create", "A guide line or structure {shape, points}", guide_create)

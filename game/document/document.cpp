@@ -1,0 +1,383 @@
+#include "game/document/document.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace spatial::document {
+
+using nlohmann::json;
+
+namespace {
+
+struct ReadError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+double num(const json& j, const std::string& what) {
+  if (!j.is_number()) throw ReadError(what + " must be a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) throw ReadError(what + " is not finite");
+  return v;
+}
+
+geom::Vec3 vec3(const json& j, const std::string& what) {
+  if (!j.is_array() || j.size() != 3) throw ReadError(what + " must be [x, y, z]");
+  return {num(j[0], what), num(j[1], what), num(j[2], what)};
+}
+
+json vec3_json(const geom::Vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+// An object id: a non-negative integer (JSON written by hand or by other
+// tools may store it signed).
+bool is_id(const json& j) { return j.is_number_unsigned() || (j.is_number_integer() && j.get<std::int64_t>() >= 0); }
+
+std::vector<geom::Vec3> vec3s(const json& j, const std::string& what) {
+  if (!j.is_array()) throw ReadError(what + " must be an array");
+  std::vector<geom::Vec3> out;
+  out.reserve(j.size());
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(vec3(j[i], what + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+json vec3s_json(const std::vector<geom::Vec3>& v) {
+  json a = json::array();
+  for (const geom::Vec3& p : v) a.push_back(vec3_json(p));
+  return a;
+}
+
+json samples_json(const std::vector<PenSample>& s) {
+  json a = json::array();
+  for (const PenSample& p : s)
+    a.push_back({p.t, p.position.x, p.position.y, p.position.z, p.orientation.w, p.orientation.x, p.orientation.y,
+                 p.orientation.z});
+  return a;
+}
+
+std::vector<PenSample> samples(const json& j, const std::string& what) {
+  if (!j.is_array()) throw ReadError(what + " must be an array");
+  std::vector<PenSample> out;
+  out.reserve(j.size());
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    const json& r = j[i];
+    const std::string w = what + "[" + std::to_string(i) + "]";
+    if (!r.is_array() || r.size() != 8) throw ReadError(w + " must be [t, x, y, z, qw, qx, qy, qz]");
+    out.push_back({num(r[0], w),
+                   {num(r[1], w), num(r[2], w), num(r[3], w)},
+                   glm::dquat(num(r[4], w), num(r[5], w), num(r[6], w), num(r[7], w))});
+  }
+  return out;
+}
+
+std::vector<double> doubles(const json& j, const std::string& what) {
+  if (!j.is_array()) throw ReadError(what + " must be an array");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(num(j[i], what + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+template <class T>
+T take(json& rest, const char* key, const std::string& what, T (*read)(const json&, const std::string&)) {
+  auto it = rest.find(key);
+  if (it == rest.end()) throw ReadError(what + ": missing \"" + key + "\"");
+  T v = read(*it, what + "." + key);
+  rest.erase(it);
+  return v;
+}
+
+const std::vector<std::string> kKnownKinds = {kLayer, kStroke, kRibbon, kCurve, kSurface, kGuide};
+
+}  // namespace
+
+json curve_to_json(const geom::NurbsCurve& c) {
+  json j = {{"degree", c.degree}, {"knots", c.knots}, {"points", vec3s_json(c.points)}};
+  if (c.rational()) j["weights"] = c.weights;
+  return j;
+}
+
+Result<geom::NurbsCurve> curve_from_json(const json& j, const std::string& what) {
+  try {
+    geom::NurbsCurve c;
+    if (!j.is_object() || !j.contains("degree") || !j["degree"].is_number_integer())
+      throw ReadError(what + ".degree must be an integer");
+    c.degree = j["degree"].get<int>();
+    c.knots = doubles(j.value("knots", json::array()), what + ".knots");
+    c.points = vec3s(j.value("points", json::array()), what + ".points");
+    if (j.contains("weights")) c.weights = doubles(j["weights"], what + ".weights");
+    if (Status s = geom::validate(c, what); !s) return s.error();
+    return c;
+  } catch (const ReadError& e) {
+    return make_error(e.what());
+  }
+}
+
+json surface_to_json(const geom::NurbsSurface& s) {
+  json j = {{"degree_u", s.degree_u}, {"degree_v", s.degree_v}, {"count_u", s.count_u},          {"count_v", s.count_v},
+            {"knots_u", s.knots_u},   {"knots_v", s.knots_v},   {"points", vec3s_json(s.points)}};
+  if (s.rational()) j["weights"] = s.weights;
+  return j;
+}
+
+Result<geom::NurbsSurface> surface_from_json(const json& j, const std::string& what) {
+  try {
+    geom::NurbsSurface s;
+    auto integer = [&](const char* k) {
+      if (!j.contains(k) || !j[k].is_number_integer()) throw ReadError(what + "." + k + " must be an integer");
+      return j[k].get<int>();
+    };
+    s.degree_u = integer("degree_u");
+    s.degree_v = integer("degree_v");
+    s.count_u = integer("count_u");
+    s.count_v = integer("count_v");
+    s.knots_u = doubles(j.value("knots_u", json::array()), what + ".knots_u");
+    s.knots_v = doubles(j.value("knots_v", json::array()), what + ".knots_v");
+    s.points = vec3s(j.value("points", json::array()), what + ".points");
+    if (j.contains("weights")) s.weights = doubles(j["weights"], what + ".weights");
+    if (Status st = geom::validate(s, what); !st) return st.error();
+    return s;
+  } catch (const ReadError& e) {
+    return make_error(e.what());
+  }
+}
+
+ecs::Entity Document::entity(ObjectId id) const {
+  auto it = entities_.find(id);
+  return it == entities_.end() ? ecs::Entity{} : it->second;
+}
+
+void Document::erase(ObjectId id) {
+  auto it = entities_.find(id);
+  if (it == entities_.end()) return;
+  registry_.destroy(it->second);
+  entities_.erase(it);
+}
+
+void Document::clear() {
+  for (auto& [id, e] : entities_) registry_.destroy(e);
+  entities_.clear();
+  settings_ = {};
+  next_id_ = 1;
+  damaged_.clear();
+}
+
+std::vector<ObjectId> Document::ids() const {
+  std::vector<ObjectId> out;
+  out.reserve(entities_.size());
+  for (const auto& [id, e] : entities_) out.push_back(id);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Status Document::put(const json& in) {
+  if (!in.is_object() || !in.contains("id") || !is_id(in["id"]) || !in.contains("kind") || !in["kind"].is_string())
+    return make_error("object: needs an unsigned \"id\" and a string \"kind\"");
+  const ObjectId id = in["id"].get<ObjectId>();
+  if (id == 0) return make_error("object: id 0 is reserved");
+  const std::string kind = in["kind"];
+  const std::string what = kind + " " + std::to_string(id);
+  json rest = in;
+  rest.erase("id");
+  rest.erase("kind");
+  // Parse everything first, so a damaged object changes nothing.
+  DocObject obj{id, kind, json::object()};
+  std::optional<Layer> layer;
+  std::optional<LayerRef> layer_ref;
+  std::optional<Style> style;
+  std::optional<MirrorTwin> twin;
+  std::optional<Stroke> stroke;
+  std::optional<Ribbon> ribbon;
+  std::optional<Curve> curve;
+  std::optional<Surface> surface;
+  std::optional<Guide> guide;
+  const bool known = std::find(kKnownKinds.begin(), kKnownKinds.end(), kind) != kKnownKinds.end();
+  try {
+    if (known) {
+      if (auto it = rest.find("layer"); it != rest.end()) {
+        if (!is_id(*it)) throw ReadError(what + ".layer must be an object id");
+        layer_ref = LayerRef{it->get<ObjectId>()};
+        rest.erase(it);
+      }
+      if (auto it = rest.find("style"); it != rest.end()) {
+        Style s;
+        const json& c = it->value("colour", json::array({0.1, 0.1, 0.1, 1.0}));
+        if (!c.is_array() || c.size() != 4) throw ReadError(what + ".style.colour must be [r, g, b, a]");
+        for (std::size_t k = 0; k < 4; ++k) s.colour[k] = static_cast<float>(num(c[k], what + ".style.colour"));
+        s.width_mm = num(it->value("width_mm", json(1.0)), what + ".style.width_mm");
+        style = s;
+        rest.erase(it);
+      }
+      if (auto it = rest.find("mirror_twin"); it != rest.end()) {
+        if (!is_id(*it)) throw ReadError(what + ".mirror_twin must be an object id");
+        twin = MirrorTwin{it->get<ObjectId>()};
+        rest.erase(it);
+      }
+      if (kind == kLayer) {
+        Layer l;
+        if (auto it = rest.find("name"); it != rest.end() && it->is_string()) l.name = *it, rest.erase(it);
+        if (auto it = rest.find("visible"); it != rest.end() && it->is_boolean()) l.visible = *it, rest.erase(it);
+        if (auto it = rest.find("locked"); it != rest.end() && it->is_boolean()) l.locked = *it, rest.erase(it);
+        layer = l;
+      } else if (kind == kStroke) {
+        Stroke s;
+        s.samples = take<std::vector<PenSample>>(rest, "samples", what, samples);
+        auto c = curve_from_json(rest.value("curve", json()), what + ".curve");
+        if (!c) throw ReadError(c.error().message);
+        s.curve = std::move(*c);
+        rest.erase("curve");
+        stroke = std::move(s);
+      } else if (kind == kRibbon) {
+        Ribbon r;
+        r.samples = take<std::vector<PenSample>>(rest, "samples", what, samples);
+        r.widths_mm = take<std::vector<double>>(rest, "widths_mm", what, doubles);
+        r.cage = take<std::vector<geom::Vec3>>(rest, "cage", what, vec3s);
+        ribbon = std::move(r);
+      } else if (kind == kCurve) {
+        Curve c;
+        c.passage = take<std::vector<geom::Vec3>>(rest, "passage", what, vec3s);
+        auto nc = curve_from_json(rest.value("curve", json()), what + ".curve");
+        if (!nc) throw ReadError(nc.error().message);
+        c.curve = std::move(*nc);
+        rest.erase("curve");
+        curve = std::move(c);
+      } else if (kind == kSurface) {
+        Surface s;
+        auto ns = surface_from_json(rest.value("surface", json()), what + ".surface");
+        if (!ns) throw ReadError(ns.error().message);
+        s.surface = std::move(*ns);
+        rest.erase("surface");
+        if (auto it = rest.find("construction"); it != rest.end() && it->is_string())
+          s.construction = *it, rest.erase(it);
+        if (auto it = rest.find("sources"); it != rest.end()) {
+          if (!it->is_array()) throw ReadError(what + ".sources must be an array of ids");
+          for (const json& v : *it) {
+            if (!is_id(v)) throw ReadError(what + ".sources must be an array of ids");
+            s.sources.push_back(v.get<ObjectId>());
+          }
+          rest.erase(it);
+        }
+        if (auto it = rest.find("parameters"); it != rest.end()) s.parameters = *it, rest.erase(it);
+        surface = std::move(s);
+      } else if (kind == kGuide) {
+        Guide g;
+        if (auto it = rest.find("shape"); it != rest.end() && it->is_string()) g.shape = *it, rest.erase(it);
+        g.points = take<std::vector<geom::Vec3>>(rest, "points", what, vec3s);
+        guide = std::move(g);
+      }
+    }
+  } catch (const ReadError& e) {
+    return make_error(e.what());
+  }
+  obj.extra = std::move(rest);
+  erase(id);
+  const ecs::Entity e = registry_.create();
+  registry_.emplace<DocObject>(e, std::move(obj));
+  if (layer) registry_.emplace<Layer>(e, std::move(*layer));
+  if (layer_ref) registry_.emplace<LayerRef>(e, *layer_ref);
+  if (style) registry_.emplace<Style>(e, *style);
+  if (twin) registry_.emplace<MirrorTwin>(e, *twin);
+  if (stroke) registry_.emplace<Stroke>(e, std::move(*stroke));
+  if (ribbon) registry_.emplace<Ribbon>(e, std::move(*ribbon));
+  if (curve) registry_.emplace<Curve>(e, std::move(*curve));
+  if (surface) registry_.emplace<Surface>(e, std::move(*surface));
+  if (guide) registry_.emplace<Guide>(e, std::move(*guide));
+  entities_[id] = e;
+  next_id_ = std::max(next_id_, id + 1);
+  return {};
+}
+
+std::optional<json> Document::get(ObjectId id) const {
+  const ecs::Entity e = entity(id);
+  if (!registry_.valid(e)) return std::nullopt;
+  const DocObject& obj = registry_.get<DocObject>(e);
+  json j = obj.extra;
+  j["id"] = obj.id;
+  j["kind"] = obj.kind;
+  if (const auto* l = registry_.try_get<LayerRef>(e)) j["layer"] = l->layer;
+  if (const auto* s = registry_.try_get<Style>(e))
+    j["style"] = {{"colour", {s->colour[0], s->colour[1], s->colour[2], s->colour[3]}}, {"width_mm", s->width_mm}};
+  if (const auto* t = registry_.try_get<MirrorTwin>(e)) j["mirror_twin"] = t->twin;
+  if (const auto* l = registry_.try_get<Layer>(e))
+    j["name"] = l->name, j["visible"] = l->visible, j["locked"] = l->locked;
+  if (const auto* s = registry_.try_get<Stroke>(e))
+    j["samples"] = samples_json(s->samples), j["curve"] = curve_to_json(s->curve);
+  if (const auto* r = registry_.try_get<Ribbon>(e))
+    j["samples"] = samples_json(r->samples), j["widths_mm"] = r->widths_mm, j["cage"] = vec3s_json(r->cage);
+  if (const auto* c = registry_.try_get<Curve>(e))
+    j["passage"] = vec3s_json(c->passage), j["curve"] = curve_to_json(c->curve);
+  if (const auto* s = registry_.try_get<Surface>(e)) {
+    j["surface"] = surface_to_json(s->surface);
+    j["construction"] = s->construction;
+    j["sources"] = s->sources;
+    j["parameters"] = s->parameters;
+  }
+  if (const auto* g = registry_.try_get<Guide>(e)) j["shape"] = g->shape, j["points"] = vec3s_json(g->points);
+  return j;
+}
+
+json Document::settings_json() const {
+  json w = json::array();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) w.push_back(settings_.workspace[c][r]);
+  return {{"active_layer", settings_.active_layer}, {"mirror", settings_.mirror}, {"workspace", w}};
+}
+
+Status Document::set_settings(const json& j) {
+  Settings s;
+  try {
+    if (!j.is_object()) throw ReadError("settings must be an object");
+    if (auto it = j.find("active_layer"); it != j.end()) {
+      if (!is_id(*it)) throw ReadError("settings.active_layer must be an object id");
+      s.active_layer = it->get<ObjectId>();
+    }
+    if (auto it = j.find("mirror"); it != j.end()) {
+      if (!it->is_boolean()) throw ReadError("settings.mirror must be true or false");
+      s.mirror = it->get<bool>();
+    }
+    if (auto it = j.find("workspace"); it != j.end()) {
+      if (!it->is_array() || it->size() != 16) throw ReadError("settings.workspace must be 16 numbers (column-major)");
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+          s.workspace[c][r] = num((*it)[static_cast<std::size_t>(c * 4 + r)], "settings.workspace");
+    }
+  } catch (const ReadError& e) {
+    return make_error(e.what());
+  }
+  settings_ = s;
+  return {};
+}
+
+json Document::to_json() const {
+  json objects = json::array();
+  for (ObjectId id : ids()) objects.push_back(*get(id));
+  for (const json& d : damaged_) objects.push_back(d);
+  return {{"next_id", next_id_}, {"settings", settings_json()}, {"objects", objects}};
+}
+
+Status Document::from_json(const json& j, std::vector<std::string>* problems) {
+  if (!j.is_object()) return make_error("document: not an object");
+  clear();
+  if (auto it = j.find("settings"); it != j.end())
+    if (Status s = set_settings(*it); !s && problems) problems->push_back(s.error().message);
+  if (auto it = j.find("objects"); it != j.end() && it->is_array()) {
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      if (Status s = put((*it)[i]); !s) {
+        if (problems) problems->push_back("objects[" + std::to_string(i) + "]: " + s.error().message);
+        damaged_.push_back((*it)[i]);
+      }
+    }
+  }
+  if (auto it = j.find("next_id"); it != j.end() && is_id(*it)) next_id_ = std::max(next_id_, it->get<ObjectId>());
+  return {};
+}
+
+std::uint64_t Document::hash() const {
+  // The content only: next_id is an allocation counter (it never goes back,
+  // so ids stay unique across undo and branches) and is left out.
+  json j = to_json();
+  j.erase("next_id");
+  const std::string text = j.dump();
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace spatial::document

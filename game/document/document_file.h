@@ -1,0 +1,43 @@
+#pragma once
+// The document file: the document and its whole history, versioned JSON.
+//   {"format":"spatial-sketch-document","version":1,"document":{...},"history":{...}}
+// Saving is atomic: the bytes go to FILE.tmp (written and fsync'ed), the
+// previous version is kept as FILE.bak1 (older ones shift to .bak2, .bak3),
+// FILE.tmp is renamed over FILE and the folder is fsync'ed, so FILE is always
+// the complete old or the complete new version, whatever happens when.
+// Loading tolerates fields and object kinds from newer versions (kept and
+// written back) and reports damaged parts without losing the rest.
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/core/result.h"
+#include "game/document/document.h"
+#include "game/document/history.h"
+
+namespace spatial::document {
+
+inline constexpr int kFileVersion = 1;
+
+struct SaveOptions {
+  int backups = 3;
+  // For tests: the write(2) used for the file's bytes (simulate a full disk).
+  std::function<long(int fd, const void* data, unsigned long size)> write_fn;
+};
+
+Status save_document(const std::string& path, const Document& doc, const History& history,
+                     const SaveOptions& options = {}, const nlohmann::json& unknown_fields = nlohmann::json::object());
+
+struct LoadReport {
+  std::vector<std::string> problems;                         // damaged parts (the rest was loaded)
+  nlohmann::json unknown_fields = nlohmann::json::object();  // top-level fields of newer versions
+  int version = kFileVersion;
+};
+Result<LoadReport> load_document(const std::string& path, Document& doc, History& history);
+Result<LoadReport> load_document_text(std::string_view text, const std::string& name, Document& doc, History& history);
+
+// Writes bytes atomically as described above (also used by the journal's checkpoints).
+Status write_atomically(const std::string& path, std::string_view bytes, const SaveOptions& options = {});
+
+}  // namespace spatial::document

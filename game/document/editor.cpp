@@ -1,0 +1,62 @@
+#include "game/document/editor.h"
+
+namespace spatial::document {
+
+const CommandInfo* find_command(std::string_view id) {
+  for (const CommandInfo& c : CommandRegistry::entries())
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+Result<Editor::Executed> Editor::execute(std::string_view command, const nlohmann::json& params, std::string merge_key,
+                                         double time_s) {
+  const CommandInfo* info = find_command(command);
+  if (!info) return make_error("unknown command '" + std::string(command) + "'");
+  Transaction tx(doc_);
+  CommandContext ctx{doc_, tx, params, {}};
+  Status status;
+  try {
+    status = info->run(ctx);
+  } catch (const nlohmann::json::exception& e) {
+    status = make_error(std::string(command) + ": bad parameters: " + e.what());
+  }
+  Delta delta = tx.take();
+  if (!status) {
+    (void)apply_delta(doc_, delta, false);  // back to exactly where we were
+    return make_error(std::string(command) + ": " + status.error().message);
+  }
+  Executed out;
+  out.created = std::move(ctx.created);
+  if (delta.empty()) {
+    out.node = history_.current();
+    return out;
+  }
+  const NodeId before = history_.current();
+  out.node = history_.record(std::string(command), params, std::move(delta), std::move(merge_key), time_s);
+  modified_ = true;
+  if (observer_) observer_->executed(history_.node(out.node), out.node == before);
+  return out;
+}
+
+Status Editor::undo() {
+  if (Status s = history_.undo(doc_); !s) return s;
+  modified_ = true;
+  if (observer_) observer_->moved(history_.current());
+  return {};
+}
+
+Status Editor::redo(std::optional<NodeId> child) {
+  if (Status s = history_.redo(doc_, child); !s) return s;
+  modified_ = true;
+  if (observer_) observer_->moved(history_.current());
+  return {};
+}
+
+Status Editor::checkout(NodeId node) {
+  if (Status s = history_.checkout(doc_, node); !s) return s;
+  modified_ = true;
+  if (observer_) observer_->moved(history_.current());
+  return {};
+}
+
+}  // namespace spatial::document

@@ -1,0 +1,88 @@
+#pragma once
+// Commands and the editor. Every change to the document goes through a
+// command: a stable string id ("stroke.draw"), JSON parameters, and a
+// function that changes the document through a Transaction (which records
+// the delta for undo). Commands register themselves (SPATIAL_REGISTER_COMMAND)
+// from the module that owns them; game/document/builtin_commands.cpp holds the
+// document's own.
+//
+//   Editor editor(doc);
+//   editor.execute("layer.create", {{"name", "body"}});
+//   editor.execute("curve.move_point", {{"curve", 12}, {"index", 2}, {"position", {1, 2, 3}}}, "drag-7");
+//   editor.undo();
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+#include "engine/core/static_registry.h"
+#include "game/document/document.h"
+#include "game/document/history.h"
+
+namespace spatial::document {
+
+struct CommandContext {
+  Document& doc;    // read freely
+  Transaction& tx;  // change only through this
+  const nlohmann::json& params;
+  std::vector<ObjectId> created;  // ids the command made (returned to the caller)
+};
+
+struct CommandInfo {
+  std::string_view id;
+  std::string_view summary;
+  Status (*run)(CommandContext&);
+};
+using CommandRegistry = core::StaticRegistry<CommandInfo>;
+const CommandInfo* find_command(std::string_view id);
+
+// Appends every executed command to a journal (see journal.h).
+class CommandObserver {
+ public:
+  virtual ~CommandObserver() = default;
+  virtual void executed(const HistoryNode& node, bool merged) = 0;
+  virtual void moved(NodeId current) = 0;  // undo, redo, checkout
+};
+
+class Editor {
+ public:
+  explicit Editor(Document& doc) : doc_(doc) {}
+  Editor(Document& doc, History history) : doc_(doc), history_(std::move(history)) {}
+
+  struct Executed {
+    NodeId node = 0;
+    std::vector<ObjectId> created;
+  };
+  // Runs a command. On failure nothing is changed (the partial delta is
+  // rolled back) and the error says why. Commands with the same non-empty
+  // merge_key in a row become one undo step.
+  Result<Executed> execute(std::string_view command, const nlohmann::json& params = nlohmann::json::object(),
+                           std::string merge_key = {}, double time_s = 0.0);
+  Status undo();
+  Status redo(std::optional<NodeId> child = std::nullopt);
+  Status checkout(NodeId node);
+
+  Document& document() { return doc_; }
+  History& history() { return history_; }
+  const History& history() const { return history_; }
+  void set_observer(CommandObserver* o) { observer_ = o; }
+  bool modified() const { return modified_; }
+  void mark_saved() { modified_ = false; }
+
+ private:
+  Document& doc_;
+  History history_;
+  CommandObserver* observer_ = nullptr;
+  bool modified_ = false;
+};
+
+}  // namespace spatial::document
+
+#define SPATIAL_DOC_CONCAT_INNER(a, b) a##b
+#define SPATIAL_DOC_CONCAT(a, b) SPATIAL_DOC_CONCAT_INNER(a, b)
+#define SPATIAL_REGISTER_COMMAND(id, summary, fn)                                                                    \
+  namespace {                                                                                                        \
+  [[maybe_unused]] const bool SPATIAL_DOC_CONCAT(spatial_command_registered_,                                        \
+                                                 __LINE__) = ::spatial::document::CommandRegistry::add({id, summary, \
+                                                                                                        fn});        \
+  }

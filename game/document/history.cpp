@@ -1,0 +1,220 @@
+#include "game/document/history.h"
+
+#include <algorithm>
+
+namespace spatial::document {
+
+using nlohmann::json;
+
+ObjectChange& Transaction::change_for(ObjectId id) {
+  for (ObjectChange& c : delta_.objects)
+    if (c.id == id) return c;
+  ObjectChange c;
+  c.id = id;
+  if (auto j = doc_.get(id)) c.before = *j;
+  delta_.objects.push_back(std::move(c));
+  return delta_.objects.back();
+}
+
+Status Transaction::put(const json& object) {
+  if (!object.is_object() || !object.contains("id") || !object["id"].is_number_integer())
+    return make_error("transaction: object without an id");
+  const ObjectId id = object["id"].get<ObjectId>();
+  ObjectChange& c = change_for(id);
+  if (Status s = doc_.put(object); !s) return s;
+  c.after = *doc_.get(id);
+  return {};
+}
+
+void Transaction::erase(ObjectId id) {
+  if (!doc_.contains(id)) return;
+  ObjectChange& c = change_for(id);
+  doc_.erase(id);
+  c.after = nullptr;
+}
+
+Status Transaction::set_settings(const json& settings) {
+  const json before = doc_.settings_json();
+  if (Status s = doc_.set_settings(settings); !s) return s;
+  if (delta_.settings_before.is_null()) delta_.settings_before = before;
+  delta_.settings_after = doc_.settings_json();
+  return {};
+}
+
+Delta Transaction::take() {
+  // Drop no-op changes (an object written back unchanged).
+  std::erase_if(delta_.objects, [](const ObjectChange& c) { return c.before == c.after; });
+  if (delta_.settings_before == delta_.settings_after) delta_.settings_before = delta_.settings_after = nullptr;
+  return std::move(delta_);
+}
+
+Status apply_delta(Document& doc, const Delta& d, bool forward) {
+  auto apply = [&](const ObjectChange& c) -> Status {
+    const json& state = forward ? c.after : c.before;
+    if (state.is_null()) {
+      doc.erase(c.id);
+      return {};
+    }
+    return doc.put(state);
+  };
+  if (forward) {
+    for (const ObjectChange& c : d.objects)
+      if (Status s = apply(c); !s) return s;
+  } else {
+    for (auto it = d.objects.rbegin(); it != d.objects.rend(); ++it)
+      if (Status s = apply(*it); !s) return s;
+  }
+  const json& settings = forward ? d.settings_after : d.settings_before;
+  if (!settings.is_null())
+    if (Status s = doc.set_settings(settings); !s) return s;
+  return {};
+}
+
+History::History() { nodes_.push_back(HistoryNode{}); }
+
+NodeId History::record(std::string command, json params, Delta delta, std::string merge_key, double time_s) {
+  HistoryNode& cur = nodes_[current_];
+  // Merge a continuous edit into the current node: same key, and nothing was
+  // done after it (it is a leaf), so one drag is one undo step.
+  if (!merge_key.empty() && current_ != 0 && cur.merge_key == merge_key && cur.children.empty()) {
+    for (ObjectChange& c : delta.objects) {
+      auto it = std::find_if(cur.delta.objects.begin(), cur.delta.objects.end(), [&](auto& o) { return o.id == c.id; });
+      if (it == cur.delta.objects.end())
+        cur.delta.objects.push_back(std::move(c));
+      else
+        it->after = std::move(c.after);
+    }
+    if (!delta.settings_after.is_null()) {
+      if (cur.delta.settings_before.is_null()) cur.delta.settings_before = delta.settings_before;
+      cur.delta.settings_after = delta.settings_after;
+    }
+    cur.params = std::move(params);
+    cur.time_s = time_s;
+    return current_;
+  }
+  HistoryNode n;
+  n.id = nodes_.size();
+  n.parent = current_;
+  n.command = std::move(command);
+  n.params = std::move(params);
+  n.delta = std::move(delta);
+  n.merge_key = std::move(merge_key);
+  n.time_s = time_s;
+  nodes_[current_].children.push_back(n.id);
+  nodes_.push_back(std::move(n));
+  current_ = nodes_.back().id;
+  return current_;
+}
+
+Status History::undo(Document& doc) {
+  if (current_ == 0) return make_error("nothing to undo");
+  if (Status s = apply_delta(doc, nodes_[current_].delta, false); !s) return s;
+  current_ = nodes_[current_].parent;
+  return {};
+}
+
+Status History::redo(Document& doc, std::optional<NodeId> child) {
+  const auto& kids = nodes_[current_].children;
+  if (kids.empty()) return make_error("nothing to redo");
+  NodeId next = kids.back();
+  if (child) {
+    if (std::find(kids.begin(), kids.end(), *child) == kids.end())
+      return make_error("node " + std::to_string(*child) + " is not a next step from here");
+    next = *child;
+  }
+  if (Status s = apply_delta(doc, nodes_[next].delta, true); !s) return s;
+  current_ = next;
+  return {};
+}
+
+std::vector<NodeId> History::path_to(NodeId node) const {
+  std::vector<NodeId> path;
+  for (NodeId n = node; n != 0; n = nodes_.at(n).parent) path.push_back(n);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+Status History::checkout(Document& doc, NodeId target) {
+  if (target >= nodes_.size()) return make_error("no history node " + std::to_string(target));
+  const std::vector<NodeId> here = path_to(current_), there = path_to(target);
+  std::size_t common = 0;
+  while (common < here.size() && common < there.size() && here[common] == there[common]) ++common;
+  while (path_to(current_).size() > common)
+    if (Status s = undo(doc); !s) return s;
+  for (std::size_t k = common; k < there.size(); ++k)
+    if (Status s = redo(doc, there[k]); !s) return s;
+  return {};
+}
+
+Status History::name(NodeId node, std::string name) {
+  if (node >= nodes_.size()) return make_error("no history node " + std::to_string(node));
+  if (!name.empty())
+    if (auto other = find(name); other && *other != node) return make_error("the name '" + name + "' is already used");
+  nodes_[node].name = std::move(name);
+  return {};
+}
+
+std::optional<NodeId> History::find(const std::string& name) const {
+  for (const HistoryNode& n : nodes_)
+    if (!n.name.empty() && n.name == name) return n.id;
+  return std::nullopt;
+}
+
+std::vector<NodeId> History::branch_tips() const {
+  std::vector<NodeId> out;
+  for (const HistoryNode& n : nodes_)
+    if (n.children.empty() && n.id != 0) out.push_back(n.id);
+  return out;
+}
+
+json History::to_json() const {
+  json nodes = json::array();
+  for (std::size_t k = 1; k < nodes_.size(); ++k) {
+    const HistoryNode& n = nodes_[k];
+    json objects = json::array();
+    for (const ObjectChange& c : n.delta.objects)
+      objects.push_back({{"id", c.id}, {"before", c.before}, {"after", c.after}});
+    json j = {{"id", n.id},         {"parent", n.parent}, {"command", n.command},
+              {"params", n.params}, {"objects", objects}, {"time", n.time_s}};
+    if (!n.delta.settings_before.is_null())
+      j["settings_before"] = n.delta.settings_before, j["settings_after"] = n.delta.settings_after;
+    if (!n.name.empty()) j["name"] = n.name;
+    if (!n.merge_key.empty()) j["merge_key"] = n.merge_key;
+    nodes.push_back(std::move(j));
+  }
+  return {{"current", current_}, {"nodes", nodes}};
+}
+
+Result<History> History::from_json(const json& j) {
+  History h;
+  try {
+    const json& nodes = j.at("nodes");
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      const json& n = nodes[k];
+      HistoryNode node;
+      node.id = n.at("id").get<NodeId>();
+      node.parent = n.at("parent").get<NodeId>();
+      if (node.id != k + 1 || node.parent >= node.id)
+        return make_error("history: node " + std::to_string(k) + " is out of order (damaged file?)");
+      node.command = n.at("command").get<std::string>();
+      node.params = n.value("params", json::object());
+      for (const json& c : n.at("objects"))
+        node.delta.objects.push_back({c.at("id").get<ObjectId>(), c.at("before"), c.at("after")});
+      if (n.contains("settings_before"))
+        node.delta.settings_before = n["settings_before"], node.delta.settings_after = n.at("settings_after");
+      node.name = n.value("name", "");
+      node.merge_key = n.value("merge_key", "");
+      node.time_s = n.value("time", 0.0);
+      h.nodes_[node.parent].children.push_back(node.id);
+      h.nodes_.push_back(std::move(node));
+    }
+    h.current_ = j.at("current").get<NodeId>();
+    if (h.current_ >= h.nodes_.size())
+      return make_error("history: current node " + std::to_string(h.current_) + " does not exist");
+  } catch (const json::exception& e) {
+    return make_error(std::string("history: ") + e.what());
+  }
+  return h;
+}
+
+}  // namespace spatial::document

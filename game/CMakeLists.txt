@@ -26,7 +26,7 @@ spatial_module(game_switching
 # Its commands register themselves: link it with spatial_link_whole.
 spatial_module(game_document
   SOURCES document/document.cpp document/history.cpp document/editor.cpp document/builtin_commands.cpp
-          document/document_file.cpp
+          document/document_file.cpp document/journal.cpp
   DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json)
 
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs

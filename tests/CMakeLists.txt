@@ -131,6 +131,6 @@ spatial_test(game_input_chain_test
   WHOLE game_tool_pen_trail)
 
 spatial_test(game_document_test
-  SOURCES game/document/document_test.cpp
+  SOURCES game/document/document_test.cpp game/document/journal_test.cpp
   WHOLE game_document
   TIMEOUT 300)

@@ -167,22 +167,64 @@ std::vector<NodeId> History::branch_tips() const {
   return out;
 }
 
+json History::node_to_json(const HistoryNode& n) {
+  json objects = json::array();
+  for (const ObjectChange& c : n.delta.objects) objects.push_back({{"id", c.id}, {"before", c.before}, {"after", c.after}});
+  json j = {{"id", n.id}, {"parent", n.parent}, {"command", n.command}, {"params", n.params}, {"objects", objects}, {"time", n.time_s}};
+  if (!n.delta.settings_before.is_null()) j["settings_before"] = n.delta.settings_before, j["settings_after"] = n.delta.settings_after;
+  if (!n.name.empty()) j["name"] = n.name;
+  if (!n.merge_key.empty()) j["merge_key"] = n.merge_key;
+  return j;
+}
+
+Result<HistoryNode> History::node_from_json(const json& n) {
+  try {
+    HistoryNode node;
+    node.id = n.at("id").get<NodeId>();
+    node.parent = n.at("parent").get<NodeId>();
+    node.command = n.at("command").get<std::string>();
+    node.params = n.value("params", json::object());
+    for (const json& c : n.at("objects")) node.delta.objects.push_back({c.at("id").get<ObjectId>(), c.at("before"), c.at("after")});
+    if (n.contains("settings_before")) node.delta.settings_before = n["settings_before"], node.delta.settings_after = n.at("settings_after");
+    node.name = n.value("name", "");
+    node.merge_key = n.value("merge_key", "");
+    node.time_s = n.value("time", 0.0);
+    return node;
+  } catch (const json::exception& e) {
+    return make_error(std::string("history node: ") + e.what());
+  }
+}
+
 json History::to_json() const {
   json nodes = json::array();
-  for (std::size_t k = 1; k < nodes_.size(); ++k) {
-    const HistoryNode& n = nodes_[k];
-    json objects = json::array();
-    for (const ObjectChange& c : n.delta.objects)
-      objects.push_back({{"id", c.id}, {"before", c.before}, {"after", c.after}});
-    json j = {{"id", n.id},         {"parent", n.parent}, {"command", n.command},
-              {"params", n.params}, {"objects", objects}, {"time", n.time_s}};
-    if (!n.delta.settings_before.is_null())
-      j["settings_before"] = n.delta.settings_before, j["settings_after"] = n.delta.settings_after;
-    if (!n.name.empty()) j["name"] = n.name;
-    if (!n.merge_key.empty()) j["merge_key"] = n.merge_key;
-    nodes.push_back(std::move(j));
-  }
+  for (std::size_t k = 1; k < nodes_.size(); ++k) nodes.push_back(node_to_json(nodes_[k]));
   return {{"current", current_}, {"nodes", nodes}};
+}
+
+Status History::adopt(Document& doc, const HistoryNode& node) {
+  if (node.id == nodes_.size()) {
+    if (node.parent != current_)
+      return make_error("node " + std::to_string(node.id) + " follows " + std::to_string(node.parent) + ", but the current node is " +
+                        std::to_string(current_));
+    if (Status s = apply_delta(doc, node.delta, true); !s) return s;
+    nodes_[current_].children.push_back(node.id);
+    HistoryNode copy = node;
+    copy.children.clear();
+    nodes_.push_back(std::move(copy));
+    current_ = node.id;
+    return {};
+  }
+  if (node.id == current_ && node.id != 0) {  // a merged continuous edit
+    if (Status s = apply_delta(doc, nodes_[current_].delta, false); !s) return s;
+    if (Status s = apply_delta(doc, node.delta, true); !s) return s;
+    HistoryNode& cur = nodes_[current_];
+    cur.delta = node.delta;
+    cur.params = node.params;
+    cur.time_s = node.time_s;
+    return {};
+  }
+  return make_error("node " + std::to_string(node.id) + " does not fit the history (current " + std::to_string(current_) + ", " +
+                    std::to_string(nodes_.size() - 1) + " nodes)");
 }
 
 Result<History> History::from_json(const json& j) {
@@ -190,27 +232,15 @@ Result<History> History::from_json(const json& j) {
   try {
     const json& nodes = j.at("nodes");
     for (std::size_t k = 0; k < nodes.size(); ++k) {
-      const json& n = nodes[k];
-      HistoryNode node;
-      node.id = n.at("id").get<NodeId>();
-      node.parent = n.at("parent").get<NodeId>();
-      if (node.id != k + 1 || node.parent >= node.id)
+      auto node = node_from_json(nodes[k]);
+      if (!node) return node.error();
+      if (node->id != k + 1 || node->parent >= node->id)
         return make_error("history: node " + std::to_string(k) + " is out of order (damaged file?)");
-      node.command = n.at("command").get<std::string>();
-      node.params = n.value("params", json::object());
-      for (const json& c : n.at("objects"))
-        node.delta.objects.push_back({c.at("id").get<ObjectId>(), c.at("before"), c.at("after")});
-      if (n.contains("settings_before"))
-        node.delta.settings_before = n["settings_before"], node.delta.settings_after = n.at("settings_after");
-      node.name = n.value("name", "");
-      node.merge_key = n.value("merge_key", "");
-      node.time_s = n.value("time", 0.0);
-      h.nodes_[node.parent].children.push_back(node.id);
-      h.nodes_.push_back(std::move(node));
+      h.nodes_[node->parent].children.push_back(node->id);
+      h.nodes_.push_back(std::move(*node));
     }
     h.current_ = j.at("current").get<NodeId>();
-    if (h.current_ >= h.nodes_.size())
-      return make_error("history: current node " + std::to_string(h.current_) + " does not exist");
+    if (h.current_ >= h.nodes_.size()) return make_error("history: current node " + std::to_string(h.current_) + " does not exist");
   } catch (const json::exception& e) {
     return make_error(std::string("history: ") + e.what());
   }

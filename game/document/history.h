@@ -85,8 +85,14 @@ class History {
   std::vector<NodeId> branch_tips() const;
   std::vector<NodeId> path_to(NodeId node) const;  // from the root (excluded) to node
 
+  // Replays a node recorded elsewhere (the journal): a new child of the
+  // current node, or the current node itself updated by a merged edit.
+  Status adopt(Document& doc, const HistoryNode& node);
+
   nlohmann::json to_json() const;
   static Result<History> from_json(const nlohmann::json& j);
+  static nlohmann::json node_to_json(const HistoryNode& n);
+  static Result<HistoryNode> node_from_json(const nlohmann::json& j);
 
  private:
   std::vector<HistoryNode> nodes_;  // index = id

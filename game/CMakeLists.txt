@@ -26,8 +26,14 @@ spatial_module(game_switching
 # Its commands register themselves: link it with spatial_link_whole.
 spatial_module(game_document
   SOURCES document/document.cpp document/history.cpp document/editor.cpp document/builtin_commands.cpp
-          document/document_file.cpp document/journal.cpp
+          document/document_file.cpp document/journal.cpp document/iges_export.cpp document/obj_export.cpp
   DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json)
+spatial_module(game_document_cli
+  SOURCES document/document_commands.cpp
+  DEPS engine_cli
+  PRIVATE_DEPS CLI11::CLI11)
+# Whole-archive, so the self-registering commands come along.
+target_link_libraries(game_document_cli PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_document>")
 
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs
 # no edit here.
@@ -47,5 +53,5 @@ spatial_module(game_app
 spatial_executable(spatial-sketch
   SOURCES app/main.cpp
   DEPS engine_cli
-  WHOLE game_app engine_geom_cli game_gesture_cli)
+  WHOLE game_app engine_geom_cli game_gesture_cli game_document_cli)
 spatial_link_all_tools(spatial-sketch)

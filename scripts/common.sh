@@ -29,7 +29,8 @@ PACKAGES=(
   libglfw3-dev libglm-dev libosd-dev libhidapi-dev libstb-dev
   nlohmann-json3-dev libcli11-dev libeigen3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev libtbb-dev
+  libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev libocct-visualization-dev
+  libocct-ocaf-dev libtbb-dev
   xvfb xauth
 )
 

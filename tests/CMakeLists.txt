@@ -134,3 +134,12 @@ spatial_test(game_document_test
   SOURCES game/document/document_test.cpp game/document/journal_test.cpp
   WHOLE game_document
   TIMEOUT 300)
+
+spatial_test(game_document_iges_test
+  SOURCES game/document/iges_export_test.cpp
+  DEPS spatial::reference_occt_iges
+  WHOLE game_document)
+
+add_test(NAME e2e.document_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document_cli_test.sh
+         $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document ${CMAKE_CURRENT_BINARY_DIR}/e2e_document_cli)
+set_tests_properties(e2e.document_cli PROPERTIES LABELS e2e TIMEOUT 120)

@@ -23,7 +23,7 @@ inline constexpr int kFileVersion = 1;
 struct SaveOptions {
   int backups = 3;
   // For tests: the write(2) used for the file's bytes (simulate a full disk).
-  std::function<long(int fd, const void* data, unsigned long size)> write_fn;
+  std::function<long(int fd, const void* data, unsigned long size)> write_fn = {};
 };
 
 Status save_document(const std::string& path, const Document& doc, const History& history,

@@ -169,9 +169,12 @@ std::vector<NodeId> History::branch_tips() const {
 
 json History::node_to_json(const HistoryNode& n) {
   json objects = json::array();
-  for (const ObjectChange& c : n.delta.objects) objects.push_back({{"id", c.id}, {"before", c.before}, {"after", c.after}});
-  json j = {{"id", n.id}, {"parent", n.parent}, {"command", n.command}, {"params", n.params}, {"objects", objects}, {"time", n.time_s}};
-  if (!n.delta.settings_before.is_null()) j["settings_before"] = n.delta.settings_before, j["settings_after"] = n.delta.settings_after;
+  for (const ObjectChange& c : n.delta.objects)
+    objects.push_back({{"id", c.id}, {"before", c.before}, {"after", c.after}});
+  json j = {{"id", n.id},         {"parent", n.parent}, {"command", n.command},
+            {"params", n.params}, {"objects", objects}, {"time", n.time_s}};
+  if (!n.delta.settings_before.is_null())
+    j["settings_before"] = n.delta.settings_before, j["settings_after"] = n.delta.settings_after;
   if (!n.name.empty()) j["name"] = n.name;
   if (!n.merge_key.empty()) j["merge_key"] = n.merge_key;
   return j;
@@ -184,8 +187,10 @@ Result<HistoryNode> History::node_from_json(const json& n) {
     node.parent = n.at("parent").get<NodeId>();
     node.command = n.at("command").get<std::string>();
     node.params = n.value("params", json::object());
-    for (const json& c : n.at("objects")) node.delta.objects.push_back({c.at("id").get<ObjectId>(), c.at("before"), c.at("after")});
-    if (n.contains("settings_before")) node.delta.settings_before = n["settings_before"], node.delta.settings_after = n.at("settings_after");
+    for (const json& c : n.at("objects"))
+      node.delta.objects.push_back({c.at("id").get<ObjectId>(), c.at("before"), c.at("after")});
+    if (n.contains("settings_before"))
+      node.delta.settings_before = n["settings_before"], node.delta.settings_after = n.at("settings_after");
     node.name = n.value("name", "");
     node.merge_key = n.value("merge_key", "");
     node.time_s = n.value("time", 0.0);
@@ -204,8 +209,8 @@ json History::to_json() const {
 Status History::adopt(Document& doc, const HistoryNode& node) {
   if (node.id == nodes_.size()) {
     if (node.parent != current_)
-      return make_error("node " + std::to_string(node.id) + " follows " + std::to_string(node.parent) + ", but the current node is " +
-                        std::to_string(current_));
+      return make_error("node " + std::to_string(node.id) + " follows " + std::to_string(node.parent) +
+                        ", but the current node is " + std::to_string(current_));
     if (Status s = apply_delta(doc, node.delta, true); !s) return s;
     nodes_[current_].children.push_back(node.id);
     HistoryNode copy = node;
@@ -223,8 +228,8 @@ Status History::adopt(Document& doc, const HistoryNode& node) {
     cur.time_s = node.time_s;
     return {};
   }
-  return make_error("node " + std::to_string(node.id) + " does not fit the history (current " + std::to_string(current_) + ", " +
-                    std::to_string(nodes_.size() - 1) + " nodes)");
+  return make_error("node " + std::to_string(node.id) + " does not fit the history (current " +
+                    std::to_string(current_) + ", " + std::to_string(nodes_.size() - 1) + " nodes)");
 }
 
 Result<History> History::from_json(const json& j) {
@@ -240,7 +245,8 @@ Result<History> History::from_json(const json& j) {
       h.nodes_.push_back(std::move(*node));
     }
     h.current_ = j.at("current").get<NodeId>();
-    if (h.current_ >= h.nodes_.size()) return make_error("history: current node " + std::to_string(h.current_) + " does not exist");
+    if (h.current_ >= h.nodes_.size())
+      return make_error("history: current node " + std::to_string(h.current_) + " does not exist");
   } catch (const json::exception& e) {
     return make_error(std::string("history: ") + e.what());
   }

@@ -16,14 +16,19 @@ Result<Journal> Journal::start(const std::string& path, const Document& doc, con
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) return make_error("cannot write the journal '" + path + "': " + std::strerror(errno));
   Journal j(fd, path);
-  j.append(json{{"journal", "spatial-sketch"}, {"version", 1}, {"base_hash", doc.hash()}, {"base_nodes", history.size()},
+  j.append(json{{"journal", "spatial-sketch"},
+                {"version", 1},
+                {"base_hash", doc.hash()},
+                {"base_nodes", history.size()},
                 {"base_current", history.current()}}
                .dump());
   if (!j.error_.empty()) return make_error(j.error_);
   return j;
 }
 
-Journal::Journal(Journal&& o) noexcept : fd_(o.fd_), path_(std::move(o.path_)), error_(std::move(o.error_)) { o.fd_ = -1; }
+Journal::Journal(Journal&& o) noexcept : fd_(o.fd_), path_(std::move(o.path_)), error_(std::move(o.error_)) {
+  o.fd_ = -1;
+}
 Journal& Journal::operator=(Journal&& o) noexcept {
   if (this != &o) {
     if (fd_ >= 0) ::close(fd_);
@@ -48,7 +53,8 @@ void Journal::append(const std::string& line) {
     }
     done += static_cast<std::size_t>(n);
   }
-  if (::fdatasync(fd_) != 0 && error_.empty()) error_ = "cannot flush the journal '" + path_ + "': " + std::strerror(errno);
+  if (::fdatasync(fd_) != 0 && error_.empty())
+    error_ = "cannot flush the journal '" + path_ + "': " + std::strerror(errno);
 }
 
 void Journal::executed(const HistoryNode& node, bool merged) {
@@ -95,9 +101,12 @@ Result<Recovery> recover_journal(const std::string& path, Document& doc, History
   } catch (const json::exception&) {
     return make_error("the journal '" + path + "' has a damaged header; nothing was recovered");
   }
-  if (header.value("journal", "") != "spatial-sketch") return make_error("'" + path + "' is not a Spatial Sketch journal");
-  if (header.value("base_hash", std::uint64_t{0}) != doc.hash() || header.value("base_nodes", std::size_t{0}) != history.size())
-    return make_error("the journal '" + path + "' does not belong to this version of the document (it was saved since?)");
+  if (header.value("journal", "") != "spatial-sketch")
+    return make_error("'" + path + "' is not a Spatial Sketch journal");
+  if (header.value("base_hash", std::uint64_t{0}) != doc.hash() ||
+      header.value("base_nodes", std::size_t{0}) != history.size())
+    return make_error("the journal '" + path +
+                      "' does not belong to this version of the document (it was saved since?)");
   if (history.current() != header.value("base_current", NodeId{0}))
     if (Status s = history.checkout(doc, header["base_current"].get<NodeId>()); !s) return s.error();
   for (std::size_t k = 1; k < lines.size(); ++k) {
@@ -112,7 +121,8 @@ Result<Recovery> recover_journal(const std::string& path, Document& doc, History
     if (op == "exec" || op == "merge") {
       auto node = History::node_from_json(rec["node"]);
       if (!node) return make_error("journal line " + std::to_string(k + 1) + ": " + node.error().message);
-      if (Status s = history.adopt(doc, *node); !s) return make_error("journal line " + std::to_string(k + 1) + ": " + s.error().message);
+      if (Status s = history.adopt(doc, *node); !s)
+        return make_error("journal line " + std::to_string(k + 1) + ": " + s.error().message);
     } else if (op == "move") {
       if (Status s = history.checkout(doc, rec.value("current", NodeId{0})); !s)
         return make_error("journal line " + std::to_string(k + 1) + ": " + s.error().message);

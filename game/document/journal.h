@@ -38,7 +38,7 @@ class Journal final : public CommandObserver {
 };
 
 struct Recovery {
-  int commands = 0;     // records replayed
+  int commands = 0;        // records replayed
   bool torn_tail = false;  // the last line was incomplete (ignored)
 };
 

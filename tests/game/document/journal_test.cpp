@@ -37,7 +37,8 @@ std::vector<std::uint64_t> run_session(const std::string& journal_path) {
   };
   exec("layer.create", {{"name", "body"}});
   const auto c = exec("curve.create", {{"points", {{0, 0, 0}, {10, 5, 0}, {20, 0, 3}}}});
-  for (int k = 1; k <= 3; ++k) exec("curve.move_point", {{"curve", c[0]}, {"index", 1}, {"position", {10, 5 + k, 0}}}, "drag");
+  for (int k = 1; k <= 3; ++k)
+    exec("curve.move_point", {{"curve", c[0]}, {"index", 1}, {"position", {10, 5 + k, 0}}}, "drag");
   exec("curve.create", {{"points", {{0, 0, 10}, {5, 5, 10}}}});
   step(editor.undo());
   exec("mirror.toggle", json::object());
@@ -82,7 +83,8 @@ TEST(Journal, TruncatedAtEveryByteKeepsEveryCompleteCommand) {
     Document doc(reg);
     History history;
     auto r = recover_journal(cut, doc, history);
-    const std::size_t complete = static_cast<std::size_t>(std::upper_bound(ends.begin(), ends.end(), len) - ends.begin());
+    const std::size_t complete =
+        static_cast<std::size_t>(std::upper_bound(ends.begin(), ends.end(), len) - ends.begin());
     if (complete == 0) {
       // Not even the header: nothing to recover, and no crash.
       EXPECT_TRUE(!r || r->commands == 0) << len;

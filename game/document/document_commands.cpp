@@ -1,0 +1,151 @@
+// spatial-sketch export / info: the document file from the command line.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "engine/cli/subcommand.h"
+#include "game/document/document_file.h"
+#include "game/document/editor.h"
+#include "game/document/iges_export.h"
+#include "game/document/obj_export.h"
+
+namespace spatial::document {
+namespace {
+
+int fail(const char* cmd, const std::string& message) {
+  std::cerr << "spatial-sketch " << cmd << ": error: " << message << "\n";
+  return cli::kExitFailure;
+}
+
+class ExportCommand final : public cli::Subcommand {
+ public:
+  void configure(CLI::App& app) override {
+    app.add_option("DOC", doc_, "Document file")->required();
+    app.add_option("--format", format_, "iges, obj or gltf")->required()->check(CLI::IsMember({"iges", "obj", "gltf"}));
+    app.add_option("--out", out_, "File to write")->required();
+    app.add_option("--chord", chord_, "Tessellation tolerance for obj, mm")->check(CLI::Range(1e-4, 100.0));
+  }
+  int run() override {
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    auto loaded = load_document(doc_, doc, history);
+    if (!loaded) return fail("export", loaded.error().message);
+    for (const std::string& p : loaded->problems) std::cerr << "spatial-sketch export: warning: " << p << "\n";
+    Result<std::string> text = make_error("");
+    if (format_ == "iges") {
+      text = export_iges(doc, {.file_name = std::filesystem::path(out_).filename().string()});
+    } else if (format_ == "obj") {
+      text = export_obj(doc, chord_);
+    } else {
+      return fail("export", "glTF export is not available in this version yet (use obj or iges)");
+    }
+    if (!text) return fail("export", text.error().message);
+    if (Status s = write_atomically(out_, *text, {.backups = 0}); !s) return fail("export", s.error().message);
+    std::printf("wrote %s (%s, %zu bytes)\n", out_.c_str(), format_.c_str(), text->size());
+    return cli::kExitOk;
+  }
+
+ private:
+  std::string doc_, format_, out_;
+  double chord_ = 0.1;
+};
+
+class InfoCommand final : public cli::Subcommand {
+ public:
+  void configure(CLI::App& app) override { app.add_option("DOC", doc_, "Document file")->required(); }
+  int run() override {
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    auto loaded = load_document(doc_, doc, history);
+    if (!loaded) return fail("info", loaded.error().message);
+    std::map<std::string, int> kinds;
+    std::printf("%s\n", doc_.c_str());
+    std::printf("layers:\n");
+    for (ObjectId id : doc.ids()) {
+      const nlohmann::json o = *doc.get(id);
+      ++kinds[o["kind"].get<std::string>()];
+      if (o["kind"] == kLayer)
+        std::printf("  %-20s %s%s%s\n", o["name"].get<std::string>().c_str(),
+                    o["visible"].get<bool>() ? "visible" : "hidden", o["locked"].get<bool>() ? ", locked" : "",
+                    doc.settings().active_layer == id ? ", active" : "");
+    }
+    std::printf("objects:");
+    for (const auto& [k, n] : kinds) std::printf(" %s %d,", k.c_str(), n);
+    std::printf("\nhistory: %zu commands, at step %llu, %zu branch tips\n", history.size(),
+                static_cast<unsigned long long>(history.current()), history.branch_tips().size());
+    for (NodeId tip : history.branch_tips())
+      std::printf("  branch tip %llu (%s)%s\n", static_cast<unsigned long long>(tip), history.node(tip).command.c_str(),
+                  history.node(tip).name.empty() ? "" : (" \"" + history.node(tip).name + "\"").c_str());
+    for (const std::string& p : loaded->problems) std::printf("problem: %s\n", p.c_str());
+    return cli::kExitOk;
+  }
+
+ private:
+  std::string doc_;
+};
+
+// Applies a list of commands to a document (created if missing) and saves it:
+// [{"command": "curve.create", "params": {...}}, {"undo": 1}, ...].
+class EditCommand final : public cli::Subcommand {
+ public:
+  void configure(CLI::App& app) override {
+    app.add_option("DOC", doc_, "Document file (created if it does not exist)")->required();
+    app.add_option("--commands", script_, "JSON list of {\"command\", \"params\"} (or {\"undo\": n}, {\"redo\": n})")
+        ->required();
+  }
+  int run() override {
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    if (std::filesystem::exists(doc_)) {
+      auto loaded = load_document(doc_, doc, history);
+      if (!loaded) return fail("edit", loaded.error().message);
+    }
+    std::ifstream in(script_);
+    if (!in) return fail("edit", "cannot open '" + script_ + "'");
+    nlohmann::json script;
+    try {
+      in >> script;
+    } catch (const nlohmann::json::exception& e) {
+      return fail("edit", "'" + script_ + "' is not valid JSON: " + e.what());
+    }
+    if (!script.is_array()) return fail("edit", "'" + script_ + "' must hold a JSON list of commands");
+    Editor editor(doc, std::move(history));
+    for (std::size_t k = 0; k < script.size(); ++k) {
+      const nlohmann::json& step = script[k];
+      Status s;
+      if (step.contains("undo")) {
+        for (int i = 0; i < step["undo"].get<int>() && s; ++i) s = editor.undo();
+      } else if (step.contains("redo")) {
+        for (int i = 0; i < step["redo"].get<int>() && s; ++i) s = editor.redo();
+      } else {
+        auto r = editor.execute(step.value("command", ""), step.value("params", nlohmann::json::object()),
+                                step.value("merge", ""));
+        if (!r) s = r.error();
+      }
+      if (!s) return fail("edit", "step " + std::to_string(k) + ": " + s.error().message + " (nothing saved)");
+    }
+    if (Status s = save_document(doc_, doc, editor.history()); !s) return fail("edit", s.error().message);
+    std::printf("%s: %zu objects, %zu commands in the history\n", doc_.c_str(), doc.size(), editor.history().size());
+    return cli::kExitOk;
+  }
+
+ private:
+  std::string doc_, script_;
+};
+
+}  // namespace
+}  // namespace spatial::document
+
+SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "edit", "Apply a JSON list of document commands and save",
+                            spatial::document::EditCommand)
+SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "export", "Export a document as IGES 5.3 or OBJ",
+                            spatial::document::ExportCommand)
+SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "info",
+                            "Layers, object counts, history length and branches of a document",
+                            spatial::document::InfoCommand)

@@ -44,7 +44,7 @@ LabelledDrag generate_drag(const UserStyle& u, Gesture label, std::mt19937& rng)
   const double speed = u.speed * uniform(rng, 0.8, 1.25);
   // The motion as a function of time, in the gesture's own frame.
   std::vector<std::pair<double, glm::dvec3>> keys;  // dense path samples (t, local position)
-  auto add_move = [&](double t_begin, const glm::dvec3& from, double length) {
+  auto add_move = [&](double t_begin, glm::dvec3 from, double length) {  // from by value: keys grows
     const glm::dvec3 dir =
         glm::normalize(glm::dvec3(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -0.5, 0.5)));
     const glm::dvec3 side = glm::normalize(glm::cross(dir, glm::dvec3(0, 0, 1)) + glm::dvec3(0, 0, 1e-3));

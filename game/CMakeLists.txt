@@ -27,7 +27,9 @@ spatial_module(game_switching
 spatial_module(game_document
   SOURCES document/document.cpp document/history.cpp document/editor.cpp document/builtin_commands.cpp
           document/document_file.cpp document/journal.cpp document/iges_export.cpp document/obj_export.cpp
-  DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json)
+          document/gltf_export.cpp
+  DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json
+  PRIVATE_DEPS TinyGLTF::TinyGLTF)
 spatial_module(game_document_cli
   SOURCES document/document_commands.cpp
   DEPS engine_cli

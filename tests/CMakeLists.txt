@@ -131,7 +131,8 @@ spatial_test(game_input_chain_test
   WHOLE game_tool_pen_trail)
 
 spatial_test(game_document_test
-  SOURCES game/document/document_test.cpp game/document/journal_test.cpp
+  SOURCES game/document/document_test.cpp game/document/journal_test.cpp game/document/gltf_export_test.cpp
+  DEPS TinyGLTF::TinyGLTF
   WHOLE game_document
   TIMEOUT 300)
 

@@ -9,6 +9,7 @@
 #include "engine/cli/subcommand.h"
 #include "game/document/document_file.h"
 #include "game/document/editor.h"
+#include "game/document/gltf_export.h"
 #include "game/document/iges_export.h"
 #include "game/document/obj_export.h"
 
@@ -26,7 +27,7 @@ class ExportCommand final : public cli::Subcommand {
     app.add_option("DOC", doc_, "Document file")->required();
     app.add_option("--format", format_, "iges, obj or gltf")->required()->check(CLI::IsMember({"iges", "obj", "gltf"}));
     app.add_option("--out", out_, "File to write")->required();
-    app.add_option("--chord", chord_, "Tessellation tolerance for obj, mm")->check(CLI::Range(1e-4, 100.0));
+    app.add_option("--chord", chord_, "Tessellation tolerance for obj and gltf, mm")->check(CLI::Range(1e-4, 100.0));
   }
   int run() override {
     ecs::Registry reg;
@@ -41,7 +42,9 @@ class ExportCommand final : public cli::Subcommand {
     } else if (format_ == "obj") {
       text = export_obj(doc, chord_);
     } else {
-      return fail("export", "glTF export is not available in this version yet (use obj or iges)");
+      if (Status s = export_gltf(doc, out_, chord_); !s) return fail("export", s.error().message);
+      std::printf("wrote %s (gltf)\n", out_.c_str());
+      return cli::kExitOk;
     }
     if (!text) return fail("export", text.error().message);
     if (Status s = write_atomically(out_, *text, {.backups = 0}); !s) return fail("export", s.error().message);
@@ -144,7 +147,7 @@ class EditCommand final : public cli::Subcommand {
 
 SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "edit", "Apply a JSON list of document commands and save",
                             spatial::document::EditCommand)
-SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "export", "Export a document as IGES 5.3 or OBJ",
+SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "export", "Export a document as IGES 5.3, OBJ or glTF 2.0",
                             spatial::document::ExportCommand)
 SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "info",
                             "Layers, object counts, history length and branches of a document",

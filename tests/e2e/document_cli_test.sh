@@ -24,6 +24,9 @@ grep -q "T      1$" "$work/car.igs" || fail "IGES has no terminate section"
 "$sketch" export "$doc" --format obj --out "$work/car.obj" >/dev/null 2>&1 || fail "OBJ export failed"
 grep -q "^o surface_4" "$work/car.obj" && grep -q "^f " "$work/car.obj" && grep -q "^l " "$work/car.obj" || fail "OBJ content"
 
+"$sketch" export "$doc" --format gltf --out "$work/car.gltf" >/dev/null 2>&1 || fail "glTF export failed"
+grep -q '"asset"' "$work/car.gltf" && grep -q '"version": "2.0"' "$work/car.gltf" || fail "glTF asset header"
+
 # Bad input.
 "$sketch" export "$work/missing.ssk" --format iges --out "$work/x.igs" >/dev/null 2>"$work/err.txt"
 [ $? -eq 1 ] && grep -q "cannot open" "$work/err.txt" || fail "missing document: $(cat "$work/err.txt")"

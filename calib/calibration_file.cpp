@@ -36,7 +36,7 @@ Result<nlohmann::json> read_json_file(const std::string& path) {
   buffer << in.rdbuf();
   try {
     return nlohmann::json::parse(buffer.str());
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     return make_error("'" + path + "' is not valid JSON: " + e.what());
   }
 }

@@ -32,6 +32,7 @@ PACKAGES=(
   libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev libocct-visualization-dev
   libocct-ocaf-dev libtbb-dev
   xvfb xauth
+  clang-14 libfuzzer-14-dev
 )
 
 install_missing_packages() {

@@ -144,3 +144,34 @@ spatial_test(game_document_iges_test
 add_test(NAME e2e.document_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document_cli_test.sh
          $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document ${CMAKE_CURRENT_BINARY_DIR}/e2e_document_cli)
 set_tests_properties(e2e.document_cli PROPERTIES LABELS e2e TIMEOUT 120)
+
+# A libFuzzer target for the document loader, built with clang 14 straight
+# from the sources it needs (the rest of the project is built by g++), and run
+# by ctest from the seed corpus for a fixed 30,000 inputs (seed 1, so a run is
+# reproducible; fuzz longer by hand with -max_total_time). scripts/common.sh installs
+# clang-14 and libfuzzer-14-dev; without them the configure step stops here.
+find_program(SPATIAL_CLANGXX NAMES clang++-14 REQUIRED)
+set(fuzz_out ${CMAKE_BINARY_DIR}/fuzz/document_loader_fuzz)
+set(fuzz_sources
+  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/document_loader_fuzz.cpp
+  ${PROJECT_SOURCE_DIR}/game/document/document.cpp ${PROJECT_SOURCE_DIR}/game/document/history.cpp
+  ${PROJECT_SOURCE_DIR}/game/document/document_file.cpp
+  ${PROJECT_SOURCE_DIR}/engine/geom/basis.cpp ${PROJECT_SOURCE_DIR}/engine/geom/nurbs_curve.cpp
+  ${PROJECT_SOURCE_DIR}/engine/geom/nurbs_surface.cpp
+  ${PROJECT_SOURCE_DIR}/engine/ecs/registry.cpp ${PROJECT_SOURCE_DIR}/engine/ecs/command_buffer.cpp
+  ${PROJECT_SOURCE_DIR}/engine/core/assert.cpp)
+add_custom_command(
+  OUTPUT ${fuzz_out}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/fuzz
+  COMMAND ${SPATIAL_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+          -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_RADIANS -I${PROJECT_SOURCE_DIR} -I${PROJECT_BINARY_DIR}/generated
+          ${fuzz_sources} -o ${fuzz_out}
+  DEPENDS ${fuzz_sources}
+  COMMENT "Building the document loader fuzzer with clang 14"
+  VERBATIM)
+add_custom_target(document_loader_fuzz ALL DEPENDS ${fuzz_out})
+add_test(NAME fuzz.document_loader
+         COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+                 ${fuzz_out} -seed=1 -runs=30000 -timeout=10 -rss_limit_mb=2048
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/document_loader)
+set_tests_properties(fuzz.document_loader PROPERTIES LABELS unit TIMEOUT 120)

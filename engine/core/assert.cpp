@@ -6,9 +6,9 @@
 
 namespace spatial::core {
 
-void contract_violation(std::string_view condition, std::string_view message, std::source_location where) {
-  std::string text = std::string(where.file_name()) + ":" + std::to_string(where.line()) +
-                     ": contract violated: " + std::string(message) + " [" + std::string(condition) + "]\n";
+void contract_violation(std::string_view condition, std::string_view message, const char* file, int line) {
+  std::string text = std::string(file) + ":" + std::to_string(line) + ": contract violated: " + std::string(message) +
+                     " [" + std::string(condition) + "]\n";
   std::fputs(text.c_str(), stderr);
   std::fflush(stderr);
   std::abort();

@@ -22,7 +22,7 @@ void Registry::check_structural(const char* operation, std::string_view type) co
   message +=
       ") while the registry is being iterated or a frame-graph phase is running; "
       "record it in an ecs::CommandBuffer and let the sync point apply it";
-  core::contract_violation("!structure_locked()", message);
+  core::contract_violation("!structure_locked()", message, __FILE__, __LINE__);
 }
 
 Entity Registry::create() {
@@ -68,9 +68,10 @@ void Registry::copy_components(Entity src, Entity dst) {
 }
 
 void Registry::pool_type_mismatch(const PoolBase& pool, std::string_view name) {
-  core::contract_violation("pool type matches", "component type '" + std::string(name) + "' maps to the pool of '" +
-                                                    std::string(pool.name()) +
-                                                    "' (same name hash or one name used for two types)");
+  core::contract_violation("pool type matches",
+                           "component type '" + std::string(name) + "' maps to the pool of '" +
+                               std::string(pool.name()) + "' (same name hash or one name used for two types)",
+                           __FILE__, __LINE__);
 }
 
 PoolBase* Registry::find_pool(core::TypeId id) {

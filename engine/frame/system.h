@@ -97,9 +97,11 @@ class SystemContext {
     }
   }
   [[noreturn]] void undeclared(const char* what, std::string_view type) const {
-    core::contract_violation("declared access", "system '" + desc_->name + "' " + what + " '" + std::string(type) +
-                                                    "' without declaring it (add it to its " +
-                                                    (std::string_view(what) == "reads" ? "Reads" : "Writes") + ")");
+    core::contract_violation("declared access",
+                             "system '" + desc_->name + "' " + what + " '" + std::string(type) +
+                                 "' without declaring it (add it to its " +
+                                 (std::string_view(what) == "reads" ? "Reads" : "Writes") + ")",
+                             __FILE__, __LINE__);
   }
 
   const SystemDesc* desc_;

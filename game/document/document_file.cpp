@@ -88,7 +88,7 @@ Result<LoadReport> load_document_text(std::string_view text, const std::string& 
   json file;
   try {
     file = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     return make_error("'" + name + "' is not a readable document (" + std::string(e.what()) + ")");
   }
   if (!file.is_object() || file.value("format", "") != "spatial-sketch-document")

@@ -218,7 +218,7 @@ class NurbsCommand final : public cli::Subcommand {
     json doc;
     try {
       doc = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       return report("'" + file_ + "' is not valid JSON: " + e.what());
     }
     std::vector<CurveResult> curves;

@@ -11,6 +11,7 @@
 #include "game/document/editor.h"
 #include "game/document/gltf_export.h"
 #include "game/document/iges_export.h"
+#include "game/document/journal.h"
 #include "game/document/obj_export.h"
 
 namespace spatial::document {
@@ -85,6 +86,9 @@ class InfoCommand final : public cli::Subcommand {
       std::printf("  branch tip %llu (%s)%s\n", static_cast<unsigned long long>(tip), history.node(tip).command.c_str(),
                   history.node(tip).name.empty() ? "" : (" \"" + history.node(tip).name + "\"").c_str());
     for (const std::string& p : loaded->problems) std::printf("problem: %s\n", p.c_str());
+    if (journal_has_records(doc_ + ".journal"))
+      std::printf("unsaved work from a crash is waiting in %s.journal (spatial-sketch edit recovers it)\n",
+                  doc_.c_str());
     return cli::kExitOk;
   }
 
@@ -109,6 +113,14 @@ class EditCommand final : public cli::Subcommand {
       auto loaded = load_document(doc_, doc, history);
       if (!loaded) return fail("edit", loaded.error().message);
     }
+    // Unsaved work from a crash: recover it (or drop it when asked).
+    const std::string journal_path = doc_ + ".journal";
+    if (journal_has_records(journal_path) && !discard_) {
+      auto r = recover_journal(journal_path, doc, history);
+      if (!r) return fail("edit", r.error().message + " (run with --discard-journal to drop it)");
+      std::printf("recovered %d unsaved step(s) from %s%s\n", r->commands, journal_path.c_str(),
+                  r->torn_tail ? " (its last, incomplete record was ignored)" : "");
+    }
     std::ifstream in(script_);
     if (!in) return fail("edit", "cannot open '" + script_ + "'");
     nlohmann::json script;
@@ -119,6 +131,9 @@ class EditCommand final : public cli::Subcommand {
     }
     if (!script.is_array()) return fail("edit", "'" + script_ + "' must hold a JSON list of commands");
     Editor editor(doc, std::move(history));
+    auto journal = Journal::start(journal_path, doc, editor.history());
+    if (!journal) return fail("edit", journal.error().message);
+    editor.set_observer(&*journal);
     for (std::size_t k = 0; k < script.size(); ++k) {
       const nlohmann::json& step = script[k];
       Status s;
@@ -131,15 +146,23 @@ class EditCommand final : public cli::Subcommand {
                                 step.value("merge", ""));
         if (!r) s = r.error();
       }
-      if (!s) return fail("edit", "step " + std::to_string(k) + ": " + s.error().message + " (nothing saved)");
+      if (!s) {
+        // The steps before it are in the journal: the next run recovers them.
+        return fail("edit", "step " + std::to_string(k) + ": " + s.error().message +
+                                " (not saved; the steps before it are in " + journal_path + ")");
+      }
     }
     if (Status s = save_document(doc_, doc, editor.history()); !s) return fail("edit", s.error().message);
+    editor.set_observer(nullptr);
+    if (auto fresh = Journal::start(journal_path, doc, editor.history()); !fresh)
+      std::fprintf(stderr, "spatial-sketch edit: warning: %s\n", fresh.error().message.c_str());
     std::printf("%s: %zu objects, %zu commands in the history\n", doc_.c_str(), doc.size(), editor.history().size());
     return cli::kExitOk;
   }
 
  private:
   std::string doc_, script_;
+  bool discard_ = false;
 };
 
 }  // namespace

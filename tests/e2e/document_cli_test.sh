@@ -38,6 +38,14 @@ cp "$doc" "$work/before.ssk"
 "$sketch" edit "$doc" --commands "$work/bad.json" >/dev/null 2>"$work/err.txt"
 [ $? -eq 1 ] && grep -q "step 0: curve.create: interpolate: needs at least 2 points" "$work/err.txt" || fail "bad command: $(cat "$work/err.txt")"
 cmp -s "$doc" "$work/before.ssk" || fail "a failed edit changed the document"
+# The failed run's good steps wait in the journal; the next edit recovers them.
+echo '[{"command": "layer.create", "params": {"name": "roof"}}, {"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/half.json"
+"$sketch" edit "$doc" --commands "$work/half.json" >/dev/null 2>&1
+"$sketch" info "$doc" | grep -q "unsaved work from a crash" || fail "info does not mention the journal"
+echo '[]' >"$work/nothing.json"
+"$sketch" edit "$doc" --commands "$work/nothing.json" >"$work/recover.txt" 2>&1 || fail "recovery run failed: $(cat "$work/recover.txt")"
+grep -q "recovered 1 unsaved step" "$work/recover.txt" || fail "recovery message: $(cat "$work/recover.txt")"
+"$sketch" info "$doc" | grep -q "roof" || fail "the recovered layer is missing"
 "$sketch" export "$doc" --format stl --out "$work/x.stl" >/dev/null 2>&1
 [ $? -eq 2 ] || fail "unknown format should be a usage error"
 

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "engine/cli/subcommand.h"
+#include "game/app/calibration_files.h"
 #include "engine/ecs/registry.h"
 #include "engine/frame/frame_graph.h"
 #include "engine/input/tracker_source.h"
@@ -26,16 +27,13 @@ class ReplayCommand final : public cli::Subcommand {
     app.add_flag("--fast", fast_, "As fast as possible (one frame per sample time) instead of real time at --rate");
     app.add_option("--rate", rate_hz_, "Frame rate for real-time replay, Hz")->check(CLI::Range(1.0, 10000.0));
     app.add_option("--record", record_, "Write what the sources delivered as a trace");
-    app.add_option("--calibration", calib_, "Tracker correction (spatial-calib fit)");
-    app.add_option("--screen", screen_, "Screen registration (spatial-calib screen)");
-    app.add_option("--eyes", eyes_, "Eye model (spatial-calib eyes)");
-    app.add_option("--depth", depth_, "Depth correction (spatial-calib depth)");
+    files_.add_options(app);
   }
 
   int run() override {
     auto trace = input::read_trace(trace_);
     if (!trace) return fail(trace.error().message);
-    auto registration = calib::Registration::load(calib_, screen_, eyes_, depth_);
+    auto registration = files_.load();
     if (!registration) return fail(registration.error().message);
     const double duration = trace->samples.empty() ? 0.0 : trace->samples.back().t - trace->samples.front().t;
     std::shared_ptr<input::TrackerSource> source = input::make_replay_source(std::move(*trace), fast_);
@@ -93,7 +91,8 @@ class ReplayCommand final : public cli::Subcommand {
     std::cerr << "spatial-sketch replay: error: " << message << "\n";
     return cli::kExitFailure;
   }
-  std::string trace_, record_, calib_, screen_, eyes_, depth_;
+  std::string trace_, record_;
+  CalibrationFiles files_;
   bool fast_ = false;
   double rate_hz_ = 90.0;
 };

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "engine/cli/subcommand.h"
+#include "game/app/calibration_files.h"
 #include "engine/ecs/registry.h"
 #include "engine/frame/frame_graph.h"
 #include "engine/input/tracker_source.h"
@@ -26,10 +27,7 @@ class TrackCommand final : public cli::Subcommand {
     app.add_option("--seconds", seconds_, "How long to run")->check(CLI::Range(0.1, 86400.0));
     app.add_option("--rate", rate_hz_, "Frame rate, Hz")->check(CLI::Range(1.0, 1000.0));
     app.add_option("--record", record_, "Record everything the sources deliver as a trace");
-    app.add_option("--calibration", calib_, "Tracker correction (spatial-calib fit)");
-    app.add_option("--screen", screen_, "Screen registration (spatial-calib screen)");
-    app.add_option("--eyes", eyes_, "Eye model (spatial-calib eyes)");
-    app.add_option("--depth", depth_, "Depth correction (spatial-calib depth)");
+    files_.add_options(app);
   }
 
   int run() override {
@@ -39,7 +37,7 @@ class TrackCommand final : public cli::Subcommand {
     if (!use_hid) return fail(use_hid.error().message);
     auto source = input::make_tracker_source(*spec);
     if (!source) return fail(source.error().message);
-    auto registration = calib::Registration::load(calib_, screen_, eyes_, depth_);
+    auto registration = files_.load();
     if (!registration) return fail(registration.error().message);
     std::shared_ptr<input::HidBackend> hid;
     std::shared_ptr<input::NavDevice> nav;
@@ -103,7 +101,8 @@ class TrackCommand final : public cli::Subcommand {
     std::cerr << "spatial-sketch track: error: " << message << "\n";
     return cli::kExitFailure;
   }
-  std::string tracker_, nav_ = "none", record_, calib_, screen_, eyes_, depth_;
+  std::string tracker_, nav_ = "none", record_;
+  CalibrationFiles files_;
   double seconds_ = 10.0, rate_hz_ = 90.0;
 };
 

@@ -129,13 +129,6 @@ Result<std::vector<PenSample>> samples_param(const json& p) {
   return out;
 }
 
-json samples_json(const std::vector<PenSample>& s) {
-  json a = json::array();
-  for (const PenSample& p : s)
-    a.push_back({p.t, p.position.x, p.position.y, p.position.z, p.orientation.w, p.orientation.x, p.orientation.y,
-                 p.orientation.z});
-  return a;
-}
 
 Result<json> stroke_object(ObjectId id, ObjectId layer, const json& style, const std::vector<PenSample>& samples,
                            double tolerance) {
@@ -147,7 +140,7 @@ Result<json> stroke_object(ObjectId id, ObjectId layer, const json& style, const
               {"kind", kStroke},
               {"layer", layer},
               {"style", style},
-              {"samples", samples_json(samples)},
+              {"samples", samples_to_json(samples)},
               {"curve", curve_to_json(fit->curve)},
               {"fit_tolerance_mm", tolerance}};
 }

@@ -45,13 +45,6 @@ json vec3s_json(const std::vector<geom::Vec3>& v) {
   return a;
 }
 
-json samples_json(const std::vector<PenSample>& s) {
-  json a = json::array();
-  for (const PenSample& p : s)
-    a.push_back({p.t, p.position.x, p.position.y, p.position.z, p.orientation.w, p.orientation.x, p.orientation.y,
-                 p.orientation.z});
-  return a;
-}
 
 std::vector<PenSample> samples(const json& j, const std::string& what) {
   if (!j.is_array()) throw ReadError(what + " must be an array");
@@ -87,6 +80,13 @@ T take(json& rest, const char* key, const std::string& what, T (*read)(const jso
 const std::vector<std::string> kKnownKinds = {kLayer, kStroke, kRibbon, kCurve, kSurface, kGuide};
 
 }  // namespace
+
+json samples_to_json(const std::vector<PenSample>& s) {
+  json a = json::array();
+  for (const PenSample& p : s)
+    a.push_back({p.t, p.position.x, p.position.y, p.position.z, p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z});
+  return a;
+}
 
 json curve_to_json(const geom::NurbsCurve& c) {
   json j = {{"degree", c.degree}, {"knots", c.knots}, {"points", vec3s_json(c.points)}};
@@ -298,9 +298,9 @@ std::optional<json> Document::get(ObjectId id) const {
   if (const auto* l = registry_.try_get<Layer>(e))
     j["name"] = l->name, j["visible"] = l->visible, j["locked"] = l->locked;
   if (const auto* s = registry_.try_get<Stroke>(e))
-    j["samples"] = samples_json(s->samples), j["curve"] = curve_to_json(s->curve);
+    j["samples"] = samples_to_json(s->samples), j["curve"] = curve_to_json(s->curve);
   if (const auto* r = registry_.try_get<Ribbon>(e))
-    j["samples"] = samples_json(r->samples), j["widths_mm"] = r->widths_mm, j["cage"] = vec3s_json(r->cage);
+    j["samples"] = samples_to_json(r->samples), j["widths_mm"] = r->widths_mm, j["cage"] = vec3s_json(r->cage);
   if (const auto* c = registry_.try_get<Curve>(e))
     j["passage"] = vec3s_json(c->passage), j["curve"] = curve_to_json(c->curve);
   if (const auto* s = registry_.try_get<Surface>(e)) {

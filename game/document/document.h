@@ -162,6 +162,9 @@ class Document {
   std::vector<nlohmann::json> damaged_;  // objects that could not be read, written back verbatim
 };
 
+// JSON of pen samples: [[t, x, y, z, qw, qx, qy, qz], ...].
+nlohmann::json samples_to_json(const std::vector<PenSample>& samples);
+
 // JSON of geometry (shared with export and tests).
 nlohmann::json curve_to_json(const geom::NurbsCurve& c);
 Result<geom::NurbsCurve> curve_from_json(const nlohmann::json& j, const std::string& what);

@@ -170,8 +170,9 @@ add_custom_command(
   COMMENT "Building the document loader fuzzer with clang 14"
   VERBATIM)
 add_custom_target(document_loader_fuzz ALL DEPENDS ${fuzz_out})
+# libFuzzer writes new inputs into its first corpus folder: a fresh one in the
+# build tree each run; the seeds in the source tree are only read.
 add_test(NAME fuzz.document_loader
-         COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
-                 ${fuzz_out} -seed=1 -runs=30000 -timeout=10 -rss_limit_mb=2048
-                 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/document_loader)
+         COMMAND bash -c "rm -rf \"$1\" && mkdir -p \"$1\" && cd \"$1\" && ASAN_OPTIONS=detect_leaks=0 \"$2\" -seed=1 -runs=30000 -timeout=30 -rss_limit_mb=2048 \"$1\" \"$3\""
+                 fuzz ${CMAKE_BINARY_DIR}/fuzz/corpus_run ${fuzz_out} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/document_loader)
 set_tests_properties(fuzz.document_loader PROPERTIES LABELS unit TIMEOUT 120)

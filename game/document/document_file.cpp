@@ -84,6 +84,10 @@ Status save_document(const std::string& path, const Document& doc, const History
   return write_atomically(path, file.dump() + "\n", options);
 }
 
+namespace {
+Result<LoadReport> load_parsed(const json& file, const std::string& name, Document& doc, History& history);
+}  // namespace
+
 Result<LoadReport> load_document_text(std::string_view text, const std::string& name, Document& doc, History& history) {
   json file;
   try {
@@ -91,10 +95,20 @@ Result<LoadReport> load_document_text(std::string_view text, const std::string& 
   } catch (const json::exception& e) {
     return make_error("'" + name + "' is not a readable document (" + std::string(e.what()) + ")");
   }
-  if (!file.is_object() || file.value("format", "") != "spatial-sketch-document")
+  try {
+    return load_parsed(file, name, doc, history);
+  } catch (const json::exception& e) {
+    // A field of the wrong type somewhere the checks above did not look.
+    return make_error("'" + name + "' is damaged (" + std::string(e.what()) + ")");
+  }
+}
+
+namespace {
+Result<LoadReport> load_parsed(const json& file, const std::string& name, Document& doc, History& history) {
+  if (!file.is_object() || !file.contains("format") || file["format"] != "spatial-sketch-document")
     return make_error("'" + name + "' is not a Spatial Sketch document");
   LoadReport report;
-  report.version = file.value("version", 0);
+  report.version = file.contains("version") && file["version"].is_number_integer() ? file["version"].get<int>() : 0;
   if (report.version > kFileVersion)
     report.problems.push_back("written by a newer version (" + std::to_string(report.version) +
                               "); parts this version does not know are kept as they are");
@@ -116,6 +130,7 @@ Result<LoadReport> load_document_text(std::string_view text, const std::string& 
       report.unknown_fields[it.key()] = it.value();
   return report;
 }
+}  // namespace
 
 Result<LoadReport> load_document(const std::string& path, Document& doc, History& history) {
   std::ifstream in(path, std::ios::binary);

@@ -5,7 +5,7 @@ include(GoogleTest)
 
 # spatial_test(NAME SOURCES ... DEPS ... [LABELS ...] [WHOLE ...] [TIMEOUT s])
 function(spatial_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;DEPS;LABELS;WHOLE" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;ENVIRONMENT" "SOURCES;DEPS;LABELS;WHOLE" ${ARGN})
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
@@ -22,7 +22,7 @@ function(spatial_test name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT})
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT "${ARG_ENVIRONMENT}")
 endfunction()
 
 spatial_test(engine_core_test
@@ -139,7 +139,8 @@ spatial_test(game_document_test
 spatial_test(game_document_iges_test
   SOURCES game/document/iges_export_test.cpp
   DEPS spatial::reference_occt_iges
-  WHOLE game_document)
+  WHOLE game_document
+  ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan_occt.supp")
 
 add_test(NAME e2e.document_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document_cli_test.sh
          $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document ${CMAKE_CURRENT_BINARY_DIR}/e2e_document_cli)

@@ -21,3 +21,11 @@ done
 step "calibrating a simulated magnetic tracker (the paper's Table 1 and better methods)"
 "$BUILD_DIR/bin/spatial-calib" simulate --out "$OUT_DIR/calib" --seed 1 >/dev/null
 "$BUILD_DIR/bin/spatial-calib" table --eye "$OUT_DIR/calib/eye.csv" --pen "$OUT_DIR/calib/pen.csv" "$OUT_DIR/calib/test.csv"
+
+step "building a design document from commands, then exporting it (IGES 5.3, OBJ, glTF)"
+rm -f "$OUT_DIR/demo.ssk" "$OUT_DIR/demo.ssk.journal"
+"$BUILD_DIR/bin/spatial-sketch" edit "$OUT_DIR/demo.ssk" --commands "$ROOT/assets/sessions/demo_commands.json"
+"$BUILD_DIR/bin/spatial-sketch" info "$OUT_DIR/demo.ssk"
+for format in iges obj gltf; do
+  "$BUILD_DIR/bin/spatial-sketch" export "$OUT_DIR/demo.ssk" --format "$format" --out "$OUT_DIR/demo.$format"
+done

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/core/atomic_file.h"
+
 namespace spatial::calib {
 
 nlohmann::json fit_report_json(const FitReport& report, const std::string& requested) {
@@ -11,22 +13,6 @@ nlohmann::json fit_report_json(const FitReport& report, const std::string& reque
   for (const CandidateScore& c : report.candidates)
     cands.push_back({{"label", c.label}, {"cv_mean_mm", c.cv_mean}, {"cv_eye_mm", c.cv_eye}, {"cv_pen_mm", c.cv_pen}});
   return {{"requested", requested}, {"chosen", report.chosen}, {"candidates", cands}};
-}
-
-Status write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) return make_error("cannot write '" + tmp + "'");
-    out << text;
-    out.flush();
-    if (!out) return make_error("cannot write '" + tmp + "' (disk full?)");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return make_error("cannot replace '" + path + "'");
-  }
-  return {};
 }
 
 Result<nlohmann::json> read_json_file(const std::string& path) {
@@ -44,7 +30,7 @@ Result<nlohmann::json> read_json_file(const std::string& path) {
 Status write_calibration(const std::string& path, const CalibrationFile& file) {
   nlohmann::json j = {{"format", "spatial-sketch-calibration"}, {"version", 1}, {"correction", file.correction}};
   if (!file.fit_report.is_null()) j["fit"] = file.fit_report;
-  return write_file_atomically(path, j.dump(2) + "\n");
+  return core::write_file_atomically(path, j.dump(2) + "\n");
 }
 
 Result<CalibrationFile> read_calibration(const std::string& path) {

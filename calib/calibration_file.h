@@ -4,8 +4,8 @@
 //   {"format":"spatial-sketch-calibration","version":1,
 //    "correction":{"method":"paper"|"affine"|"poly"|"rbf", ...},
 //    "fit":{"requested":"best","chosen":"rbf cubic lambda 0.001","candidates":[{"label":..,"cv_mean_mm":..}]}}
-// Files are written atomically (temporary file, then rename), so a crash
-// never leaves half a calibration behind. Unknown fields are ignored.
+// Files are written atomically (core::write_file_atomically, with backups),
+// so a crash never leaves half a calibration behind. Unknown fields are ignored.
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -23,8 +23,6 @@ nlohmann::json fit_report_json(const FitReport& report, const std::string& reque
 Status write_calibration(const std::string& path, const CalibrationFile& file);
 Result<CalibrationFile> read_calibration(const std::string& path);
 
-// Writes text to `path` through a temporary file and a rename.
-Status write_file_atomically(const std::string& path, const std::string& text);
 Result<nlohmann::json> read_json_file(const std::string& path);
 
 }  // namespace spatial::calib

@@ -5,6 +5,7 @@
 
 #include "calib/calibration_file.h"
 #include "calib/point_set.h"
+#include "engine/core/atomic_file.h"
 
 namespace spatial::calib {
 
@@ -57,11 +58,13 @@ Status write_simulated_datasets(const std::string& folder, const DatasetOptions&
       sim.sample_box(o.tracker.eye_centre, o.tracker.eye_size, o.test_points_per_region, test_rng);
   const std::vector<PointPair> test_pen =
       sim.sample_box(o.tracker.pen_centre, o.tracker.pen_size, o.test_points_per_region, test_rng);
-  if (Status s = write_file_atomically(folder + "/eye.csv", csv_pairs(eye, nullptr)); !s) return s;
-  if (Status s = write_file_atomically(folder + "/pen.csv", csv_pairs(pen, nullptr)); !s) return s;
+  if (Status s = core::write_file_atomically(folder + "/eye.csv", csv_pairs(eye, nullptr), {.backups = 0}); !s)
+    return s;
+  if (Status s = core::write_file_atomically(folder + "/pen.csv", csv_pairs(pen, nullptr), {.backups = 0}); !s)
+    return s;
   std::string test = csv_pairs(test_eye, "eye");
   test += csv_pairs(test_pen, "pen").substr(std::string("region,mx,my,mz,ox,oy,oz\n").size());
-  if (Status s = write_file_atomically(folder + "/test.csv", test); !s) return s;
+  if (Status s = core::write_file_atomically(folder + "/test.csv", test, {.backups = 0}); !s) return s;
 
   // The screen: 2000 x 1500 mm, somewhere in the optical frame, grid 100 mm.
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -77,7 +80,7 @@ Status write_simulated_datasets(const std::string& folder, const DatasetOptions&
       std::snprintf(line, sizeof line, "%d,%d,%.4f,%.4f,%.4f\n", i, j, p.x, p.y, p.z);
       grid += line;
     }
-  if (Status s = write_file_atomically(folder + "/grid.csv", grid); !s) return s;
+  if (Status s = core::write_file_atomically(folder + "/grid.csv", grid, {.backups = 0}); !s) return s;
 
   std::mt19937 depth_rng(o.tracker.seed * 31u + 5u);
   std::string depth = "lx,ly,lz,rx,ry,rz,tx,ty,tz,px,py,pz\n";
@@ -88,7 +91,7 @@ Status write_simulated_datasets(const std::string& folder, const DatasetOptions&
                   s.pen.z);
     depth += buf;
   }
-  if (Status s = write_file_atomically(folder + "/depth.csv", depth); !s) return s;
+  if (Status s = core::write_file_atomically(folder + "/depth.csv", depth, {.backups = 0}); !s) return s;
 
   const Mat3 r = glm::mat3_cast(q);
   nlohmann::json truth = {
@@ -101,7 +104,7 @@ Status write_simulated_datasets(const std::string& folder, const DatasetOptions&
       {"viewer_screen_depth_error_mm", o.viewer.screen_depth_error},
       {"distortion_at_500mm", o.tracker.distortion_at_500mm},
       {"metal", o.tracker.metal}};
-  return write_file_atomically(folder + "/truth.json", truth.dump(2) + "\n");
+  return core::write_file_atomically(folder + "/truth.json", truth.dump(2) + "\n", {.backups = 0});
 }
 
 }  // namespace spatial::calib

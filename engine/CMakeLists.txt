@@ -1,6 +1,6 @@
 # engine/: the reusable engine. It knows nothing of cars or sketching.
 spatial_module(engine_core
-  SOURCES core/assert.cpp)
+  SOURCES core/assert.cpp core/atomic_file.cpp)
 
 spatial_module(engine_ecs
   SOURCES ecs/registry.cpp ecs/command_buffer.cpp

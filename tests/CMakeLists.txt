@@ -160,7 +160,7 @@ set(fuzz_sources
   ${PROJECT_SOURCE_DIR}/engine/geom/basis.cpp ${PROJECT_SOURCE_DIR}/engine/geom/nurbs_curve.cpp
   ${PROJECT_SOURCE_DIR}/engine/geom/nurbs_surface.cpp
   ${PROJECT_SOURCE_DIR}/engine/ecs/registry.cpp ${PROJECT_SOURCE_DIR}/engine/ecs/command_buffer.cpp
-  ${PROJECT_SOURCE_DIR}/engine/core/assert.cpp)
+  ${PROJECT_SOURCE_DIR}/engine/core/assert.cpp ${PROJECT_SOURCE_DIR}/engine/core/atomic_file.cpp)
 add_custom_command(
   OUTPUT ${fuzz_out}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/fuzz

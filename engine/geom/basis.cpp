@@ -190,6 +190,21 @@ std::vector<double> clamped_uniform_knots(int degree, int count, double lo, doub
   return knots;
 }
 
+std::vector<double> averaging_knots(std::span<const double> t, int degree) {
+  const int count = static_cast<int>(t.size());
+  std::vector<double> U(static_cast<std::size_t>(count + degree + 1));
+  for (int i = 0; i <= degree; ++i) {
+    U[static_cast<std::size_t>(i)] = t.front();
+    U[static_cast<std::size_t>(count + i)] = t.back();
+  }
+  for (int j = 1; j < count - degree; ++j) {
+    double s = 0.0;
+    for (int i = j; i < j + degree; ++i) s += t[static_cast<std::size_t>(i)];
+    U[static_cast<std::size_t>(j + degree)] = s / degree;
+  }
+  return U;
+}
+
 std::vector<KnotMultiplicity> knot_multiplicities(std::span<const double> knots) {
   std::vector<KnotMultiplicity> out;
   for (double k : knots) {

@@ -46,6 +46,9 @@ double basis_function(std::span<const double> knots, int degree, int i, double u
 // Knot vectors.
 // Clamped uniform knots for `count` control points on [lo, hi].
 std::vector<double> clamped_uniform_knots(int degree, int count, double lo = 0.0, double hi = 1.0);
+// Knots by averaging (The NURBS Book eq. 9.8) for params.size() control
+// points of the given degree over non-decreasing parameters.
+std::vector<double> averaging_knots(std::span<const double> params, int degree);
 // Distinct knot values and their multiplicities.
 struct KnotMultiplicity {
   double value;

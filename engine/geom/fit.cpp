@@ -20,23 +20,6 @@ double extent(std::span<const Vec3> pts) {
   return b.diagonal();
 }
 
-// Averaging knots (The NURBS Book eq. 9.8) for `count` control points over
-// the parameter list `t` (already padded to `count` entries).
-std::vector<double> averaging_knots(std::span<const double> t, int degree) {
-  const int count = static_cast<int>(t.size());
-  std::vector<double> U(sz(count + degree + 1));
-  for (int i = 0; i <= degree; ++i) {
-    U[sz(i)] = t.front();
-    U[sz(count + i)] = t.back();
-  }
-  for (int j = 1; j < count - degree; ++j) {
-    double s = 0.0;
-    for (int i = j; i < j + degree; ++i) s += t[sz(i)];
-    U[sz(j + degree)] = s / degree;
-  }
-  return U;
-}
-
 Status check_points(std::span<const Vec3> points, const char* what) {
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!finite(points[i])) return make_error(std::string(what) + " " + std::to_string(i) + " is not finite");

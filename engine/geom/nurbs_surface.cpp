@@ -171,33 +171,30 @@ void set_homogeneous_points(NurbsSurface& s, std::span<const Vec4> points) {
   }
 }
 
-NurbsCurve iso_curve_u(const NurbsSurface& s, double u) {
-  const int p = s.degree_u;
-  u = clamp_to_domain(s.knots_u, p, u);
-  const int su = find_span(s.knots_u, p, u);
-  std::array<double, kMaxDegree + 1> nu{};
-  basis_functions(s.knots_u, p, su, u, nu);
-  std::vector<Vec4> pw(static_cast<std::size_t>(s.count_v), Vec4(0.0));
+namespace {
+// The curve of the surface at a fixed parameter t of direction `fixed`,
+// running along the other direction.
+NurbsCurve iso_curve(const NurbsSurface& s, Direction fixed, double t) {
+  const bool u = fixed == Direction::U;
+  const int p = u ? s.degree_u : s.degree_v;
+  const std::vector<double>& knots = u ? s.knots_u : s.knots_v;
+  const int length = u ? s.count_v : s.count_u;
+  t = clamp_to_domain(knots, p, t);
+  const int span = find_span(knots, p, t);
+  std::array<double, kMaxDegree + 1> n{};
+  basis_functions(knots, p, span, t, n);
+  std::vector<Vec4> pw(static_cast<std::size_t>(length), Vec4(0.0));
   for (int k = 0; k <= p; ++k)
-    for (int j = 0; j < s.count_v; ++j)
-      pw[static_cast<std::size_t>(j)] +=
-          nu[static_cast<std::size_t>(k)] * to_homogeneous(s.point(su - p + k, j), s.weight(su - p + k, j));
-  return curve_from_homogeneous(s.degree_v, s.knots_v, pw);
+    for (int j = 0; j < length; ++j) {
+      const int a = u ? span - p + k : j, b = u ? j : span - p + k;
+      pw[static_cast<std::size_t>(j)] += n[static_cast<std::size_t>(k)] * to_homogeneous(s.point(a, b), s.weight(a, b));
+    }
+  return u ? curve_from_homogeneous(s.degree_v, s.knots_v, pw) : curve_from_homogeneous(s.degree_u, s.knots_u, pw);
 }
+}  // namespace
 
-NurbsCurve iso_curve_v(const NurbsSurface& s, double v) {
-  const int q = s.degree_v;
-  v = clamp_to_domain(s.knots_v, q, v);
-  const int sv = find_span(s.knots_v, q, v);
-  std::array<double, kMaxDegree + 1> nv{};
-  basis_functions(s.knots_v, q, sv, v, nv);
-  std::vector<Vec4> pw(static_cast<std::size_t>(s.count_u), Vec4(0.0));
-  for (int i = 0; i < s.count_u; ++i)
-    for (int l = 0; l <= q; ++l)
-      pw[static_cast<std::size_t>(i)] +=
-          nv[static_cast<std::size_t>(l)] * to_homogeneous(s.point(i, sv - q + l), s.weight(i, sv - q + l));
-  return curve_from_homogeneous(s.degree_u, s.knots_u, pw);
-}
+NurbsCurve iso_curve_u(const NurbsSurface& s, double u) { return iso_curve(s, Direction::U, u); }
+NurbsCurve iso_curve_v(const NurbsSurface& s, double v) { return iso_curve(s, Direction::V, v); }
 
 NurbsSurface make_clamped_surface(int degree_u, int degree_v, int count_u, int count_v, std::vector<Vec3> points) {
   NurbsSurface s;

@@ -26,19 +26,6 @@ Status check_curves(std::span<const NurbsCurve> curves, const char* what) {
   return {};
 }
 
-// Averaging knots over params (The NURBS Book eq. 9.8).
-std::vector<double> averaging_knots(std::span<const double> t, int q) {
-  const int count = static_cast<int>(t.size());
-  std::vector<double> V(sz(count + q + 1));
-  for (int i = 0; i <= q; ++i) V[sz(i)] = t.front(), V[sz(count + i)] = t.back();
-  for (int j = 1; j < count - q; ++j) {
-    double s = 0.0;
-    for (int i = j; i < j + q; ++i) s += t[sz(i)];
-    V[sz(j + q)] = s / q;
-  }
-  return V;
-}
-
 // Interpolates K rows of homogeneous points (rows[k] all of length L) at the
 // parameters v with degree q: returns the knots and K rows of control points.
 Result<std::pair<std::vector<double>, std::vector<std::vector<Vec4>>>> interpolate_rows(

@@ -18,36 +18,30 @@ double step(double t, double last, double frequency) {
 }
 }  // namespace
 
-double OneEuroFilter::filter(double x, double t) {
+namespace {
+double magnitude(double v) { return std::abs(v); }
+double magnitude(const glm::dvec3& v) { return glm::length(v); }
+}  // namespace
+
+template <class T>
+T OneEuroFilterOf<T>::filter(const T& x, double t) {
   if (!initialised_) {
-    initialised_ = true, x_ = x, raw_ = x, dx_ = 0.0, t_ = t;
+    initialised_ = true, x_ = x, raw_ = x, dx_ = T(0.0), t_ = t;
     return x;
   }
   const double dt = step(t, t_, p_.frequency);
   t_ = t;
   // As the authors' reference implementation: the derivative of the raw signal.
-  const double dx = (x - raw_) / dt;
+  const T dx = (x - raw_) / dt;
   raw_ = x;
   dx_ += one_euro_alpha(p_.d_cutoff, dt) * (dx - dx_);
-  const double cutoff = p_.min_cutoff + p_.beta * std::abs(dx_);
+  const double cutoff = p_.min_cutoff + p_.beta * magnitude(dx_);
   x_ += one_euro_alpha(cutoff, dt) * (x - x_);
   return x_;
 }
 
-glm::dvec3 OneEuroFilter3::filter(const glm::dvec3& x, double t) {
-  if (!initialised_) {
-    initialised_ = true, x_ = x, raw_ = x, dx_ = glm::dvec3(0.0), t_ = t;
-    return x;
-  }
-  const double dt = step(t, t_, p_.frequency);
-  t_ = t;
-  const glm::dvec3 dx = (x - raw_) / dt;
-  raw_ = x;
-  dx_ += one_euro_alpha(p_.d_cutoff, dt) * (dx - dx_);
-  const double cutoff = p_.min_cutoff + p_.beta * glm::length(dx_);
-  x_ += one_euro_alpha(cutoff, dt) * (x - x_);
-  return x_;
-}
+template class OneEuroFilterOf<double>;
+template class OneEuroFilterOf<glm::dvec3>;
 
 glm::dquat OneEuroRotation::filter(const glm::dquat& q_in, double t) {
   glm::dquat q = glm::normalize(q_in);

@@ -28,30 +28,23 @@ struct OneEuroParams {
 
 double one_euro_alpha(double cutoff, double dt);
 
-class OneEuroFilter {
+// A scalar (double) or a position (glm::dvec3) with one cutoff from the
+// speed's magnitude. Instantiated for those two types in the .cpp.
+template <class T>
+class OneEuroFilterOf {
  public:
-  explicit OneEuroFilter(OneEuroParams p = {}) : p_(p) {}
-  double filter(double x, double t);
+  explicit OneEuroFilterOf(OneEuroParams p = {}) : p_(p) {}
+  T filter(const T& x, double t);
   void reset() { initialised_ = false; }
 
  private:
   OneEuroParams p_;
   bool initialised_ = false;
-  double x_ = 0.0, raw_ = 0.0, dx_ = 0.0, t_ = 0.0;
-};
-
-class OneEuroFilter3 {
- public:
-  explicit OneEuroFilter3(OneEuroParams p = {}) : p_(p) {}
-  glm::dvec3 filter(const glm::dvec3& x, double t);
-  void reset() { initialised_ = false; }
-
- private:
-  OneEuroParams p_;
-  bool initialised_ = false;
-  glm::dvec3 x_{0.0}, raw_{0.0}, dx_{0.0};
+  T x_{0.0}, raw_{0.0}, dx_{0.0};
   double t_ = 0.0;
 };
+using OneEuroFilter = OneEuroFilterOf<double>;
+using OneEuroFilter3 = OneEuroFilterOf<glm::dvec3>;
 
 class OneEuroRotation {
  public:

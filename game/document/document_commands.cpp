@@ -48,7 +48,8 @@ class ExportCommand final : public cli::Subcommand {
       return cli::kExitOk;
     }
     if (!text) return fail("export", text.error().message);
-    if (Status s = write_atomically(out_, *text, {.backups = 0}); !s) return fail("export", s.error().message);
+    if (Status s = core::write_file_atomically(out_, *text, {.backups = 0}); !s)
+      return fail("export", s.error().message);
     std::printf("wrote %s (%s, %zu bytes)\n", out_.c_str(), format_.c_str(), text->size());
     return cli::kExitOk;
   }

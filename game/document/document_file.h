@@ -7,11 +7,11 @@
 // the complete old or the complete new version, whatever happens when.
 // Loading tolerates fields and object kinds from newer versions (kept and
 // written back) and reports damaged parts without losing the rest.
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "engine/core/atomic_file.h"
 #include "engine/core/result.h"
 #include "game/document/document.h"
 #include "game/document/history.h"
@@ -20,11 +20,7 @@ namespace spatial::document {
 
 inline constexpr int kFileVersion = 1;
 
-struct SaveOptions {
-  int backups = 3;
-  // For tests: the write(2) used for the file's bytes (simulate a full disk).
-  std::function<long(int fd, const void* data, unsigned long size)> write_fn = {};
-};
+using SaveOptions = core::AtomicWriteOptions;  // 3 backups by default
 
 Status save_document(const std::string& path, const Document& doc, const History& history,
                      const SaveOptions& options = {}, const nlohmann::json& unknown_fields = nlohmann::json::object());
@@ -36,8 +32,5 @@ struct LoadReport {
 };
 Result<LoadReport> load_document(const std::string& path, Document& doc, History& history);
 Result<LoadReport> load_document_text(std::string_view text, const std::string& name, Document& doc, History& history);
-
-// Writes bytes atomically as described above (also used by the journal's checkpoints).
-Status write_atomically(const std::string& path, std::string_view bytes, const SaveOptions& options = {});
 
 }  // namespace spatial::document

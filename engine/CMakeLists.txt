@@ -35,3 +35,20 @@ spatial_module(engine_input
           input/hidapi_backend.cpp input/trace_replay.cpp input/desktop_pen.cpp input/tracker_source.cpp
   DEPS engine_core engine_frame third_party::glm
   PRIVATE_DEPS third_party::hidapi)
+
+# engine/gpu: the only module that talks to Vulkan directly.
+spatial_module(engine_gpu
+  SOURCES gpu/offset_allocator.cpp gpu/retire_queue.cpp gpu/device_chooser.cpp gpu/memory.cpp gpu/device.cpp
+          gpu/resources.cpp
+  DEPS engine_core Vulkan::Vulkan)
+
+# engine/render: stereo projection, the render graph, draw lists and the scene renderer.
+spatial_module(engine_render
+  SOURCES render/stereo_projection.cpp render/stereo_output.cpp render/geometry_store.cpp render/drawables.cpp
+          render/render_prep.cpp render/render_graph.cpp render/geom_drawables.cpp render/image_io.cpp render/scene_renderer.cpp
+  DEPS engine_gpu engine_frame engine_input engine_geom third_party::glm
+  PRIVATE_DEPS third_party::stb)
+add_dependencies(engine_render spatial_shaders)
+# Vulkan's idiom `VkFooCreateInfo info{VK_STRUCTURE_TYPE_...}` zero-initialises the rest on purpose.
+target_compile_options(engine_gpu PRIVATE -Wno-missing-field-initializers)
+target_compile_options(engine_render PRIVATE -Wno-missing-field-initializers)

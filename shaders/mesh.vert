@@ -1,9 +1,6 @@
 #version 450
-#extension GL_EXT_multiview : require
 #extension GL_GOOGLE_include_directive : require
 #include "view_uniforms.glsl"
-
-layout(set = 0, binding = 0) uniform Views { ViewData views[2]; };
 
 layout(location = 0) in vec3 in_position_mm;
 layout(location = 1) in vec3 in_normal;
@@ -14,9 +11,9 @@ layout(location = 1) out vec4 out_color;
 layout(location = 2) out vec3 out_to_eye;
 
 void main() {
-  ViewData v = views[gl_ViewIndex];
-  gl_Position = v.view_projection * vec4(in_position_mm, 1.0);
+  ViewData view = views[VIEW_INDEX];
+  gl_Position = view.view_projection * vec4(in_position_mm, 1.0);
   out_normal = in_normal;
   out_color = in_color;
-  out_to_eye = v.eye_position_mm.xyz - in_position_mm;
+  out_to_eye = view.eye_position_mm.xyz - in_position_mm;
 }

@@ -177,3 +177,23 @@ add_test(NAME fuzz.document_loader
          COMMAND bash -c "rm -rf \"$1\" && mkdir -p \"$1\" && cd \"$1\" && ASAN_OPTIONS=detect_leaks=0 \"$2\" -seed=1 -runs=30000 -timeout=30 -rss_limit_mb=2048 \"$1\" \"$3\""
                  fuzz ${CMAKE_BINARY_DIR}/fuzz/corpus_run ${fuzz_out} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/document_loader)
 set_tests_properties(fuzz.document_loader PROPERTIES LABELS unit TIMEOUT 120)
+
+# engine/gpu and engine/render: bookkeeping and projection without a device ("unit"),
+# rendering on a Vulkan device (lavapipe in CI) under validation ("golden").
+spatial_test(engine_gpu_test
+  SOURCES engine/gpu/gpu_bookkeeping_test.cpp
+  DEPS engine_gpu)
+spatial_test(engine_render_test
+  SOURCES engine/render/stereo_projection_test.cpp engine/render/render_graph_test.cpp
+          engine/render/geometry_store_test.cpp
+  DEPS engine_render)
+spatial_test(engine_render_golden_test
+  SOURCES engine/render/golden_test.cpp engine/render/test_scenes.cpp
+  DEPS engine_render
+  LABELS golden gpu
+  TIMEOUT 300)
+# Where the goldens are and where actual/diff images go (the environment variables
+# SPATIAL_GOLDEN_DIR / SPATIAL_GOLDEN_OUT override them).
+target_compile_definitions(engine_render_golden_test PRIVATE
+  SPATIAL_GOLDEN_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SPATIAL_GOLDEN_OUT_DEFAULT="${CMAKE_CURRENT_BINARY_DIR}/golden_actual")

@@ -1,0 +1,49 @@
+#include "engine/render/stereo_output.h"
+
+#include <string>
+
+namespace spatial::render {
+
+const char* to_string(StereoOutput o) {
+  switch (o) {
+    case StereoOutput::QuadBuffer: return "quad-buffer";
+    case StereoOutput::SideBySide: return "side-by-side";
+    case StereoOutput::SideBySideHalf: return "side-by-side-half";
+    case StereoOutput::TopBottom: return "top-bottom";
+    case StereoOutput::TopBottomHalf: return "top-bottom-half";
+    case StereoOutput::Anaglyph: return "anaglyph";
+    case StereoOutput::Mono: return "mono";
+  }
+  return "?";
+}
+
+const char* to_string(StereoPath p) { return p == StereoPath::Multiview ? "multiview" : "per-eye"; }
+
+Result<StereoOutput> parse_stereo_output(std::string_view text) {
+  for (StereoOutput o : kAllStereoOutputs)
+    if (text == to_string(o)) return o;
+  std::string known;
+  for (StereoOutput o : kAllStereoOutputs) known += std::string(known.empty() ? "" : ", ") + to_string(o);
+  return make_error("unknown stereo output '" + std::string(text) + "' (one of: " + known + ")");
+}
+
+Result<StereoPath> parse_stereo_path(std::string_view text) {
+  if (text == "multiview") return StereoPath::Multiview;
+  if (text == "per-eye") return StereoPath::PerEye;
+  return make_error("unknown stereo path '" + std::string(text) + "' (multiview or per-eye)");
+}
+
+OutputLayout output_layout(StereoOutput o, std::uint32_t w, std::uint32_t h) {
+  switch (o) {
+    case StereoOutput::QuadBuffer: return {w, h, 2};
+    case StereoOutput::SideBySide: return {2 * w, h, 1};
+    case StereoOutput::TopBottom: return {w, 2 * h, 1};
+    case StereoOutput::SideBySideHalf:
+    case StereoOutput::TopBottomHalf:
+    case StereoOutput::Anaglyph:
+    case StereoOutput::Mono: return {w, h, 1};
+  }
+  return {w, h, 1};
+}
+
+}  // namespace spatial::render

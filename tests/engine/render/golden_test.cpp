@@ -1,0 +1,214 @@
+// Golden-image tests of the renderer on lavapipe (ctest label "golden").
+//
+// Every scene goes the application's way: drawable components -> the drawable
+// sync -> the GeometryStore -> SceneRenderer, under the Khronos validation
+// layer (synchronization validation on); any validation warning or error fails
+// the test. The image must match tests/golden/<name>.png: exactly (hash), or
+// else within kChannelTolerance on every channel for all but
+// kMaxDifferingFraction of the pixels. Those bounds are measured, not guessed:
+// MultiviewMatchesPerEyePasses renders the same scene through two different
+// code paths (one multiview pass vs one pass per eye) and on lavapipe 22.3.6
+// they agree exactly; the slack covers other LLVM/Mesa builds rounding the
+// shading differently (1-2 LSB) and edge pixels flipping where a triangle edge
+// passes through a pixel centre (a fraction of the outline pixels).
+//
+// On a mismatch the actual and the diff images are written next to the
+// actual images in the build tree; scripts/bless_goldens.sh copies reviewed
+// actual images into tests/golden/.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+
+#include "engine/gpu/device.h"
+#include "engine/render/image_io.h"
+#include "engine/render/scene_renderer.h"
+#include "tests/engine/render/test_scenes.h"
+
+namespace spatial::render {
+namespace {
+
+constexpr std::uint32_t kChannelTolerance = 3;
+constexpr double kMaxDifferingFraction = 0.003;
+
+std::string env_or(const char* name, const char* fallback) {
+  const char* v = std::getenv(name);
+  return v ? v : fallback;
+}
+
+class GoldenTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    gpu::DeviceOptions options;
+    options.validation = true;
+    auto device = gpu::Device::create(options);
+    if (!device) {
+      setup_error_ = device.error().message;
+      return;
+    }
+    device_ = std::move(*device).release();
+    std::cout << "Vulkan device: " << device_->info().summary() << "\n";
+    auto renderer = SceneRenderer::create(*device_);
+    if (!renderer) {
+      setup_error_ = renderer.error().message;
+      return;
+    }
+    renderer_ = std::move(*renderer).release();
+  }
+  static void TearDownTestSuite() {
+    delete renderer_;
+    renderer_ = nullptr;
+    delete device_;
+    device_ = nullptr;
+  }
+  void SetUp() override {
+    if (!renderer_) {
+      if (env_or("CI", "") == "true") FAIL() << "no Vulkan device (CI=true requires one): " << setup_error_;
+      GTEST_SKIP() << "no Vulkan device: " << setup_error_;
+    }
+    RecordProperty("vulkan_device", device_->info().summary());
+    device_->validation().clear();
+  }
+  void TearDown() override {
+    if (!device_) return;
+    device_->wait_idle();
+    for (const auto& m : device_->validation().messages())
+      ADD_FAILURE() << "validation " << (m.error ? "error" : "warning") << ": " << m.text;
+  }
+
+  RgbaImage render(const std::string& scene, StereoOutput output, std::uint32_t w, std::uint32_t h,
+                   StereoPath path = StereoPath::Multiview) {
+    ecs::Registry registry;
+    HudText hud;
+    test::build_scene(scene, registry, hud);
+    GeometryStore store;
+    DrawableSync sync;
+    test::sync_scene(registry, hud, sync, store);
+    renderer_->set_path(path);
+    auto image = renderer_->render_image(store, test::test_views(), output, w, h);
+    renderer_->set_path(StereoPath::Multiview);
+    EXPECT_TRUE(image.ok()) << (image.ok() ? "" : image.error().message);
+    return image.ok() ? *image : RgbaImage{};
+  }
+
+  void expect_golden(const std::string& name, const RgbaImage& actual) {
+    const std::string out_dir = env_or("SPATIAL_GOLDEN_OUT", SPATIAL_GOLDEN_OUT_DEFAULT);
+    const std::string golden_dir = env_or("SPATIAL_GOLDEN_DIR", SPATIAL_GOLDEN_DIR_DEFAULT);
+    ASSERT_TRUE(write_png(out_dir + "/" + name + ".png", actual).ok());
+    const std::string golden_path = golden_dir + "/" + name + ".png";
+    auto golden = read_png(golden_path);
+    ASSERT_TRUE(golden.ok()) << "no golden image " << golden_path << " (" << golden.error().message
+                             << "); look at " << out_dir << "/" << name
+                             << ".png and bless it with scripts/bless_goldens.sh";
+    if (image_hash(actual) == image_hash(*golden)) return;  // exact
+    const ImageDiff diff = compare_images(actual, *golden, kChannelTolerance);
+    ASSERT_TRUE(diff.same_size) << name << ": " << actual.width << "x" << actual.height << " vs golden "
+                                << golden->width << "x" << golden->height;
+    if (diff.differing_fraction > kMaxDifferingFraction) {
+      (void)write_png(out_dir + "/" + name + ".diff.png", diff.diff);
+      ADD_FAILURE() << name << ": " << diff.differing_pixels << " pixels (" << diff.differing_fraction * 100
+                    << "%) differ by more than " << kChannelTolerance << " (max delta " << diff.max_channel_delta
+                    << "); see " << out_dir << "/" << name << ".png and .diff.png";
+    }
+  }
+
+  static inline gpu::Device* device_ = nullptr;
+  static inline SceneRenderer* renderer_ = nullptr;
+  static inline std::string setup_error_;
+};
+
+TEST_F(GoldenTest, Strokes) { expect_golden("strokes", render("strokes", StereoOutput::Mono, 320, 240)); }
+TEST_F(GoldenTest, Ribbons) { expect_golden("ribbons", render("ribbons", StereoOutput::Mono, 320, 240)); }
+TEST_F(GoldenTest, NurbsPatchWithControlNet) {
+  expect_golden("nurbs_patch", render("nurbs_patch", StereoOutput::Mono, 320, 240));
+}
+TEST_F(GoldenTest, ZebraHighlight) { expect_golden("zebra", render("zebra", StereoOutput::Mono, 320, 240)); }
+TEST_F(GoldenTest, HandlesMenuCursorHud) {
+  expect_golden("handles_menu", render("handles_menu", StereoOutput::Mono, 320, 240));
+}
+TEST_F(GoldenTest, GuideStructure) {
+  expect_golden("guide_structure", render("guide_structure", StereoOutput::Mono, 320, 240));
+}
+
+class StereoOutputGolden : public GoldenTest, public ::testing::WithParamInterface<StereoOutput> {};
+
+TEST_P(StereoOutputGolden, EveryOutput) {
+  const StereoOutput output = GetParam();
+  // Eye images sized so every output is at most 320 x 240.
+  std::uint32_t w = 160, h = 120;
+  if (output == StereoOutput::SideBySide) h = 240;
+  if (output == StereoOutput::TopBottom) w = 320;
+  const RgbaImage image = render("stereo", output, w, h);
+  const OutputLayout layout = output_layout(output, w, h);
+  EXPECT_EQ(image.width, layout.width);
+  EXPECT_EQ(image.height, layout.height * layout.layers);
+  std::string name = std::string("stereo_") + to_string(output);
+  for (char& c : name)
+    if (c == '-') c = '_';
+  expect_golden(name, image);
+}
+
+INSTANTIATE_TEST_SUITE_P(Outputs, StereoOutputGolden, ::testing::ValuesIn(kAllStereoOutputs),
+                         [](const auto& info) {
+                           std::string n = to_string(info.param);
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+TEST_F(GoldenTest, MultiviewMatchesPerEyePasses) {
+  const RgbaImage mv = render("stereo", StereoOutput::SideBySide, 160, 120, StereoPath::Multiview);
+  const RgbaImage pe = render("stereo", StereoOutput::SideBySide, 160, 120, StereoPath::PerEye);
+  const ImageDiff diff = compare_images(mv, pe, 0);
+  ASSERT_TRUE(diff.same_size);
+  std::cout << "multiview vs per-eye: " << diff.differing_pixels << " differing pixels, max delta "
+            << diff.max_channel_delta << "\n";
+  EXPECT_LE(diff.max_channel_delta, kChannelTolerance);
+  EXPECT_LE(diff.differing_fraction, kMaxDifferingFraction);
+}
+
+TEST_F(GoldenTest, EyesDifferAndMonoIsBetweenThem) {
+  // The two halves of side-by-side are different images (parallax), each a real render.
+  const RgbaImage sbs = render("stereo", StereoOutput::SideBySide, 160, 120);
+  std::uint64_t differing = 0;
+  for (std::uint32_t y = 0; y < sbs.height; ++y)
+    for (std::uint32_t x = 0; x < 160; ++x)
+      if (std::memcmp(sbs.at(x, y), sbs.at(x + 160, y), 4) != 0) ++differing;
+  EXPECT_GT(differing, 200u);
+  // Not a blank image: the clear colour is not everywhere.
+  std::uint64_t background = 0;
+  for (std::uint32_t y = 0; y < sbs.height; ++y)
+    for (std::uint32_t x = 0; x < sbs.width; ++x) background += sbs.at(x, y)[0] == sbs.at(0, 0)[0];
+  EXPECT_LT(background, std::uint64_t(sbs.width) * sbs.height * 9 / 10);
+}
+
+TEST_F(GoldenTest, UnchangedSceneUploadsNothing) {
+  ecs::Registry registry;
+  HudText hud;
+  test::build_scene("stereo", registry, hud);
+  GeometryStore store;
+  DrawableSync sync;
+  test::sync_scene(registry, hud, sync, store);
+  FrameStats first, second, third;
+  ASSERT_TRUE(renderer_->render_image(store, test::test_views(), StereoOutput::Mono, 64, 48, &first).ok());
+  EXPECT_GT(first.uploaded_bytes, 0u);
+  EXPECT_EQ(test::sync_scene(registry, hud, sync, store), 0u);
+  ASSERT_TRUE(renderer_->render_image(store, test::test_views(), StereoOutput::Mono, 64, 48, &second).ok());
+  EXPECT_EQ(second.uploaded_bytes, 0u);
+  // Change one stroke: only its instances go up.
+  registry.view<LineDrawable>().each([&, done = false](LineDrawable& l) mutable {
+    if (done) return;
+    l.points_mm[0].x += 5.0f;
+    ++l.revision;
+    done = true;
+  });
+  EXPECT_EQ(test::sync_scene(registry, hud, sync, store), 1u);
+  ASSERT_TRUE(renderer_->render_image(store, test::test_views(), StereoOutput::Mono, 64, 48, &third).ok());
+  EXPECT_GT(third.uploaded_bytes, 0u);
+  EXPECT_LE(third.uploaded_bytes, 2 * 60 * sizeof(SegmentInstance) + 64);
+}
+
+}  // namespace
+}  // namespace spatial::render

@@ -39,13 +39,15 @@ spatial_module(engine_input
 # engine/gpu: the only module that talks to Vulkan directly.
 spatial_module(engine_gpu
   SOURCES gpu/offset_allocator.cpp gpu/retire_queue.cpp gpu/device_chooser.cpp gpu/memory.cpp gpu/device.cpp
-          gpu/resources.cpp
-  DEPS engine_core Vulkan::Vulkan)
+          gpu/resources.cpp gpu/window.cpp
+  DEPS engine_core Vulkan::Vulkan
+  PRIVATE_DEPS glfw)
 
 # engine/render: stereo projection, the render graph, draw lists and the scene renderer.
 spatial_module(engine_render
   SOURCES render/stereo_projection.cpp render/stereo_output.cpp render/geometry_store.cpp render/drawables.cpp
           render/render_prep.cpp render/render_graph.cpp render/geom_drawables.cpp render/image_io.cpp render/scene_renderer.cpp
+          render/window_presenter.cpp
   DEPS engine_gpu engine_frame engine_input engine_geom third_party::glm
   PRIVATE_DEPS third_party::stb)
 add_dependencies(engine_render spatial_shaders)

@@ -197,3 +197,15 @@ spatial_test(engine_render_golden_test
 target_compile_definitions(engine_render_golden_test PRIVATE
   SPATIAL_GOLDEN_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SPATIAL_GOLDEN_OUT_DEFAULT="${CMAKE_CURRENT_BINARY_DIR}/golden_actual")
+
+# Window mode: run under its own Xvfb display (xvfb-run -a picks a free one, 24-bit).
+add_executable(engine_render_window_test engine/render/window_test.cpp engine/render/test_scenes.cpp)
+target_include_directories(engine_render_window_test PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(engine_render_window_test PRIVATE engine_render glfw GTest::gtest GTest::gtest_main
+                      spatial::warnings spatial::sanitizers)
+target_compile_definitions(engine_render_window_test PRIVATE SPATIAL_WINDOW_OUT="${CMAKE_CURRENT_BINARY_DIR}")
+set_target_properties(engine_render_window_test PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME engine.render.window
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:engine_render_window_test>)
+set_tests_properties(engine.render.window PROPERTIES LABELS "golden;gpu;window" TIMEOUT 300)

@@ -693,13 +693,11 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
                 })
       .use(eye_color, Use::Sampled)
       .use(out, Use::ColorWrite);
-  if (target.present) graph.add_pass("present", nullptr).use(out, Use::Present);
-
-  // Offscreen readback, when the target is our own image.
-  const bool readback = target.image.image == m.offscreen.image.handle() && m.offscreen.readback;
-  if (readback) {
-    const GraphBuffer rb = graph.import_buffer("readback", m.offscreen.readback.handle(), &m.offscreen.readback_state);
-    const OutputLayout layout = m.offscreen.layout;
+  // Readback (offscreen images, window captures), before presenting.
+  if (target.readback != VK_NULL_HANDLE) {
+    SPATIAL_ASSERT(target.readback_state != nullptr, "FrameTarget::readback without a readback_state");
+    const GraphBuffer rb = graph.import_buffer("readback", target.readback, target.readback_state);
+    const OutputLayout layout{target.width, target.height, out_layers};
     graph
         .add_pass("readback",
                   [&, rb, layout](PassContext& ctx) {
@@ -718,6 +716,7 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
         .use(rb, Use::TransferDst);
     graph.add_pass("host", nullptr).use(rb, Use::HostRead);
   }
+  if (target.present) graph.add_pass("present", nullptr).use(out, Use::Present);
 
   if (auto ok = graph.compile(); !ok) return ok.error();
   last_passes_ = graph.pass_names();
@@ -761,6 +760,8 @@ Result<RgbaImage> SceneRenderer::render_image(GeometryStore& store, const Stereo
   target.height = layout.height;
   target.format = VK_FORMAT_R8G8B8A8_UNORM;
   target.state = &m.offscreen.image_state;
+  target.readback = m.offscreen.readback.handle();
+  target.readback_state = &m.offscreen.readback_state;
   auto stats = render(store, views, output, eye_w, eye_h, target);
   if (!stats) return stats.error();
   device_->wait_serial(stats->serial);

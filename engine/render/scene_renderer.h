@@ -48,6 +48,10 @@ struct FrameTarget {
   bool present = false;                      // end in PRESENT_SRC
   VkSemaphore wait = VK_NULL_HANDLE;         // e.g. image acquired
   VkSemaphore signal = VK_NULL_HANDLE;       // e.g. ready to present
+  // Optional: the output is also copied here (every layer, tightly packed
+  // RGBA rows), readable by the host once the frame's serial completed.
+  VkBuffer readback = VK_NULL_HANDLE;
+  ResourceState* readback_state = nullptr;
 };
 
 struct FrameStats {

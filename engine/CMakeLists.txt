@@ -47,7 +47,7 @@ spatial_module(engine_gpu
 spatial_module(engine_render
   SOURCES render/stereo_projection.cpp render/stereo_output.cpp render/geometry_store.cpp render/drawables.cpp
           render/render_prep.cpp render/render_graph.cpp render/geom_drawables.cpp render/image_io.cpp render/scene_renderer.cpp
-          render/window_presenter.cpp
+          render/window_presenter.cpp render/render_system.cpp
   DEPS engine_gpu engine_frame engine_input engine_geom third_party::glm
   PRIVATE_DEPS third_party::stb)
 add_dependencies(engine_render spatial_shaders)

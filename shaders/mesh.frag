@@ -9,15 +9,20 @@ layout(location = 2) in vec3 in_to_eye;
 
 layout(location = 0) out vec4 out_color;
 
+// The material is a specialisation constant, one pipeline per material: a
+// software rasteriser runs both sides of a branch on a uniform value, so a
+// run-time switch made every surface pay for the zebra and specular maths.
+layout(constant_id = 0) const uint kMaterial = 0u;  // 0 shaded, 1 zebra, 2 unlit
+
 void main() {
-  if (push.material == 2u) {  // unlit
+  if (kMaterial == 2u) {  // unlit
     out_color = in_color;
     return;
   }
   vec3 e = normalize(in_to_eye);
   vec3 n = normalize(in_normal);
   if (dot(n, e) < 0.0) n = -n;  // two-sided: sketch surfaces are seen from both sides
-  if (push.material == 1u) {
+  if (kMaterial == 1u) {
     // Reflection lines: the surface mirrors an environment of horizontal light
     // tubes; a stripe is where the reflected ray's elevation falls in a band.
     vec3 refl = reflect(-e, n);

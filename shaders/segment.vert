@@ -1,14 +1,17 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Capsules: each instance is a segment a-b with radius a.w, drawn as a quad in
-// the plane facing this eye, extended by the radius past both ends; the
-// fragment shader cuts the capsule out of it and shades it as a tube.
+// Capsules: each segment a-b with radius a.w is drawn as a quad in the plane
+// facing this eye, extended by the radius past both ends; the fragment shader
+// cuts the capsule out of it and shades it as a tube. The segments are read
+// from a storage buffer, four vertices per segment, in one non-instanced
+// indexed draw (indices 4i + {0,1,2, 2,1,3}) per layer: lavapipe runs its
+// vertex pipeline per instance, and this was about 10% faster than one
+// instance per segment (docs/PERFORMANCE.md).
 #include "view_uniforms.glsl"
 
-layout(location = 0) in vec4 in_a;      // xyz mm, w radius mm (< 0: empty slot)
-layout(location = 1) in vec4 in_b;
-layout(location = 2) in vec4 in_color;  // unorm8x4
-layout(location = 3) in uint in_flags;
+// render::SegmentInstance, 10 words: a (xyz mm, w radius mm; < 0 an empty
+// slot), b (xyz mm, w unused), rgba (unorm8x4, R low), flags.
+layout(std430, set = 1, binding = 0) readonly buffer Segments { uint words[]; };
 
 layout(location = 0) out vec2 out_local;       // (along from a, across) in mm
 layout(location = 1) flat out vec2 out_shape;  // (length, radius) in mm
@@ -19,9 +22,17 @@ vec3 any_perpendicular(vec3 v) {
   return normalize(abs(v.z) < 0.9 ? cross(v, vec3(0, 0, 1)) : cross(v, vec3(0, 1, 0)));
 }
 
+vec4 word_vec4(int at) {
+  return vec4(uintBitsToFloat(words[at]), uintBitsToFloat(words[at + 1]), uintBitsToFloat(words[at + 2]),
+              uintBitsToFloat(words[at + 3]));
+}
+
 void main() {
   ViewData view = views[VIEW_INDEX];
-  out_color = in_color;
+  int base = (gl_VertexIndex / 4) * 10;
+  vec4 in_a = word_vec4(base), in_b = word_vec4(base + 4);
+  uint in_flags = words[base + 9];
+  out_color = unpackUnorm4x8(words[base + 8]);
   out_flags = in_flags;
   if (in_a.w < 0.0) {  // an empty slot: a degenerate quad, rasterises nothing
     gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
@@ -42,7 +53,7 @@ void main() {
   vec3 dir = len > 1e-4 * r ? seg / len : any_perpendicular(to_eye);
   vec3 side = cross(dir, to_eye);
   side = length(side) > 1e-4 ? normalize(side) : any_perpendicular(dir);
-  int corner = gl_VertexIndex;  // triangle strip: (a,-) (a,+) (b,-) (b,+)
+  int corner = gl_VertexIndex % 4;  // (a,-) (a,+) (b,-) (b,+)
   float along = corner < 2 ? -r : len + r;
   float across = (corner & 1) == 0 ? -r : r;
   // Lifted toward the eye by the radius, so a tube lying on a surface is not cut in half by it.

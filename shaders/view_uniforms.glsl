@@ -19,7 +19,7 @@ layout(set = 0, binding = 0) uniform Views { ViewData views[3]; };
 
 layout(push_constant) uniform ScenePush {
   uint view_index;      // per-eye variant only
-  uint material;        // mesh: 0 shaded, 1 zebra, 2 unlit
+  uint material;        // unused (mesh materials are pipelines); kept for the layout
   float stripe_density; // zebra stripes per radian of reflected direction
   uint flags;
 } push;

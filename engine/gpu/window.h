@@ -100,7 +100,8 @@ class Swapchain {
   [[nodiscard]] std::uint32_t height() const { return height_; }
   [[nodiscard]] std::uint32_t layers() const { return options_.quad_buffer ? 2 : 1; }
   [[nodiscard]] std::size_t image_count() const { return images_.size(); }
-  [[nodiscard]] bool can_capture() const { return capture_; }  // images allow TRANSFER_SRC
+  [[nodiscard]] bool can_capture() const { return capture_; }          // images allow TRANSFER_SRC
+  [[nodiscard]] bool accepts_transfers() const { return transfer_dst_; }  // images allow TRANSFER_DST
 
  private:
   Swapchain(Device& device, VkSurfaceKHR surface, const SwapchainOptions& options)
@@ -124,6 +125,7 @@ class Swapchain {
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   std::uint32_t width_ = 0, height_ = 0;
   bool capture_ = false;
+  bool transfer_dst_ = false;
   std::vector<Image> images_;
   std::vector<Acquire> acquires_;
   std::size_t next_acquire_ = 0;

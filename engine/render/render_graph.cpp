@@ -25,12 +25,15 @@ UseInfo info_of(Use use) {
       return {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, false};
     case Use::TransferSrc:
-      return {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, false};
+      return {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, false};
     case Use::TransferDst:
-      return {VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, true};
+      return {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, true};
     case Use::VertexRead:
       return {VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT,
               VK_IMAGE_LAYOUT_UNDEFINED, false};
+    case Use::StorageRead:
+      return {VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+              false};
     case Use::IndexRead:
       return {VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT, VK_IMAGE_LAYOUT_UNDEFINED, false};
     case Use::UniformRead:
@@ -54,6 +57,7 @@ const char* to_string(Use use) {
     case Use::TransferSrc: return "copy source";
     case Use::TransferDst: return "copy destination";
     case Use::VertexRead: return "vertex input";
+    case Use::StorageRead: return "storage read";
     case Use::IndexRead: return "index input";
     case Use::UniformRead: return "uniform";
     case Use::HostRead: return "host read";
@@ -98,7 +102,8 @@ const std::string& PassContext::pass_name() const { return graph_->passes_.at(pa
 RenderGraph::PassBuilder& RenderGraph::PassBuilder::use(GraphImage image, Use use) {
   SPATIAL_ASSERT(image.id < graph_->resources_.size() && graph_->resources_[image.id].image,
                  "pass '" + graph_->passes_[pass_].name + "' declares an image handle not from this graph");
-  SPATIAL_ASSERT(use != Use::VertexRead && use != Use::IndexRead && use != Use::UniformRead && use != Use::HostRead,
+  SPATIAL_ASSERT(use != Use::VertexRead && use != Use::StorageRead && use != Use::IndexRead && use != Use::UniformRead &&
+                     use != Use::HostRead,
                  "pass '" + graph_->passes_[pass_].name + "' declares image '" + graph_->resources_[image.id].name +
                      "' as " + to_string(use) + ", a buffer use");
   graph_->passes_[pass_].uses.push_back({true, image.id, use});

@@ -37,6 +37,7 @@ enum class Use : std::uint8_t {
   TransferSrc,  // copy source
   TransferDst,  // copy destination
   VertexRead,   // vertex/instance attributes
+  StorageRead,  // storage buffer read by vertex shaders
   IndexRead,
   UniformRead,  // uniform buffer in vertex and fragment shaders
   HostRead,     // read by the CPU after the frame's serial completed

@@ -23,6 +23,7 @@ namespace {
 
 constexpr VkFormat kEyeColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+constexpr std::size_t kMaterialCount = 3;
 
 struct ViewData {
   float view_projection[16];
@@ -57,7 +58,7 @@ struct GpuPool {
 
 struct PipelineSet {
   gpu::Pipeline segment[kDrawLayerCount];
-  gpu::Pipeline mesh[kDrawLayerCount];
+  gpu::Pipeline mesh[kDrawLayerCount][kMaterialCount];  // made on first use
   [[nodiscard]] bool ready() const { return static_cast<bool>(segment[0]); }
 };
 
@@ -66,6 +67,7 @@ struct Slot {
   gpu::Buffer staging;
   gpu::Buffer uniforms;
   VkDescriptorSet scene_set = VK_NULL_HANDLE;
+  VkDescriptorSet segment_sets[kDrawLayerCount] = {};
   VkDescriptorSet composite_set = VK_NULL_HANDLE;
   std::uint64_t serial = 0;
   ResourceState staging_state, uniform_state;
@@ -99,7 +101,7 @@ RenderGraph::ImageInfo info_of(const gpu::Image& image) {
 struct SceneRenderer::Impl {
   gpu::Device* device = nullptr;
   gpu::CommandPool command_pool;
-  gpu::DescriptorSetLayout scene_set_layout, composite_set_layout;
+  gpu::DescriptorSetLayout scene_set_layout, segment_set_layout, composite_set_layout;
   gpu::DescriptorPool descriptor_pool;
   gpu::PipelineLayout scene_layout, composite_layout;
   gpu::Sampler sampler;
@@ -108,15 +110,26 @@ struct SceneRenderer::Impl {
   PipelineSet multiview, single;
   std::map<VkFormat, gpu::Pipeline> composite;
   GpuPool segments[kDrawLayerCount], vertices, indices;
+  GpuPool quad_indices;  // 4i + {0, 1, 2, 2, 1, 3} for every segment slot, for the segment draws
   std::vector<Slot> slots;
   std::uint64_t frame = 0;
   EyeTarget eyes;
   Offscreen offscreen;
 
   Result<void> init(const RendererOptions& options);
-  gpu::Pipeline make_scene_pipeline(bool segment, bool multiview_variant, DrawLayer layer);
+  gpu::Pipeline make_scene_pipeline(bool segment, bool multiview_variant, DrawLayer layer,
+                                    Material material = Material::Shaded);
   gpu::Pipeline make_composite_pipeline(VkFormat format);
   PipelineSet& pipelines(bool multiview_variant);
+  bool can_blit(VkFormat dst, bool linear) const {
+    VkFormatProperties src_props, dst_props;
+    vkGetPhysicalDeviceFormatProperties(device->physical(), kEyeColorFormat, &src_props);
+    vkGetPhysicalDeviceFormatProperties(device->physical(), dst, &dst_props);
+    const VkFormatFeatureFlags src_need =
+        VK_FORMAT_FEATURE_BLIT_SRC_BIT | (linear ? VkFormatFeatureFlags{VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT} : VkFormatFeatureFlags{0});
+    return (src_props.optimalTilingFeatures & src_need) == src_need &&
+           (dst_props.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_DST_BIT) != 0;
+  }
   Result<void> ensure_eye_target(std::uint32_t w, std::uint32_t h);
   Result<void> ensure_pool(GpuPool& pool, std::uint64_t elements, std::size_t stride, VkBufferUsageFlags usage,
                            const char* name, bool& recreated);
@@ -141,21 +154,23 @@ Result<void> SceneRenderer::Impl::init(const RendererOptions& options) {
     return gpu::DescriptorSetLayout(*device, layout);
   };
   scene_set_layout = make_set_layout(VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT);
+  segment_set_layout = make_set_layout(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_VERTEX_BIT);
   composite_set_layout = make_set_layout(VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT);
 
-  auto make_layout = [&](VkDescriptorSetLayout set, std::uint32_t push_size) {
+  auto make_layout = [&](std::vector<VkDescriptorSetLayout> sets, std::uint32_t push_size) {
     VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_size};
     VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    info.setLayoutCount = 1;
-    info.pSetLayouts = &set;
+    info.setLayoutCount = static_cast<std::uint32_t>(sets.size());
+    info.pSetLayouts = sets.data();
     info.pushConstantRangeCount = 1;
     info.pPushConstantRanges = &range;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     SPATIAL_VK_CHECK(vkCreatePipelineLayout(d, &info, nullptr, &layout));
     return gpu::PipelineLayout(*device, layout);
   };
-  scene_layout = make_layout(scene_set_layout.get(), sizeof(ScenePush));
-  composite_layout = make_layout(composite_set_layout.get(), sizeof(CompositePush));
+  // Set 0: the views (every scene pipeline); set 1: a layer's segments (the segment pipelines).
+  scene_layout = make_layout({scene_set_layout.get(), segment_set_layout.get()}, sizeof(ScenePush));
+  composite_layout = make_layout({composite_set_layout.get()}, sizeof(CompositePush));
 
   VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   si.magFilter = si.minFilter = VK_FILTER_LINEAR;
@@ -176,10 +191,12 @@ Result<void> SceneRenderer::Impl::init(const RendererOptions& options) {
   composite_frag = gpu::make_shader(*device, words(spv_composite_frag), "composite.frag");
 
   const std::uint32_t n = std::max<std::uint32_t>(1, options.frames_in_flight);
-  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, n}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, n}};
+  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, n},
+                                  {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, n},
+                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, std::uint32_t(kDrawLayerCount) * n}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  dpi.maxSets = 2 * n;
-  dpi.poolSizeCount = 2;
+  dpi.maxSets = (2 + std::uint32_t(kDrawLayerCount)) * n;
+  dpi.poolSizeCount = 3;
   dpi.pPoolSizes = sizes;
   VkDescriptorPool dp = VK_NULL_HANDLE;
   SPATIAL_VK_CHECK(vkCreateDescriptorPool(d, &dpi, nullptr, &dp));
@@ -199,15 +216,17 @@ Result<void> SceneRenderer::Impl::init(const RendererOptions& options) {
     slot.uniforms = std::move(*uniforms);
     slot.uniform_state.has_contents = true;  // written by the host before each submit
     slot.staging_state.has_contents = true;
-    VkDescriptorSetLayout layouts[] = {scene_set_layout.get(), composite_set_layout.get()};
+    VkDescriptorSetLayout layouts[] = {scene_set_layout.get(), composite_set_layout.get(), segment_set_layout.get(),
+                                       segment_set_layout.get(), segment_set_layout.get()};
     VkDescriptorSetAllocateInfo dai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     dai.descriptorPool = descriptor_pool.get();
-    dai.descriptorSetCount = 2;
+    dai.descriptorSetCount = 2 + std::uint32_t(kDrawLayerCount);
     dai.pSetLayouts = layouts;
-    VkDescriptorSet sets[2];
+    VkDescriptorSet sets[2 + kDrawLayerCount];
     SPATIAL_VK_CHECK(vkAllocateDescriptorSets(d, &dai, sets));
     slot.scene_set = sets[0];
     slot.composite_set = sets[1];
+    for (std::size_t l = 0; l < kDrawLayerCount; ++l) slot.segment_sets[l] = sets[2 + l];
     VkDescriptorBufferInfo bi{slot.uniforms.handle(), 0, VK_WHOLE_SIZE};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = slot.scene_set;
@@ -219,7 +238,10 @@ Result<void> SceneRenderer::Impl::init(const RendererOptions& options) {
   return {};
 }
 
-gpu::Pipeline SceneRenderer::Impl::make_scene_pipeline(bool segment, bool mv, DrawLayer layer) {
+gpu::Pipeline SceneRenderer::Impl::make_scene_pipeline(bool segment, bool mv, DrawLayer layer, Material material) {
+  const std::uint32_t material_value = static_cast<std::uint32_t>(material);
+  const VkSpecializationMapEntry entry{0, 0, sizeof(std::uint32_t)};
+  VkSpecializationInfo specialization{1, &entry, sizeof material_value, &material_value};
   VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
                                                {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
   stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
@@ -228,28 +250,23 @@ gpu::Pipeline SceneRenderer::Impl::make_scene_pipeline(bool segment, bool mv, Dr
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = segment ? segment_frag.get() : mesh_frag.get();
   stages[1].pName = "main";
+  if (!segment) stages[1].pSpecializationInfo = &specialization;
 
   VkVertexInputBindingDescription binding{};
   std::vector<VkVertexInputAttributeDescription> attributes;
-  if (segment) {
-    binding = {0, sizeof(SegmentInstance), VK_VERTEX_INPUT_RATE_INSTANCE};
-    attributes = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-                  {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16},
-                  {2, 0, VK_FORMAT_R8G8B8A8_UNORM, 32},
-                  {3, 0, VK_FORMAT_R32_UINT, 36}};
-  } else {
+  if (!segment) {  // segments read a storage buffer instead
     binding = {0, sizeof(MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX};
     attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
                   {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12},
                   {2, 0, VK_FORMAT_R8G8B8A8_UNORM, 24}};
   }
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vi.vertexBindingDescriptionCount = 1;
+  vi.vertexBindingDescriptionCount = segment ? 0 : 1;
   vi.pVertexBindingDescriptions = &binding;
   vi.vertexAttributeDescriptionCount = static_cast<std::uint32_t>(attributes.size());
   vi.pVertexAttributeDescriptions = attributes.data();
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  ia.topology = segment ? VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
   vp.viewportCount = 1;
   vp.scissorCount = 1;
@@ -362,7 +379,7 @@ PipelineSet& SceneRenderer::Impl::pipelines(bool mv) {
   if (!set.ready())
     for (std::size_t l = 0; l < kDrawLayerCount; ++l) {
       set.segment[l] = make_scene_pipeline(true, mv, static_cast<DrawLayer>(l));
-      set.mesh[l] = make_scene_pipeline(false, mv, static_cast<DrawLayer>(l));
+      set.mesh[l][0] = make_scene_pipeline(false, mv, static_cast<DrawLayer>(l), Material::Shaded);
     }
   return set;
 }
@@ -410,8 +427,14 @@ SceneRenderer::~SceneRenderer() {
   if (impl_) device_->wait_idle();
 }
 
+void SceneRenderer::set_path(StereoPath path) {
+  if (path == StereoPath::Auto) path = device_->info().software ? StereoPath::PerEye : StereoPath::Multiview;
+  options_.path = path;
+}
+
 Result<std::unique_ptr<SceneRenderer>> SceneRenderer::create(gpu::Device& device, const RendererOptions& options) {
   std::unique_ptr<SceneRenderer> r(new SceneRenderer(device, options));
+  r->set_path(options.path);
   if (auto ok = r->impl_->init(options); !ok) return ok.error();
   return r;
 }
@@ -476,7 +499,26 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
   for (std::size_t l = 0; l < kDrawLayerCount; ++l) {
     auto pool = store.segment_pool(static_cast<DrawLayer>(l));
     if (auto ok = plan(m.segments[l], changes.segments[l], pool.data(), pool.size(), sizeof(SegmentInstance),
-                       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, segment_names[l]);
+                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, segment_names[l]);
+        !ok)
+      return ok.error();
+  }
+  // The segments' quad index pattern, grown with the largest segment pool.
+  std::uint64_t max_segments = 0;
+  for (std::size_t l = 0; l < kDrawLayerCount; ++l)
+    max_segments = std::max<std::uint64_t>(max_segments, store.segment_pool(static_cast<DrawLayer>(l)).size());
+  std::vector<std::uint32_t> quad_pattern;
+  if (max_segments * 6 > m.quad_indices.capacity) {
+    quad_pattern.resize(max_segments * 6);
+    for (std::uint64_t i = 0; i < max_segments; ++i) {
+      const std::uint32_t b = static_cast<std::uint32_t>(4 * i);
+      const std::uint32_t pattern[6] = {b, b + 1, b + 2, b + 2, b + 1, b + 3};
+      std::copy(pattern, pattern + 6, quad_pattern.begin() + static_cast<std::ptrdiff_t>(6 * i));
+    }
+    PoolChanges full;
+    full.full = true;
+    if (auto ok = plan(m.quad_indices, full, quad_pattern.data(), quad_pattern.size(), sizeof(std::uint32_t),
+                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "segment quad indices");
         !ok)
       return ok.error();
   }
@@ -518,6 +560,16 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
   w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   w.pImageInfo = &ii;
   vkUpdateDescriptorSets(device_->handle(), 1, &w, 0, nullptr);
+  for (std::size_t l = 0; l < kDrawLayerCount; ++l) {
+    if (!m.segments[l].buffer) continue;
+    VkDescriptorBufferInfo bi{m.segments[l].buffer.handle(), 0, VK_WHOLE_SIZE};
+    VkWriteDescriptorSet sw{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    sw.dstSet = slot.segment_sets[l];
+    sw.descriptorCount = 1;
+    sw.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    sw.pBufferInfo = &bi;
+    vkUpdateDescriptorSets(device_->handle(), 1, &sw, 0, nullptr);
+  }
 
   // The graph.
   RenderGraph graph;
@@ -531,9 +583,13 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
   GraphBuffer vtx, idx;
   if (m.vertices.buffer) vtx = graph.import_buffer("mesh vertices", m.vertices.buffer.handle(), &m.vertices.state);
   if (m.indices.buffer) idx = graph.import_buffer("mesh indices", m.indices.buffer.handle(), &m.indices.state);
+  GraphBuffer quads;
+  if (m.quad_indices.buffer)
+    quads = graph.import_buffer("segment quad indices", m.quad_indices.buffer.handle(), &m.quad_indices.state);
   auto handle_of = [&](const GpuPool* pool) -> GraphBuffer {
     for (std::size_t l = 0; l < kDrawLayerCount; ++l)
       if (pool == &m.segments[l]) return seg[l];
+    if (pool == &m.quad_indices) return quads;
     return pool == &m.vertices ? vtx : idx;
   };
 
@@ -597,12 +653,18 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
                                 nullptr);
         for (std::size_t l = 0; l < kDrawLayerCount; ++l) {
           if (!mesh_draws[l].empty()) {
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.mesh[l].get());
             const VkBuffer vb = ctx.buffer(vtx);
             const VkDeviceSize zero = 0;
             vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
             vkCmdBindIndexBuffer(cmd, ctx.buffer(idx), 0, VK_INDEX_TYPE_UINT32);
+            VkPipeline bound = VK_NULL_HANDLE;
             for (const MeshDraw& d : mesh_draws[l]) {
+              gpu::Pipeline& p = pipes.mesh[l][static_cast<std::size_t>(d.material)];
+              if (!p) p = m.make_scene_pipeline(false, use_multiview, static_cast<DrawLayer>(l), d.material);
+              if (p.get() != bound) {
+                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.get());
+                bound = p.get();
+              }
               const ScenePush push{view_index, static_cast<std::uint32_t>(d.material), options_.zebra_stripes, 0};
               vkCmdPushConstants(cmd, m.scene_layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
                                  0, sizeof push, &push);
@@ -611,13 +673,14 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
           }
           if (segment_counts[l] > 0) {
             vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.segment[l].get());
-            const VkBuffer vb = ctx.buffer(seg[l]);
-            const VkDeviceSize zero = 0;
-            vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+            (void)ctx.buffer(seg[l]);  // read through set 1
+            vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.scene_layout.get(), 1, 1,
+                                    &slot.segment_sets[l], 0, nullptr);
             const ScenePush push{view_index, 0, 0.0f, 0};
             vkCmdPushConstants(cmd, m.scene_layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof push, &push);
-            vkCmdDraw(cmd, 4, segment_counts[l], 0, 0);
+            vkCmdBindIndexBuffer(cmd, ctx.buffer(quads), 0, VK_INDEX_TYPE_UINT32);
+            vkCmdDrawIndexed(cmd, 6 * segment_counts[l], 1, 0, 0, 0);
           }
         }
         vkCmdEndRendering(cmd);
@@ -637,15 +700,14 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
     });
     pass.use(eye_color, Use::ColorWrite).use(eye_depth, Use::DepthWrite).use(uniforms, Use::UniformRead);
     for (std::size_t l = 0; l < kDrawLayerCount; ++l)
-      if (segment_counts[l] > 0) pass.use(seg[l], Use::VertexRead);
+      if (segment_counts[l] > 0) pass.use(seg[l], Use::StorageRead);
+    if (stats.segment_instances > 0) pass.use(quads, Use::IndexRead);
     bool meshes = false;
     for (const auto& d : mesh_draws) meshes = meshes || !d.empty();
     if (meshes) pass.use(vtx, Use::VertexRead).use(idx, Use::IndexRead);
   }
 
   // Composite.
-  auto& composite = m.composite[target.format];
-  if (!composite) composite = m.make_composite_pipeline(target.format);
   std::uint32_t mode = 0;
   switch (output) {
     case StereoOutput::SideBySide:
@@ -658,41 +720,101 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
   }
   const std::uint32_t out_layers = output == StereoOutput::QuadBuffer ? 2 : 1;
   SPATIAL_ASSERT(target.image.layers >= out_layers, "the quad-buffer output needs a 2-layer target");
-  graph
-      .add_pass("composite",
-                [&](PassContext& ctx) {
-                  VkCommandBuffer cmd = ctx.cmd();
-                  (void)ctx.image(eye_color);  // sampled through the descriptor set
-                  for (std::uint32_t layer = 0; layer < out_layers; ++layer) {
-                    VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-                    ca.imageView = target.image.layer_views.empty() ? ctx.view(out) : ctx.layer_view(out, layer);
-                    ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-                    ca.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-                    ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-                    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-                    ri.renderArea = {{0, 0}, {target.width, target.height}};
-                    ri.layerCount = 1;
-                    ri.colorAttachmentCount = 1;
-                    ri.pColorAttachments = &ca;
-                    vkCmdBeginRendering(cmd, &ri);
-                    VkViewport viewport{0, 0, float(target.width), float(target.height), 0.0f, 1.0f};
-                    VkRect2D scissor{{0, 0}, {target.width, target.height}};
-                    vkCmdSetViewport(cmd, 0, 1, &viewport);
-                    vkCmdSetScissor(cmd, 0, 1, &scissor);
-                    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, composite.get());
-                    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.composite_layout.get(), 0, 1,
-                                            &slot.composite_set, 0, nullptr);
-                    const CompositePush push{mode, output == StereoOutput::QuadBuffer ? layer : 0u,
-                                             static_cast<std::int32_t>(target.width),
-                                             static_cast<std::int32_t>(target.height)};
-                    vkCmdPushConstants(cmd, m.composite_layout.get(),
-                                       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
-                    vkCmdDraw(cmd, 3, 1, 0, 0);
-                    vkCmdEndRendering(cmd);
-                  }
-                })
-      .use(eye_color, Use::Sampled)
-      .use(out, Use::ColorWrite);
+  // Composition: copies and blits where the layout allows it (much cheaper
+  // than a full-screen pass on a software rasteriser), the shader otherwise
+  // (anaglyph, or a target without TRANSFER_DST / blit support).
+  struct EyeRegion {
+    std::uint32_t eye, layer;
+    std::int32_t x, y;
+    std::uint32_t w, h;
+  };
+  std::vector<EyeRegion> regions;
+  const std::uint32_t tw = target.width, th = target.height;
+  switch (output) {
+    case StereoOutput::Mono: regions = {{0, 0, 0, 0, tw, th}}; break;
+    case StereoOutput::QuadBuffer: regions = {{0, 0, 0, 0, tw, th}, {1, 1, 0, 0, tw, th}}; break;
+    case StereoOutput::SideBySide:
+    case StereoOutput::SideBySideHalf:
+      regions = {{0, 0, 0, 0, tw / 2, th}, {1, 0, std::int32_t(tw / 2), 0, tw - tw / 2, th}};
+      break;
+    case StereoOutput::TopBottom:
+    case StereoOutput::TopBottomHalf:
+      regions = {{0, 0, 0, 0, tw, th / 2}, {1, 0, 0, std::int32_t(th / 2), tw, th - th / 2}};
+      break;
+    case StereoOutput::Anaglyph: break;
+  }
+  bool scaled = false;
+  for (const EyeRegion& r : regions) scaled = scaled || r.w != eye_w || r.h != eye_h;
+  const bool same_format = target.format == kEyeColorFormat;
+  const bool by_transfer = !regions.empty() && target.transfer_dst &&
+                           ((same_format && !scaled) || m.can_blit(target.format, scaled));
+  if (by_transfer) {
+    graph
+        .add_pass("composite",
+                  [&, regions, scaled, same_format](PassContext& ctx) {
+                    for (const EyeRegion& r : regions) {
+                      if (same_format && !scaled) {
+                        VkImageCopy c{};
+                        c.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, r.eye, 1};
+                        c.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, r.layer, 1};
+                        c.dstOffset = {r.x, r.y, 0};
+                        c.extent = {r.w, r.h, 1};
+                        vkCmdCopyImage(ctx.cmd(), ctx.image(eye_color), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                       ctx.image(out), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &c);
+                      } else {
+                        VkImageBlit b{};
+                        b.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, r.eye, 1};
+                        b.srcOffsets[1] = {std::int32_t(eye_w), std::int32_t(eye_h), 1};
+                        b.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, r.layer, 1};
+                        b.dstOffsets[0] = {r.x, r.y, 0};
+                        b.dstOffsets[1] = {r.x + std::int32_t(r.w), r.y + std::int32_t(r.h), 1};
+                        vkCmdBlitImage(ctx.cmd(), ctx.image(eye_color), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                       ctx.image(out), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &b,
+                                       scaled ? VK_FILTER_LINEAR : VK_FILTER_NEAREST);
+                      }
+                    }
+                  })
+        .use(eye_color, Use::TransferSrc)
+        .use(out, Use::TransferDst);
+  } else {
+    auto& composite = m.composite[target.format];
+    if (!composite) composite = m.make_composite_pipeline(target.format);
+    graph
+        .add_pass("composite",
+                  [&](PassContext& ctx) {
+                    VkCommandBuffer cmd = ctx.cmd();
+                    (void)ctx.image(eye_color);  // sampled through the descriptor set
+                    for (std::uint32_t layer = 0; layer < out_layers; ++layer) {
+                      VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+                      ca.imageView = target.image.layer_views.empty() ? ctx.view(out) : ctx.layer_view(out, layer);
+                      ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+                      ca.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+                      ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+                      VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+                      ri.renderArea = {{0, 0}, {target.width, target.height}};
+                      ri.layerCount = 1;
+                      ri.colorAttachmentCount = 1;
+                      ri.pColorAttachments = &ca;
+                      vkCmdBeginRendering(cmd, &ri);
+                      VkViewport viewport{0, 0, float(target.width), float(target.height), 0.0f, 1.0f};
+                      VkRect2D scissor{{0, 0}, {target.width, target.height}};
+                      vkCmdSetViewport(cmd, 0, 1, &viewport);
+                      vkCmdSetScissor(cmd, 0, 1, &scissor);
+                      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, composite.get());
+                      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.composite_layout.get(), 0, 1,
+                                              &slot.composite_set, 0, nullptr);
+                      const CompositePush push{mode, output == StereoOutput::QuadBuffer ? layer : 0u,
+                                               static_cast<std::int32_t>(target.width),
+                                               static_cast<std::int32_t>(target.height)};
+                      vkCmdPushConstants(cmd, m.composite_layout.get(),
+                                         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+                      vkCmdDraw(cmd, 3, 1, 0, 0);
+                      vkCmdEndRendering(cmd);
+                    }
+                  })
+        .use(eye_color, Use::Sampled)
+        .use(out, Use::ColorWrite);
+  }
   // Readback (offscreen images, window captures), before presenting.
   if (target.readback != VK_NULL_HANDLE) {
     SPATIAL_ASSERT(target.readback_state != nullptr, "FrameTarget::readback without a readback_state");
@@ -735,14 +857,16 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
 }
 
 Result<RgbaImage> SceneRenderer::render_image(GeometryStore& store, const StereoViews& views, StereoOutput output,
-                                              std::uint32_t eye_w, std::uint32_t eye_h, FrameStats* stats_out) {
+                                              std::uint32_t eye_w, std::uint32_t eye_h, FrameStats* stats_out,
+                                              bool read_back) {
   Impl& m = *impl_;
   const OutputLayout layout = output_layout(output, eye_w, eye_h);
   if (!m.offscreen.image || m.offscreen.layout.width != layout.width || m.offscreen.layout.height != layout.height ||
       m.offscreen.layout.layers != layout.layers) {
     gpu::ImageDesc desc{layout.width, layout.height, layout.layers, VK_FORMAT_R8G8B8A8_UNORM,
-                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_SAMPLE_COUNT_1_BIT,
-                        "offscreen output"};
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                            VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                        VK_SAMPLE_COUNT_1_BIT, "offscreen output"};
     auto image = gpu::Image::create(*device_, desc);
     if (!image) return image.error();
     auto rb = gpu::Buffer::create(*device_, VkDeviceSize(layout.width) * layout.height * 4 * layout.layers,
@@ -760,13 +884,17 @@ Result<RgbaImage> SceneRenderer::render_image(GeometryStore& store, const Stereo
   target.height = layout.height;
   target.format = VK_FORMAT_R8G8B8A8_UNORM;
   target.state = &m.offscreen.image_state;
-  target.readback = m.offscreen.readback.handle();
-  target.readback_state = &m.offscreen.readback_state;
+  target.transfer_dst = options_.transfer_composite;
+  if (read_back) {
+    target.readback = m.offscreen.readback.handle();
+    target.readback_state = &m.offscreen.readback_state;
+  }
   auto stats = render(store, views, output, eye_w, eye_h, target);
   if (!stats) return stats.error();
   device_->wait_serial(stats->serial);
   if (stats_out) *stats_out = *stats;
   RgbaImage image;
+  if (!read_back) return image;
   image.width = layout.width;
   image.height = layout.height * layout.layers;
   const auto* src = static_cast<const std::uint8_t*>(m.offscreen.readback.mapped());

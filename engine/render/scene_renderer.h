@@ -32,11 +32,13 @@
 namespace spatial::render {
 
 struct RendererOptions {
-  StereoPath path = StereoPath::Multiview;
+  StereoPath path = StereoPath::Auto;
   glm::vec4 clear_color{0.92f, 0.93f, 0.95f, 1.0f};
   float min_radius_px = 0.75f;   // lines and points never get thinner than this
   float zebra_stripes = 14.0f;   // stripes over the half circle of reflected elevations
   std::uint32_t frames_in_flight = 2;
+  // Compose stereo layouts by copies/blits where the target allows (false: always the shader pass).
+  bool transfer_composite = true;
 };
 
 // Where the composite pass writes: an offscreen image or a swapchain image.
@@ -46,6 +48,7 @@ struct FrameTarget {
   VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
   ResourceState* state = nullptr;
   bool present = false;                      // end in PRESENT_SRC
+  bool transfer_dst = false;                 // made with TRANSFER_DST: composed by copies/blits where possible
   VkSemaphore wait = VK_NULL_HANDLE;         // e.g. image acquired
   VkSemaphore signal = VK_NULL_HANDLE;       // e.g. ready to present
   // Optional: the output is also copied here (every layer, tightly packed
@@ -75,10 +78,14 @@ class SceneRenderer {
 
   // Renders offscreen and reads the output back (waits for the GPU). The
   // quad-buffer output comes back as the left layer above the right one.
+  // read_back = false renders and waits but returns an empty image (benchmarks).
   Result<RgbaImage> render_image(GeometryStore& store, const StereoViews& views, StereoOutput output,
-                                 std::uint32_t eye_width, std::uint32_t eye_height, FrameStats* stats = nullptr);
+                                 std::uint32_t eye_width, std::uint32_t eye_height, FrameStats* stats = nullptr,
+                                 bool read_back = true);
 
-  void set_path(StereoPath path) { options_.path = path; }
+  // Auto resolves against the device (see StereoPath).
+  void set_path(StereoPath path);
+  [[nodiscard]] StereoPath path() const { return options_.path; }
   [[nodiscard]] const RendererOptions& options() const { return options_; }
   [[nodiscard]] gpu::Device& device() { return *device_; }
   // The passes of the last frame, in order (for logs and tests).

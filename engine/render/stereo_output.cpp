@@ -17,7 +17,14 @@ const char* to_string(StereoOutput o) {
   return "?";
 }
 
-const char* to_string(StereoPath p) { return p == StereoPath::Multiview ? "multiview" : "per-eye"; }
+const char* to_string(StereoPath p) {
+  switch (p) {
+    case StereoPath::Auto: return "auto";
+    case StereoPath::Multiview: return "multiview";
+    case StereoPath::PerEye: return "per-eye";
+  }
+  return "?";
+}
 
 Result<StereoOutput> parse_stereo_output(std::string_view text) {
   for (StereoOutput o : kAllStereoOutputs)
@@ -28,9 +35,10 @@ Result<StereoOutput> parse_stereo_output(std::string_view text) {
 }
 
 Result<StereoPath> parse_stereo_path(std::string_view text) {
+  if (text == "auto") return StereoPath::Auto;
   if (text == "multiview") return StereoPath::Multiview;
   if (text == "per-eye") return StereoPath::PerEye;
-  return make_error("unknown stereo path '" + std::string(text) + "' (multiview or per-eye)");
+  return make_error("unknown stereo path '" + std::string(text) + "' (auto, multiview or per-eye)");
 }
 
 OutputLayout output_layout(StereoOutput o, std::uint32_t w, std::uint32_t h) {

@@ -24,8 +24,11 @@ inline constexpr StereoOutput kAllStereoOutputs[] = {StereoOutput::QuadBuffer,  
                                                      StereoOutput::Mono};
 
 // How both eyes are drawn: in one pass with VK_KHR_multiview into a 2-layer
-// target, or one pass per eye (the fallback; also what the benchmark compares).
-enum class StereoPath : std::uint8_t { Multiview, PerEye };
+// target, or one rendering per eye into each layer. Auto takes multiview on
+// GPUs and per-eye on software rasterisers, where it measured faster
+// (lavapipe runs multiview's views one after the other inside each draw;
+// docs/PERFORMANCE.md).
+enum class StereoPath : std::uint8_t { Auto, Multiview, PerEye };
 
 struct OutputLayout {
   std::uint32_t width = 0, height = 0, layers = 1;

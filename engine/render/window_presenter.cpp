@@ -84,6 +84,7 @@ Result<FrameStats> WindowPresenter::draw(GeometryStore& store, const StereoViews
   target.format = swapchain_->format();
   target.state = &state;
   target.present = true;
+  target.transfer_dst = swapchain_->accepts_transfers() && renderer_->options().transfer_composite;
   target.wait = image.acquired;
   target.signal = image.rendered;
   if (options_.capture) {

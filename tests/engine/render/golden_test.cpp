@@ -24,6 +24,7 @@
 
 #include "engine/gpu/device.h"
 #include "engine/render/image_io.h"
+#include "engine/render/render_system.h"
 #include "engine/render/scene_renderer.h"
 #include "tests/engine/render/test_scenes.h"
 
@@ -169,6 +170,36 @@ TEST_F(GoldenTest, MultiviewMatchesPerEyePasses) {
   EXPECT_LE(diff.differing_fraction, kMaxDifferingFraction);
 }
 
+TEST_F(GoldenTest, ShaderCompositionMatchesCopiesAndBlits) {
+  // The shader pass composes every layout too (targets without TRANSFER_DST);
+  // it must show what the copies and blits show.
+  RendererOptions options;
+  options.transfer_composite = false;
+  auto shader_renderer = SceneRenderer::create(*device_, options);
+  ASSERT_TRUE(shader_renderer.ok());
+  ecs::Registry registry;
+  HudText hud;
+  test::build_scene("stereo", registry, hud);
+  GeometryStore a, b;
+  DrawableSync sa, sb;
+  test::sync_scene(registry, hud, sa, a);
+  test::sync_scene(registry, hud, sb, b);
+  for (StereoOutput output : kAllStereoOutputs) {
+    auto by_transfer = renderer_->render_image(a, test::test_views(), output, 160, 120);
+    auto by_shader = (*shader_renderer)->render_image(b, test::test_views(), output, 160, 120);
+    ASSERT_TRUE(by_transfer.ok() && by_shader.ok());
+    const ImageDiff diff = compare_images(*by_transfer, *by_shader, kChannelTolerance);
+    EXPECT_TRUE(diff.same_size) << to_string(output);
+    EXPECT_LE(diff.differing_fraction, kMaxDifferingFraction) << to_string(output) << ": max delta " << diff.max_channel_delta;
+  }
+}
+
+TEST_F(GoldenTest, AutoPathTakesPerEyeOnSoftwareAndMultiviewOnGpus) {
+  auto r = SceneRenderer::create(*device_);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ((*r)->path(), device_->info().software ? StereoPath::PerEye : StereoPath::Multiview);
+}
+
 TEST_F(GoldenTest, EyesDifferAndMonoIsBetweenThem) {
   // The two halves of side-by-side are different images (parallax), each a real render.
   const RgbaImage sbs = render("stereo", StereoOutput::SideBySide, 160, 120);
@@ -208,6 +239,48 @@ TEST_F(GoldenTest, UnchangedSceneUploadsNothing) {
   ASSERT_TRUE(renderer_->render_image(store, test::test_views(), StereoOutput::Mono, 64, 48, &third).ok());
   EXPECT_GT(third.uploaded_bytes, 0u);
   EXPECT_LE(third.uploaded_bytes, 2 * 60 * sizeof(SegmentInstance) + 64);
+}
+
+TEST_F(GoldenTest, RendersFromTheFrameGraphWithTrackedEyes) {
+  ecs::Registry registry;
+  frame::Resources resources;
+  OffscreenSink sink(*renderer_);
+  frame::FrameGraphBuilder builder;
+  install_renderer(builder, resources, sink);
+  auto graph = builder.compile({.worker_threads = 0});
+  ASSERT_TRUE(graph.ok()) << graph.error().message;
+  const auto order = graph->execution_order();
+  ASSERT_EQ(order.size(), 2u);
+  EXPECT_EQ(order[0], "render.prepare");
+  EXPECT_EQ(order[1], "render.frame");
+  resources.get<ViewSetup>().screen = test::kTestScreen;
+  auto& settings = resources.get<RenderSettings>();
+  settings.output = StereoOutput::SideBySide;
+  settings.eye_width = 160;
+  settings.eye_height = 120;
+  settings.keep_image = true;
+  test::build_scene("stereo", registry, resources.get<HudText>());
+  auto& eyes = resources.get<input::EyePoints>();
+  eyes.tracked = true;
+  eyes.left_mm = {600, -32, 20};
+  eyes.right_mm = {600, 32, 20};
+  graph->run_frame(registry, resources, {});
+  const RenderedFrame& out = resources.get<RenderedFrame>();
+  ASSERT_TRUE(out.error.empty()) << out.error;
+  EXPECT_EQ(out.frames, 1u);
+  EXPECT_GT(out.stats.uploaded_bytes, 0u);
+  // The same eyes as the golden's views: the same picture.
+  const RgbaImage first = out.image;
+  EXPECT_EQ(image_hash(first), image_hash(render("stereo", StereoOutput::SideBySide, 160, 120)));
+  graph->run_frame(registry, resources, {.index = 1, .time_s = 1.0 / 60, .delta_s = 1.0 / 60});
+  EXPECT_EQ(out.stats.uploaded_bytes, 0u);
+  EXPECT_EQ(image_hash(out.image), image_hash(first));
+  // The head moves right: the picture changes.
+  eyes.left_mm.y += 80;
+  eyes.right_mm.y += 80;
+  graph->run_frame(registry, resources, {.index = 2, .time_s = 2.0 / 60, .delta_s = 1.0 / 60});
+  EXPECT_NE(image_hash(out.image), image_hash(first));
+  EXPECT_TRUE(resources.get<RenderViews>().head_tracked);
 }
 
 }  // namespace

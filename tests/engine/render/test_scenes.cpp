@@ -205,7 +205,12 @@ void build_scene(const std::string& name, ecs::Registry& r, HudText& hud) {
   } else SPATIAL_ASSERT(false, "unknown test scene " + name);
 }
 
-void build_load_scene(ecs::Registry& r, int segments, int surfaces) {
+StereoViews wall_views() { return stereo_views(kWallScreen, {1000, -32, 0}, {1000, 32, 0}); }
+
+void build_load_scene(ecs::Registry& r, int segments, int surfaces, LoadLayout layout) {
+  // Desk: within 400 x 300 mm; wall: the 500 mm working space, 150 mm in front of the wall.
+  const float scale = layout == LoadLayout::Wall ? 500.0f / 360.0f : 1.0f;
+  const float depth = layout == LoadLayout::Wall ? 150.0f : 0.0f;
   const int strokes_count = std::max(1, segments / 100);
   for (int s = 0; s < strokes_count; ++s) {
     LineDrawable line;
@@ -213,8 +218,8 @@ void build_load_scene(ecs::Registry& r, int segments, int surfaces) {
     const float z = -140.0f + 280.0f * float(s) / float(strokes_count);
     for (int i = 0; i <= 100; ++i) {
       const float t = float(i) / 100;
-      line.points_mm.emplace_back(60.0f * std::sin(2 * kPi * t + phase), -180.0f + 360.0f * t,
-                                  z + 10.0f * std::cos(3 * kPi * t + phase));
+      line.points_mm.emplace_back(depth + scale * 60.0f * std::sin(2 * kPi * t + phase), scale * (-180.0f + 360.0f * t),
+                                  scale * (z + 10.0f * std::cos(3 * kPi * t + phase)));
     }
     line.width_mm = 2.0f;
     line.color = {0.1f + 0.8f * float(s % 7) / 7, 0.2f, 0.5f, 1.0f};
@@ -222,8 +227,8 @@ void build_load_scene(ecs::Registry& r, int segments, int surfaces) {
   }
   for (int k = 0; k < surfaces; ++k) {
     const double y = -150.0 + 75.0 * (k % 5), z = -110.0 + 70.0 * (k / 5 % 4);
-    const geom::NurbsSurface s = bump_patch({-20.0, y, z}, 60.0, 15.0);
-    add(r, surface_drawable(geom::tessellate(s, {.chord = 0.2}), {0.6f, 0.65f, 0.7f, 1.0f}));
+    const geom::NurbsSurface s = bump_patch({depth - 20.0 * scale, scale * y, scale * z}, 60.0 * scale, 15.0 * scale);
+    add(r, surface_drawable(geom::tessellate(s, {.chord = 0.5, .angle = 0.35}), {0.6f, 0.65f, 0.7f, 1.0f}));
   }
 }
 

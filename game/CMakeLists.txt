@@ -37,6 +37,16 @@ spatial_module(game_document_cli
 # Whole-archive, so the self-registering commands come along.
 target_link_libraries(game_document_cli PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_document>")
 
+# How the document looks: drawables for its objects, and `spatial-sketch render`.
+spatial_module(game_view
+  SOURCES view/document_drawables.cpp
+  DEPS engine_render)
+target_link_libraries(game_view PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_document>")
+spatial_module(game_view_cli
+  SOURCES view/render_command.cpp
+  DEPS game_view engine_cli
+  PRIVATE_DEPS CLI11::CLI11)
+
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs
 # no edit here.
 file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*)
@@ -55,5 +65,5 @@ spatial_module(game_app
 spatial_executable(spatial-sketch
   SOURCES app/main.cpp
   DEPS engine_cli
-  WHOLE game_app engine_geom_cli game_gesture_cli game_document_cli)
+  WHOLE game_app engine_geom_cli game_gesture_cli game_document_cli game_view_cli)
 spatial_link_all_tools(spatial-sketch)

@@ -209,3 +209,7 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME engine.render.window
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:engine_render_window_test>)
 set_tests_properties(engine.render.window PROPERTIES LABELS "golden;gpu;window" TIMEOUT 300)
+
+add_test(NAME e2e.render_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/render_cli_test.sh
+         $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document ${CMAKE_CURRENT_BINARY_DIR}/e2e_render_cli)
+set_tests_properties(e2e.render_cli PROPERTIES LABELS "e2e;gpu" TIMEOUT 300)

@@ -1,0 +1,124 @@
+#include "game/view/document_drawables.h"
+
+#include <glm/mat4x4.hpp>
+
+#include "engine/geom/subdivision_surface.h"
+#include "engine/geom/tessellate.h"
+#include "engine/render/drawables.h"
+#include "engine/render/geom_drawables.h"
+
+namespace spatial::view {
+
+namespace {
+
+glm::vec3 to_screen(const glm::dmat4& workspace, const geom::Vec3& p) {
+  return glm::vec3(workspace * glm::dvec4(p, 1.0));
+}
+
+template <class T>
+void put(ecs::Registry& registry, ecs::Entity e, T value) {
+  if (T* existing = registry.try_get<T>(e)) {
+    value.revision = existing->revision + 1;
+    *existing = std::move(value);
+  } else {
+    registry.emplace<T>(e, std::move(value));
+  }
+}
+
+void transform(render::MeshDrawable& m, const glm::dmat4& workspace) {
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(workspace)));
+  for (glm::vec3& p : m.positions_mm) p = glm::vec3(workspace * glm::dvec4(p, 1.0));
+  for (glm::vec3& n : m.normals) n = glm::normalize(normal_matrix * n);
+}
+
+}  // namespace
+
+std::size_t attach_document_drawables(document::Document& doc, const ViewStyle& style) {
+  ecs::Registry& r = doc.registry();
+  const glm::dmat4 workspace = doc.settings().workspace;
+  const geom::TessellationTolerance tolerance{.chord = style.chord_mm};
+  std::size_t count = 0;
+  for (const document::ObjectId id : doc.ids()) {
+    const ecs::Entity e = doc.entity(id);
+    glm::vec4 colour(0.1f, 0.1f, 0.1f, 1.0f);
+    float width = 1.0f;
+    if (const auto* s = r.try_get<document::Style>(e)) {
+      colour = glm::vec4(s->colour[0], s->colour[1], s->colour[2], s->colour[3]);
+      width = static_cast<float>(s->width_mm);
+    }
+    bool visible = true;
+    if (const auto* ref = r.try_get<document::LayerRef>(e); ref && doc.contains(ref->layer))
+      if (const auto* layer = r.try_get<document::Layer>(doc.entity(ref->layer))) visible = layer->visible;
+
+    auto line_of = [&](std::vector<geom::Vec3> points) {
+      render::LineDrawable line;
+      for (const auto& p : points) line.points_mm.push_back(to_screen(workspace, p));
+      line.color = colour;
+      line.width_mm = width;
+      line.visible = visible;
+      return line;
+    };
+    if (const auto* stroke = r.try_get<document::Stroke>(e)) {
+      std::vector<geom::Vec3> points;
+      if (stroke->curve.count() > stroke->curve.degree)
+        points = geom::tessellate(stroke->curve, tolerance).points;
+      else
+        for (const auto& s : stroke->samples) points.push_back(s.position);
+      put(r, e, line_of(points));
+      ++count;
+    } else if (const auto* curve = r.try_get<document::Curve>(e)) {
+      put(r, e, line_of(geom::tessellate(curve->curve, tolerance).points));
+      render::PointsDrawable passage;
+      for (const auto& p : curve->passage) passage.points_mm.push_back(to_screen(workspace, p));
+      passage.color = {0.1f, 0.45f, 0.95f, 1.0f};
+      passage.diameter_mm = std::max(3.0f * width, 4.0f);
+      passage.visible = visible;
+      put(r, e, passage);
+      ++count;
+    } else if (const auto* surface = r.try_get<document::Surface>(e)) {
+      render::MeshDrawable mesh = render::surface_drawable(geom::tessellate(surface->surface, tolerance), colour,
+                                                           style.zebra ? render::Material::Zebra : render::Material::Shaded);
+      if (colour == glm::vec4(0.1f, 0.1f, 0.1f, 1.0f)) mesh.color = {0.62f, 0.66f, 0.72f, 1.0f};  // unstyled: clay grey
+      transform(mesh, workspace);
+      mesh.visible = visible;
+      put(r, e, std::move(mesh));
+      if (style.control_points) put(r, e, render::control_points(surface->surface, {0.9f, 0.2f, 0.1f, 1.0f}, 4.0f));
+      ++count;
+    } else if (const auto* ribbon = r.try_get<document::Ribbon>(e)) {
+      const int columns = static_cast<int>(ribbon->cage.size() / 2);
+      if (columns < 2) continue;
+      auto sub = geom::SubdivisionSurface::create(geom::grid_cage(2, columns, ribbon->cage));
+      if (!sub) continue;  // a damaged cage: nothing to draw (the document keeps it)
+      render::MeshDrawable mesh = render::surface_drawable(sub->tessellate(4), colour);
+      transform(mesh, workspace);
+      mesh.visible = visible;
+      put(r, e, std::move(mesh));
+      ++count;
+    } else if (const auto* guide = r.try_get<document::Guide>(e)) {
+      glm::vec4 guide_colour = colour;
+      guide_colour.a = std::min(guide_colour.a, 0.45f);
+      if (guide->shape == "box" && guide->points.size() >= 2) {
+        const geom::Vec3 lo = glm::min(guide->points[0], guide->points[1]), hi = glm::max(guide->points[0], guide->points[1]);
+        render::MeshDrawable box;
+        for (int k = 0; k < 8; ++k)
+          box.positions_mm.push_back(to_screen(workspace, {k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z}));
+        box.indices = {0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1,
+                       2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3};
+        box.color = guide_colour;
+        box.layer = render::DrawLayer::Transparent;
+        box.visible = visible;
+        put(r, e, std::move(box));
+      } else {
+        render::LineDrawable line = line_of(guide->points);
+        line.color = guide_colour;
+        line.flat = true;
+        line.layer = render::DrawLayer::Transparent;
+        put(r, e, std::move(line));
+      }
+      ++count;
+    }
+  }
+  return count;
+}
+
+}  // namespace spatial::view

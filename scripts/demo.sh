@@ -29,3 +29,14 @@ rm -f "$OUT_DIR/demo.ssk" "$OUT_DIR/demo.ssk.journal"
 for format in iges obj gltf; do
   "$BUILD_DIR/bin/spatial-sketch" export "$OUT_DIR/demo.ssk" --format "$format" --out "$OUT_DIR/demo.$format"
 done
+
+step "drawing the document in stereo with the Vulkan renderer (offscreen PNGs)"
+"$BUILD_DIR/bin/spatial-sketch" render "$OUT_DIR/demo.ssk" --out "$OUT_DIR/demo_side_by_side.png" \
+  --stereo side-by-side --size 1280x480 --screen 600x450 --head 700,0,60
+"$BUILD_DIR/bin/spatial-sketch" render "$OUT_DIR/demo.ssk" --out "$OUT_DIR/demo_anaglyph_zebra.png" \
+  --stereo anaglyph --size 640x480 --screen 600x450 --head 700,0,60 --zebra
+if [ -n "${DISPLAY:-}" ]; then
+  step "showing it in a window (close the window to finish)"
+  "$BUILD_DIR/bin/spatial-sketch" render "$OUT_DIR/demo.ssk" --window --stereo side-by-side --size 1280x480 \
+    --screen 600x450 --head 700,0,60 || echo "(no window: see the message above; the PNGs are written)"
+fi

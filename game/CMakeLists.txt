@@ -47,6 +47,11 @@ spatial_module(game_view_cli
   DEPS game_view engine_cli
   PRIVATE_DEPS CLI11::CLI11)
 
+# What the tools share: the workbench (choices), the command queue, the session, previews.
+spatial_module(game_workbench
+  SOURCES workbench/workbench.cpp
+  DEPS game_view engine_frame engine_render)
+
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs
 # no edit here.
 file(GLOB tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*)

@@ -213,3 +213,9 @@ set_tests_properties(engine.render.window PROPERTIES LABELS "golden;gpu;window" 
 add_test(NAME e2e.render_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/render_cli_test.sh
          $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document ${CMAKE_CURRENT_BINARY_DIR}/e2e_render_cli)
 set_tests_properties(e2e.render_cli PROPERTIES LABELS "e2e;gpu" TIMEOUT 300)
+
+# The Rough Sketch tools, driven through the workbench (and once through a replayed trace).
+spatial_test(game_tools_sketch_test
+  SOURCES game/tools/sketch/sketch_tools_test.cpp
+  DEPS game_workbench game_core game_registration engine_input
+  WHOLE game_tool_line_sketch game_tool_eraser game_tool_pen_trail)

@@ -34,11 +34,18 @@ void transform(render::MeshDrawable& m, const glm::dmat4& workspace) {
 }  // namespace
 
 std::size_t attach_document_drawables(document::Document& doc, const ViewStyle& style) {
+  std::size_t count = 0;
+  for (const document::ObjectId id : doc.ids()) count += attach_object_drawables(doc, id, style) ? 1 : 0;
+  return count;
+}
+
+bool attach_object_drawables(document::Document& doc, document::ObjectId id, const ViewStyle& style) {
   ecs::Registry& r = doc.registry();
   const glm::dmat4 workspace = doc.settings().workspace;
   const geom::TessellationTolerance tolerance{.chord = style.chord_mm};
-  std::size_t count = 0;
-  for (const document::ObjectId id : doc.ids()) {
+  bool count = false;
+  {
+    if (!doc.contains(id)) return false;
     const ecs::Entity e = doc.entity(id);
     glm::vec4 colour(0.1f, 0.1f, 0.1f, 1.0f);
     float width = 1.0f;
@@ -65,7 +72,7 @@ std::size_t attach_document_drawables(document::Document& doc, const ViewStyle& 
       else
         for (const auto& s : stroke->samples) points.push_back(s.position);
       put(r, e, line_of(points));
-      ++count;
+      count = true;
     } else if (const auto* curve = r.try_get<document::Curve>(e)) {
       put(r, e, line_of(geom::tessellate(curve->curve, tolerance).points));
       render::PointsDrawable passage;
@@ -74,7 +81,7 @@ std::size_t attach_document_drawables(document::Document& doc, const ViewStyle& 
       passage.diameter_mm = std::max(3.0f * width, 4.0f);
       passage.visible = visible;
       put(r, e, passage);
-      ++count;
+      count = true;
     } else if (const auto* surface = r.try_get<document::Surface>(e)) {
       render::MeshDrawable mesh = render::surface_drawable(geom::tessellate(surface->surface, tolerance), colour,
                                                            style.zebra ? render::Material::Zebra : render::Material::Shaded);
@@ -83,17 +90,17 @@ std::size_t attach_document_drawables(document::Document& doc, const ViewStyle& 
       mesh.visible = visible;
       put(r, e, std::move(mesh));
       if (style.control_points) put(r, e, render::control_points(surface->surface, {0.9f, 0.2f, 0.1f, 1.0f}, 4.0f));
-      ++count;
+      count = true;
     } else if (const auto* ribbon = r.try_get<document::Ribbon>(e)) {
       const int columns = static_cast<int>(ribbon->cage.size() / 2);
-      if (columns < 2) continue;
+      if (columns < 2) return false;
       auto sub = geom::SubdivisionSurface::create(geom::grid_cage(2, columns, ribbon->cage));
-      if (!sub) continue;  // a damaged cage: nothing to draw (the document keeps it)
+      if (!sub) return false;  // a damaged cage: nothing to draw (the document keeps it)
       render::MeshDrawable mesh = render::surface_drawable(sub->tessellate(4), colour);
       transform(mesh, workspace);
       mesh.visible = visible;
       put(r, e, std::move(mesh));
-      ++count;
+      count = true;
     } else if (const auto* guide = r.try_get<document::Guide>(e)) {
       glm::vec4 guide_colour = colour;
       guide_colour.a = std::min(guide_colour.a, 0.45f);
@@ -115,7 +122,7 @@ std::size_t attach_document_drawables(document::Document& doc, const ViewStyle& 
         line.layer = render::DrawLayer::Transparent;
         put(r, e, std::move(line));
       }
-      ++count;
+      count = true;
     }
   }
   return count;

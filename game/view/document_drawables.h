@@ -25,7 +25,10 @@ struct ViewStyle {
   double chord_mm = 0.2;        // display tessellation tolerance
 };
 
-// Returns how many objects got drawables.
+// Gives one object its drawables (replacing earlier ones, revision bumped);
+// false if it has nothing to draw (layers, unknown kinds).
+bool attach_object_drawables(document::Document& doc, document::ObjectId id, const ViewStyle& style = {});
+// Every object; returns how many got drawables.
 std::size_t attach_document_drawables(document::Document& doc, const ViewStyle& style = {});
 
 }  // namespace spatial::view

@@ -1,0 +1,83 @@
+#include "game/tools/eraser/eraser.h"
+
+#include <glm/geometric.hpp>
+
+#include "game/core/tool_registry.h"
+
+namespace spatial::tools::eraser {
+
+SampleRun touched_run(const document::Stroke& stroke, const glm::dvec3& tip, double radius) {
+  SampleRun run;
+  for (std::size_t i = 0; i < stroke.samples.size(); ++i) {
+    const bool hit = glm::distance(stroke.samples[i].position, tip) <= radius;
+    if (hit && !run.found) {
+      run.found = true;
+      run.from = run.to = i;
+    } else if (hit) {
+      run.to = i;
+    } else if (run.found) {
+      break;
+    }
+  }
+  return run;
+}
+
+void EraserSystem::run(frame::Context<EraserSystem>& ctx) {
+  const input::PenState& pen = ctx.resource<const input::PenState>();
+  const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
+  const bool active = bench.mode == workbench::Mode::RoughSketch && bench.tool == workbench::Tool::Eraser && pen.tracked;
+  if (!cursor_made_) {
+    ctx.emplace(ctx.create(), EraserCursor{});
+    cursor_made_ = true;
+  }
+  ctx.view<EraserCursor>().each([&](EraserCursor& c) {
+    c.visible = active;
+    c.position_mm = glm::vec3(pen.position_mm);
+    c.radius_mm = static_cast<float>(bench.eraser_radius_mm);
+  });
+  const bool down = active && pen.pressed(input::kPenPrimary);
+  if (!down) {
+    rubbing_ = false;
+    return;
+  }
+  if (!rubbing_) {
+    rubbing_ = true;
+    ++rubs_;
+  }
+  auto& queue = ctx.resource<Outbox>();
+  const std::string key = "eraser-" + std::to_string(rubs_);
+  ctx.view<const document::Stroke, const document::DocObject>().each(
+      [&](const document::Stroke& stroke, const document::DocObject& object) {
+        const SampleRun run = touched_run(stroke, pen.position_mm, bench.eraser_radius_mm);
+        if (!run.found) return;
+        queue.push("stroke.erase_part", {{"stroke", object.id}, {"from", run.from}, {"to", run.to}}, key,
+                   pen.sample_time_s);
+      });
+}
+
+namespace {
+void show_cursor(workbench::PreviewContext& p) {
+  p.view<EraserCursor>().each([&](ecs::Entity e, const EraserCursor& c) {
+    render::PointsDrawable disc;
+    disc.points_mm = {c.position_mm};
+    disc.diameter_mm = 2.0f * c.radius_mm;
+    disc.color = {0.95f, 0.55f, 0.6f, 0.45f};
+    disc.layer = render::DrawLayer::Transparent;
+    disc.visible = c.visible;
+    p.points(e, std::move(disc));
+  });
+}
+}  // namespace
+
+void install_eraser(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
+  if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
+  if (!resources.has<Outbox>()) resources.emplace<Outbox>();
+  if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
+  graph.add(EraserSystem{});
+}
+
+}  // namespace spatial::tools::eraser
+
+SPATIAL_REGISTER_TOOL("eraser", "Rough Sketch: rub out the touched part of strokes", spatial::tools::eraser::install_eraser)
+SPATIAL_REGISTER_OUTBOX("eraser", spatial::tools::eraser::Outbox)
+SPATIAL_REGISTER_PREVIEW("eraser", spatial::tools::eraser::EraserCursor, spatial::tools::eraser::show_cursor)

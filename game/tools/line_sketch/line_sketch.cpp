@@ -1,0 +1,92 @@
+#include "game/tools/line_sketch/line_sketch.h"
+
+#include <glm/geometric.hpp>
+
+#include "engine/geom/tessellate.h"
+#include "game/core/tool_registry.h"
+
+namespace spatial::tools::line_sketch {
+
+glm::dvec3 mirrored(const glm::dvec3& p, const glm::dvec4& plane) {
+  const glm::dvec3 n(plane);
+  return p - 2.0 * (glm::dot(n, p) - plane.w) * n;
+}
+
+void LineSketchSystem::run(frame::Context<LineSketchSystem>& ctx) {
+  const input::PenState& pen = ctx.resource<const input::PenState>();
+  const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
+  const bool active = bench.mode == workbench::Mode::RoughSketch && bench.tool == workbench::Tool::Line;
+  const bool down = active && pen.tracked && pen.pressed(input::kPenPrimary);
+  if (!down) {
+    if (drawing_) finish(ctx, bench);
+    return;
+  }
+  if (!drawing_) {
+    drawing_ = true;
+    entity_made_ = false;
+    samples_.clear();
+    fitter_.reset();
+    auto e = ctx.create();
+    ctx.emplace(e, LiveStroke{{}, bench.colour, static_cast<float>(bench.width_mm)});
+  }
+  // Repeated positions (a pen held still) add nothing.
+  if (samples_.empty() || glm::distance(samples_.back().p, pen.position_mm) > 1e-6)
+    samples_.push_back({pen.sample_time_s, pen.position_mm, pen.orientation});
+  fitter_.add_sample(pen.position_mm);
+  std::vector<glm::vec3> shown;
+  if (fitter_.has_curve()) {
+    for (const auto& p : geom::tessellate(fitter_.curve(), {.chord = 0.2}).points) shown.emplace_back(p);
+  } else {
+    for (const Sample& s : samples_) shown.emplace_back(s.p);
+  }
+  ctx.view<LiveStroke>().each([&](LiveStroke& live) { live.shown_mm = shown; });
+}
+
+void LineSketchSystem::finish(frame::Context<LineSketchSystem>& ctx, const workbench::Workbench& bench) {
+  drawing_ = false;
+  ctx.view<LiveStroke>().each([&](ecs::Entity e, LiveStroke&) { ctx.destroy(e); });
+  if (samples_.size() < 2) return;  // a click, not a line
+  auto samples_json = [&](bool mirror) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const Sample& s : samples_) {
+      const glm::dvec3 p = mirror ? mirrored(s.p, bench.mirror_plane) : s.p;
+      rows.push_back({s.t, p.x, p.y, p.z, s.q.w, s.q.x, s.q.y, s.q.z});
+    }
+    return rows;
+  };
+  nlohmann::json params = workbench::style_params(bench);
+  params["tolerance_mm"] = bench.fit_tolerance_mm;
+  params["samples"] = samples_json(false);
+  const std::string key = "line_sketch-" + std::to_string(++strokes_);
+  auto& queue = ctx.resource<Outbox>();
+  queue.push("stroke.draw", params, key, samples_.back().t);
+  if (bench.mirror) {
+    params["samples"] = samples_json(true);
+    queue.push("stroke.draw", params, key, samples_.back().t);
+  }
+}
+
+namespace {
+void show_live_stroke(workbench::PreviewContext& p) {
+  p.view<LiveStroke>().each([&](ecs::Entity e, const LiveStroke& s) {
+    render::LineDrawable line;
+    line.points_mm = s.shown_mm;
+    line.color = s.colour;
+    line.width_mm = s.width_mm;
+    p.line(e, std::move(line));
+  });
+}
+}  // namespace
+
+void install_line_sketch(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
+  if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
+  if (!resources.has<Outbox>()) resources.emplace<Outbox>();
+  if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
+  graph.add(LineSketchSystem{});
+}
+
+}  // namespace spatial::tools::line_sketch
+
+SPATIAL_REGISTER_TOOL("line_sketch", "Rough Sketch: draw 3D lines with the pen", spatial::tools::line_sketch::install_line_sketch)
+SPATIAL_REGISTER_OUTBOX("line_sketch", spatial::tools::line_sketch::Outbox)
+SPATIAL_REGISTER_PREVIEW("line_sketch", spatial::tools::line_sketch::LiveStroke, spatial::tools::line_sketch::show_live_stroke)

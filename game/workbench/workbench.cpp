@@ -1,0 +1,120 @@
+#include "game/workbench/workbench.h"
+
+#include <algorithm>
+
+namespace spatial::workbench {
+
+const char* to_string(Mode mode) { return mode == Mode::RoughSketch ? "ROUGH SKETCH" : "CLEAN UP"; }
+const char* to_string(Tool tool) {
+  switch (tool) {
+    case Tool::Line: return "LINE";
+    case Tool::Ribbon: return "RIBBON";
+    case Tool::Eraser: return "ERASER";
+    case Tool::Select: return "SELECT";
+  }
+  return "?";
+}
+
+nlohmann::json style_params(const Workbench& bench) {
+  nlohmann::json p = {{"colour", {bench.colour.r, bench.colour.g, bench.colour.b, bench.colour.a}},
+                      {"width_mm", bench.width_mm}};
+  if (bench.layer != 0) p["layer"] = bench.layer;
+  return p;
+}
+
+Session::Session(ecs::Registry& registry, view::ViewStyle style)
+    : registry_(registry), doc_(registry), editor_(doc_), style_(style) {}
+
+Session::Applied Session::apply(frame::Resources& resources) {
+  std::vector<const OutboxInfo*> boxes;
+  for (const OutboxInfo& info : OutboxRegistry::entries()) boxes.push_back(&info);
+  std::sort(boxes.begin(), boxes.end(), [](const OutboxInfo* a, const OutboxInfo* b) { return a->name < b->name; });
+  Applied all;
+  for (const OutboxInfo* info : boxes) {
+    CommandOutbox* box = info->find(resources);
+    if (!box || box->requests.empty()) continue;
+    Applied one = apply(*box);
+    all.executed += one.executed;
+    all.errors.insert(all.errors.end(), one.errors.begin(), one.errors.end());
+    all.created.insert(all.created.end(), one.created.begin(), one.created.end());
+  }
+  return all;
+}
+
+Session::Applied Session::apply(CommandOutbox& queue) {
+  Applied out;
+  std::vector<CommandRequest> requests = std::move(queue.requests);
+  queue.requests.clear();
+  for (const CommandRequest& r : requests) {
+    auto done = editor_.execute(r.command, r.params, r.merge_key, r.time_s);
+    if (!done) {
+      out.errors.push_back(r.command + ": " + done.error().message);
+      continue;
+    }
+    ++out.executed;
+    out.created.insert(out.created.end(), done->created.begin(), done->created.end());
+    refresh(editor_.history().node(done->node).delta);
+  }
+  return out;
+}
+
+Status Session::undo() {
+  const document::NodeId undone = editor_.history().current();
+  if (Status s = editor_.undo(); !s) return s;
+  refresh(editor_.history().node(undone).delta);
+  return {};
+}
+
+Status Session::redo() {
+  if (Status s = editor_.redo(); !s) return s;
+  refresh(editor_.history().node(editor_.history().current()).delta);
+  return {};
+}
+
+void Session::refresh_all() { view::attach_document_drawables(doc_, style_); }
+
+void Session::refresh(const document::Delta& delta) {
+  // A layer's visibility or the workspace transform touches everything drawn.
+  bool everything = !delta.settings_before.is_null();
+  for (const document::ObjectChange& c : delta.objects)
+    everything = everything || (c.after.is_object() && c.after.value("kind", "") == document::kLayer);
+  if (everything) {
+    refresh_all();
+    return;
+  }
+  // Removed objects took their entity (and drawables) with them.
+  for (const document::ObjectChange& c : delta.objects)
+    if (doc_.contains(c.id)) view::attach_object_drawables(doc_, c.id, style_);
+}
+
+template <class D>
+void PreviewContext::put(ecs::Entity e, D d) {
+  const D* existing = ctx_->try_get<const D>(e);
+  d.revision = existing ? existing->revision + 1 : 1;
+  ctx_->commands().emplace(e, std::move(d));
+}
+void PreviewContext::line(ecs::Entity e, render::LineDrawable d) { put(e, std::move(d)); }
+void PreviewContext::points(ecs::Entity e, render::PointsDrawable d) { put(e, std::move(d)); }
+
+SPATIAL_REGISTER_OUTBOX("workbench", CommandQueue)
+
+void install_workbench(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
+  if (!resources.has<Workbench>()) resources.emplace<Workbench>();
+  if (!resources.has<CommandQueue>()) resources.emplace<CommandQueue>();
+  frame::SystemDesc desc;
+  desc.name = "workbench.previews";
+  desc.phase = frame::Phase::Modeling;
+  std::vector<const PreviewInfo*> previews;
+  for (const PreviewInfo& p : PreviewRegistry::entries()) {
+    previews.push_back(&p);
+    desc.reads.push_back(p.reads());
+  }
+  desc.writes.push_back(frame::access_entry<render::LineDrawable>());
+  desc.writes.push_back(frame::access_entry<render::PointsDrawable>());
+  graph.add(std::move(desc), [previews](frame::SystemContext& ctx) {
+    PreviewContext preview(ctx);
+    for (const PreviewInfo* p : previews) p->show(preview);
+  });
+}
+
+}  // namespace spatial::workbench

@@ -1,0 +1,161 @@
+#pragma once
+// The workbench: what the tools share.
+//
+// - Workbench (resource): the designer's current choices: mode (Rough Sketch
+//   or Clean Up), tool, pencil colour and width, layer, mirror, snapping.
+// - Outboxes: tools never change the document while the frame runs (the
+//   registry is locked, and every change must be undoable); each tool queues
+//   document commands in its own outbox resource (a CommandOutbox, registered
+//   with SPATIAL_REGISTER_OUTBOX, so no two tools write one resource), and
+//   Session::apply() executes them after the frame, outbox by outbox in name
+//   order, each command one undo step (or merged by merge_key). CommandQueue
+//   is the application's own outbox (menu, 3D mouse buttons, scripts).
+// - Session: the document on the frame's registry, its Editor, and the
+//   drawables of the objects each command changed (game/view).
+// - Previews: a tool shows what it is doing (the line being drawn, the eraser)
+//   through its own component type and a registered adapter that turns it into
+//   drawables; one system (workbench.previews, modeling phase) runs every
+//   adapter, so tools never contend for writing render::LineDrawable.
+//
+//   SPATIAL_REGISTER_PREVIEW("line_sketch", LiveStroke, show_live_stroke);
+//   void show_live_stroke(PreviewContext& p) {
+//     p.view<LiveStroke>().each([&](ecs::Entity e, const LiveStroke& s) { p.line(e, ...); });
+//   }
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "engine/core/static_registry.h"
+#include "engine/frame/frame_graph.h"
+#include "engine/render/drawables.h"
+#include "game/document/editor.h"
+#include "game/view/document_drawables.h"
+
+namespace spatial::workbench {
+
+enum class Mode : std::uint8_t { RoughSketch, CleanUp };
+enum class Tool : std::uint8_t { Line, Ribbon, Eraser, Select };
+const char* to_string(Mode mode);
+const char* to_string(Tool tool);
+
+struct Workbench {
+  static constexpr std::string_view kTypeName = "workbench.Workbench";
+  Mode mode = Mode::RoughSketch;
+  Tool tool = Tool::Line;
+  glm::vec4 colour{0.1f, 0.1f, 0.1f, 1.0f};
+  double width_mm = 2.0;
+  document::ObjectId layer = 0;  // 0: the document's active layer
+  bool mirror = false;
+  glm::dvec4 mirror_plane{0.0, 1.0, 0.0, 0.0};  // n.x = d: the car's centre plane (default Y = 0)
+  bool snapping = false;
+  double eraser_radius_mm = 8.0;
+  double fit_tolerance_mm = 0.5;
+};
+
+struct CommandRequest {
+  std::string command;
+  nlohmann::json params = nlohmann::json::object();
+  std::string merge_key;
+  double time_s = 0.0;
+};
+
+struct CommandOutbox {
+  std::vector<CommandRequest> requests;
+  void push(std::string command, nlohmann::json params, std::string merge_key = {}, double time_s = 0.0) {
+    requests.push_back({std::move(command), std::move(params), std::move(merge_key), time_s});
+  }
+};
+
+struct CommandQueue : CommandOutbox {
+  static constexpr std::string_view kTypeName = "workbench.CommandQueue";
+};
+
+struct OutboxInfo {
+  std::string_view name;
+  CommandOutbox* (*find)(frame::Resources& resources);
+};
+using OutboxRegistry = core::StaticRegistry<OutboxInfo>;
+
+// The style fields of a drawing command from the workbench's choices.
+nlohmann::json style_params(const Workbench& bench);
+
+class Session {
+ public:
+  explicit Session(ecs::Registry& registry, view::ViewStyle style = {});
+
+  document::Document& document() { return doc_; }
+  document::Editor& editor() { return editor_; }
+
+  struct Applied {
+    std::size_t executed = 0;
+    std::vector<std::string> errors;       // "stroke.draw: <why>": the command was skipped, nothing changed
+    std::vector<document::ObjectId> created;
+  };
+  // Executes and empties every registered outbox present in `resources`. Call between frames.
+  Applied apply(frame::Resources& resources);
+  // Executes and empties one outbox.
+  Applied apply(CommandOutbox& outbox);
+  Status undo();
+  Status redo();
+  // Re-attaches every object's drawables (after loading).
+  void refresh_all();
+
+ private:
+  void refresh(const document::Delta& delta);
+  ecs::Registry& registry_;
+  document::Document doc_;
+  document::Editor editor_;
+  view::ViewStyle style_;
+};
+
+// --- previews -----------------------------------------------------------------
+
+class PreviewContext {
+ public:
+  explicit PreviewContext(frame::SystemContext& ctx) : ctx_(&ctx) {}
+  template <class T>
+  ecs::View<const T> view() {
+    return ctx_->view<const T>();
+  }
+  void line(ecs::Entity e, render::LineDrawable d);
+  void points(ecs::Entity e, render::PointsDrawable d);
+
+ private:
+  template <class D>
+  void put(ecs::Entity e, D d);
+  frame::SystemContext* ctx_;
+};
+
+struct PreviewInfo {
+  std::string_view name;
+  frame::AccessEntry (*reads)();
+  void (*show)(PreviewContext& preview);
+};
+using PreviewRegistry = core::StaticRegistry<PreviewInfo>;
+
+// Adds workbench.previews (and the workbench resources, unless present).
+void install_workbench(frame::FrameGraphBuilder& graph, frame::Resources& resources);
+
+}  // namespace spatial::workbench
+
+#define SPATIAL_REGISTER_OUTBOX(name, Type)                                                               \
+  namespace {                                                                                             \
+  [[maybe_unused]] const bool SPATIAL_PREVIEW_CONCAT(spatial_outbox_registered_, __LINE__) =              \
+      ::spatial::workbench::OutboxRegistry::add(                                                          \
+          {name, [](::spatial::frame::Resources& r) -> ::spatial::workbench::CommandOutbox* {             \
+             return r.try_get<Type>();                                                                    \
+           }});                                                                                           \
+  }
+
+#define SPATIAL_PREVIEW_CONCAT_INNER(a, b) a##b
+#define SPATIAL_PREVIEW_CONCAT(a, b) SPATIAL_PREVIEW_CONCAT_INNER(a, b)
+#define SPATIAL_REGISTER_PREVIEW(name, Type, show_fn)                                                        \
+  namespace {                                                                                              \
+  [[maybe_unused]] const bool SPATIAL_PREVIEW_CONCAT(spatial_preview_registered_, __LINE__) =              \
+      ::spatial::workbench::PreviewRegistry::add(                                                          \
+          {name, [] { return ::spatial::frame::access_entry<const Type>(); }, show_fn});                    \
+  }

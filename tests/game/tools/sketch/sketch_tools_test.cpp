@@ -1,0 +1,236 @@
+// Rough Sketch tools (line_sketch, eraser) driven the way the application
+// drives them: a frame graph with the workbench and every registered tool,
+// the document on the frame's registry, queued commands applied between
+// frames; once through a replayed trace (input -> registration -> tools).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "engine/geom/curve_query.h"
+#include "engine/input/trace.h"
+#include "engine/input/tracker_source.h"
+#include "game/core/tool_registry.h"
+#include "game/registration/registration_system.h"
+#include "game/tools/eraser/eraser.h"
+#include "game/tools/line_sketch/line_sketch.h"
+#include "game/workbench/workbench.h"
+
+namespace spatial::tools {
+namespace {
+
+using workbench::Mode;
+using workbench::Tool;
+
+struct World {
+  ecs::Registry registry;
+  frame::Resources resources;
+  workbench::Session session{registry};
+  frame::FrameGraph graph;
+  std::uint64_t frame_index = 0;
+  std::vector<std::string> errors;
+
+  explicit World(std::shared_ptr<input::TrackerSource> source = nullptr) : graph(make_graph(source)) {}
+
+  frame::FrameGraph make_graph(std::shared_ptr<input::TrackerSource> source) {
+    resources.emplace<input::PenState>();
+    frame::FrameGraphBuilder b;
+    if (source) {
+      input::install_tracker_input(b, resources, source);
+      game::install_registration(b, resources);
+    }
+    workbench::install_workbench(b, resources);
+    game::install_all_tools(b, resources);
+    auto g = b.compile({.worker_threads = 0});
+    SPATIAL_ASSERT(g.ok(), g.ok() ? "" : g.error().message);
+    return std::move(g).value();
+  }
+  workbench::Workbench& bench() { return resources.get<workbench::Workbench>(); }
+  void run(double t) {
+    graph.run_frame(registry, resources, {frame_index++, t, 1.0 / 120});
+    auto applied = session.apply(resources);
+    errors.insert(errors.end(), applied.errors.begin(), applied.errors.end());
+  }
+  void pen(double t, glm::dvec3 p, bool pressed) {
+    auto& s = resources.get<input::PenState>();
+    s.position_mm = s.raw_position_mm = p;
+    s.buttons = pressed ? input::kPenPrimary : 0u;
+    s.tracked = true;
+    s.sample_time_s = t;
+    run(t);
+  }
+  // A drag along f(u), u in [0, 1], over `frames` frames at 120 Hz, then a release.
+  template <class F>
+  double drag(double t0, int frames, F f) {
+    for (int i = 0; i <= frames; ++i) pen(t0 + i / 120.0, f(double(i) / frames), true);
+    const double t = t0 + (frames + 1) / 120.0;
+    pen(t, f(1.0), false);
+    return t + 1.0 / 120.0;
+  }
+  std::vector<const document::Stroke*> strokes() {
+    std::vector<const document::Stroke*> out;
+    registry.view<const document::Stroke>().each([&](const document::Stroke& s) { out.push_back(&s); });
+    return out;
+  }
+  template <class T>
+  std::size_t count() {
+    std::size_t n = 0;
+    registry.view<const T>().each([&](const T&) { ++n; });
+    return n;
+  }
+};
+
+glm::dvec3 wave(double u) { return {100.0 + 20.0 * std::sin(3.0 * u), -150.0 + 300.0 * u, 40.0 * std::sin(6.0 * u)}; }
+
+double max_distance_to_curve(const geom::NurbsCurve& c, const std::vector<document::PenSample>& samples) {
+  double worst = 0.0;
+  for (const auto& s : samples) worst = std::max(worst, glm::distance(geom::closest_point(c, s.position).point, s.position));
+  return worst;
+}
+
+TEST(LineSketch, ADragBecomesOneFittedStrokeShownLiveWhileDrawing) {
+  World w;
+  ASSERT_EQ(w.bench().tool, Tool::Line);
+  for (int i = 0; i <= 30; ++i) w.pen(i / 120.0, wave(i / 60.0), true);
+  // While drawing: a live stroke with drawables, nothing in the document yet.
+  EXPECT_EQ(w.count<line_sketch::LiveStroke>(), 1u);
+  EXPECT_EQ(w.count<render::LineDrawable>(), 1u);
+  EXPECT_TRUE(w.strokes().empty());
+  for (int i = 31; i <= 60; ++i) w.pen(i / 120.0, wave(i / 60.0), true);
+  w.pen(61 / 120.0, wave(1.0), false);
+  EXPECT_EQ(w.count<line_sketch::LiveStroke>(), 0u);
+  ASSERT_EQ(w.strokes().size(), 1u);
+  const document::Stroke& s = *w.strokes()[0];
+  EXPECT_EQ(s.samples.size(), 61u);
+  EXPECT_LE(max_distance_to_curve(s.curve, s.samples), w.bench().fit_tolerance_mm + 1e-6);
+  EXPECT_TRUE(w.errors.empty());
+  // The document's stroke is drawn (game/view), with the workbench's width.
+  bool drawn = false;
+  w.registry.view<const document::Stroke, const render::LineDrawable>().each(
+      [&](const document::Stroke&, const render::LineDrawable& l) { drawn = l.points_mm.size() > 10 && l.width_mm == 2.0f; });
+  EXPECT_TRUE(drawn);
+}
+
+TEST(LineSketch, FastSparseStrokesAreShownSmooth) {
+  World w;
+  // 12 samples over 300 mm: 27 mm apart.
+  for (int i = 0; i <= 11; ++i) w.pen(i / 120.0, wave(i / 11.0), true);
+  std::size_t shown = 0;
+  w.registry.view<const line_sketch::LiveStroke>().each([&](const line_sketch::LiveStroke& l) { shown = l.shown_mm.size(); });
+  EXPECT_GT(shown, 40u);  // the B-spline, tessellated, not the 12 corners
+}
+
+TEST(LineSketch, UndoAndRedoTheStroke) {
+  World w;
+  w.drag(0.0, 40, wave);
+  ASSERT_EQ(w.strokes().size(), 1u);
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_TRUE(w.strokes().empty());
+  EXPECT_EQ(w.count<render::LineDrawable>(), 0u);
+  ASSERT_TRUE(w.session.redo().ok());
+  EXPECT_EQ(w.strokes().size(), 1u);
+  EXPECT_EQ(w.count<render::LineDrawable>(), 1u);
+}
+
+TEST(LineSketch, MirrorDrawsTheTwinInTheSameUndoStep) {
+  World w;
+  w.bench().mirror = true;
+  w.drag(0.0, 40, [](double u) { return glm::dvec3(50.0, 40.0 + 100.0 * u, 30.0 * u); });
+  const auto strokes = w.strokes();
+  ASSERT_EQ(strokes.size(), 2u);
+  const glm::dvec3 a = strokes[0]->samples[10].position, b = strokes[1]->samples[10].position;
+  EXPECT_NEAR(a.y, -b.y, 1e-9);  // mirrored about Y = 0
+  EXPECT_NEAR(a.x, b.x, 1e-9);
+  EXPECT_NEAR(a.z, b.z, 1e-9);
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_TRUE(w.strokes().empty());
+}
+
+TEST(LineSketch, OnlyInRoughSketchWithTheLineTool) {
+  World w;
+  w.bench().tool = Tool::Eraser;
+  w.drag(0.0, 20, wave);
+  w.bench().tool = Tool::Line;
+  w.bench().mode = Mode::CleanUp;
+  w.drag(1.0, 20, wave);
+  EXPECT_TRUE(w.strokes().empty());
+}
+
+TEST(Eraser, RubbingTheMiddleSplitsTheStrokeAndUndoRestoresIt) {
+  World w;
+  // A straight stroke, a sample every 2 mm from y = -100 to 100.
+  double t = w.drag(0.0, 100, [](double u) { return glm::dvec3(50.0, -100.0 + 200.0 * u, 0.0); });
+  ASSERT_EQ(w.strokes().size(), 1u);
+  w.bench().tool = Tool::Eraser;
+  w.bench().eraser_radius_mm = 8.0;
+  // Rub across y = -5 .. 5 at the stroke.
+  for (int i = 0; i <= 10; ++i) w.pen(t + i / 120.0, {50.0, -5.0 + i, 1.0}, true);
+  w.pen(t + 11 / 120.0, {50.0, 5.0, 30.0}, false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const auto pieces = w.strokes();
+  ASSERT_EQ(pieces.size(), 2u);
+  for (const document::Stroke* s : pieces)
+    for (const auto& sample : s->samples) EXPECT_GT(std::abs(sample.position.y), 12.0 - 1e-6);  // 5 mm + 8 mm radius, less a sample
+  // One rub, one undo step.
+  ASSERT_TRUE(w.session.undo().ok());
+  ASSERT_EQ(w.strokes().size(), 1u);
+  EXPECT_EQ(w.strokes()[0]->samples.size(), 101u);
+}
+
+TEST(Eraser, RubbingAnEndShortensTheStroke) {
+  World w;
+  double t = w.drag(0.0, 50, [](double u) { return glm::dvec3(50.0, 100.0 * u, 0.0); });
+  w.bench().tool = Tool::Eraser;
+  w.pen(t, {50.0, 100.0, 0.0}, true);
+  w.pen(t + 1 / 120.0, {50.0, 100.0, 0.0}, false);
+  ASSERT_EQ(w.strokes().size(), 1u);
+  EXPECT_LT(w.strokes()[0]->samples.size(), 51u);
+  EXPECT_GT(w.strokes()[0]->samples.size(), 40u);
+}
+
+TEST(Eraser, ShowsItsCursorOnlyWhenChosen) {
+  World w;
+  w.pen(0.0, {0, 0, 0}, false);
+  w.pen(0.01, {0, 0, 0}, false);
+  bool visible = true;
+  w.registry.view<const render::PointsDrawable>().each([&](const render::PointsDrawable& d) { visible = d.visible; });
+  EXPECT_FALSE(visible);
+  w.bench().tool = Tool::Eraser;
+  w.pen(0.02, {0, 0, 0}, false);
+  w.pen(0.03, {0, 0, 0}, false);
+  w.registry.view<const render::PointsDrawable>().each([&](const render::PointsDrawable& d) { visible = d.visible; });
+  EXPECT_TRUE(visible);
+}
+
+TEST(LineSketch, FromAReplayedTraceThroughInputAndRegistration) {
+  // A screen-frame trace at 120 Hz: press, a 0.5 s wave, release.
+  std::ostringstream text;
+  input::TraceWriter writer(text, /*screen_frame=*/true);
+  for (int i = 0; i <= 80; ++i) {
+    const double t = i / 120.0;
+    input::TraceSample head{t, input::TraceSensor::Head, {700.0, 0.0, 0.0}, {1, 0, 0, 0}, 0};
+    writer.write(head);
+    const bool down = i >= 5 && i <= 65;
+    input::TraceSample pen{t, input::TraceSensor::Pen, wave(std::clamp((i - 5) / 60.0, 0.0, 1.0)), {1, 0, 0, 0},
+                           down ? std::uint32_t(input::kPenPrimary) : 0u};
+    writer.write(pen);
+  }
+  writer.flush();
+  auto trace = input::parse_trace(text.str(), "test trace");
+  ASSERT_TRUE(trace.ok()) << trace.error().message;
+  World w(input::make_replay_source(*trace, /*as_fast_as_possible=*/false));
+  for (int i = 0; i <= 80; ++i) w.run(i / 120.0);
+  ASSERT_EQ(w.strokes().size(), 1u);
+  const document::Stroke& s = *w.strokes()[0];
+  EXPECT_GE(s.samples.size(), 55u);
+  // The 1€-smoothed pen lags a little behind the raw wave; the stroke follows the wave within a few mm.
+  double worst = 0.0;
+  for (int k = 0; k <= 20; ++k) {
+    const glm::dvec3 target = wave(0.1 + 0.8 * k / 20.0);
+    worst = std::max(worst, glm::distance(geom::closest_point(s.curve, target).point, target));
+  }
+  EXPECT_LT(worst, 5.0);
+}
+
+}  // namespace
+}  // namespace spatial::tools

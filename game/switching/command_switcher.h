@@ -49,6 +49,11 @@ class CommandSwitcher {
   explicit CommandSwitcher(SwitcherOptions options = {}) : options_(options) {}
 
   Mode mode() const { return mode_; }
+  // Follows a mode chosen elsewhere (the menu); a curve in progress is dropped.
+  void set_mode(Mode mode) {
+    if (mode != mode_) curve_points_ = 0;
+    mode_ = mode;
+  }
   RoughTool tool() const { return tool_; }
   bool drawing_curve() const { return curve_points_ > 0; }
 

@@ -53,6 +53,10 @@ struct Workbench {
   glm::dvec4 mirror_plane{0.0, 1.0, 0.0, 0.0};  // n.x = d: the car's centre plane (default Y = 0)
   bool snapping = false;
   double eraser_radius_mm = 8.0;
+  double pick_radius_mm = 12.0;  // Clean Up: how near the pen must be to click an object
+  // The current press was taken by command switching (a shoulder click, a
+  // Clean Up click): drawing tools ignore it until the button is released.
+  bool pen_consumed = false;
   double fit_tolerance_mm = 0.5;
 };
 

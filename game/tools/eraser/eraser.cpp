@@ -35,7 +35,7 @@ void EraserSystem::run(frame::Context<EraserSystem>& ctx) {
     c.position_mm = glm::vec3(pen.position_mm);
     c.radius_mm = static_cast<float>(bench.eraser_radius_mm);
   });
-  const bool down = active && pen.pressed(input::kPenPrimary);
+  const bool down = active && pen.pressed(input::kPenPrimary) && !bench.pen_consumed;
   if (!down) {
     rubbing_ = false;
     return;

@@ -16,7 +16,7 @@ void LineSketchSystem::run(frame::Context<LineSketchSystem>& ctx) {
   const input::PenState& pen = ctx.resource<const input::PenState>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
   const bool active = bench.mode == workbench::Mode::RoughSketch && bench.tool == workbench::Tool::Line;
-  const bool down = active && pen.tracked && pen.pressed(input::kPenPrimary);
+  const bool down = active && pen.tracked && pen.pressed(input::kPenPrimary) && !bench.pen_consumed;
   if (!down) {
     if (drawing_) finish(ctx, bench);
     return;

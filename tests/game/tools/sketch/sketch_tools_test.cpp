@@ -72,6 +72,11 @@ struct World {
     registry.view<const document::Stroke>().each([&](const document::Stroke& s) { out.push_back(&s); });
     return out;
   }
+  std::size_t visible_lines() {
+    std::size_t n = 0;
+    registry.view<const render::LineDrawable>().each([&](const render::LineDrawable& l) { n += l.visible ? 1 : 0; });
+    return n;
+  }
   template <class T>
   std::size_t count() {
     std::size_t n = 0;
@@ -94,7 +99,7 @@ TEST(LineSketch, ADragBecomesOneFittedStrokeShownLiveWhileDrawing) {
   for (int i = 0; i <= 30; ++i) w.pen(i / 120.0, wave(i / 60.0), true);
   // While drawing: a live stroke with drawables, nothing in the document yet.
   EXPECT_EQ(w.count<line_sketch::LiveStroke>(), 1u);
-  EXPECT_EQ(w.count<render::LineDrawable>(), 1u);
+  EXPECT_EQ(w.visible_lines(), 1u);
   EXPECT_TRUE(w.strokes().empty());
   for (int i = 31; i <= 60; ++i) w.pen(i / 120.0, wave(i / 60.0), true);
   w.pen(61 / 120.0, wave(1.0), false);
@@ -126,10 +131,10 @@ TEST(LineSketch, UndoAndRedoTheStroke) {
   ASSERT_EQ(w.strokes().size(), 1u);
   ASSERT_TRUE(w.session.undo().ok());
   EXPECT_TRUE(w.strokes().empty());
-  EXPECT_EQ(w.count<render::LineDrawable>(), 0u);
+  EXPECT_EQ(w.visible_lines(), 0u);
   ASSERT_TRUE(w.session.redo().ok());
   EXPECT_EQ(w.strokes().size(), 1u);
-  EXPECT_EQ(w.count<render::LineDrawable>(), 1u);
+  EXPECT_EQ(w.visible_lines(), 1u);
 }
 
 TEST(LineSketch, MirrorDrawsTheTwinInTheSameUndoStep) {
@@ -193,12 +198,14 @@ TEST(Eraser, ShowsItsCursorOnlyWhenChosen) {
   w.pen(0.0, {0, 0, 0}, false);
   w.pen(0.01, {0, 0, 0}, false);
   bool visible = true;
-  w.registry.view<const render::PointsDrawable>().each([&](const render::PointsDrawable& d) { visible = d.visible; });
+  w.registry.view<const eraser::EraserCursor, const render::PointsDrawable>().each(
+      [&](const eraser::EraserCursor&, const render::PointsDrawable& d) { visible = d.visible; });
   EXPECT_FALSE(visible);
   w.bench().tool = Tool::Eraser;
   w.pen(0.02, {0, 0, 0}, false);
   w.pen(0.03, {0, 0, 0}, false);
-  w.registry.view<const render::PointsDrawable>().each([&](const render::PointsDrawable& d) { visible = d.visible; });
+  w.registry.view<const eraser::EraserCursor, const render::PointsDrawable>().each(
+      [&](const eraser::EraserCursor&, const render::PointsDrawable& d) { visible = d.visible; });
   EXPECT_TRUE(visible);
 }
 

@@ -1,0 +1,53 @@
+#include "game/tools/command_switch/command_switch.h"
+
+#include "game/core/tool_registry.h"
+#include "game/workbench/picking.h"
+
+namespace spatial::tools::command_switch {
+
+void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
+  const input::PenState& pen = ctx.resource<const input::PenState>();
+  workbench::Workbench& bench = ctx.resource<workbench::Workbench>();
+  workbench::PenClick& click = ctx.resource<workbench::PenClick>();
+  click = workbench::PenClick{};
+  const bool down = pen.tracked && pen.pressed(input::kPenPrimary);
+  if (!down) {
+    was_down_ = false;
+    bench.pen_consumed = false;
+    return;
+  }
+  if (was_down_) return;  // only the press edge is a click
+  was_down_ = true;
+  switcher.set_mode(bench.mode == workbench::Mode::CleanUp ? game::Mode::CleanUp : game::Mode::RoughSketch);
+  workbench::Pick picked;
+  auto hits = [&](const glm::dvec3& p) {
+    picked = workbench::pick_object(p, bench.pick_radius_mm,
+                                    ctx.view<const document::Stroke, const document::DocObject>(),
+                                    ctx.view<const document::Curve, const document::DocObject>(),
+                                    ctx.view<const document::Surface, const document::DocObject>());
+    return picked.object != 0;
+  };
+  const game::SwitchAction action =
+      switcher.pen_click(pen.position_mm, pen.sample_time_s, ctx.resource<const input::EyePoints>(), hits);
+  bench.mode = switcher.mode() == game::Mode::CleanUp ? workbench::Mode::CleanUp : workbench::Mode::RoughSketch;
+  if (action == game::SwitchAction::ToggledMode && bench.mode == workbench::Mode::CleanUp)
+    bench.tool = workbench::Tool::Select;
+  if (action == game::SwitchAction::ToggledMode && bench.mode == workbench::Mode::RoughSketch &&
+      bench.tool == workbench::Tool::Select)
+    bench.tool = workbench::Tool::Line;
+  bench.pen_consumed = action != game::SwitchAction::Draw;
+  click = {action, pen.position_mm, action == game::SwitchAction::Selected ? picked.object : 0, pen.sample_time_s};
+}
+
+void install_command_switch(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
+  if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
+  if (!resources.has<workbench::PenClick>()) resources.emplace<workbench::PenClick>();
+  if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
+  if (!resources.has<input::EyePoints>()) resources.emplace<input::EyePoints>();
+  graph.add(CommandSwitchSystem{});
+}
+
+}  // namespace spatial::tools::command_switch
+
+SPATIAL_REGISTER_TOOL("command_switch", "Switch mode and tool by where the pen clicks (near the shoulder)",
+                      spatial::tools::command_switch::install_command_switch)

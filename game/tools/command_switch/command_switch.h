@@ -1,0 +1,39 @@
+#pragma once
+// command_switch: the paper's command switching (section 3.3) on the
+// workbench. At each press of the pen's primary button it asks the
+// game::CommandSwitcher what the click means: near the dominant shoulder it
+// toggles Rough Sketch / Clean Up; in Clean Up a click on empty space starts
+// or extends a curve (a double-click finishes it) and a click on an object
+// (picked within Workbench::pick_radius_mm) selects it. The meaning is
+// published in the workbench::PenClick resource for the Clean Up tools, and presses that
+// were commands are marked consumed so the drawing tools ignore them.
+#include <glm/vec3.hpp>
+#include <string_view>
+
+#include "engine/frame/frame_graph.h"
+#include "engine/input/pen_state.h"
+#include "engine/input/tracker_frame.h"
+#include "game/document/document.h"
+#include "game/switching/command_switcher.h"
+#include "game/workbench/click.h"
+#include "game/workbench/workbench.h"
+
+namespace spatial::tools::command_switch {
+
+struct CommandSwitchSystem {
+  static constexpr std::string_view kName = "command_switch.click";
+  static constexpr frame::Phase kPhase = frame::Phase::Interaction;
+  using Reads = frame::TypeList<input::PenState, input::EyePoints, document::Stroke, document::Curve,
+                                document::Surface, document::DocObject>;
+  using Writes = frame::TypeList<workbench::Workbench, workbench::PenClick>;
+  void run(frame::Context<CommandSwitchSystem>& ctx);
+
+  game::CommandSwitcher switcher;
+
+ private:
+  bool was_down_ = false;
+};
+
+void install_command_switch(frame::FrameGraphBuilder& graph, frame::Resources& resources);
+
+}  // namespace spatial::tools::command_switch

@@ -1,0 +1,82 @@
+#include "game/tools/select/select.h"
+
+#include <glm/geometric.hpp>
+
+#include "game/core/tool_registry.h"
+
+namespace spatial::tools::select {
+
+void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
+  if (!marker_made_) {
+    ctx.emplace(ctx.create(), SelectionMarker{});
+    marker_made_ = true;
+  }
+  const workbench::PenClick& click = ctx.resource<const workbench::PenClick>();
+  const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
+  const input::PenState& pen = ctx.resource<const input::PenState>();
+  Selection& sel = ctx.resource<Selection>();
+  if (bench.mode != workbench::Mode::CleanUp) sel = Selection{};
+  using game::SwitchAction;
+  if (click.action == SwitchAction::Selected) {
+    sel.object = click.object;
+    sel.grabbed_at_mm = click.position_mm;
+    sel.dragging = true;
+  } else if (click.action == SwitchAction::StartedCurve || click.action == SwitchAction::ToggledMode) {
+    sel = Selection{};
+  }
+  const bool down = pen.tracked && pen.pressed(input::kPenPrimary);
+  if (sel.dragging && !down) {
+    sel.dragging = false;
+    const game::Gesture gesture = ctx.resource<const game::DragGesture>().decision;
+    sel.last_gesture = gesture;
+    const glm::dvec3 offset = pen.position_mm - sel.grabbed_at_mm;
+    const nlohmann::json objects = {sel.object};
+    const nlohmann::json off = {offset.x, offset.y, offset.z};
+    auto& out = ctx.resource<Outbox>();
+    if (gesture == game::Gesture::Delete) {
+      out.push("object.delete", {{"objects", objects}}, "", pen.sample_time_s);
+      sel.object = 0;
+    } else if (gesture == game::Gesture::Copy) {
+      out.push("object.copy", {{"objects", objects}, {"offset", off}}, "", pen.sample_time_s);
+    } else if (glm::length(offset) >= min_move_mm_) {
+      out.push("object.move", {{"objects", objects}, {"offset", off}}, "", pen.sample_time_s);
+      sel.grabbed_at_mm = pen.position_mm;
+    }
+  }
+  ctx.view<SelectionMarker>().each([&](SelectionMarker& m) {
+    m.visible = sel.object != 0;
+    m.at_mm = glm::vec3(sel.dragging ? pen.position_mm : sel.grabbed_at_mm);
+  });
+}
+
+namespace {
+void show_marker(workbench::PreviewContext& p) {
+  p.view<SelectionMarker>().each([&](ecs::Entity e, const SelectionMarker& m) {
+    render::PointsDrawable d;
+    d.points_mm = {m.at_mm};
+    d.color = {1.0f, 0.8f, 0.1f, 0.8f};
+    d.diameter_mm = 10.0f;
+    d.layer = render::DrawLayer::Overlay;
+    d.visible = m.visible;
+    p.points(e, d);
+  });
+}
+}  // namespace
+
+void install_select(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
+  if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
+  if (!resources.has<workbench::PenClick>()) resources.emplace<workbench::PenClick>();
+  if (!resources.has<Selection>()) resources.emplace<Selection>();
+  if (!resources.has<Outbox>()) resources.emplace<Outbox>();
+  // The drag gesture is the engine of move / copy / delete; the application
+  // may have installed it already (it also feeds the replay report).
+  if (!resources.has<game::DragGesture>()) game::install_drag_gesture(graph, resources);
+  graph.add(SelectSystem{});
+}
+
+}  // namespace spatial::tools::select
+
+SPATIAL_REGISTER_TOOL("select", "Clean Up: select an object; drag to move, loop to copy, shake to delete",
+                      spatial::tools::select::install_select)
+SPATIAL_REGISTER_OUTBOX("select", spatial::tools::select::Outbox)
+SPATIAL_REGISTER_PREVIEW("select", spatial::tools::select::SelectionMarker, spatial::tools::select::show_marker)

@@ -1,0 +1,27 @@
+#include "game/workbench/picking.h"
+
+#include <glm/geometric.hpp>
+#include <limits>
+
+#include "engine/geom/curve_query.h"
+
+namespace spatial::workbench {
+
+double distance_to(const document::Stroke& s, const glm::dvec3& at) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& sample : s.samples) best = std::min(best, glm::distance(sample.position, at));
+  return best;
+}
+
+double distance_to(const document::Curve& c, const glm::dvec3& at) {
+  if (c.curve.count() <= c.curve.degree) return std::numeric_limits<double>::infinity();
+  return glm::distance(geom::closest_point(c.curve, at).point, at);
+}
+
+double distance_to(const document::Surface& s, const glm::dvec3& at) {
+  if (s.surface.count_u <= s.surface.degree_u || s.surface.count_v <= s.surface.degree_v)
+    return std::numeric_limits<double>::infinity();
+  return glm::distance(geom::closest_point(s.surface, at).point, at);
+}
+
+}  // namespace spatial::workbench

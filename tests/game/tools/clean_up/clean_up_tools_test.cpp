@@ -1,0 +1,185 @@
+// Clean Up tools (command_switch, clean_up_curve, select) on the workbench:
+// switching by the shoulder click, curves from clicked points and a
+// double-click, and move / copy / delete of a selected object by gesture,
+// each checked in the document and undone.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "game/core/tool_registry.h"
+#include "game/gesture/gesture_generator.h"
+#include "game/tools/command_switch/command_switch.h"
+#include "game/tools/select/select.h"
+#include "game/workbench/workbench.h"
+
+namespace spatial::tools {
+namespace {
+
+using workbench::Mode;
+
+struct World {
+  ecs::Registry registry;
+  frame::Resources resources;
+  workbench::Session session{registry};
+  frame::FrameGraph graph = make_graph();
+  std::uint64_t frame_index = 0;
+  double t = 0.0;
+  std::vector<std::string> errors;
+
+  frame::FrameGraph make_graph() {
+    resources.emplace<input::PenState>();
+    auto& eyes = resources.emplace<input::EyePoints>();
+    eyes.left_mm = {700, -32, 0};
+    eyes.right_mm = {700, 32, 0};
+    eyes.tracked = true;
+    frame::FrameGraphBuilder b;
+    workbench::install_workbench(b, resources);
+    game::install_all_tools(b, resources);
+    auto g = b.compile({.worker_threads = 0});
+    SPATIAL_ASSERT(g.ok(), g.ok() ? "" : g.error().message);
+    return std::move(g).value();
+  }
+  workbench::Workbench& bench() { return resources.get<workbench::Workbench>(); }
+  void pen(glm::dvec3 p, bool pressed) {
+    auto& s = resources.get<input::PenState>();
+    s.position_mm = s.raw_position_mm = p;
+    s.buttons = pressed ? input::kPenPrimary : 0u;
+    s.tracked = true;
+    s.sample_time_s = t;
+    graph.run_frame(registry, resources, {frame_index++, t, 1.0 / 120});
+    auto applied = session.apply(resources);
+    errors.insert(errors.end(), applied.errors.begin(), applied.errors.end());
+    t += 1.0 / 120;
+  }
+  void click(glm::dvec3 p) {
+    pen(p, true);
+    pen(p, true);
+    pen(p, false);
+    for (int i = 0; i < 10; ++i) pen(p, false);  // 0.1 s apart: not a double-click
+  }
+  void double_click(glm::dvec3 p) {
+    pen(p, true);
+    pen(p, false);
+    pen(p, true);
+    pen(p, false);
+  }
+  glm::dvec3 shoulder() {
+    game::CommandSwitcher s;
+    return s.shoulder(resources.get<input::EyePoints>(), true);
+  }
+  template <class T>
+  std::vector<const T*> all() {
+    std::vector<const T*> out;
+    registry.view<const T>().each([&](const T& x) { out.push_back(&x); });
+    return out;
+  }
+  void to_clean_up() {
+    click(shoulder());
+    ASSERT_EQ(bench().mode, Mode::CleanUp);
+  }
+  // Places a curve through 4 points.
+  void make_curve(glm::dvec3 offset = glm::dvec3(0.0)) {
+    const glm::dvec3 pts[] = {{100, -100, 0}, {120, -30, 40}, {110, 40, 20}, {100, 100, -10}};
+    for (int i = 0; i < 3; ++i) click(pts[i] + offset);
+    double_click(pts[3] + offset);
+  }
+  // A generated drag of the given kind, starting at `from`.
+  void gesture_drag(game::Gesture kind, glm::dvec3 from, std::uint32_t seed = 5) {
+    std::mt19937 rng(seed);
+    const game::LabelledDrag drag = game::generate_drag(game::UserStyle{}, kind, rng);
+    const glm::dvec3 shift = from - drag.p.front();
+    for (const glm::dvec3& p : drag.p) pen(p + shift, true);
+    pen(drag.p.back() + shift, false);
+    for (int i = 0; i < 10; ++i) pen(drag.p.back() + shift, false);
+  }
+};
+
+TEST(CommandSwitch, AShoulderClickTogglesTheModeAndDrawsNothing) {
+  World w;
+  EXPECT_EQ(w.bench().mode, Mode::RoughSketch);
+  w.click(w.shoulder());
+  EXPECT_EQ(w.bench().mode, Mode::CleanUp);
+  EXPECT_EQ(w.bench().tool, workbench::Tool::Select);
+  w.click(w.shoulder());
+  EXPECT_EQ(w.bench().mode, Mode::RoughSketch);
+  EXPECT_TRUE(w.all<document::Stroke>().empty());  // the clicks were commands, not lines
+}
+
+TEST(CleanUpCurve, ClickedPointsAndADoubleClickMakeAnInterpolatingCurve) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const auto curves = w.all<document::Curve>();
+  ASSERT_EQ(curves.size(), 1u);
+  ASSERT_EQ(curves[0]->passage.size(), 4u);
+  EXPECT_NEAR(glm::distance(curves[0]->passage[1], glm::dvec3(120, -30, 40)), 0.0, 1e-9);
+  EXPECT_EQ(curves[0]->curve.degree, 3);
+  // The draft's preview is gone; the curve is drawn with its passage points.
+  std::size_t shown_points = 0;
+  w.registry.view<const document::Curve, const render::PointsDrawable>().each(
+      [&](const document::Curve&, const render::PointsDrawable& p) { shown_points = p.points_mm.size(); });
+  EXPECT_EQ(shown_points, 4u);
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_TRUE(w.all<document::Curve>().empty());
+}
+
+TEST(CleanUpCurve, LeavingCleanUpDropsAnUnfinishedCurve) {
+  World w;
+  w.to_clean_up();
+  w.click({100, -100, 0});
+  w.click({120, 0, 0});
+  w.click(w.shoulder());  // back to Rough Sketch
+  EXPECT_EQ(w.bench().mode, Mode::RoughSketch);
+  EXPECT_TRUE(w.all<document::Curve>().empty());
+}
+
+TEST(Select, APlainDragMovesTheObject) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  const glm::dvec3 on_curve = w.all<document::Curve>()[0]->passage[1];
+  w.gesture_drag(game::Gesture::Move, on_curve);
+  EXPECT_EQ(w.resources.get<select::Selection>().last_gesture, game::Gesture::Move);
+  const auto curves = w.all<document::Curve>();
+  ASSERT_EQ(curves.size(), 1u);
+  const glm::dvec3 moved = curves[0]->passage[1] - glm::dvec3(120, -30, 40);
+  EXPECT_GT(glm::length(moved), 20.0);  // the generated move is several cm long
+  // Every passage point moved by the same offset.
+  EXPECT_NEAR(glm::distance(curves[0]->passage[3] - glm::dvec3(100, 100, -10), moved), 0.0, 1e-9);
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_NEAR(glm::distance(w.all<document::Curve>()[0]->passage[1], glm::dvec3(120, -30, 40)), 0.0, 1e-9);
+}
+
+TEST(Select, ALoopAtTheStartCopiesTheObject) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.gesture_drag(game::Gesture::Copy, w.all<document::Curve>()[0]->passage[2]);
+  EXPECT_EQ(w.resources.get<select::Selection>().last_gesture, game::Gesture::Copy);
+  EXPECT_EQ(w.all<document::Curve>().size(), 2u);
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_EQ(w.all<document::Curve>().size(), 1u);
+}
+
+TEST(Select, AShakeDeletesTheObject) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.gesture_drag(game::Gesture::Delete, w.all<document::Curve>()[0]->passage[1]);
+  EXPECT_EQ(w.resources.get<select::Selection>().last_gesture, game::Gesture::Delete);
+  EXPECT_TRUE(w.all<document::Curve>().empty());
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_EQ(w.all<document::Curve>().size(), 1u);
+}
+
+TEST(Select, AClickOnEmptySpaceStartsACurveInsteadOfSelecting) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.click({400, 400, 300});  // far from the curve
+  EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+}
+
+}  // namespace
+}  // namespace spatial::tools

@@ -217,13 +217,11 @@ set_tests_properties(e2e.render_cli PROPERTIES LABELS "e2e;gpu" TIMEOUT 300)
 # The Rough Sketch tools, driven through the workbench (and once through a replayed trace).
 spatial_test(game_tools_sketch_test
   SOURCES game/tools/sketch/sketch_tools_test.cpp
-  DEPS game_workbench game_core game_registration engine_input game_gesture
-  WHOLE game_tool_line_sketch game_tool_eraser game_tool_pen_trail game_tool_command_switch game_tool_clean_up_curve
-        game_tool_select)
+  DEPS game_workbench game_core game_registration engine_input game_gesture)
+spatial_link_all_tools(game_tools_sketch_test)
 
 # The Clean Up tools: command switching, curves by clicks, select and drag gestures.
 spatial_test(game_tools_clean_up_test
   SOURCES game/tools/clean_up/clean_up_tools_test.cpp
-  DEPS game_workbench game_core game_gesture engine_input
-  WHOLE game_tool_line_sketch game_tool_eraser game_tool_pen_trail game_tool_command_switch game_tool_clean_up_curve
-        game_tool_select)
+  DEPS game_workbench game_core game_gesture engine_input)
+spatial_link_all_tools(game_tools_clean_up_test)

@@ -189,6 +189,94 @@ Status stroke_erase_part(CommandContext& ctx) {
   return {};
 }
 
+// --- ribbons ----------------------------------------------------------------
+
+// The ribbon's cage: two rows of points, each sample moved half its width
+// either way along the pen's across direction (its local +Y, rotated by the
+// sample's orientation) made perpendicular to the path; where that direction
+// is parallel to the path the previous one is kept.
+std::vector<geom::Vec3> ribbon_cage(const std::vector<PenSample>& samples, const std::vector<double>& widths) {
+  const std::size_t n = samples.size();
+  std::vector<geom::Vec3> left(n), right(n);
+  geom::Vec3 previous(0.0, 0.0, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const geom::Vec3 a = samples[i == 0 ? 0 : i - 1].position, b = samples[i + 1 < n ? i + 1 : n - 1].position;
+    geom::Vec3 tangent = b - a;
+    const double tl = glm::length(tangent);
+    tangent = tl > 0.0 ? tangent / tl : geom::Vec3(0.0);
+    geom::Vec3 across = samples[i].orientation * geom::Vec3(0.0, 1.0, 0.0);
+    across -= glm::dot(across, tangent) * tangent;
+    const double al = glm::length(across);
+    across = al > 1e-6 ? across / al : previous;
+    if (glm::dot(across, previous) < 0.0 && i > 0) across = -across;  // no twist flips between samples
+    previous = across;
+    left[i] = samples[i].position - 0.5 * widths[i] * across;
+    right[i] = samples[i].position + 0.5 * widths[i] * across;
+  }
+  left.insert(left.end(), right.begin(), right.end());
+  return left;
+}
+
+Status ribbon_draw(CommandContext& ctx) {
+  auto samples = samples_param(ctx.params);
+  if (!samples) return samples.error();
+  const std::vector<double> widths = ctx.params.at("widths_mm").get<std::vector<double>>();
+  if (samples->size() < 2) return make_error("a ribbon needs at least 2 samples, got " + std::to_string(samples->size()));
+  if (widths.size() != samples->size())
+    return make_error("widths_mm has " + std::to_string(widths.size()) + " values for " +
+                      std::to_string(samples->size()) + " samples");
+  for (std::size_t i = 0; i < widths.size(); ++i)
+    if (!std::isfinite(widths[i]) || widths[i] <= 0.0)
+      return make_error("widths_mm[" + std::to_string(i) + "] is not a positive width");
+  auto layer = target_layer(ctx);
+  if (!layer) return layer.error();
+  const ObjectId id = ctx.doc.allocate_id();
+  json cage = json::array();
+  for (const geom::Vec3& p : ribbon_cage(*samples, widths)) cage.push_back({p.x, p.y, p.z});
+  ctx.created.push_back(id);
+  return ctx.tx.put(json{{"id", id},
+                         {"kind", kRibbon},
+                         {"layer", *layer},
+                         {"style", style_from(ctx.params)},
+                         {"samples", samples_to_json(*samples)},
+                         {"widths_mm", widths},
+                         {"cage", cage}});
+}
+
+// Erases samples from..to of a ribbon, keeping the pieces before and after.
+Status ribbon_erase_part(CommandContext& ctx) {
+  const ObjectId id = ctx.params.at("ribbon").get<ObjectId>();
+  auto obj = object(ctx, id, kRibbon);
+  if (!obj) return obj.error();
+  if (Status s = check_unlocked(ctx, *obj); !s) return s;
+  const json& samples = (*obj)["samples"];
+  const json& widths = (*obj)["widths_mm"];
+  const std::size_t n = samples.size();
+  const std::size_t from = ctx.params.at("from").get<std::size_t>(), to = ctx.params.at("to").get<std::size_t>();
+  if (from > to || to >= n)
+    return make_error("erase range " + std::to_string(from) + ".." + std::to_string(to) + " is outside the ribbon's " +
+                      std::to_string(n) + " samples");
+  const json& cage = (*obj)["cage"];
+  ctx.tx.erase(id);
+  for (auto [b, e] : {std::pair{std::size_t{0}, from}, std::pair{to + 1, n}}) {
+    if (e <= b || e - b < 2) continue;
+    const ObjectId piece = ctx.doc.allocate_id();
+    json part = *obj;
+    part["id"] = piece;
+    part["samples"] = json(std::vector<json>(samples.begin() + static_cast<std::ptrdiff_t>(b),
+                                             samples.begin() + static_cast<std::ptrdiff_t>(e)));
+    part["widths_mm"] = json(std::vector<json>(widths.begin() + static_cast<std::ptrdiff_t>(b),
+                                               widths.begin() + static_cast<std::ptrdiff_t>(e)));
+    json rows = json::array();
+    for (std::size_t row = 0; row < 2; ++row)
+      for (std::size_t i = b; i < e; ++i) rows.push_back(cage.at(row * n + i));
+    part["cage"] = rows;
+    if (Status s = ctx.tx.put(part); !s) return s;
+    ctx.created.push_back(piece);
+  }
+  return {};
+}
+
 // --- curves -----------------------------------------------------------------
 
 Result<json> curve_object(ObjectId id, ObjectId layer, const json& style, const std::vector<geom::Vec3>& passage,
@@ -472,6 +560,10 @@ SPATIAL_REGISTER_COMMAND("stroke.draw", "A rough-sketch line {samples, colour, w
                          stroke_draw)
 SPATIAL_REGISTER_COMMAND("stroke.erase_part",
                          "Rub out samples from..to of a stroke, keeping the rest {stroke, from, to}", stroke_erase_part)
+SPATIAL_REGISTER_COMMAND("ribbon.draw",
+                         "A surface-sketch ribbon {samples (with orientations), widths_mm, colour, layer}", ribbon_draw)
+SPATIAL_REGISTER_COMMAND("ribbon.erase_part",
+                         "Rub out samples from..to of a ribbon, keeping the rest {ribbon, from, to}", ribbon_erase_part)
 SPATIAL_REGISTER_COMMAND("curve.create", "An interpolating NURBS curve {points, degree, colour, width_mm, layer}",
                          curve_create)
 SPATIAL_REGISTER_COMMAND("curve.move_point", "Move a passage point {curve, index, position}", curve_move_point)

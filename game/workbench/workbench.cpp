@@ -1,6 +1,7 @@
 #include "game/workbench/workbench.h"
 
 #include <algorithm>
+#include <glm/geometric.hpp>
 
 namespace spatial::workbench {
 
@@ -13,6 +14,11 @@ const char* to_string(Tool tool) {
     case Tool::Select: return "SELECT";
   }
   return "?";
+}
+
+glm::dvec3 mirror_point(const glm::dvec3& p, const glm::dvec4& plane) {
+  const glm::dvec3 n(plane);
+  return p - 2.0 * (glm::dot(n, p) - plane.w) * n;
 }
 
 nlohmann::json style_params(const Workbench& bench) {
@@ -95,6 +101,7 @@ void PreviewContext::put(ecs::Entity e, D d) {
 }
 void PreviewContext::line(ecs::Entity e, render::LineDrawable d) { put(e, std::move(d)); }
 void PreviewContext::points(ecs::Entity e, render::PointsDrawable d) { put(e, std::move(d)); }
+void PreviewContext::mesh(ecs::Entity e, render::MeshDrawable d) { put(e, std::move(d)); }
 
 SPATIAL_REGISTER_OUTBOX("workbench", CommandQueue)
 
@@ -111,6 +118,7 @@ void install_workbench(frame::FrameGraphBuilder& graph, frame::Resources& resour
   }
   desc.writes.push_back(frame::access_entry<render::LineDrawable>());
   desc.writes.push_back(frame::access_entry<render::PointsDrawable>());
+  desc.writes.push_back(frame::access_entry<render::MeshDrawable>());
   graph.add(std::move(desc), [previews](frame::SystemContext& ctx) {
     PreviewContext preview(ctx);
     for (const PreviewInfo* p : previews) p->show(preview);

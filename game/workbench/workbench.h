@@ -58,6 +58,11 @@ struct Workbench {
   // Clean Up click): drawing tools ignore it until the button is released.
   bool pen_consumed = false;
   double fit_tolerance_mm = 0.5;
+  // Surface Sketch: the ribbon's width from the pen's speed v (mm/s):
+  // min + v * per_speed, at most max, smoothed over about 50 ms.
+  double ribbon_min_width_mm = 6.0;
+  double ribbon_width_per_speed_s = 0.08;
+  double ribbon_max_width_mm = 80.0;
 };
 
 struct CommandRequest {
@@ -83,6 +88,9 @@ struct OutboxInfo {
   CommandOutbox* (*find)(frame::Resources& resources);
 };
 using OutboxRegistry = core::StaticRegistry<OutboxInfo>;
+
+// The mirror image of a point about the plane n.x = d (plane = (n, d), n unit).
+glm::dvec3 mirror_point(const glm::dvec3& p, const glm::dvec4& plane);
 
 // The style fields of a drawing command from the workbench's choices.
 nlohmann::json style_params(const Workbench& bench);
@@ -127,6 +135,7 @@ class PreviewContext {
   }
   void line(ecs::Entity e, render::LineDrawable d);
   void points(ecs::Entity e, render::PointsDrawable d);
+  void mesh(ecs::Entity e, render::MeshDrawable d);
 
  private:
   template <class D>

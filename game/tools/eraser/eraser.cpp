@@ -6,10 +6,10 @@
 
 namespace spatial::tools::eraser {
 
-SampleRun touched_run(const document::Stroke& stroke, const glm::dvec3& tip, double radius) {
+SampleRun touched_run(const std::vector<document::PenSample>& samples, const glm::dvec3& tip, double radius) {
   SampleRun run;
-  for (std::size_t i = 0; i < stroke.samples.size(); ++i) {
-    const bool hit = glm::distance(stroke.samples[i].position, tip) <= radius;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const bool hit = glm::distance(samples[i].position, tip) <= radius;
     if (hit && !run.found) {
       run.found = true;
       run.from = run.to = i;
@@ -48,9 +48,16 @@ void EraserSystem::run(frame::Context<EraserSystem>& ctx) {
   const std::string key = "eraser-" + std::to_string(rubs_);
   ctx.view<const document::Stroke, const document::DocObject>().each(
       [&](const document::Stroke& stroke, const document::DocObject& object) {
-        const SampleRun run = touched_run(stroke, pen.position_mm, bench.eraser_radius_mm);
+        const SampleRun run = touched_run(stroke.samples, pen.position_mm, bench.eraser_radius_mm);
         if (!run.found) return;
         queue.push("stroke.erase_part", {{"stroke", object.id}, {"from", run.from}, {"to", run.to}}, key,
+                   pen.sample_time_s);
+      });
+  ctx.view<const document::Ribbon, const document::DocObject>().each(
+      [&](const document::Ribbon& ribbon, const document::DocObject& object) {
+        const SampleRun run = touched_run(ribbon.samples, pen.position_mm, bench.eraser_radius_mm);
+        if (!run.found) return;
+        queue.push("ribbon.erase_part", {{"ribbon", object.id}, {"from", run.from}, {"to", run.to}}, key,
                    pen.sample_time_s);
       });
 }

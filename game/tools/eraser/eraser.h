@@ -30,7 +30,8 @@ struct EraserCursor {
 struct EraserSystem {
   static constexpr std::string_view kName = "eraser.rub";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<input::PenState, workbench::Workbench, document::Stroke, document::DocObject>;
+  using Reads = frame::TypeList<input::PenState, workbench::Workbench, document::Stroke, document::Ribbon,
+                                document::DocObject>;
   using Writes = frame::TypeList<Outbox, EraserCursor>;
   void run(frame::Context<EraserSystem>& ctx);
 
@@ -45,7 +46,7 @@ struct SampleRun {
   std::size_t from = 0, to = 0;
   bool found = false;
 };
-SampleRun touched_run(const document::Stroke& stroke, const glm::dvec3& tip, double radius);
+SampleRun touched_run(const std::vector<document::PenSample>& samples, const glm::dvec3& tip, double radius);
 
 void install_eraser(frame::FrameGraphBuilder& graph, frame::Resources& resources);
 

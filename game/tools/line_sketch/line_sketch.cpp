@@ -7,11 +7,6 @@
 
 namespace spatial::tools::line_sketch {
 
-glm::dvec3 mirrored(const glm::dvec3& p, const glm::dvec4& plane) {
-  const glm::dvec3 n(plane);
-  return p - 2.0 * (glm::dot(n, p) - plane.w) * n;
-}
-
 void LineSketchSystem::run(frame::Context<LineSketchSystem>& ctx) {
   const input::PenState& pen = ctx.resource<const input::PenState>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
@@ -49,7 +44,7 @@ void LineSketchSystem::finish(frame::Context<LineSketchSystem>& ctx, const workb
   auto samples_json = [&](bool mirror) {
     nlohmann::json rows = nlohmann::json::array();
     for (const Sample& s : samples_) {
-      const glm::dvec3 p = mirror ? mirrored(s.p, bench.mirror_plane) : s.p;
+      const glm::dvec3 p = mirror ? workbench::mirror_point(s.p, bench.mirror_plane) : s.p;
       rows.push_back({s.t, p.x, p.y, p.z, s.q.w, s.q.x, s.q.y, s.q.z});
     }
     return rows;

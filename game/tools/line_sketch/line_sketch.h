@@ -52,9 +52,6 @@ struct LineSketchSystem {
   std::uint64_t strokes_ = 0;
 };
 
-// The mirror image of a point about the plane n.x = d (n unit).
-glm::dvec3 mirrored(const glm::dvec3& p, const glm::dvec4& plane);
-
 void install_line_sketch(frame::FrameGraphBuilder& graph, frame::Resources& resources);
 
 }  // namespace spatial::tools::line_sketch

@@ -14,6 +14,7 @@
 #include "game/registration/registration_system.h"
 #include "game/tools/eraser/eraser.h"
 #include "game/tools/line_sketch/line_sketch.h"
+#include "game/tools/ribbon_sketch/ribbon_sketch.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::tools {
@@ -207,6 +208,81 @@ TEST(Eraser, ShowsItsCursorOnlyWhenChosen) {
   w.registry.view<const eraser::EraserCursor, const render::PointsDrawable>().each(
       [&](const eraser::EraserCursor&, const render::PointsDrawable& d) { visible = d.visible; });
   EXPECT_TRUE(visible);
+}
+
+TEST(RibbonSketch, WidthFollowsSpeedAndDirectionFollowsThePen) {
+  World w;
+  w.bench().tool = Tool::Ribbon;
+  // Up along Z: slowly (1 mm per frame, 120 mm/s) for 40 frames, then fast (6 mm per frame, 720 mm/s).
+  double z = 0.0, t = 0.0;
+  for (int i = 0; i < 80; ++i) {
+    z += i < 40 ? 1.0 : 6.0;
+    w.pen(t, {50.0, 0.0, z}, true);
+    t += 1.0 / 120;
+  }
+  w.pen(t, {50.0, 0.0, z}, false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  std::vector<const document::Ribbon*> ribbons;
+  w.registry.view<const document::Ribbon>().each([&](const document::Ribbon& r) { ribbons.push_back(&r); });
+  ASSERT_EQ(ribbons.size(), 1u);
+  const document::Ribbon& r = *ribbons[0];
+  const std::size_t n = r.samples.size();
+  ASSERT_EQ(r.widths_mm.size(), n);
+  ASSERT_EQ(r.cage.size(), 2 * n);
+  const auto& b = w.bench();
+  EXPECT_NEAR(r.widths_mm[35], ribbon_sketch::ribbon_width(b, 120.0), 1.0);  // settled at the slow speed
+  EXPECT_NEAR(r.widths_mm[n - 2], ribbon_sketch::ribbon_width(b, 720.0), 2.0);
+  // Across = the pen's +Y (identity orientation), the cage rows a width apart.
+  for (std::size_t i = 0; i < n; i += 10) {
+    const glm::dvec3 d = r.cage[n + i] - r.cage[i];
+    EXPECT_NEAR(d.y, r.widths_mm[i], 1e-6);
+    EXPECT_NEAR(d.x, 0.0, 1e-6);
+  }
+  // Drawn as a surface (the cage's limit surface).
+  std::size_t meshes = 0;
+  w.registry.view<const document::Ribbon, const render::MeshDrawable>().each(
+      [&](const document::Ribbon&, const render::MeshDrawable& m) { meshes += m.indices.empty() ? 0 : 1; });
+  EXPECT_EQ(meshes, 1u);
+  ASSERT_TRUE(w.session.undo().ok());
+  std::size_t left = 0;
+  w.registry.view<const document::Ribbon>().each([&](const document::Ribbon&) { ++left; });
+  EXPECT_EQ(left, 0u);
+}
+
+TEST(RibbonSketch, TurningThePenTurnsTheRibbon) {
+  World w;
+  w.bench().tool = Tool::Ribbon;
+  auto& pen = w.resources.get<input::PenState>();
+  pen.orientation = glm::angleAxis(1.5707963267948966, glm::dvec3(0, 0, 1));  // +Y turns to -X
+  double t = 0.0;
+  for (int i = 0; i < 30; ++i, t += 1.0 / 120) w.pen(t, {50.0, 0.0, 2.0 * i}, true);
+  w.pen(t, {50.0, 0.0, 60.0}, false);
+  std::vector<const document::Ribbon*> ribbons;
+  w.registry.view<const document::Ribbon>().each([&](const document::Ribbon& r) { ribbons.push_back(&r); });
+  ASSERT_EQ(ribbons.size(), 1u);
+  const std::size_t n = ribbons[0]->samples.size();
+  const glm::dvec3 d = ribbons[0]->cage[n + 5] - ribbons[0]->cage[5];
+  EXPECT_NEAR(std::abs(d.x), ribbons[0]->widths_mm[5], 1e-6);
+  EXPECT_NEAR(d.y, 0.0, 1e-6);
+}
+
+TEST(Eraser, RubsOutThePartOfARibbonItTouches) {
+  World w;
+  w.bench().tool = Tool::Ribbon;
+  double t = 0.0;
+  for (int i = 0; i <= 60; ++i, t += 1.0 / 120) w.pen(t, {50.0, 0.0, 2.0 * i}, true);
+  w.pen(t, {50.0, 0.0, 120.0}, false);
+  w.bench().tool = Tool::Eraser;
+  w.pen(t + 0.01, {50.0, 0.0, 60.0}, true);
+  w.pen(t + 0.02, {50.0, 0.0, 60.0}, false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  std::vector<const document::Ribbon*> pieces;
+  w.registry.view<const document::Ribbon>().each([&](const document::Ribbon& r) { pieces.push_back(&r); });
+  ASSERT_EQ(pieces.size(), 2u);
+  for (const document::Ribbon* r : pieces) {
+    EXPECT_EQ(r->cage.size(), 2 * r->samples.size());
+    for (const auto& s : r->samples) EXPECT_GT(std::abs(s.position.z - 60.0), 8.0 - 1e-9);
+  }
 }
 
 TEST(LineSketch, FromAReplayedTraceThroughInputAndRegistration) {

@@ -1,0 +1,110 @@
+#include "game/tools/ribbon_sketch/ribbon_sketch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "game/core/tool_registry.h"
+
+namespace spatial::tools::ribbon_sketch {
+
+double ribbon_width(const workbench::Workbench& bench, double speed) {
+  return std::clamp(bench.ribbon_min_width_mm + std::max(speed, 0.0) * bench.ribbon_width_per_speed_s,
+                    bench.ribbon_min_width_mm, bench.ribbon_max_width_mm);
+}
+
+void RibbonSketchSystem::run(frame::Context<RibbonSketchSystem>& ctx) {
+  const input::PenState& pen = ctx.resource<const input::PenState>();
+  const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
+  const bool active = bench.mode == workbench::Mode::RoughSketch && bench.tool == workbench::Tool::Ribbon;
+  const bool down = active && pen.tracked && pen.pressed(input::kPenPrimary) && !bench.pen_consumed;
+  if (!down) {
+    if (drawing_) finish(ctx, bench);
+    return;
+  }
+  if (!drawing_) {
+    drawing_ = true;
+    samples_.clear();
+    smoothed_width_ = bench.ribbon_min_width_mm;
+    ctx.emplace(ctx.create(), LiveRibbon{{}, {}, bench.colour});
+  }
+  if (!samples_.empty() && glm::distance(samples_.back().p, pen.position_mm) < 0.5) return;  // held still
+  double width = smoothed_width_;
+  if (!samples_.empty()) {
+    const double dt = std::max(pen.sample_time_s - samples_.back().t, 1e-3);
+    const double speed = glm::distance(pen.position_mm, samples_.back().p) / dt;
+    const double alpha = 1.0 - std::exp(-dt / 0.05);  // ~50 ms time constant
+    smoothed_width_ += alpha * (ribbon_width(bench, speed) - smoothed_width_);
+    width = smoothed_width_;
+  }
+  samples_.push_back({pen.sample_time_s, pen.position_mm, pen.orientation, width});
+  ctx.view<LiveRibbon>().each([&](LiveRibbon& live) {
+    const glm::dvec3 across = pen.orientation * glm::dvec3(0.0, 1.0, 0.0);
+    live.left_mm.emplace_back(pen.position_mm - 0.5 * width * across);
+    live.right_mm.emplace_back(pen.position_mm + 0.5 * width * across);
+  });
+}
+
+void RibbonSketchSystem::finish(frame::Context<RibbonSketchSystem>& ctx, const workbench::Workbench& bench) {
+  drawing_ = false;
+  ctx.view<LiveRibbon>().each([&](ecs::Entity e, LiveRibbon&) { ctx.destroy(e); });
+  if (samples_.size() < 2) return;
+  auto params_for = [&](bool mirror) {
+    nlohmann::json params = workbench::style_params(bench);
+    nlohmann::json rows = nlohmann::json::array(), widths = nlohmann::json::array();
+    for (const Sample& s : samples_) {
+      glm::dvec3 p = s.p;
+      glm::dquat q = s.q;
+      if (mirror) {
+        p = workbench::mirror_point(p, bench.mirror_plane);
+        // A reflection is not a rotation; the across direction is what matters: reflect it by
+        // turning the pen half a turn about the mirror normal (the ribbon is symmetric across).
+        const glm::dvec3 n(bench.mirror_plane);
+        q = glm::angleAxis(3.14159265358979323846, n) * q;
+      }
+      rows.push_back({s.t, p.x, p.y, p.z, q.w, q.x, q.y, q.z});
+      widths.push_back(s.width);
+    }
+    params["samples"] = rows;
+    params["widths_mm"] = widths;
+    return params;
+  };
+  const std::string key = "ribbon_sketch-" + std::to_string(++ribbons_);
+  auto& out = ctx.resource<Outbox>();
+  out.push("ribbon.draw", params_for(false), key, samples_.back().t);
+  if (bench.mirror) out.push("ribbon.draw", params_for(true), key, samples_.back().t);
+}
+
+namespace {
+void show_live_ribbon(workbench::PreviewContext& p) {
+  p.view<LiveRibbon>().each([&](ecs::Entity e, const LiveRibbon& r) {
+    render::MeshDrawable mesh;
+    const std::size_t n = r.left_mm.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      mesh.positions_mm.push_back(r.left_mm[i]);
+      mesh.positions_mm.push_back(r.right_mm[i]);
+    }
+    for (std::uint32_t i = 0; i + 1 < n; ++i)
+      for (std::uint32_t k : {2 * i, 2 * i + 1, 2 * i + 2, 2 * i + 1, 2 * i + 3, 2 * i + 2}) mesh.indices.push_back(k);
+    mesh.smooth = true;
+    mesh.color = r.colour;
+    mesh.visible = n >= 2;
+    p.mesh(e, std::move(mesh));
+  });
+}
+}  // namespace
+
+void install_ribbon_sketch(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
+  if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
+  if (!resources.has<Outbox>()) resources.emplace<Outbox>();
+  if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
+  graph.add(RibbonSketchSystem{});
+}
+
+}  // namespace spatial::tools::ribbon_sketch
+
+SPATIAL_REGISTER_TOOL("ribbon_sketch", "Rough Sketch: draw ribbon surfaces (direction from the pen, width from speed)",
+                      spatial::tools::ribbon_sketch::install_ribbon_sketch)
+SPATIAL_REGISTER_OUTBOX("ribbon_sketch", spatial::tools::ribbon_sketch::Outbox)
+SPATIAL_REGISTER_PREVIEW("ribbon_sketch", spatial::tools::ribbon_sketch::LiveRibbon,
+                         spatial::tools::ribbon_sketch::show_live_ribbon)

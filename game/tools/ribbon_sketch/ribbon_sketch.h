@@ -1,0 +1,58 @@
+#pragma once
+// ribbon_sketch: Rough Sketch's Surface Sketch. Dragging the pen with the
+// ribbon tool draws a ribbon surface: its direction across follows the pen's
+// orientation (the pen's local +Y axis, the flat of its nib) and its width
+// follows the pen's speed (Workbench: ribbon_min_width_mm + speed x
+// ribbon_width_per_speed_s, at most ribbon_max_width_mm, smoothed over about
+// 50 ms), so a quick sweep lays a broad surface and a slow stroke a narrow
+// band. Shown live; on release a `ribbon.draw` command stores the samples,
+// the widths and the two-row subdivision cage (drawn as its OpenSubdiv limit
+// surface). Mirror works as for lines.
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+#include <string_view>
+#include <vector>
+
+#include "engine/frame/frame_graph.h"
+#include "engine/input/pen_state.h"
+#include "game/workbench/workbench.h"
+
+namespace spatial::tools::ribbon_sketch {
+
+struct Outbox : workbench::CommandOutbox {
+  static constexpr std::string_view kTypeName = "ribbon_sketch.Outbox";
+};
+
+struct LiveRibbon {
+  static constexpr std::string_view kTypeName = "ribbon_sketch.LiveRibbon";
+  std::vector<glm::vec3> left_mm, right_mm;  // the two edges so far
+  glm::vec4 colour{0.9f, 0.6f, 0.2f, 1.0f};
+};
+
+// The width for a speed, before smoothing.
+double ribbon_width(const workbench::Workbench& bench, double speed_mm_s);
+
+struct RibbonSketchSystem {
+  static constexpr std::string_view kName = "ribbon_sketch.draw";
+  static constexpr frame::Phase kPhase = frame::Phase::Interaction;
+  using Reads = frame::TypeList<input::PenState, workbench::Workbench>;
+  using Writes = frame::TypeList<LiveRibbon, Outbox>;
+  void run(frame::Context<RibbonSketchSystem>& ctx);
+
+ private:
+  struct Sample {
+    double t;
+    glm::dvec3 p;
+    glm::dquat q;
+    double width;
+  };
+  void finish(frame::Context<RibbonSketchSystem>& ctx, const workbench::Workbench& bench);
+  bool drawing_ = false;
+  std::vector<Sample> samples_;
+  double smoothed_width_ = 0.0;
+  std::uint64_t ribbons_ = 0;
+};
+
+void install_ribbon_sketch(frame::FrameGraphBuilder& graph, frame::Resources& resources);
+
+}  // namespace spatial::tools::ribbon_sketch

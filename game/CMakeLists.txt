@@ -49,7 +49,7 @@ spatial_module(game_view_cli
 
 # What the tools share: the workbench (choices), the command queue, the session, previews.
 spatial_module(game_workbench
-  SOURCES workbench/workbench.cpp workbench/picking.cpp
+  SOURCES workbench/workbench.cpp workbench/picking.cpp workbench/menu.cpp
   DEPS game_view game_switching engine_frame engine_render)
 
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs

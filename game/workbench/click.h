@@ -3,6 +3,8 @@
 // command_switch tool (game::CommandSwitcher), for the Clean Up tools; a
 // resource, action None when there was no press this frame.
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
 #include <string_view>
 
 #include "game/document/document.h"
@@ -16,6 +18,9 @@ struct PenClick {
   glm::dvec3 position_mm{0.0};
   document::ObjectId object = 0;  // for Selected
   double time_s = 0.0;
+  // A menu icon was clicked (action is then None): its action and value.
+  std::string menu_action;
+  nlohmann::json menu_value;
 };
 
 }  // namespace spatial::workbench

@@ -102,6 +102,7 @@ void PreviewContext::put(ecs::Entity e, D d) {
 void PreviewContext::line(ecs::Entity e, render::LineDrawable d) { put(e, std::move(d)); }
 void PreviewContext::points(ecs::Entity e, render::PointsDrawable d) { put(e, std::move(d)); }
 void PreviewContext::mesh(ecs::Entity e, render::MeshDrawable d) { put(e, std::move(d)); }
+void PreviewContext::label(ecs::Entity e, render::LabelDrawable d) { put(e, std::move(d)); }
 
 SPATIAL_REGISTER_OUTBOX("workbench", CommandQueue)
 
@@ -119,6 +120,8 @@ void install_workbench(frame::FrameGraphBuilder& graph, frame::Resources& resour
   desc.writes.push_back(frame::access_entry<render::LineDrawable>());
   desc.writes.push_back(frame::access_entry<render::PointsDrawable>());
   desc.writes.push_back(frame::access_entry<render::MeshDrawable>());
+  desc.writes.push_back(frame::access_entry<render::LabelDrawable>());
+  desc.reads.push_back(frame::access_entry<const Workbench>());
   graph.add(std::move(desc), [previews](frame::SystemContext& ctx) {
     PreviewContext preview(ctx);
     for (const PreviewInfo* p : previews) p->show(preview);

@@ -136,6 +136,9 @@ class PreviewContext {
   void line(ecs::Entity e, render::LineDrawable d);
   void points(ecs::Entity e, render::PointsDrawable d);
   void mesh(ecs::Entity e, render::MeshDrawable d);
+  void label(ecs::Entity e, render::LabelDrawable d);
+  // The workbench's current choices (for highlights).
+  const Workbench& workbench() { return ctx_->resource<const Workbench>(); }
 
  private:
   template <class D>

@@ -18,6 +18,22 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   }
   if (was_down_) return;  // only the press edge is a click
   was_down_ = true;
+  // The floating menu first.
+  bool on_menu = false;
+  ctx.view<const workbench::MenuIcon>().each([&](const workbench::MenuIcon& icon) {
+    if (on_menu || !workbench::on_icon(icon, pen.position_mm)) return;
+    on_menu = true;
+    if (workbench::apply_menu_action(icon, bench, ctx.resource<Outbox>())) {
+      click.menu_action = icon.action;
+      click.menu_value = icon.value;
+    }
+    click.position_mm = pen.position_mm;
+    click.time_s = pen.sample_time_s;
+  });
+  if (on_menu) {
+    bench.pen_consumed = true;
+    return;
+  }
   switcher.set_mode(bench.mode == workbench::Mode::CleanUp ? game::Mode::CleanUp : game::Mode::RoughSketch);
   workbench::Pick picked;
   auto hits = [&](const glm::dvec3& p) {
@@ -36,12 +52,16 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
       bench.tool == workbench::Tool::Select)
     bench.tool = workbench::Tool::Line;
   bench.pen_consumed = action != game::SwitchAction::Draw;
-  click = {action, pen.position_mm, action == game::SwitchAction::Selected ? picked.object : 0, pen.sample_time_s};
+  click.action = action;
+  click.position_mm = pen.position_mm;
+  click.object = action == game::SwitchAction::Selected ? picked.object : 0;
+  click.time_s = pen.sample_time_s;
 }
 
 void install_command_switch(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
   if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
   if (!resources.has<workbench::PenClick>()) resources.emplace<workbench::PenClick>();
+  if (!resources.has<Outbox>()) resources.emplace<Outbox>();
   if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
   if (!resources.has<input::EyePoints>()) resources.emplace<input::EyePoints>();
   graph.add(CommandSwitchSystem{});
@@ -49,5 +69,6 @@ void install_command_switch(frame::FrameGraphBuilder& graph, frame::Resources& r
 
 }  // namespace spatial::tools::command_switch
 
+SPATIAL_REGISTER_OUTBOX("command_switch", spatial::tools::command_switch::Outbox)
 SPATIAL_REGISTER_TOOL("command_switch", "Switch mode and tool by where the pen clicks (near the shoulder)",
                       spatial::tools::command_switch::install_command_switch)

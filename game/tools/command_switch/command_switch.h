@@ -7,6 +7,8 @@
 // (picked within Workbench::pick_radius_mm) selects it. The meaning is
 // published in the workbench::PenClick resource for the Clean Up tools, and presses that
 // were commands are marked consumed so the drawing tools ignore them.
+// Before all that, a press on a floating-menu icon (workbench::MenuIcon)
+// applies the icon's action (workbench/menu.h) and is reported as a menu click.
 #include <glm/vec3.hpp>
 #include <string_view>
 
@@ -16,16 +18,22 @@
 #include "game/document/document.h"
 #include "game/switching/command_switcher.h"
 #include "game/workbench/click.h"
+#include "game/workbench/menu.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::tools::command_switch {
+
+// Document commands from menu icons (a new layer, mirror on/off).
+struct Outbox : workbench::CommandOutbox {
+  static constexpr std::string_view kTypeName = "command_switch.Outbox";
+};
 
 struct CommandSwitchSystem {
   static constexpr std::string_view kName = "command_switch.click";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<input::PenState, input::EyePoints, document::Stroke, document::Curve,
-                                document::Surface, document::DocObject>;
-  using Writes = frame::TypeList<workbench::Workbench, workbench::PenClick>;
+                                document::Surface, document::DocObject, workbench::MenuIcon>;
+  using Writes = frame::TypeList<workbench::Workbench, workbench::PenClick, Outbox>;
   void run(frame::Context<CommandSwitchSystem>& ctx);
 
   game::CommandSwitcher switcher;

@@ -9,7 +9,9 @@
 #include "game/core/tool_registry.h"
 #include "game/gesture/gesture_generator.h"
 #include "game/tools/command_switch/command_switch.h"
+#include "game/tools/menu/menu.h"
 #include "game/tools/select/select.h"
+#include "game/tools/surface_build/surface_build.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::tools {
@@ -72,6 +74,14 @@ struct World {
     std::vector<const T*> out;
     registry.view<const T>().each([&](const T& x) { out.push_back(&x); });
     return out;
+  }
+  glm::dvec3 icon(const std::string& label) {
+    glm::dvec3 at(1e9);
+    registry.view<const workbench::MenuIcon>().each([&](const workbench::MenuIcon& i) {
+      if (i.label == label) at = i.centre_mm;
+    });
+    SPATIAL_ASSERT(at.x < 1e8, "no menu icon " + label);
+    return at;
   }
   void to_clean_up() {
     click(shoulder());
@@ -179,6 +189,100 @@ TEST(Select, AClickOnEmptySpaceStartsACurveInsteadOfSelecting) {
   w.make_curve();
   w.click({400, 400, 300});  // far from the curve
   EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+}
+
+TEST(Menu, IconsFloatAsEntitiesWithLabels) {
+  World w;
+  w.pen({0, 0, 0}, false);
+  w.pen({0, 0, 0}, false);
+  std::size_t icons = 0, labels = 0;
+  w.registry.view<const workbench::MenuIcon, const render::LabelDrawable>().each(
+      [&](const workbench::MenuIcon&, const render::LabelDrawable& l) {
+        ++icons;
+        labels += l.text.empty() ? 0 : 1;
+      });
+  EXPECT_EQ(icons, 20u);
+  EXPECT_EQ(labels, 20u);
+}
+
+TEST(Menu, ColourAndWidthIconsStyleTheNextStroke) {
+  World w;
+  w.pen({0, 0, 0}, false);
+  w.pen({0, 0, 0}, false);
+  w.click(w.icon("RED"));
+  w.click(w.icon("4 MM"));
+  EXPECT_FLOAT_EQ(w.bench().colour.r, 0.85f);
+  EXPECT_DOUBLE_EQ(w.bench().width_mm, 4.0);
+  EXPECT_TRUE(w.all<document::Stroke>().empty());  // icon clicks draw nothing
+  for (int i = 0; i <= 30; ++i) w.pen({0.0, -50.0 + 3.0 * i, 0.0}, true);
+  w.pen({0.0, 40.0, 0.0}, false);
+  ASSERT_EQ(w.all<document::Stroke>().size(), 1u);
+  const document::Style* style = nullptr;
+  w.registry.view<const document::Stroke, const document::Style>().each(
+      [&](const document::Stroke&, const document::Style& st) { style = &st; });
+  ASSERT_NE(style, nullptr);
+  EXPECT_FLOAT_EQ(style->colour[0], 0.85f);
+  EXPECT_DOUBLE_EQ(style->width_mm, 4.0);
+}
+
+TEST(Menu, ToolMirrorAndLayerIcons) {
+  World w;
+  w.pen({0, 0, 0}, false);
+  w.pen({0, 0, 0}, false);
+  w.click(w.icon("RIBBON"));
+  EXPECT_EQ(w.bench().tool, workbench::Tool::Ribbon);
+  w.click(w.icon("MIRROR"));
+  EXPECT_TRUE(w.bench().mirror);
+  EXPECT_TRUE(w.session.document().settings().mirror);  // recorded in the document
+  w.click(w.icon("LAYER+"));
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  EXPECT_EQ(w.all<document::Layer>().size(), 1u);
+  EXPECT_NE(w.session.document().settings().active_layer, 0u);
+}
+
+TEST(Menu, TheSecondaryButtonCallsTheMenuToThePen) {
+  World w;
+  w.pen({0, 0, 0}, false);
+  w.pen({0, 0, 0}, false);
+  const glm::dvec3 pen(120, -200, -50);
+  auto& s = w.resources.get<input::PenState>();
+  s.buttons = input::kPenSecondary;
+  s.position_mm = pen;
+  w.graph.run_frame(w.registry, w.resources, {w.frame_index++, w.t, 1.0 / 120});
+  w.pen(pen, false);
+  const auto& layout = w.resources.get<menu::MenuLayout>();
+  EXPECT_NEAR(glm::distance(w.icon("LINE"), pen + layout.call_offset_mm), 0.0, 1e-9);
+}
+
+TEST(SurfaceBuild, RuledFromTwoPickedCurves) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.make_curve({0, 0, 120});
+  ASSERT_EQ(w.all<document::Curve>().size(), 2u);
+  w.click(w.icon("RULED"));
+  EXPECT_EQ(w.resources.get<surface_build::SurfaceBuild>().function, "ruled");
+  w.click(glm::dvec3(120, -30, 40));
+  w.click(glm::dvec3(120, -30, 160));
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const auto surfaces = w.all<document::Surface>();
+  ASSERT_EQ(surfaces.size(), 1u);
+  EXPECT_EQ(surfaces[0]->construction, "ruled");
+  EXPECT_EQ(w.all<document::Curve>().size(), 2u);  // the curves stay
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_TRUE(w.all<document::Surface>().empty());
+}
+
+TEST(SurfaceBuild, LoftIsFinishedByPickingACurveAgain) {
+  World w;
+  w.to_clean_up();
+  for (int k = 0; k < 3; ++k) w.make_curve({0, 0, 100.0 * k});
+  w.click(w.icon("LOFT"));
+  for (int k = 0; k < 3; ++k) w.click(glm::dvec3(120, -30, 40 + 100.0 * k));
+  EXPECT_TRUE(w.all<document::Surface>().empty());
+  w.click(glm::dvec3(120, -30, 240));  // the last one again
+  ASSERT_EQ(w.all<document::Surface>().size(), 1u);
+  EXPECT_EQ(w.all<document::Surface>()[0]->construction, "loft");
 }
 
 }  // namespace

@@ -1,0 +1,46 @@
+#pragma once
+// surface_build: Clean Up's surface functions. Choosing one from the menu
+// (ruled, T-type, sweep, loft, Coons) arms it; then clicking curves picks
+// them, in order, and as soon as the function has what it needs the surface
+// is made (`surface.create_<function>` with the picked curves):
+//   ruled 2 (the two edges), t_type 2 (profile, rail), sweep 2 (profile,
+//   path), coons 4 (the boundary loop), loft 2 or more: clicking an already
+//   picked curve again finishes the loft.
+// Clicking something that is not a curve is ignored; leaving Clean Up or
+// choosing another function starts over.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/frame/frame_graph.h"
+#include "game/document/document.h"
+#include "game/workbench/click.h"
+#include "game/workbench/workbench.h"
+
+namespace spatial::tools::surface_build {
+
+struct Outbox : workbench::CommandOutbox {
+  static constexpr std::string_view kTypeName = "surface_build.Outbox";
+};
+
+struct SurfaceBuild {
+  static constexpr std::string_view kTypeName = "surface_build.State";
+  std::string function;                 // empty: nothing armed
+  std::vector<document::ObjectId> curves;
+  std::vector<glm::dvec3> marks_mm;     // where each was clicked
+};
+
+// How many curves a function takes (0: open-ended, the loft).
+int curves_needed(std::string_view function);
+
+struct SurfaceBuildSystem {
+  static constexpr std::string_view kName = "surface_build.pick";
+  static constexpr frame::Phase kPhase = frame::Phase::Interaction;
+  using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, document::Curve, document::DocObject>;
+  using Writes = frame::TypeList<SurfaceBuild, Outbox>;
+  void run(frame::Context<SurfaceBuildSystem>& ctx);
+};
+
+void install_surface_build(frame::FrameGraphBuilder& graph, frame::Resources& resources);
+
+}  // namespace spatial::tools::surface_build

@@ -1,0 +1,82 @@
+#include "game/workbench/menu.h"
+
+#include <cmath>
+
+namespace spatial::workbench {
+
+bool on_icon(const MenuIcon& icon, const glm::dvec3& p) {
+  const glm::dvec3 d = p - icon.centre_mm;
+  const double h = 0.5 * icon.size_mm;
+  return std::abs(d.x) <= h && std::abs(d.y) <= h && std::abs(d.z) <= h;
+}
+
+namespace {
+bool tool_from(const std::string& name, Workbench& bench) {
+  if (name == "line") bench.tool = Tool::Line;
+  else if (name == "ribbon") bench.tool = Tool::Ribbon;
+  else if (name == "eraser") bench.tool = Tool::Eraser;
+  else if (name == "select") bench.tool = Tool::Select;
+  else return false;
+  bench.mode = bench.tool == Tool::Select ? Mode::CleanUp : Mode::RoughSketch;
+  return true;
+}
+}  // namespace
+
+bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox) {
+  const auto& v = icon.value;
+  if (icon.action == "tool") return v.is_string() && tool_from(v.get<std::string>(), bench);
+  if (icon.action == "colour") {
+    if (!v.is_array() || v.size() != 4) return false;
+    bench.colour = {v[0].get<float>(), v[1].get<float>(), v[2].get<float>(), v[3].get<float>()};
+    return true;
+  }
+  if (icon.action == "width") {
+    if (!v.is_number() || v.get<double>() <= 0.0) return false;
+    bench.width_mm = v.get<double>();
+    return true;
+  }
+  if (icon.action == "layer.new") {
+    outbox.push("layer.create", {{"name", v.is_string() ? v.get<std::string>() : std::string("layer")}, {"activate", true}});
+    bench.layer = 0;  // draw on the document's active layer, which the new one becomes
+    return true;
+  }
+  if (icon.action == "mirror") {
+    bench.mirror = !bench.mirror;
+    outbox.push("mirror.toggle", {{"on", bench.mirror}});
+    return true;
+  }
+  if (icon.action == "snap") {
+    bench.snapping = !bench.snapping;
+    return true;
+  }
+  if (icon.action == "surface") {
+    static const char* kFunctions[] = {"ruled", "loft", "sweep", "t_type", "coons", "extrude"};
+    if (!v.is_string()) return false;
+    for (const char* f : kFunctions)
+      if (v.get<std::string>() == f) {
+        bench.mode = Mode::CleanUp;
+        bench.tool = Tool::Select;
+        return true;  // the surface_build tool arms itself from the PenClick
+      }
+    return false;
+  }
+  return false;
+}
+
+bool icon_is_current(const MenuIcon& icon, const Workbench& bench) {
+  const auto& v = icon.value;
+  if (icon.action == "tool" && v.is_string()) {
+    const std::string t = v.get<std::string>();
+    return (t == "line" && bench.tool == Tool::Line) || (t == "ribbon" && bench.tool == Tool::Ribbon) ||
+           (t == "eraser" && bench.tool == Tool::Eraser) || (t == "select" && bench.tool == Tool::Select);
+  }
+  if (icon.action == "colour" && v.is_array() && v.size() == 4)
+    return std::abs(v[0].get<float>() - bench.colour.r) < 1e-3f && std::abs(v[1].get<float>() - bench.colour.g) < 1e-3f &&
+           std::abs(v[2].get<float>() - bench.colour.b) < 1e-3f;
+  if (icon.action == "width" && v.is_number()) return std::abs(v.get<double>() - bench.width_mm) < 1e-6;
+  if (icon.action == "mirror") return bench.mirror;
+  if (icon.action == "snap") return bench.snapping;
+  return false;
+}
+
+}  // namespace spatial::workbench

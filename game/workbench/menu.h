@@ -1,0 +1,47 @@
+#pragma once
+// The 3D floating menu's icons: ECS entities with a MenuIcon each (made and
+// placed by the menu tool), clicked with the pen. command_switch tests a
+// press against the icons before anything else, applies the icon's action to
+// the workbench (or queues a document command) and reports it in PenClick.
+//
+// Actions (MenuIcon::action, MenuIcon::value):
+//   "tool"      "line" | "ribbon" | "eraser" | "select"  (also sets the mode)
+//   "colour"    [r, g, b, a]
+//   "width"     mm
+//   "layer.new" name    -> `layer.create` (it becomes the active layer)
+//   "mirror"    -       toggles mirror drawing (and records it: `mirror.toggle`)
+//   "snap"      -       toggles snapping to guides
+//   "surface"   "ruled" | "loft" | "sweep" | "t_type" | "coons" | "extrude"
+//                       arms the surface function (the surface_build tool)
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+#include "game/workbench/workbench.h"
+
+namespace spatial::workbench {
+
+struct MenuIcon {
+  static constexpr std::string_view kTypeName = "workbench.MenuIcon";
+  std::string action;
+  nlohmann::json value;
+  std::string label;
+  glm::dvec3 centre_mm{0.0};  // the icon faces the viewer (+X): a square in the Y-Z plane
+  double size_mm = 40.0;
+  glm::vec4 colour{0.5f, 0.5f, 0.55f, 1.0f};
+  bool highlighted = false;  // its setting is the current one
+};
+
+// Whether a pen tip at `p` is on the icon (within the square, +-size/2 in depth).
+bool on_icon(const MenuIcon& icon, const glm::dvec3& p);
+
+// Applies an icon's action; document commands go to `outbox`. Returns false
+// (and changes nothing) for an unknown action or a malformed value.
+bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox);
+
+// Whether the icon shows the current setting (for its highlight).
+bool icon_is_current(const MenuIcon& icon, const Workbench& bench);
+
+}  // namespace spatial::workbench

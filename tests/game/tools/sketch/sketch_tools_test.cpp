@@ -15,6 +15,7 @@
 #include "game/tools/eraser/eraser.h"
 #include "game/tools/line_sketch/line_sketch.h"
 #include "game/tools/ribbon_sketch/ribbon_sketch.h"
+#include "game/workbench/menu.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::tools {
@@ -73,9 +74,12 @@ struct World {
     registry.view<const document::Stroke>().each([&](const document::Stroke& s) { out.push_back(&s); });
     return out;
   }
+  // Visible lines other than the menu's highlight frames.
   std::size_t visible_lines() {
     std::size_t n = 0;
-    registry.view<const render::LineDrawable>().each([&](const render::LineDrawable& l) { n += l.visible ? 1 : 0; });
+    registry.view<const render::LineDrawable>().each([&](ecs::Entity e, const render::LineDrawable& l) {
+      n += l.visible && registry.try_get<workbench::MenuIcon>(e) == nullptr ? 1 : 0;
+    });
     return n;
   }
   template <class T>

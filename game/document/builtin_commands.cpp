@@ -320,6 +320,25 @@ Status curve_move_point(CommandContext& ctx) {
   return ctx.tx.put(*obj);
 }
 
+// Moves control point (i, j) of a surface. The surface becomes "edited": it
+// no longer follows the curves it was made from.
+Status surface_move_point(CommandContext& ctx) {
+  const ObjectId id = ctx.params.at("surface").get<ObjectId>();
+  auto obj = object(ctx, id, kSurface);
+  if (!obj) return obj.error();
+  if (Status s = check_unlocked(ctx, *obj); !s) return s;
+  auto surface = surface_from_json((*obj)["surface"], "surface " + std::to_string(id));
+  if (!surface) return surface.error();
+  const int i = ctx.params.at("i").get<int>(), j = ctx.params.at("j").get<int>();
+  if (i < 0 || j < 0 || i >= surface->count_u || j >= surface->count_v)
+    return make_error("surface " + std::to_string(id) + " has no control point (" + std::to_string(i) + ", " +
+                      std::to_string(j) + ")");
+  surface->point(i, j) = vec3_param(ctx.params.at("position"));
+  (*obj)["surface"] = surface_to_json(*surface);
+  (*obj)["construction"] = "edited";
+  return ctx.tx.put(*obj);
+}
+
 // --- objects ----------------------------------------------------------------
 
 // Applies an affine map to every point-like field of an object's JSON.
@@ -567,6 +586,7 @@ SPATIAL_REGISTER_COMMAND("ribbon.erase_part",
 SPATIAL_REGISTER_COMMAND("curve.create", "An interpolating NURBS curve {points, degree, colour, width_mm, layer}",
                          curve_create)
 SPATIAL_REGISTER_COMMAND("curve.move_point", "Move a passage point {curve, index, position}", curve_move_point)
+SPATIAL_REGISTER_COMMAND("surface.move_point", "Move a control point {surface, i, j, position}", surface_move_point)
 SPATIAL_REGISTER_COMMAND("object.move", "Move or transform objects {objects, offset | matrix}", object_transform)
 SPATIAL_REGISTER_COMMAND("object.copy", "Copy objects {objects, offset | matrix}", object_copy)
 SPATIAL_REGISTER_COMMAND("object.delete", "Delete objects (a layer with its contents) {objects}", object_delete)

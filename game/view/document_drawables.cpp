@@ -1,6 +1,8 @@
 #include "game/view/document_drawables.h"
 
 #include <glm/mat4x4.hpp>
+#include <memory>
+#include <unordered_map>
 
 #include "engine/geom/subdivision_surface.h"
 #include "engine/geom/tessellate.h"
@@ -9,7 +11,54 @@
 
 namespace spatial::view {
 
+struct SurfaceTessellationCache {
+  std::unique_ptr<geom::SurfaceTessellator> tessellator;
+  std::uint64_t incremental_updates = 0;
+};
+
+struct DocumentView::Caches {
+  std::unordered_map<document::ObjectId, SurfaceTessellationCache> surfaces;
+};
+
 namespace {
+
+// How a surface differs from the tessellated one: not at all, in exactly one
+// control point (which is returned), or otherwise.
+struct SurfaceDiff {
+  enum Kind { Same, OnePoint, Other } kind = Other;
+  int i = -1, j = -1;
+};
+SurfaceDiff compare(const geom::NurbsSurface& a, const geom::NurbsSurface& b) {
+  if (a.degree_u != b.degree_u || a.degree_v != b.degree_v || a.count_u != b.count_u || a.count_v != b.count_v ||
+      a.knots_u != b.knots_u || a.knots_v != b.knots_v || a.weights != b.weights)
+    return {};
+  SurfaceDiff d{SurfaceDiff::Same};
+  for (int i = 0; i < a.count_u; ++i)
+    for (int j = 0; j < a.count_v; ++j)
+      if (a.point(i, j) != b.point(i, j)) {
+        if (d.kind == SurfaceDiff::OnePoint) return {};
+        d = {SurfaceDiff::OnePoint, i, j};
+      }
+  return d;
+}
+
+// The mesh of a surface, incrementally when only one control point moved.
+const geom::SurfaceMesh& surface_mesh(SurfaceTessellationCache& cache_ref, const geom::NurbsSurface& surface,
+                                      double chord) {
+  SurfaceTessellationCache* cache = &cache_ref;
+  if (cache->tessellator) {
+    const SurfaceDiff d = compare(cache->tessellator->surface(), surface);
+    if (d.kind == SurfaceDiff::Same) return cache->tessellator->mesh();
+    if (d.kind == SurfaceDiff::OnePoint) {
+      cache->tessellator->move_control_point(d.i, d.j, surface.point(d.i, d.j));
+      ++cache->incremental_updates;
+      return cache->tessellator->mesh();
+    }
+  }
+  cache->tessellator = std::make_unique<geom::SurfaceTessellator>(surface, geom::TessellationTolerance{.chord = chord});
+  return cache->tessellator->mesh();
+}
+
 
 glm::vec3 to_screen(const glm::dmat4& workspace, const geom::Vec3& p) {
   return glm::vec3(workspace * glm::dvec4(p, 1.0));
@@ -33,14 +82,37 @@ void transform(render::MeshDrawable& m, const glm::dmat4& workspace) {
 
 }  // namespace
 
-std::size_t attach_document_drawables(document::Document& doc, const ViewStyle& style) {
+DocumentView::DocumentView(ViewStyle style) : style_(style), caches_(std::make_unique<Caches>()) {}
+DocumentView::~DocumentView() = default;
+DocumentView::DocumentView(DocumentView&&) noexcept = default;
+DocumentView& DocumentView::operator=(DocumentView&&) noexcept = default;
+
+std::uint64_t DocumentView::incremental_updates(document::ObjectId id) const {
+  auto it = caches_->surfaces.find(id);
+  return it == caches_->surfaces.end() ? 0 : it->second.incremental_updates;
+}
+
+std::size_t DocumentView::attach_all(document::Document& doc) {
   std::size_t count = 0;
-  for (const document::ObjectId id : doc.ids()) count += attach_object_drawables(doc, id, style) ? 1 : 0;
+  for (const document::ObjectId id : doc.ids()) count += attach(doc, id) ? 1 : 0;
   return count;
 }
 
+std::size_t attach_document_drawables(document::Document& doc, const ViewStyle& style) {
+  return DocumentView(style).attach_all(doc);
+}
+
 bool attach_object_drawables(document::Document& doc, document::ObjectId id, const ViewStyle& style) {
+  return DocumentView(style).attach(doc, id);
+}
+
+bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
+  const ViewStyle& style = style_;
   ecs::Registry& r = doc.registry();
+  if (!doc.contains(id)) {
+    caches_->surfaces.erase(id);
+    return false;
+  }
   const glm::dmat4 workspace = doc.settings().workspace;
   const geom::TessellationTolerance tolerance{.chord = style.chord_mm};
   bool count = false;
@@ -83,8 +155,9 @@ bool attach_object_drawables(document::Document& doc, document::ObjectId id, con
       put(r, e, passage);
       count = true;
     } else if (const auto* surface = r.try_get<document::Surface>(e)) {
-      render::MeshDrawable mesh = render::surface_drawable(geom::tessellate(surface->surface, tolerance), colour,
-                                                           style.zebra ? render::Material::Zebra : render::Material::Shaded);
+      render::MeshDrawable mesh =
+          render::surface_drawable(surface_mesh(caches_->surfaces[id], surface->surface, style.chord_mm), colour,
+                                   style.zebra ? render::Material::Zebra : render::Material::Shaded);
       if (colour == glm::vec4(0.1f, 0.1f, 0.1f, 1.0f)) mesh.color = {0.62f, 0.66f, 0.72f, 1.0f};  // unstyled: clay grey
       transform(mesh, workspace);
       mesh.visible = visible;

@@ -14,6 +14,7 @@
 // document that changed as a whole (loading, undo); tools that change one
 // object update that object's drawables themselves.
 #include <cstdint>
+#include <memory>
 
 #include "game/document/document.h"
 
@@ -25,10 +26,34 @@ struct ViewStyle {
   double chord_mm = 0.2;        // display tessellation tolerance
 };
 
-// Gives one object its drawables (replacing earlier ones, revision bumped);
-// false if it has nothing to draw (layers, unknown kinds).
+// The view of one document. It keeps each surface's tessellator by object id
+// (an edit replaces the object's entity, so it cannot live there), so that an
+// edit that moved one control point re-evaluates only the part of the mesh
+// that point influences (geom::SurfaceTessellator::move_control_point).
+class DocumentView {
+ public:
+  explicit DocumentView(ViewStyle style = {});
+  ~DocumentView();
+  DocumentView(DocumentView&&) noexcept;
+  DocumentView& operator=(DocumentView&&) noexcept;
+
+  // Gives one object its drawables (replacing earlier ones, revision bumped);
+  // false if it has nothing to draw (layers, unknown kinds, removed objects).
+  bool attach(document::Document& doc, document::ObjectId id);
+  // Every object; returns how many got drawables.
+  std::size_t attach_all(document::Document& doc);
+  // How many edits of `id`'s surface were re-tessellated incrementally.
+  std::uint64_t incremental_updates(document::ObjectId id) const;
+  [[nodiscard]] const ViewStyle& style() const { return style_; }
+
+ private:
+  struct Caches;
+  ViewStyle style_;
+  std::unique_ptr<Caches> caches_;
+};
+
+// One-off views (no tessellator kept).
 bool attach_object_drawables(document::Document& doc, document::ObjectId id, const ViewStyle& style = {});
-// Every object; returns how many got drawables.
 std::size_t attach_document_drawables(document::Document& doc, const ViewStyle& style = {});
 
 }  // namespace spatial::view

@@ -1,6 +1,7 @@
 #pragma once
 // Which document object the pen points at: the nearest stroke (its samples),
-// curve or surface (closest points on the NURBS) within a radius.
+// curve (the NURBS or its passage points) or surface (the NURBS or its
+// control points) within a radius.
 #include <glm/vec3.hpp>
 
 #include "engine/ecs/view.h"

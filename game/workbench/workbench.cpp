@@ -29,7 +29,7 @@ nlohmann::json style_params(const Workbench& bench) {
 }
 
 Session::Session(ecs::Registry& registry, view::ViewStyle style)
-    : registry_(registry), doc_(registry), editor_(doc_), style_(style) {}
+    : registry_(registry), doc_(registry), editor_(doc_), view_(style) {}
 
 Session::Applied Session::apply(frame::Resources& resources) {
   std::vector<const OutboxInfo*> boxes;
@@ -77,7 +77,7 @@ Status Session::redo() {
   return {};
 }
 
-void Session::refresh_all() { view::attach_document_drawables(doc_, style_); }
+void Session::refresh_all() { view_.attach_all(doc_); }
 
 void Session::refresh(const document::Delta& delta) {
   // A layer's visibility or the workspace transform touches everything drawn.
@@ -90,7 +90,7 @@ void Session::refresh(const document::Delta& delta) {
   }
   // Removed objects took their entity (and drawables) with them.
   for (const document::ObjectChange& c : delta.objects)
-    if (doc_.contains(c.id)) view::attach_object_drawables(doc_, c.id, style_);
+    view_.attach(doc_, c.id);
 }
 
 template <class D>

@@ -54,6 +54,7 @@ struct Workbench {
   bool snapping = false;
   double eraser_radius_mm = 8.0;
   double pick_radius_mm = 12.0;  // Clean Up: how near the pen must be to click an object
+  double point_grab_mm = 6.0;    // ... and to grab a passage or control point
   // The current press was taken by command switching (a shoulder click, a
   // Clean Up click): drawing tools ignore it until the button is released.
   bool pen_consumed = false;
@@ -101,6 +102,7 @@ class Session {
 
   document::Document& document() { return doc_; }
   document::Editor& editor() { return editor_; }
+  view::DocumentView& view() { return view_; }
 
   struct Applied {
     std::size_t executed = 0;
@@ -121,7 +123,7 @@ class Session {
   ecs::Registry& registry_;
   document::Document doc_;
   document::Editor editor_;
-  view::ViewStyle style_;
+  view::DocumentView view_;
 };
 
 // --- previews -----------------------------------------------------------------

@@ -6,6 +6,33 @@
 
 namespace spatial::tools::select {
 
+void SelectSystem::grab_point(frame::Context<SelectSystem>& ctx, Selection& sel, double radius) {
+  sel.point_i = sel.point_j = -1;
+  double best = radius;
+  ctx.view<const document::Curve, const document::DocObject>().each(
+      [&](const document::Curve& c, const document::DocObject& o) {
+        if (o.id != sel.object) return;
+        for (std::size_t k = 0; k < c.passage.size(); ++k)
+          if (const double d = glm::distance(c.passage[k], sel.grabbed_at_mm); d <= best) {
+            best = d;
+            sel.point_i = static_cast<int>(k);
+            sel.surface_point = false;
+          }
+      });
+  ctx.view<const document::Surface, const document::DocObject>().each(
+      [&](const document::Surface& s, const document::DocObject& o) {
+        if (o.id != sel.object) return;
+        for (int i = 0; i < s.surface.count_u; ++i)
+          for (int j = 0; j < s.surface.count_v; ++j)
+            if (const double d = glm::distance(s.surface.point(i, j), sel.grabbed_at_mm); d <= best) {
+              best = d;
+              sel.point_i = i;
+              sel.point_j = j;
+              sel.surface_point = true;
+            }
+      });
+}
+
 void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
   if (!marker_made_) {
     ctx.emplace(ctx.create(), SelectionMarker{});
@@ -21,11 +48,41 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
     sel.object = click.object;
     sel.grabbed_at_mm = click.position_mm;
     sel.dragging = true;
+    grab_point(ctx, sel, bench.point_grab_mm);
+    if (sel.point_i >= 0) {
+      ++point_drags_;
+      last_point_mm_ = click.position_mm;
+    }
+  } else if (!click.menu_action.empty() && sel.object != 0 &&
+             (click.menu_action == "colour" || click.menu_action == "width")) {
+    nlohmann::json params = {{"objects", {sel.object}}};
+    params[click.menu_action == "colour" ? "colour" : "width_mm"] = click.menu_value;
+    ctx.resource<Outbox>().push("object.set_style", params, "", click.time_s);
   } else if (click.action == SwitchAction::StartedCurve || click.action == SwitchAction::ToggledMode) {
     sel = Selection{};
   }
   const bool down = pen.tracked && pen.pressed(input::kPenPrimary);
-  if (sel.dragging && !down) {
+  if (sel.dragging && sel.point_i >= 0) {
+    // Editing a point: follow the pen every frame, one undo step per drag.
+    if (glm::distance(pen.position_mm, last_point_mm_) > 1e-6) {
+      const glm::dvec3 p = pen.position_mm;
+      const std::string key = "point-drag-" + std::to_string(point_drags_);
+      if (sel.surface_point)
+        ctx.resource<Outbox>().push("surface.move_point",
+                                    {{"surface", sel.object}, {"i", sel.point_i}, {"j", sel.point_j}, {"position", {p.x, p.y, p.z}}},
+                                    key, pen.sample_time_s);
+      else
+        ctx.resource<Outbox>().push("curve.move_point",
+                                    {{"curve", sel.object}, {"index", sel.point_i}, {"position", {p.x, p.y, p.z}}}, key,
+                                    pen.sample_time_s);
+      last_point_mm_ = p;
+    }
+    if (!down) {
+      sel.dragging = false;
+      sel.point_i = sel.point_j = -1;
+      sel.grabbed_at_mm = pen.position_mm;
+    }
+  } else if (sel.dragging && !down) {
     sel.dragging = false;
     const game::Gesture gesture = ctx.resource<const game::DragGesture>().decision;
     sel.last_gesture = gesture;

@@ -7,6 +7,13 @@
 // shake deletes it (`object.delete`). Each is one undo step. A click on
 // empty space (the start of a new curve) clears the selection. The selected
 // object is marked by a highlight at the click point.
+//
+// A click within Workbench::point_grab_mm of a curve's passage point or a
+// surface's control point grabs that point instead: the drag edits it in
+// real time (`curve.move_point` / `surface.move_point` every frame, merged
+// into one undo step; the surface re-tessellated incrementally by the view).
+// With an object selected, the menu's colour and width icons restyle it
+// (`object.set_style`).
 #include <glm/vec3.hpp>
 #include <string_view>
 
@@ -27,6 +34,9 @@ struct Selection {
   document::ObjectId object = 0;
   glm::dvec3 grabbed_at_mm{0.0};  // where it was clicked
   bool dragging = false;
+  // A grabbed passage point (curve: index i) or control point (surface: i, j); -1: none.
+  int point_i = -1, point_j = -1;
+  bool surface_point = false;
   game::Gesture last_gesture = game::Gesture::Undecided;  // of the last finished drag
 };
 
@@ -40,13 +50,17 @@ struct SelectionMarker {
 struct SelectSystem {
   static constexpr std::string_view kName = "select.drag";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, input::PenState, game::DragGesture>;
+  using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, input::PenState, game::DragGesture,
+                                document::Curve, document::Surface, document::DocObject>;
   using Writes = frame::TypeList<Selection, SelectionMarker, Outbox>;
   void run(frame::Context<SelectSystem>& ctx);
 
  private:
+  void grab_point(frame::Context<SelectSystem>& ctx, Selection& sel, double radius);
   bool marker_made_ = false;
   double min_move_mm_ = 1.0;  // a click without a drag does not move
+  std::uint64_t point_drags_ = 0;
+  glm::dvec3 last_point_mm_{0.0};
 };
 
 void install_select(frame::FrameGraphBuilder& graph, frame::Resources& resources);

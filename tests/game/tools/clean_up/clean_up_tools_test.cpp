@@ -6,6 +6,8 @@
 
 #include <random>
 
+#include "engine/geom/curve_query.h"
+
 #include "game/core/tool_registry.h"
 #include "game/gesture/gesture_generator.h"
 #include "game/tools/command_switch/command_switch.h"
@@ -83,6 +85,12 @@ struct World {
     SPATIAL_ASSERT(at.x < 1e8, "no menu icon " + label);
     return at;
   }
+  // A point on the first curve halfway between passage points 1 and 2 (away from both, so
+  // a press there takes the whole curve rather than grabbing a point).
+  glm::dvec3 on_curve_between_points() {
+    const document::Curve& c = *all<document::Curve>()[0];
+    return geom::closest_point(c.curve, 0.5 * (c.passage[1] + c.passage[2])).point;
+  }
   void to_clean_up() {
     click(shoulder());
     ASSERT_EQ(bench().mode, Mode::CleanUp);
@@ -148,8 +156,7 @@ TEST(Select, APlainDragMovesTheObject) {
   World w;
   w.to_clean_up();
   w.make_curve();
-  const glm::dvec3 on_curve = w.all<document::Curve>()[0]->passage[1];
-  w.gesture_drag(game::Gesture::Move, on_curve);
+  w.gesture_drag(game::Gesture::Move, w.on_curve_between_points());
   EXPECT_EQ(w.resources.get<select::Selection>().last_gesture, game::Gesture::Move);
   const auto curves = w.all<document::Curve>();
   ASSERT_EQ(curves.size(), 1u);
@@ -165,7 +172,7 @@ TEST(Select, ALoopAtTheStartCopiesTheObject) {
   World w;
   w.to_clean_up();
   w.make_curve();
-  w.gesture_drag(game::Gesture::Copy, w.all<document::Curve>()[0]->passage[2]);
+  w.gesture_drag(game::Gesture::Copy, w.on_curve_between_points());
   EXPECT_EQ(w.resources.get<select::Selection>().last_gesture, game::Gesture::Copy);
   EXPECT_EQ(w.all<document::Curve>().size(), 2u);
   ASSERT_TRUE(w.session.undo().ok());
@@ -176,7 +183,7 @@ TEST(Select, AShakeDeletesTheObject) {
   World w;
   w.to_clean_up();
   w.make_curve();
-  w.gesture_drag(game::Gesture::Delete, w.all<document::Curve>()[0]->passage[1]);
+  w.gesture_drag(game::Gesture::Delete, w.on_curve_between_points());
   EXPECT_EQ(w.resources.get<select::Selection>().last_gesture, game::Gesture::Delete);
   EXPECT_TRUE(w.all<document::Curve>().empty());
   ASSERT_TRUE(w.session.undo().ok());
@@ -189,6 +196,72 @@ TEST(Select, AClickOnEmptySpaceStartsACurveInsteadOfSelecting) {
   w.make_curve();
   w.click({400, 400, 300});  // far from the curve
   EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+}
+
+TEST(Select, DraggingAPassagePointReshapesTheCurveInRealTime) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  const glm::dvec3 start(120, -30, 40);
+  w.pen(start, true);
+  for (int i = 1; i <= 20; ++i) {
+    w.pen(start + glm::dvec3(0, 0, 1.5 * i), true);
+    if (i == 10) {  // mid-drag: the document already follows
+      EXPECT_NEAR(w.all<document::Curve>()[0]->passage[1].z, 40.0 + 15.0, 1e-9);
+    }
+  }
+  w.pen(start + glm::dvec3(0, 0, 30), false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const document::Curve& c = *w.all<document::Curve>()[0];
+  EXPECT_NEAR(glm::distance(c.passage[1], start + glm::dvec3(0, 0, 30)), 0.0, 1e-9);
+  EXPECT_NEAR(glm::distance(c.passage[0], glm::dvec3(100, -100, 0)), 0.0, 1e-9);  // the others stay
+  // The curve passes through the moved point.
+  EXPECT_LT(glm::distance(geom::closest_point(c.curve, c.passage[1]).point, c.passage[1]), 1e-6);
+  // The whole drag is one undo step.
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_NEAR(glm::distance(w.all<document::Curve>()[0]->passage[1], start), 0.0, 1e-9);
+}
+
+TEST(Select, DraggingAControlPointEditsTheSurfaceIncrementally) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.make_curve({0, 0, 120});
+  w.click(w.icon("RULED"));
+  w.click(glm::dvec3(120, -30, 40));
+  w.click(glm::dvec3(120, -30, 160));
+  ASSERT_EQ(w.all<document::Surface>().size(), 1u);
+  document::ObjectId id = 0;
+  glm::dvec3 cp(0.0);
+  w.registry.view<const document::Surface, const document::DocObject>().each(
+      [&](const document::Surface& s, const document::DocObject& o) {
+        id = o.id;
+        cp = s.surface.point(0, 1);
+      });
+  w.pen(cp, true);
+  for (int i = 1; i <= 10; ++i) w.pen(cp + glm::dvec3(2.0 * i, 0, 0), true);
+  w.pen(cp + glm::dvec3(20, 0, 0), false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const document::Surface& s = *w.all<document::Surface>()[0];
+  EXPECT_NEAR(glm::distance(s.surface.point(0, 1), cp + glm::dvec3(20, 0, 0)), 0.0, 1e-9);
+  EXPECT_EQ(s.construction, "edited");
+  EXPECT_GE(w.session.view().incremental_updates(id), 9u);  // every frame but the first re-used the tessellation
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_EQ(w.all<document::Surface>()[0]->construction, "ruled");
+}
+
+TEST(Select, MenuColourRestylesTheSelectedObject) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.click(glm::dvec3(110, 10, 30));  // on the curve, between passage points
+  ASSERT_NE(w.resources.get<select::Selection>().object, 0u);
+  w.click(w.icon("BLUE"));
+  const document::Style* style = nullptr;
+  w.registry.view<const document::Curve, const document::Style>().each(
+      [&](const document::Curve&, const document::Style& st) { style = &st; });
+  ASSERT_NE(style, nullptr);
+  EXPECT_FLOAT_EQ(style->colour[2], 0.85f);
 }
 
 TEST(Menu, IconsFloatAsEntitiesWithLabels) {

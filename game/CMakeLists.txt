@@ -27,9 +27,9 @@ spatial_module(game_switching
 spatial_module(game_document
   SOURCES document/document.cpp document/history.cpp document/editor.cpp document/builtin_commands.cpp
           document/document_file.cpp document/journal.cpp document/iges_export.cpp document/obj_export.cpp
-          document/gltf_export.cpp
+          document/gltf_export.cpp document/guide_import.cpp
   DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json
-  PRIVATE_DEPS TinyGLTF::TinyGLTF)
+  PRIVATE_DEPS TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)
 spatial_module(game_document_cli
   SOURCES document/document_commands.cpp
   DEPS engine_cli
@@ -49,7 +49,7 @@ spatial_module(game_view_cli
 
 # What the tools share: the workbench (choices), the command queue, the session, previews.
 spatial_module(game_workbench
-  SOURCES workbench/workbench.cpp workbench/picking.cpp workbench/menu.cpp
+  SOURCES workbench/workbench.cpp workbench/picking.cpp workbench/menu.cpp workbench/guides.cpp
   DEPS game_view game_switching engine_frame engine_render)
 
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs

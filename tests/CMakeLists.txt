@@ -225,3 +225,4 @@ spatial_test(game_tools_clean_up_test
   SOURCES game/tools/clean_up/clean_up_tools_test.cpp
   DEPS game_workbench game_core game_gesture engine_input)
 spatial_link_all_tools(game_tools_clean_up_test)
+target_compile_definitions(game_tools_clean_up_test PRIVATE SPATIAL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

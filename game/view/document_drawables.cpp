@@ -177,7 +177,17 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
     } else if (const auto* guide = r.try_get<document::Guide>(e)) {
       glm::vec4 guide_colour = colour;
       guide_colour.a = std::min(guide_colour.a, 0.45f);
-      if (guide->shape == "box" && guide->points.size() >= 2) {
+      if (guide->shape == "mesh" && guide->points.size() >= 3) {
+        render::MeshDrawable mesh;
+        for (const auto& p : guide->points) mesh.positions_mm.push_back(to_screen(workspace, p));
+        for (std::uint32_t i = 0; i + 2 < mesh.positions_mm.size(); i += 3)
+          for (std::uint32_t k : {i, i + 1, i + 2}) mesh.indices.push_back(k);
+        mesh.color = guide_colour;
+        if (mesh.color == glm::vec4(0.1f, 0.1f, 0.1f, 0.45f)) mesh.color = {0.3f, 0.6f, 0.45f, 0.35f};
+        mesh.layer = render::DrawLayer::Transparent;
+        mesh.visible = visible;
+        put(r, e, std::move(mesh));
+      } else if (guide->shape == "box" && guide->points.size() >= 2) {
         const geom::Vec3 lo = glm::min(guide->points[0], guide->points[1]), hi = glm::max(guide->points[0], guide->points[1]);
         render::MeshDrawable box;
         for (int k = 0; k < 8; ++k)

@@ -1,5 +1,7 @@
 #include "game/workbench/menu.h"
 
+#include "game/workbench/guides.h"
+
 #include <cmath>
 
 namespace spatial::workbench {
@@ -43,6 +45,10 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
   if (icon.action == "mirror") {
     bench.mirror = !bench.mirror;
     outbox.push("mirror.toggle", {{"on", bench.mirror}});
+    return true;
+  }
+  if (icon.action == "guides.car") {
+    for (nlohmann::json params : car_package_guides(CarPackage{})) outbox.push("guide.create", std::move(params), "guides.car");
     return true;
   }
   if (icon.action == "snap") {

@@ -11,6 +11,7 @@
 //   "layer.new" name    -> `layer.create` (it becomes the active layer)
 //   "mirror"    -       toggles mirror drawing (and records it: `mirror.toggle`)
 //   "snap"      -       toggles snapping to guides
+//   "guides.car" -      adds the car's package guides (ground, wheels, wheelbase)
 //   "surface"   "ruled" | "loft" | "sweep" | "t_type" | "coons" | "extrude"
 //                       arms the surface function (the surface_build tool)
 #include <glm/vec3.hpp>

@@ -52,6 +52,7 @@ struct Workbench {
   bool mirror = false;
   glm::dvec4 mirror_plane{0.0, 1.0, 0.0, 0.0};  // n.x = d: the car's centre plane (default Y = 0)
   bool snapping = false;
+  double snap_mm = 10.0;  // how near a guide a point must be to snap onto it
   double eraser_radius_mm = 8.0;
   double pick_radius_mm = 12.0;  // Clean Up: how near the pen must be to click an object
   double point_grab_mm = 6.0;    // ... and to grab a passage or control point

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "game/core/tool_registry.h"
+#include "game/workbench/guides.h"
 
 namespace spatial::tools::clean_up_curve {
 
@@ -15,10 +16,13 @@ void CleanUpCurveSystem::run(frame::Context<CleanUpCurveSystem>& ctx) {
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
   using game::SwitchAction;
   if (click.action == SwitchAction::None) return;
+  const glm::dvec3 at = bench.snapping ? workbench::snap_to_guides(click.position_mm, bench.snap_mm,
+                                                                   ctx.view<const document::Guide>())
+                                       : click.position_mm;
   ctx.view<CurveDraft>().each([&](CurveDraft& draft) {
     switch (click.action) {
-      case SwitchAction::StartedCurve: draft.points_mm = {click.position_mm}; break;
-      case SwitchAction::AddedCurvePoint: draft.points_mm.push_back(click.position_mm); break;
+      case SwitchAction::StartedCurve: draft.points_mm = {at}; break;
+      case SwitchAction::AddedCurvePoint: draft.points_mm.push_back(at); break;
       case SwitchAction::FinishedCurve: {
         // The double-click's second click lands on the last point: it adds none.
         if (draft.points_mm.size() >= 2) {

@@ -4,6 +4,7 @@
 
 #include "engine/geom/tessellate.h"
 #include "game/core/tool_registry.h"
+#include "game/workbench/guides.h"
 
 namespace spatial::tools::line_sketch {
 
@@ -24,10 +25,13 @@ void LineSketchSystem::run(frame::Context<LineSketchSystem>& ctx) {
     auto e = ctx.create();
     ctx.emplace(e, LiveStroke{{}, bench.colour, static_cast<float>(bench.width_mm)});
   }
+  const glm::dvec3 at = bench.snapping ? workbench::snap_to_guides(pen.position_mm, bench.snap_mm,
+                                                                   ctx.view<const document::Guide>())
+                                       : pen.position_mm;
   // Repeated positions (a pen held still) add nothing.
-  if (samples_.empty() || glm::distance(samples_.back().p, pen.position_mm) > 1e-6)
-    samples_.push_back({pen.sample_time_s, pen.position_mm, pen.orientation});
-  fitter_.add_sample(pen.position_mm);
+  if (samples_.empty() || glm::distance(samples_.back().p, at) > 1e-6)
+    samples_.push_back({pen.sample_time_s, at, pen.orientation});
+  fitter_.add_sample(at);
   std::vector<glm::vec3> shown;
   if (fitter_.has_curve()) {
     for (const auto& p : geom::tessellate(fitter_.curve(), {.chord = 0.2}).points) shown.emplace_back(p);

@@ -5,7 +5,8 @@
 // strokes with sparse samples are smooth at once; on release a `stroke.draw`
 // command (one undo step) records the samples and the document fits the
 // final curve. With mirror on, the twin mirrored about the workbench's mirror
-// plane is drawn by a second `stroke.draw` in the same undo step.
+// plane is drawn by a second `stroke.draw` in the same undo step. With
+// snapping on, samples near a guide snap onto it.
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 #include <string_view>
@@ -14,6 +15,7 @@
 #include "engine/frame/frame_graph.h"
 #include "engine/geom/fit.h"
 #include "engine/input/pen_state.h"
+#include "game/document/document.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::tools::line_sketch {
@@ -34,7 +36,7 @@ struct LiveStroke {
 struct LineSketchSystem {
   static constexpr std::string_view kName = "line_sketch.draw";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<input::PenState, workbench::Workbench>;
+  using Reads = frame::TypeList<input::PenState, workbench::Workbench, document::Guide>;
   using Writes = frame::TypeList<LiveStroke, Outbox>;
   void run(frame::Context<LineSketchSystem>& ctx);
 

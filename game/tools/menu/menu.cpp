@@ -25,7 +25,7 @@ std::vector<std::vector<workbench::MenuIcon>> default_icons() {
       {icon("width", 1.0, "1 MM", grey), icon("width", 2.0, "2 MM", grey), icon("width", 4.0, "4 MM", grey),
        icon("width", 8.0, "8 MM", grey)},
       {icon("layer.new", "layer", "LAYER+", grey), icon("mirror", nullptr, "MIRROR", grey),
-       icon("snap", nullptr, "SNAP", grey)},
+       icon("snap", nullptr, "SNAP", grey), icon("guides.car", nullptr, "GUIDES", grey)},
       {icon("surface", "ruled", "RULED", grey), icon("surface", "t_type", "T-TYPE", grey),
        icon("surface", "sweep", "SWEEP", grey), icon("surface", "loft", "LOFT", grey),
        icon("surface", "coons", "COONS", grey)},

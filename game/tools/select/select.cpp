@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 
 #include "game/core/tool_registry.h"
+#include "game/workbench/guides.h"
 
 namespace spatial::tools::select {
 
@@ -65,7 +66,9 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
   if (sel.dragging && sel.point_i >= 0) {
     // Editing a point: follow the pen every frame, one undo step per drag.
     if (glm::distance(pen.position_mm, last_point_mm_) > 1e-6) {
-      const glm::dvec3 p = pen.position_mm;
+      const glm::dvec3 p = bench.snapping ? workbench::snap_to_guides(pen.position_mm, bench.snap_mm,
+                                                                      ctx.view<const document::Guide>())
+                                          : pen.position_mm;
       const std::string key = "point-drag-" + std::to_string(point_drags_);
       if (sel.surface_point)
         ctx.resource<Outbox>().push("surface.move_point",

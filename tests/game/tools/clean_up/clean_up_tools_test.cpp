@@ -14,6 +14,7 @@
 #include "game/tools/menu/menu.h"
 #include "game/tools/select/select.h"
 #include "game/tools/surface_build/surface_build.h"
+#include "game/workbench/guides.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::tools {
@@ -274,8 +275,8 @@ TEST(Menu, IconsFloatAsEntitiesWithLabels) {
         ++icons;
         labels += l.text.empty() ? 0 : 1;
       });
-  EXPECT_EQ(icons, 20u);
-  EXPECT_EQ(labels, 20u);
+  EXPECT_EQ(icons, 21u);
+  EXPECT_EQ(labels, 21u);
 }
 
 TEST(Menu, ColourAndWidthIconsStyleTheNextStroke) {
@@ -356,6 +357,56 @@ TEST(SurfaceBuild, LoftIsFinishedByPickingACurveAgain) {
   w.click(glm::dvec3(120, -30, 240));  // the last one again
   ASSERT_EQ(w.all<document::Surface>().size(), 1u);
   EXPECT_EQ(w.all<document::Surface>()[0]->construction, "loft");
+}
+
+TEST(Guides, TheCarPackageFromTheMenuAndSnappingOntoIt) {
+  World w;
+  w.pen({0, 0, 0}, false);
+  w.pen({0, 0, 0}, false);
+  w.click(w.icon("GUIDES"));
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  ASSERT_EQ(w.all<document::Guide>().size(), 6u);  // ground, wheelbase, 2 wheels, 2 centre marks
+  ASSERT_TRUE(w.session.undo().ok());              // one undo step
+  EXPECT_TRUE(w.all<document::Guide>().empty());
+  ASSERT_TRUE(w.session.redo().ok());
+  w.click(w.icon("SNAP"));
+  EXPECT_TRUE(w.bench().snapping);
+  // A curve point clicked 6 mm above the ground line lands on it.
+  const workbench::CarPackage car;
+  w.to_clean_up();
+  w.click({car.x_mm, -100.0, car.ground_z_mm + 6.0});
+  w.click({car.x_mm + 50.0, 0.0, 0.0});
+  w.double_click({car.x_mm + 20.0, 100.0, 50.0});
+  const auto curves = w.all<document::Curve>();
+  ASSERT_EQ(curves.size(), 1u);
+  EXPECT_NEAR(curves[0]->passage[0].z, car.ground_z_mm, 1e-9);
+  EXPECT_NEAR(curves[0]->passage[1].x, car.x_mm + 50.0, 1e-9);  // far from any guide: unchanged
+}
+
+TEST(Guides, KnownStructuresFromObjFilesAreSemiTransparent) {
+  World w;
+  workbench::CommandQueue& q = w.resources.get<workbench::CommandQueue>();
+  q.push("guide.import_obj", {{"file", std::string(SPATIAL_ASSETS_DIR) + "/guides/hvac_unit.obj"}, {"scale", 0.2},
+                              {"offset", {150, 0, -100}}});
+  w.pen({0, 0, 0}, false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const auto guides = w.all<document::Guide>();
+  ASSERT_EQ(guides.size(), 1u);
+  EXPECT_EQ(guides[0]->shape, "mesh");
+  EXPECT_EQ(guides[0]->points.size() % 3, 0u);
+  EXPECT_GE(guides[0]->points.size(), 36u);  // a box: 12 triangles at least
+  bool transparent = false;
+  w.registry.view<const document::Guide, const render::MeshDrawable>().each(
+      [&](const document::Guide&, const render::MeshDrawable& m) {
+        transparent = m.layer == render::DrawLayer::Transparent && m.color.a < 1.0f;
+      });
+  EXPECT_TRUE(transparent);
+  // A bad file: a clear error, nothing changed.
+  q.push("guide.import_obj", {{"file", "/nonexistent/unit.obj"}});
+  w.pen({0, 0, 0}, false);
+  ASSERT_EQ(w.errors.size(), 1u);
+  EXPECT_NE(w.errors[0].find("/nonexistent/unit.obj"), std::string::npos);
+  EXPECT_EQ(w.all<document::Guide>().size(), 1u);
 }
 
 }  // namespace

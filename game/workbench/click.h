@@ -15,7 +15,7 @@ namespace spatial::workbench {
 struct PenClick {
   static constexpr std::string_view kTypeName = "workbench.PenClick";
   game::SwitchAction action = game::SwitchAction::None;
-  glm::dvec3 position_mm{0.0};
+  glm::dvec3 position_mm{0.0};  // document coordinates (through the workspace); screen frame for menu clicks
   document::ObjectId object = 0;  // for Selected
   double time_s = 0.0;
   // A menu icon was clicked (action is then None): its action and value.

@@ -1,7 +1,10 @@
 #include "game/workbench/workbench.h"
 
 #include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/matrix.hpp>
 
 namespace spatial::workbench {
 
@@ -14,6 +17,16 @@ const char* to_string(Tool tool) {
     case Tool::Select: return "SELECT";
   }
   return "?";
+}
+
+void Workspace::set(const glm::dmat4& m) {
+  to_screen = m;
+  to_document = glm::inverse(m);
+  scale = std::cbrt(std::abs(glm::determinant(glm::dmat3(m))));
+}
+
+glm::dquat Workspace::document_rotation() const {
+  return glm::normalize(glm::quat_cast(glm::dmat3(to_document) * scale));
 }
 
 glm::dvec3 mirror_point(const glm::dvec3& p, const glm::dvec4& plane) {
@@ -44,6 +57,8 @@ Session::Applied Session::apply(frame::Resources& resources) {
     all.errors.insert(all.errors.end(), one.errors.begin(), one.errors.end());
     all.created.insert(all.created.end(), one.created.begin(), one.created.end());
   }
+  if (Workspace* w = resources.try_get<Workspace>(); w && w->to_screen != doc_.settings().workspace)
+    w->set(doc_.settings().workspace);
   return all;
 }
 
@@ -52,6 +67,12 @@ Session::Applied Session::apply(CommandOutbox& queue) {
   std::vector<CommandRequest> requests = std::move(queue.requests);
   queue.requests.clear();
   for (const CommandRequest& r : requests) {
+    if (r.command == "history.undo" || r.command == "history.redo") {
+      const Status s = r.command == "history.undo" ? undo() : redo();
+      if (!s) out.errors.push_back(r.command + ": " + s.error().message);
+      else ++out.executed;
+      continue;
+    }
     auto done = editor_.execute(r.command, r.params, r.merge_key, r.time_s);
     if (!done) {
       out.errors.push_back(r.command + ": " + done.error().message);
@@ -109,6 +130,7 @@ SPATIAL_REGISTER_OUTBOX("workbench", CommandQueue)
 void install_workbench(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
   if (!resources.has<Workbench>()) resources.emplace<Workbench>();
   if (!resources.has<CommandQueue>()) resources.emplace<CommandQueue>();
+  if (!resources.has<Workspace>()) resources.emplace<Workspace>();
   frame::SystemDesc desc;
   desc.name = "workbench.previews";
   desc.phase = frame::Phase::Modeling;

@@ -27,6 +27,8 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
 #include "engine/core/static_registry.h"
@@ -65,6 +67,27 @@ struct Workbench {
   double ribbon_min_width_mm = 6.0;
   double ribbon_width_per_speed_s = 0.08;
   double ribbon_max_width_mm = 80.0;
+};
+
+// The workspace transform (document -> screen frame), mirrored from the
+// document's settings by the Session and changed by the workspace tool (3D
+// mouse). Tools store what they draw in document coordinates: every pen
+// position goes through to_document.
+struct Workspace {
+  static constexpr std::string_view kTypeName = "workbench.Workspace";
+  glm::dmat4 to_screen{1.0};
+  glm::dmat4 to_document{1.0};
+  double scale = 1.0;  // screen mm per document mm
+  [[nodiscard]] glm::dvec3 document_point(const glm::dvec3& screen) const {
+    return glm::dvec3(to_document * glm::dvec4(screen, 1.0));
+  }
+  [[nodiscard]] glm::dvec3 document_vector(const glm::dvec3& screen) const {
+    return glm::dvec3(to_document * glm::dvec4(screen, 0.0));
+  }
+  [[nodiscard]] glm::dvec3 screen_point(const glm::dvec3& doc) const { return glm::dvec3(to_screen * glm::dvec4(doc, 1.0)); }
+  // The rotation part of to_document (for pen orientations).
+  [[nodiscard]] glm::dquat document_rotation() const;
+  void set(const glm::dmat4& m);
 };
 
 struct CommandRequest {
@@ -110,7 +133,9 @@ class Session {
     std::vector<std::string> errors;       // "stroke.draw: <why>": the command was skipped, nothing changed
     std::vector<document::ObjectId> created;
   };
-  // Executes and empties every registered outbox present in `resources`. Call between frames.
+  // Executes and empties every registered outbox present in `resources`, then
+  // mirrors the document's workspace into the Workspace resource. Call between
+  // frames. The pseudo-commands "history.undo" and "history.redo" step the history.
   Applied apply(frame::Resources& resources);
   // Executes and empties one outbox.
   Applied apply(CommandOutbox& outbox);

@@ -16,7 +16,7 @@ void CleanUpCurveSystem::run(frame::Context<CleanUpCurveSystem>& ctx) {
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
   using game::SwitchAction;
   if (click.action == SwitchAction::None) return;
-  const glm::dvec3 at = bench.snapping ? workbench::snap_to_guides(click.position_mm, bench.snap_mm,
+  const glm::dvec3 at = bench.snapping ? workbench::snap_to_guides(click.position_mm, bench.snap_mm / ctx.resource<const workbench::Workspace>().scale,
                                                                    ctx.view<const document::Guide>())
                                        : click.position_mm;
   ctx.view<CurveDraft>().each([&](CurveDraft& draft) {
@@ -67,6 +67,7 @@ void install_clean_up_curve(frame::FrameGraphBuilder& graph, frame::Resources& r
   if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
   if (!resources.has<workbench::PenClick>()) resources.emplace<workbench::PenClick>();
   if (!resources.has<Outbox>()) resources.emplace<Outbox>();
+  if (!resources.has<workbench::Workspace>()) resources.emplace<workbench::Workspace>();
   graph.add(CleanUpCurveSystem{});
 }
 

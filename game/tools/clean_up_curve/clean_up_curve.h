@@ -28,7 +28,7 @@ struct CurveDraft {
 struct CleanUpCurveSystem {
   static constexpr std::string_view kName = "clean_up_curve.place";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, document::Guide>;
+  using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, workbench::Workspace, document::Guide>;
   using Writes = frame::TypeList<CurveDraft, Outbox>;
   void run(frame::Context<CleanUpCurveSystem>& ctx);
 

@@ -35,9 +35,10 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
     return;
   }
   switcher.set_mode(bench.mode == workbench::Mode::CleanUp ? game::Mode::CleanUp : game::Mode::RoughSketch);
+  const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
   workbench::Pick picked;
   auto hits = [&](const glm::dvec3& p) {
-    picked = workbench::pick_object(p, bench.pick_radius_mm,
+    picked = workbench::pick_object(ws.document_point(p), bench.pick_radius_mm / ws.scale,
                                     ctx.view<const document::Stroke, const document::DocObject>(),
                                     ctx.view<const document::Curve, const document::DocObject>(),
                                     ctx.view<const document::Surface, const document::DocObject>());
@@ -53,7 +54,7 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
     bench.tool = workbench::Tool::Line;
   bench.pen_consumed = action != game::SwitchAction::Draw;
   click.action = action;
-  click.position_mm = pen.position_mm;
+  click.position_mm = ws.document_point(pen.position_mm);
   click.object = action == game::SwitchAction::Selected ? picked.object : 0;
   click.time_s = pen.sample_time_s;
 }

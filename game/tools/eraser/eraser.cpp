@@ -46,16 +46,19 @@ void EraserSystem::run(frame::Context<EraserSystem>& ctx) {
   }
   auto& queue = ctx.resource<Outbox>();
   const std::string key = "eraser-" + std::to_string(rubs_);
+  const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
+  const glm::dvec3 tip = ws.document_point(pen.position_mm);  // the document's samples are in its coordinates
+  const double radius = bench.eraser_radius_mm / ws.scale;
   ctx.view<const document::Stroke, const document::DocObject>().each(
       [&](const document::Stroke& stroke, const document::DocObject& object) {
-        const SampleRun run = touched_run(stroke.samples, pen.position_mm, bench.eraser_radius_mm);
+        const SampleRun run = touched_run(stroke.samples, tip, radius);
         if (!run.found) return;
         queue.push("stroke.erase_part", {{"stroke", object.id}, {"from", run.from}, {"to", run.to}}, key,
                    pen.sample_time_s);
       });
   ctx.view<const document::Ribbon, const document::DocObject>().each(
       [&](const document::Ribbon& ribbon, const document::DocObject& object) {
-        const SampleRun run = touched_run(ribbon.samples, pen.position_mm, bench.eraser_radius_mm);
+        const SampleRun run = touched_run(ribbon.samples, tip, radius);
         if (!run.found) return;
         queue.push("ribbon.erase_part", {{"ribbon", object.id}, {"from", run.from}, {"to", run.to}}, key,
                    pen.sample_time_s);
@@ -80,6 +83,7 @@ void install_eraser(frame::FrameGraphBuilder& graph, frame::Resources& resources
   if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
   if (!resources.has<Outbox>()) resources.emplace<Outbox>();
   if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
+  if (!resources.has<workbench::Workspace>()) resources.emplace<workbench::Workspace>();
   graph.add(EraserSystem{});
 }
 

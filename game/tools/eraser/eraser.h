@@ -30,8 +30,8 @@ struct EraserCursor {
 struct EraserSystem {
   static constexpr std::string_view kName = "eraser.rub";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<input::PenState, workbench::Workbench, document::Stroke, document::Ribbon,
-                                document::DocObject>;
+  using Reads = frame::TypeList<input::PenState, workbench::Workbench, workbench::Workspace, document::Stroke,
+                                document::Ribbon, document::DocObject>;
   using Writes = frame::TypeList<Outbox, EraserCursor>;
   void run(frame::Context<EraserSystem>& ctx);
 

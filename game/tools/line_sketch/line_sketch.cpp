@@ -25,18 +25,19 @@ void LineSketchSystem::run(frame::Context<LineSketchSystem>& ctx) {
     auto e = ctx.create();
     ctx.emplace(e, LiveStroke{{}, bench.colour, static_cast<float>(bench.width_mm)});
   }
-  const glm::dvec3 at = bench.snapping ? workbench::snap_to_guides(pen.position_mm, bench.snap_mm,
-                                                                   ctx.view<const document::Guide>())
-                                       : pen.position_mm;
+  // Samples are kept in document coordinates (the workspace may be scaled or turned), the preview in the screen frame.
+  const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
+  glm::dvec3 at = ws.document_point(pen.position_mm);
+  if (bench.snapping) at = workbench::snap_to_guides(at, bench.snap_mm / ws.scale, ctx.view<const document::Guide>());
   // Repeated positions (a pen held still) add nothing.
   if (samples_.empty() || glm::distance(samples_.back().p, at) > 1e-6)
-    samples_.push_back({pen.sample_time_s, at, pen.orientation});
-  fitter_.add_sample(at);
+    samples_.push_back({pen.sample_time_s, at, ws.document_rotation() * pen.orientation});
+  fitter_.add_sample(ws.screen_point(at));
   std::vector<glm::vec3> shown;
   if (fitter_.has_curve()) {
     for (const auto& p : geom::tessellate(fitter_.curve(), {.chord = 0.2}).points) shown.emplace_back(p);
   } else {
-    for (const Sample& s : samples_) shown.emplace_back(s.p);
+    for (const Sample& s : samples_) shown.emplace_back(ws.screen_point(s.p));
   }
   ctx.view<LiveStroke>().each([&](LiveStroke& live) { live.shown_mm = shown; });
 }
@@ -53,8 +54,10 @@ void LineSketchSystem::finish(frame::Context<LineSketchSystem>& ctx, const workb
     }
     return rows;
   };
+  const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
   nlohmann::json params = workbench::style_params(bench);
-  params["tolerance_mm"] = bench.fit_tolerance_mm;
+  params["width_mm"] = bench.width_mm / ws.scale;  // the chosen width as seen now
+  params["tolerance_mm"] = bench.fit_tolerance_mm / ws.scale;
   params["samples"] = samples_json(false);
   const std::string key = "line_sketch-" + std::to_string(++strokes_);
   auto& queue = ctx.resource<Outbox>();
@@ -81,6 +84,7 @@ void install_line_sketch(frame::FrameGraphBuilder& graph, frame::Resources& reso
   if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
   if (!resources.has<Outbox>()) resources.emplace<Outbox>();
   if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
+  if (!resources.has<workbench::Workspace>()) resources.emplace<workbench::Workspace>();
   graph.add(LineSketchSystem{});
 }
 

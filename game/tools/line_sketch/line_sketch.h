@@ -36,7 +36,7 @@ struct LiveStroke {
 struct LineSketchSystem {
   static constexpr std::string_view kName = "line_sketch.draw";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<input::PenState, workbench::Workbench, document::Guide>;
+  using Reads = frame::TypeList<input::PenState, workbench::Workbench, workbench::Workspace, document::Guide>;
   using Writes = frame::TypeList<LiveStroke, Outbox>;
   void run(frame::Context<LineSketchSystem>& ctx);
 

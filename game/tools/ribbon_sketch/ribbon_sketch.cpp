@@ -28,16 +28,20 @@ void RibbonSketchSystem::run(frame::Context<RibbonSketchSystem>& ctx) {
     smoothed_width_ = bench.ribbon_min_width_mm;
     ctx.emplace(ctx.create(), LiveRibbon{{}, {}, bench.colour});
   }
-  if (!samples_.empty() && glm::distance(samples_.back().p, pen.position_mm) < 0.5) return;  // held still
+  if (!samples_.empty() && glm::distance(last_screen_, pen.position_mm) < 0.5) return;  // held still
   double width = smoothed_width_;
   if (!samples_.empty()) {
     const double dt = std::max(pen.sample_time_s - samples_.back().t, 1e-3);
-    const double speed = glm::distance(pen.position_mm, samples_.back().p) / dt;
+    const double speed = glm::distance(pen.position_mm, last_screen_) / dt;
     const double alpha = 1.0 - std::exp(-dt / 0.05);  // ~50 ms time constant
     smoothed_width_ += alpha * (ribbon_width(bench, speed) - smoothed_width_);
     width = smoothed_width_;
   }
-  samples_.push_back({pen.sample_time_s, pen.position_mm, pen.orientation, width});
+  // Stored in document coordinates; the preview (below) in the screen frame.
+  const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
+  samples_.push_back({pen.sample_time_s, ws.document_point(pen.position_mm), ws.document_rotation() * pen.orientation,
+                      width / ws.scale});
+  last_screen_ = pen.position_mm;
   ctx.view<LiveRibbon>().each([&](LiveRibbon& live) {
     const glm::dvec3 across = pen.orientation * glm::dvec3(0.0, 1.0, 0.0);
     live.left_mm.emplace_back(pen.position_mm - 0.5 * width * across);
@@ -98,6 +102,7 @@ void install_ribbon_sketch(frame::FrameGraphBuilder& graph, frame::Resources& re
   if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
   if (!resources.has<Outbox>()) resources.emplace<Outbox>();
   if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
+  if (!resources.has<workbench::Workspace>()) resources.emplace<workbench::Workspace>();
   graph.add(RibbonSketchSystem{});
 }
 

@@ -35,7 +35,7 @@ double ribbon_width(const workbench::Workbench& bench, double speed_mm_s);
 struct RibbonSketchSystem {
   static constexpr std::string_view kName = "ribbon_sketch.draw";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<input::PenState, workbench::Workbench>;
+  using Reads = frame::TypeList<input::PenState, workbench::Workbench, workbench::Workspace>;
   using Writes = frame::TypeList<LiveRibbon, Outbox>;
   void run(frame::Context<RibbonSketchSystem>& ctx);
 
@@ -50,6 +50,7 @@ struct RibbonSketchSystem {
   bool drawing_ = false;
   std::vector<Sample> samples_;
   double smoothed_width_ = 0.0;
+  glm::dvec3 last_screen_{0.0};
   std::uint64_t ribbons_ = 0;
 };
 

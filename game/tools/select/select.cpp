@@ -42,6 +42,8 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
   const workbench::PenClick& click = ctx.resource<const workbench::PenClick>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
   const input::PenState& pen = ctx.resource<const input::PenState>();
+  const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
+  const glm::dvec3 pen_doc = ws.document_point(pen.position_mm);  // selections and edits are in document coordinates
   Selection& sel = ctx.resource<Selection>();
   if (bench.mode != workbench::Mode::CleanUp) sel = Selection{};
   using game::SwitchAction;
@@ -49,7 +51,7 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
     sel.object = click.object;
     sel.grabbed_at_mm = click.position_mm;
     sel.dragging = true;
-    grab_point(ctx, sel, bench.point_grab_mm);
+    grab_point(ctx, sel, bench.point_grab_mm / ws.scale);
     if (sel.point_i >= 0) {
       ++point_drags_;
       last_point_mm_ = click.position_mm;
@@ -65,10 +67,11 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
   const bool down = pen.tracked && pen.pressed(input::kPenPrimary);
   if (sel.dragging && sel.point_i >= 0) {
     // Editing a point: follow the pen every frame, one undo step per drag.
-    if (glm::distance(pen.position_mm, last_point_mm_) > 1e-6) {
-      const glm::dvec3 p = bench.snapping ? workbench::snap_to_guides(pen.position_mm, bench.snap_mm,
+    if (glm::distance(pen_doc, last_point_mm_) > 1e-9) {
+      last_point_mm_ = pen_doc;
+      const glm::dvec3 p = bench.snapping ? workbench::snap_to_guides(pen_doc, bench.snap_mm / ws.scale,
                                                                       ctx.view<const document::Guide>())
-                                          : pen.position_mm;
+                                          : pen_doc;
       const std::string key = "point-drag-" + std::to_string(point_drags_);
       if (sel.surface_point)
         ctx.resource<Outbox>().push("surface.move_point",
@@ -78,18 +81,17 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
         ctx.resource<Outbox>().push("curve.move_point",
                                     {{"curve", sel.object}, {"index", sel.point_i}, {"position", {p.x, p.y, p.z}}}, key,
                                     pen.sample_time_s);
-      last_point_mm_ = p;
     }
     if (!down) {
       sel.dragging = false;
       sel.point_i = sel.point_j = -1;
-      sel.grabbed_at_mm = pen.position_mm;
+      sel.grabbed_at_mm = pen_doc;
     }
   } else if (sel.dragging && !down) {
     sel.dragging = false;
     const game::Gesture gesture = ctx.resource<const game::DragGesture>().decision;
     sel.last_gesture = gesture;
-    const glm::dvec3 offset = pen.position_mm - sel.grabbed_at_mm;
+    const glm::dvec3 offset = pen_doc - sel.grabbed_at_mm;
     const nlohmann::json objects = {sel.object};
     const nlohmann::json off = {offset.x, offset.y, offset.z};
     auto& out = ctx.resource<Outbox>();
@@ -100,12 +102,12 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
       out.push("object.copy", {{"objects", objects}, {"offset", off}}, "", pen.sample_time_s);
     } else if (glm::length(offset) >= min_move_mm_) {
       out.push("object.move", {{"objects", objects}, {"offset", off}}, "", pen.sample_time_s);
-      sel.grabbed_at_mm = pen.position_mm;
+      sel.grabbed_at_mm = pen_doc;
     }
   }
   ctx.view<SelectionMarker>().each([&](SelectionMarker& m) {
     m.visible = sel.object != 0;
-    m.at_mm = glm::vec3(sel.dragging ? pen.position_mm : sel.grabbed_at_mm);
+    m.at_mm = glm::vec3(sel.dragging ? pen.position_mm : ws.screen_point(sel.grabbed_at_mm));
   });
 }
 
@@ -128,6 +130,7 @@ void install_select(frame::FrameGraphBuilder& graph, frame::Resources& resources
   if (!resources.has<workbench::PenClick>()) resources.emplace<workbench::PenClick>();
   if (!resources.has<Selection>()) resources.emplace<Selection>();
   if (!resources.has<Outbox>()) resources.emplace<Outbox>();
+  if (!resources.has<workbench::Workspace>()) resources.emplace<workbench::Workspace>();
   // The drag gesture is the engine of move / copy / delete; the application
   // may have installed it already (it also feeds the replay report).
   if (!resources.has<game::DragGesture>()) game::install_drag_gesture(graph, resources);

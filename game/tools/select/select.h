@@ -51,7 +51,8 @@ struct SelectSystem {
   static constexpr std::string_view kName = "select.drag";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, input::PenState, game::DragGesture,
-                                document::Curve, document::Surface, document::DocObject, document::Guide>;
+                                document::Curve, document::Surface, document::DocObject, document::Guide,
+                                workbench::Workspace>;
   using Writes = frame::TypeList<Selection, SelectionMarker, Outbox>;
   void run(frame::Context<SelectSystem>& ctx);
 

@@ -15,6 +15,7 @@
 #include "game/tools/eraser/eraser.h"
 #include "game/tools/line_sketch/line_sketch.h"
 #include "game/tools/ribbon_sketch/ribbon_sketch.h"
+#include "game/tools/workspace/workspace.h"
 #include "game/workbench/menu.h"
 #include "game/workbench/workbench.h"
 
@@ -287,6 +288,49 @@ TEST(Eraser, RubsOutThePartOfARibbonItTouches) {
     EXPECT_EQ(r->cage.size(), 2 * r->samples.size());
     for (const auto& s : r->samples) EXPECT_GT(std::abs(s.position.z - 60.0), 8.0 - 1e-9);
   }
+}
+
+TEST(Workspace, TheThreeDMouseScalesTheWorkspaceAndDrawingStaysInDocumentCoordinates) {
+  World w;
+  auto& nav = w.resources.get<input::NavInput>().state;
+  nav.connected = true;
+  // Push the cap down for about 0.7 s at full deflection: the scale falls to about 1/2.
+  nav.translation = {0, 0, 1};
+  double t = 0.0;
+  for (int i = 0; i < 83; ++i, t += 1.0 / 120) w.pen(t, {0, 0, 0}, false);
+  nav.translation = {0, 0, 0};
+  w.pen(t, {0, 0, 0}, false);
+  const auto& ws = w.resources.get<workbench::Workspace>();
+  EXPECT_NEAR(ws.scale, std::exp(-83.0 / 120), 0.02);
+  EXPECT_EQ(w.session.document().settings().workspace, ws.to_screen);  // recorded in the document
+  // A stroke drawn now is stored in document coordinates and shown where the pen was.
+  const double scale = ws.scale;
+  t = w.drag(t + 0.01, 30, [](double u) { return glm::dvec3(150.0, 100.0 * u, 20.0); });
+  ASSERT_EQ(w.strokes().size(), 1u);
+  const glm::dvec3 stored = w.strokes()[0]->samples.back().position;
+  const glm::dvec3 pivot = w.resources.get<workspace::NavigationSettings>().pivot_mm;
+  EXPECT_NEAR(glm::distance(stored, pivot + (glm::dvec3(150.0, 100.0, 20.0) - pivot) / scale), 0.0, 1e-6);
+  bool shown_at_pen = false;
+  w.registry.view<const document::Stroke, const render::LineDrawable>().each(
+      [&](const document::Stroke&, const render::LineDrawable& l) {
+        shown_at_pen = glm::distance(glm::dvec3(l.points_mm.back()), glm::dvec3(150.0, 100.0, 20.0)) < 0.5;
+      });
+  EXPECT_TRUE(shown_at_pen);
+  // Undo (the 3D mouse's first button) takes the stroke back, then the whole scaling movement.
+  nav.buttons = 1u;
+  w.pen(t, {0, 0, 0}, false);
+  nav.buttons = 0u;
+  w.pen(t + 0.01, {0, 0, 0}, false);
+  EXPECT_TRUE(w.strokes().empty());
+  nav.buttons = 1u;
+  w.pen(t + 0.02, {0, 0, 0}, false);
+  nav.buttons = 0u;
+  w.pen(t + 0.03, {0, 0, 0}, false);
+  EXPECT_NEAR(w.resources.get<workbench::Workspace>().scale, 1.0, 1e-12);
+  // Redo (the second button) brings the scaling back.
+  nav.buttons = 2u;
+  w.pen(t + 0.04, {0, 0, 0}, false);
+  EXPECT_NEAR(w.resources.get<workbench::Workspace>().scale, scale, 1e-9);
 }
 
 TEST(LineSketch, FromAReplayedTraceThroughInputAndRegistration) {

@@ -18,9 +18,23 @@ struct PenClick {
   glm::dvec3 position_mm{0.0};  // document coordinates (through the workspace); screen frame for menu clicks
   document::ObjectId object = 0;  // for Selected
   double time_s = 0.0;
+  // A handle knob was pressed (action is then None): "rotate" or "scale".
+  std::string handle;
   // A menu icon was clicked (action is then None): its action and value.
   std::string menu_action;
   nlohmann::json menu_value;
+};
+
+// A knob of the selection's handle (select tool), in the screen frame;
+// command_switch tests presses against knobs right after the menu icons.
+struct HandleKnob {
+  static constexpr std::string_view kTypeName = "workbench.HandleKnob";
+  std::string kind;                // "rotate" or "scale"
+  glm::dvec3 position_mm{0.0};     // the knob
+  glm::dvec3 centre_mm{0.0};       // the selected object's centre
+  double ring_radius_mm = 0.0;
+  double knob_radius_mm = 8.0;
+  bool visible = false;
 };
 
 }  // namespace spatial::workbench

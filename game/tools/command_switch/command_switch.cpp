@@ -1,5 +1,7 @@
 #include "game/tools/command_switch/command_switch.h"
 
+#include <glm/geometric.hpp>
+
 #include "game/core/tool_registry.h"
 #include "game/workbench/picking.h"
 
@@ -31,6 +33,17 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
     click.time_s = pen.sample_time_s;
   });
   if (on_menu) {
+    bench.pen_consumed = true;
+    return;
+  }
+  // Then the selection's handle.
+  ctx.view<const workbench::HandleKnob>().each([&](const workbench::HandleKnob& knob) {
+    if (!click.handle.empty() || !knob.visible) return;
+    if (glm::distance(knob.position_mm, pen.position_mm) <= knob.knob_radius_mm) click.handle = knob.kind;
+  });
+  if (!click.handle.empty()) {
+    click.position_mm = ctx.resource<const workbench::Workspace>().document_point(pen.position_mm);
+    click.time_s = pen.sample_time_s;
     bench.pen_consumed = true;
     return;
   }

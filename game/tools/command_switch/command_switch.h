@@ -32,7 +32,8 @@ struct CommandSwitchSystem {
   static constexpr std::string_view kName = "command_switch.click";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<input::PenState, input::EyePoints, document::Stroke, document::Curve,
-                                document::Surface, document::DocObject, workbench::MenuIcon, workbench::Workspace>;
+                                document::Surface, document::DocObject, workbench::MenuIcon, workbench::Workspace,
+                                workbench::HandleKnob>;
   using Writes = frame::TypeList<workbench::Workbench, workbench::PenClick, Outbox>;
   void run(frame::Context<CommandSwitchSystem>& ctx);
 

@@ -14,6 +14,13 @@
 // into one undo step; the surface re-tessellated incrementally by the view).
 // With an object selected, the menu's colour and width icons restyle it
 // (`object.set_style`).
+//
+// A selected curve or surface shows a handle: a ring around it (in the plane
+// facing the viewer) with a rotate knob on the ring's right and a scale knob
+// on its top. Dragging the rotate knob turns the object about its centre
+// around the viewing axis; dragging the scale knob resizes it about its
+// centre by the ratio of the knob's distances from it (`object.move` with a
+// matrix every frame, one undo step per drag).
 #include <glm/vec3.hpp>
 #include <string_view>
 
@@ -37,6 +44,10 @@ struct Selection {
   // A grabbed passage point (curve: index i) or control point (surface: i, j); -1: none.
   int point_i = -1, point_j = -1;
   bool surface_point = false;
+  // A handle drag: "rotate" or "scale", about centre_mm (document coordinates).
+  std::string handle;
+  glm::dvec3 centre_mm{0.0};
+  glm::dvec3 handle_last_mm{0.0};
   game::Gesture last_gesture = game::Gesture::Undecided;  // of the last finished drag
 };
 
@@ -52,7 +63,7 @@ struct SelectSystem {
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, input::PenState, game::DragGesture,
                                 document::Curve, document::Surface, document::DocObject, document::Guide,
-                                workbench::Workspace>;
+                                workbench::Workspace, workbench::HandleKnob>;
   using Writes = frame::TypeList<Selection, SelectionMarker, Outbox>;
   void run(frame::Context<SelectSystem>& ctx);
 
@@ -63,6 +74,22 @@ struct SelectSystem {
   std::uint64_t point_drags_ = 0;
   glm::dvec3 last_point_mm_{0.0};
 };
+
+// Modeling phase: places the handle's knobs for the selection (document
+// geometry, through the workspace), for the next frame's clicks and the view.
+struct HandleSystem {
+  static constexpr std::string_view kName = "select.handles";
+  static constexpr frame::Phase kPhase = frame::Phase::Modeling;
+  using Reads = frame::TypeList<Selection, workbench::Workspace, document::Curve, document::Surface, document::DocObject>;
+  using Writes = frame::TypeList<workbench::HandleKnob>;
+  void run(frame::Context<HandleSystem>& ctx);
+
+ private:
+  bool made_ = false;
+};
+
+// The centre and radius of an object's control geometry (document coordinates); radius 0 if none.
+std::pair<glm::dvec3, double> object_extent(const std::vector<glm::dvec3>& points);
 
 void install_select(frame::FrameGraphBuilder& graph, frame::Resources& resources);
 

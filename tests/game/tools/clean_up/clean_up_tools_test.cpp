@@ -265,6 +265,55 @@ TEST(Select, MenuColourRestylesTheSelectedObject) {
   EXPECT_FLOAT_EQ(style->colour[2], 0.85f);
 }
 
+const workbench::HandleKnob* knob(World& w, const std::string& kind) {
+  const workbench::HandleKnob* found = nullptr;
+  w.registry.view<const workbench::HandleKnob>().each([&](const workbench::HandleKnob& k) {
+    if (k.kind == kind) found = &k;
+  });
+  return found;
+}
+
+TEST(Handles, TheRotateKnobTurnsTheSelectedCurveAboutItsCentre) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.click(w.on_curve_between_points());
+  const workbench::HandleKnob* k = knob(w, "rotate");
+  ASSERT_NE(k, nullptr);
+  ASSERT_TRUE(k->visible);
+  const glm::dvec3 c = k->centre_mm;
+  const double r = k->ring_radius_mm;
+  const glm::dvec3 before = w.all<document::Curve>()[0]->passage[0];
+  // Along the ring from the knob (angle 0, +Y) a quarter turn to +Z.
+  for (int i = 0; i <= 20; ++i) {
+    const double a = 1.5707963267948966 * i / 20;
+    w.pen(c + r * glm::dvec3(0, std::cos(a), std::sin(a)), true);
+  }
+  w.pen(c + r * glm::dvec3(0, 0, 1), false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const glm::dvec3 after = w.all<document::Curve>()[0]->passage[0];
+  // A quarter turn about X: (y, z) -> (-z, y) around the centre.
+  const glm::dvec3 d = before - c;
+  EXPECT_NEAR(glm::distance(after, c + glm::dvec3(d.x, -d.z, d.y)), 0.0, 1e-6);
+  ASSERT_TRUE(w.session.undo().ok());  // the whole turn is one step
+  EXPECT_NEAR(glm::distance(w.all<document::Curve>()[0]->passage[0], before), 0.0, 1e-9);
+}
+
+TEST(Handles, TheScaleKnobResizesTheSelectedCurve) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.click(w.on_curve_between_points());
+  const workbench::HandleKnob* k = knob(w, "scale");
+  ASSERT_NE(k, nullptr);
+  const glm::dvec3 c = k->centre_mm, start = k->position_mm;
+  const glm::dvec3 before = w.all<document::Curve>()[0]->passage[3];
+  for (int i = 0; i <= 10; ++i) w.pen(c + (1.0 + 0.5 * i / 10) * (start - c), true);
+  w.pen(c + 1.5 * (start - c), false);
+  const glm::dvec3 after = w.all<document::Curve>()[0]->passage[3];
+  EXPECT_NEAR(glm::distance(after, c + 1.5 * (before - c)), 0.0, 1e-6);
+}
+
 TEST(Menu, IconsFloatAsEntitiesWithLabels) {
   World w;
   w.pen({0, 0, 0}, false);

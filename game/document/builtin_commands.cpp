@@ -2,6 +2,7 @@
 // Each command checks its input and reports what is wrong; it changes the
 // document only through ctx.tx, so every one of them can be undone.
 #include <cmath>
+#include <glm/matrix.hpp>
 
 #include "engine/geom/curve_edit.h"
 #include "engine/geom/curve_query.h"
@@ -347,7 +348,13 @@ void transform_object(json& o, const glm::dmat4& m) {
     const glm::dvec4 v = m * glm::dvec4(p[0].get<double>(), p[1].get<double>(), p[2].get<double>(), 1.0);
     p = {v.x, v.y, v.z};
   };
-  const glm::dquat rot = glm::quat_cast(glm::dmat3(m));
+  // The rotation part, for pen orientations: without the scale, and for a
+  // mirror (det < 0) the half turn about the mirror's normal that -M is.
+  glm::dmat3 linear(m);
+  const double det = glm::determinant(linear);
+  if (det < 0.0) linear = -linear;
+  if (std::abs(det) > 0.0) linear /= std::cbrt(std::abs(det));
+  const glm::dquat rot = glm::quat_cast(linear);
   if (o.contains("samples"))
     for (json& s : o["samples"]) {
       const glm::dvec4 v = m * glm::dvec4(s[1].get<double>(), s[2].get<double>(), s[3].get<double>(), 1.0);
@@ -411,6 +418,82 @@ Status object_copy(CommandContext& ctx) {
     transform_object(copy, m);
     if (Status s = ctx.tx.put(copy); !s) return s;
     ctx.created.push_back(copy["id"].get<ObjectId>());
+  }
+  return {};
+}
+
+// --- mirror twins -------------------------------------------------------------
+
+Result<glm::dmat4> mirror_matrix(const json& plane) {
+  if (!plane.is_array() || plane.size() != 4) return make_error("plane must be [nx, ny, nz, d] (n.x = d)");
+  glm::dvec3 n(plane[0].get<double>(), plane[1].get<double>(), plane[2].get<double>());
+  const double len = glm::length(n);
+  if (!(len > 0.0)) return make_error("the mirror plane's normal is zero");
+  const double d = plane[3].get<double>() / len;
+  n /= len;
+  glm::dmat4 m(1.0);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) m[c][r] = (c == r ? 1.0 : 0.0) - 2.0 * n[c] * n[r];
+  m[3] = glm::dvec4(2.0 * d * n, 1.0);
+  return m;
+}
+
+// The mirror image of an object (drawn or edited on one side of the car's
+// centre plane), linked to it: editing either one later updates the other
+// (the workbench's Session queues object.mirror_update) until unlinked.
+Status object_mirror(CommandContext& ctx) {
+  const ObjectId id = ctx.params.at("object").get<ObjectId>();
+  auto obj = object(ctx, id);
+  if (!obj) return obj.error();
+  if ((*obj)["kind"] == kLayer) return make_error("object " + std::to_string(id) + " is a layer");
+  auto m = mirror_matrix(ctx.params.at("plane"));
+  if (!m) return m.error();
+  json twin = *obj;
+  const ObjectId twin_id = ctx.doc.allocate_id();
+  twin["id"] = twin_id;
+  transform_object(twin, *m);
+  if (ctx.params.value("link", true)) {
+    twin["mirror_twin"] = id;
+    (*obj)["mirror_twin"] = twin_id;
+    if (Status s = ctx.tx.put(*obj); !s) return s;
+  } else {
+    twin.erase("mirror_twin");
+  }
+  ctx.created.push_back(twin_id);
+  return ctx.tx.put(twin);
+}
+
+// Rewrites an object's linked twin as its mirror image.
+Status object_mirror_update(CommandContext& ctx) {
+  const ObjectId id = ctx.params.at("object").get<ObjectId>();
+  auto obj = object(ctx, id);
+  if (!obj) return obj.error();
+  if (!obj->contains("mirror_twin")) return make_error("object " + std::to_string(id) + " has no mirror twin");
+  const ObjectId twin_id = (*obj)["mirror_twin"].get<ObjectId>();
+  auto twin_now = object(ctx, twin_id);
+  if (!twin_now) return make_error("object " + std::to_string(id) + "'s mirror twin " + std::to_string(twin_id) +
+                                   " is gone");
+  auto m = mirror_matrix(ctx.params.at("plane"));
+  if (!m) return m.error();
+  json twin = *obj;
+  twin["id"] = twin_id;
+  twin["mirror_twin"] = id;
+  transform_object(twin, *m);
+  return ctx.tx.put(twin);
+}
+
+Status object_unlink_mirror(CommandContext& ctx) {
+  for (ObjectId id : ids_param(ctx.params, "objects")) {
+    auto obj = object(ctx, id);
+    if (!obj) return obj.error();
+    if (!obj->contains("mirror_twin")) continue;
+    const ObjectId twin_id = (*obj)["mirror_twin"].get<ObjectId>();
+    obj->erase("mirror_twin");
+    if (Status s = ctx.tx.put(*obj); !s) return s;
+    if (auto twin = object(ctx, twin_id)) {
+      twin->erase("mirror_twin");
+      if (Status s = ctx.tx.put(*twin); !s) return s;
+    }
   }
   return {};
 }
@@ -589,6 +672,11 @@ SPATIAL_REGISTER_COMMAND("curve.move_point", "Move a passage point {curve, index
 SPATIAL_REGISTER_COMMAND("surface.move_point", "Move a control point {surface, i, j, position}", surface_move_point)
 SPATIAL_REGISTER_COMMAND("object.move", "Move or transform objects {objects, offset | matrix}", object_transform)
 SPATIAL_REGISTER_COMMAND("object.copy", "Copy objects {objects, offset | matrix}", object_copy)
+SPATIAL_REGISTER_COMMAND("object.mirror", "The mirror image of an object, linked {object, plane: [nx, ny, nz, d], link}",
+                         object_mirror)
+SPATIAL_REGISTER_COMMAND("object.mirror_update", "Rewrite an object's linked twin as its mirror image {object, plane}",
+                         object_mirror_update)
+SPATIAL_REGISTER_COMMAND("object.unlink_mirror", "Unlink mirror twins {objects}", object_unlink_mirror)
 SPATIAL_REGISTER_COMMAND("object.delete", "Delete objects (a layer with its contents) {objects}", object_delete)
 SPATIAL_REGISTER_COMMAND("object.set_style", "Colour and width {objects, colour, width_mm}", object_set_style)
 SPATIAL_REGISTER_COMMAND("object.set_layer", "Move objects to a layer {objects, layer}", object_set_layer)

@@ -27,6 +27,7 @@ Result<Editor::Executed> Editor::execute(std::string_view command, const nlohman
   }
   Executed out;
   out.created = std::move(ctx.created);
+  for (const ObjectChange& c : delta.objects) out.changed.push_back(c.id);
   if (delta.empty()) {
     out.node = history_.current();
     return out;

@@ -52,6 +52,7 @@ class Editor {
   struct Executed {
     NodeId node = 0;
     std::vector<ObjectId> created;
+    std::vector<ObjectId> changed;  // every object this command touched (created, changed or erased)
   };
   // Runs a command. On failure nothing is changed (the partial delta is
   // rolled back) and the error says why. Commands with the same non-empty

@@ -51,6 +51,7 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
     for (nlohmann::json params : car_package_guides(CarPackage{})) outbox.push("guide.create", std::move(params), "guides.car");
     return true;
   }
+  if (icon.action == "mirror.unlink") return true;  // the select tool acts on its selection
   if (icon.action == "snap") {
     bench.snapping = !bench.snapping;
     return true;

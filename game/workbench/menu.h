@@ -10,6 +10,7 @@
 //   "width"     mm
 //   "layer.new" name    -> `layer.create` (it becomes the active layer)
 //   "mirror"    -       toggles mirror drawing (and records it: `mirror.toggle`)
+//   "mirror.unlink" -   the selected object and its twin stop following each other (select tool)
 //   "snap"      -       toggles snapping to guides
 //   "guides.car" -      adds the car's package guides (ground, wheels, wheelbase)
 //   "surface"   "ruled" | "loft" | "sweep" | "t_type" | "coons" | "extrude"

@@ -29,11 +29,6 @@ glm::dquat Workspace::document_rotation() const {
   return glm::normalize(glm::quat_cast(glm::dmat3(to_document) * scale));
 }
 
-glm::dvec3 mirror_point(const glm::dvec3& p, const glm::dvec4& plane) {
-  const glm::dvec3 n(plane);
-  return p - 2.0 * (glm::dot(n, p) - plane.w) * n;
-}
-
 nlohmann::json style_params(const Workbench& bench) {
   nlohmann::json p = {{"colour", {bench.colour.r, bench.colour.g, bench.colour.b, bench.colour.a}},
                       {"width_mm", bench.width_mm}};
@@ -44,7 +39,15 @@ nlohmann::json style_params(const Workbench& bench) {
 Session::Session(ecs::Registry& registry, view::ViewStyle style)
     : registry_(registry), doc_(registry), editor_(doc_), view_(style) {}
 
+Result<document::Editor::Executed> Session::run(const std::string& command, const nlohmann::json& params,
+                                                const std::string& key, double time_s) {
+  auto done = editor_.execute(command, params, key, time_s);
+  if (done) refresh(editor_.history().node(done->node).delta);
+  return done;
+}
+
 Session::Applied Session::apply(frame::Resources& resources) {
+  if (const Workbench* bench = resources.try_get<Workbench>()) mirror_plane_ = bench->mirror_plane;
   std::vector<const OutboxInfo*> boxes;
   for (const OutboxInfo& info : OutboxRegistry::entries()) boxes.push_back(&info);
   std::sort(boxes.begin(), boxes.end(), [](const OutboxInfo* a, const OutboxInfo* b) { return a->name < b->name; });
@@ -73,14 +76,34 @@ Session::Applied Session::apply(CommandOutbox& queue) {
       else ++out.executed;
       continue;
     }
-    auto done = editor_.execute(r.command, r.params, r.merge_key, r.time_s);
+    // Every request gets a merge key, so what follows from it (twins) joins its undo step.
+    const std::string key = r.merge_key.empty() ? "session-" + std::to_string(++auto_keys_) : r.merge_key;
+    auto done = run(r.command, r.params, key, r.time_s);
     if (!done) {
       out.errors.push_back(r.command + ": " + done.error().message);
       continue;
     }
     ++out.executed;
     out.created.insert(out.created.end(), done->created.begin(), done->created.end());
-    refresh(editor_.history().node(done->node).delta);
+    const nlohmann::json plane = {mirror_plane_.x, mirror_plane_.y, mirror_plane_.z, mirror_plane_.w};
+    // Linked twins follow their object (unless the command changed both, e.g. the mirror itself).
+    for (const document::ObjectId id : done->changed) {
+      if (!doc_.contains(id)) continue;
+      const auto* twin = registry_.try_get<document::MirrorTwin>(doc_.entity(id));
+      if (!twin || !doc_.contains(twin->twin)) continue;
+      if (std::find(done->changed.begin(), done->changed.end(), twin->twin) != done->changed.end()) continue;
+      if (auto t = run("object.mirror_update", {{"object", id}, {"plane", plane}}, key, r.time_s); !t)
+        out.errors.push_back("object.mirror_update: " + t.error().message);
+    }
+    if (r.mirror) {
+      for (const document::ObjectId id : done->created) {
+        if (auto m = run("object.mirror", {{"object", id}, {"plane", plane}}, key, r.time_s); m) {
+          out.created.insert(out.created.end(), m->created.begin(), m->created.end());
+        } else {
+          out.errors.push_back("object.mirror: " + m.error().message);
+        }
+      }
+    }
   }
   return out;
 }

@@ -11,7 +11,9 @@
 //   order, each command one undo step (or merged by merge_key). CommandQueue
 //   is the application's own outbox (menu, 3D mouse buttons, scripts).
 // - Session: the document on the frame's registry, its Editor, and the
-//   drawables of the objects each command changed (game/view).
+//   drawables of the objects each command changed (game/view). It keeps
+//   mirror twins linked: after a command changes an object that has a twin
+//   (and not the twin), it queues object.mirror_update into the same undo step.
 // - Previews: a tool shows what it is doing (the line being drawn, the eraser)
 //   through its own component type and a registered adapter that turns it into
 //   drawables; one system (workbench.previews, modeling phase) runs every
@@ -95,12 +97,16 @@ struct CommandRequest {
   nlohmann::json params = nlohmann::json::object();
   std::string merge_key;
   double time_s = 0.0;
+  // Mirror drawing: every object the command creates gets a linked mirror
+  // twin (object.mirror about Workbench::mirror_plane) in the same undo step.
+  bool mirror = false;
 };
 
 struct CommandOutbox {
   std::vector<CommandRequest> requests;
-  void push(std::string command, nlohmann::json params, std::string merge_key = {}, double time_s = 0.0) {
-    requests.push_back({std::move(command), std::move(params), std::move(merge_key), time_s});
+  void push(std::string command, nlohmann::json params, std::string merge_key = {}, double time_s = 0.0,
+            bool mirror = false) {
+    requests.push_back({std::move(command), std::move(params), std::move(merge_key), time_s, mirror});
   }
 };
 
@@ -113,9 +119,6 @@ struct OutboxInfo {
   CommandOutbox* (*find)(frame::Resources& resources);
 };
 using OutboxRegistry = core::StaticRegistry<OutboxInfo>;
-
-// The mirror image of a point about the plane n.x = d (plane = (n, d), n unit).
-glm::dvec3 mirror_point(const glm::dvec3& p, const glm::dvec4& plane);
 
 // The style fields of a drawing command from the workbench's choices.
 nlohmann::json style_params(const Workbench& bench);
@@ -146,7 +149,11 @@ class Session {
 
  private:
   void refresh(const document::Delta& delta);
+  Result<document::Editor::Executed> run(const std::string& command, const nlohmann::json& params,
+                                         const std::string& key, double time_s);
   ecs::Registry& registry_;
+  glm::dvec4 mirror_plane_{0.0, 1.0, 0.0, 0.0};
+  std::uint64_t auto_keys_ = 0;
   document::Document doc_;
   document::Editor editor_;
   view::DocumentView view_;

@@ -31,7 +31,7 @@ void CleanUpCurveSystem::run(frame::Context<CleanUpCurveSystem>& ctx) {
           for (const glm::dvec3& p : draft.points_mm) points.push_back({p.x, p.y, p.z});
           params["points"] = points;
           params["degree"] = std::min<int>(3, static_cast<int>(draft.points_mm.size()) - 1);
-          ctx.resource<Outbox>().push("curve.create", params, "", click.time_s);
+          ctx.resource<Outbox>().push("curve.create", params, "", click.time_s, bench.mirror);
           ++curves_;
         }
         draft.points_mm.clear();

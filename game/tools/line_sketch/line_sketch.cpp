@@ -46,26 +46,20 @@ void LineSketchSystem::finish(frame::Context<LineSketchSystem>& ctx, const workb
   drawing_ = false;
   ctx.view<LiveStroke>().each([&](ecs::Entity e, LiveStroke&) { ctx.destroy(e); });
   if (samples_.size() < 2) return;  // a click, not a line
-  auto samples_json = [&](bool mirror) {
+  auto samples_json = [&]() {
     nlohmann::json rows = nlohmann::json::array();
-    for (const Sample& s : samples_) {
-      const glm::dvec3 p = mirror ? workbench::mirror_point(s.p, bench.mirror_plane) : s.p;
-      rows.push_back({s.t, p.x, p.y, p.z, s.q.w, s.q.x, s.q.y, s.q.z});
-    }
+    for (const Sample& s : samples_) rows.push_back({s.t, s.p.x, s.p.y, s.p.z, s.q.w, s.q.x, s.q.y, s.q.z});
     return rows;
   };
   const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
   nlohmann::json params = workbench::style_params(bench);
   params["width_mm"] = bench.width_mm / ws.scale;  // the chosen width as seen now
   params["tolerance_mm"] = bench.fit_tolerance_mm / ws.scale;
-  params["samples"] = samples_json(false);
+  params["samples"] = samples_json();
   const std::string key = "line_sketch-" + std::to_string(++strokes_);
   auto& queue = ctx.resource<Outbox>();
-  queue.push("stroke.draw", params, key, samples_.back().t);
-  if (bench.mirror) {
-    params["samples"] = samples_json(true);
-    queue.push("stroke.draw", params, key, samples_.back().t);
-  }
+  // With mirror on, the Session adds the linked twin (object.mirror) in the same undo step.
+  queue.push("stroke.draw", params, key, samples_.back().t, bench.mirror);
 }
 
 namespace {

@@ -53,20 +53,11 @@ void RibbonSketchSystem::finish(frame::Context<RibbonSketchSystem>& ctx, const w
   drawing_ = false;
   ctx.view<LiveRibbon>().each([&](ecs::Entity e, LiveRibbon&) { ctx.destroy(e); });
   if (samples_.size() < 2) return;
-  auto params_for = [&](bool mirror) {
+  auto params = [&] {
     nlohmann::json params = workbench::style_params(bench);
     nlohmann::json rows = nlohmann::json::array(), widths = nlohmann::json::array();
     for (const Sample& s : samples_) {
-      glm::dvec3 p = s.p;
-      glm::dquat q = s.q;
-      if (mirror) {
-        p = workbench::mirror_point(p, bench.mirror_plane);
-        // A reflection is not a rotation; the across direction is what matters: reflect it by
-        // turning the pen half a turn about the mirror normal (the ribbon is symmetric across).
-        const glm::dvec3 n(bench.mirror_plane);
-        q = glm::angleAxis(3.14159265358979323846, n) * q;
-      }
-      rows.push_back({s.t, p.x, p.y, p.z, q.w, q.x, q.y, q.z});
+      rows.push_back({s.t, s.p.x, s.p.y, s.p.z, s.q.w, s.q.x, s.q.y, s.q.z});
       widths.push_back(s.width);
     }
     params["samples"] = rows;
@@ -75,8 +66,7 @@ void RibbonSketchSystem::finish(frame::Context<RibbonSketchSystem>& ctx, const w
   };
   const std::string key = "ribbon_sketch-" + std::to_string(++ribbons_);
   auto& out = ctx.resource<Outbox>();
-  out.push("ribbon.draw", params_for(false), key, samples_.back().t);
-  if (bench.mirror) out.push("ribbon.draw", params_for(true), key, samples_.back().t);
+  out.push("ribbon.draw", params(), key, samples_.back().t, bench.mirror);  // the Session adds the twin
 }
 
 namespace {

@@ -112,6 +112,8 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
       ++point_drags_;
       last_point_mm_ = click.position_mm;
     }
+  } else if (click.menu_action == "mirror.unlink" && sel.object != 0) {
+    ctx.resource<Outbox>().push("object.unlink_mirror", {{"objects", {sel.object}}}, "", click.time_s);
   } else if (!click.menu_action.empty() && sel.object != 0 &&
              (click.menu_action == "colour" || click.menu_action == "width")) {
     nlohmann::json params = {{"objects", {sel.object}}};

@@ -314,6 +314,43 @@ TEST(Handles, TheScaleKnobResizesTheSelectedCurve) {
   EXPECT_NEAR(glm::distance(after, c + 1.5 * (before - c)), 0.0, 1e-6);
 }
 
+TEST(Mirror, TwinsStayLinkedWhileEditingUntilUnlinked) {
+  World w;
+  w.pen({0, 0, 0}, false);
+  w.pen({0, 0, 0}, false);
+  w.click(w.icon("MIRROR"));
+  w.to_clean_up();
+  w.make_curve({0, 0, 0});
+  auto curves = w.all<document::Curve>();
+  ASSERT_EQ(curves.size(), 2u);  // the curve and its mirror image about Y = 0
+  auto twin_of = [&](const glm::dvec3& p) {
+    const document::Curve* found = nullptr;
+    for (const document::Curve* c : w.all<document::Curve>())
+      if (glm::distance(c->passage[0], p) < 1e-6) found = c;
+    return found;
+  };
+  ASSERT_NE(twin_of({100, 100, 0}), nullptr);  // (100, -100, 0) mirrored
+  // Drag a passage point of the original: the twin follows, mirrored, at once.
+  const glm::dvec3 start(120, -30, 40);
+  w.pen(start, true);
+  for (int i = 1; i <= 10; ++i) w.pen(start + glm::dvec3(0, 0, 2.0 * i), true);
+  w.pen(start + glm::dvec3(0, 0, 20), false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const document::Curve* twin = twin_of({100, 100, 0});
+  ASSERT_NE(twin, nullptr);
+  EXPECT_NEAR(glm::distance(twin->passage[1], glm::dvec3(120, 30, 60)), 0.0, 1e-9);
+  // One undo step takes back the drag on both.
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_NEAR(glm::distance(twin_of({100, 100, 0})->passage[1], glm::dvec3(120, 30, 40)), 0.0, 1e-9);
+  // Unlinked, the twin no longer follows.
+  w.click(w.on_curve_between_points());
+  w.click(w.icon("UNLINK"));
+  w.pen(start, true);
+  for (int i = 1; i <= 5; ++i) w.pen(start + glm::dvec3(0, 0, 2.0 * i), true);
+  w.pen(start + glm::dvec3(0, 0, 10), false);
+  EXPECT_NEAR(glm::distance(twin_of({100, 100, 0})->passage[1], glm::dvec3(120, 30, 40)), 0.0, 1e-9);
+}
+
 TEST(Menu, IconsFloatAsEntitiesWithLabels) {
   World w;
   w.pen({0, 0, 0}, false);
@@ -324,8 +361,8 @@ TEST(Menu, IconsFloatAsEntitiesWithLabels) {
         ++icons;
         labels += l.text.empty() ? 0 : 1;
       });
-  EXPECT_EQ(icons, 21u);
-  EXPECT_EQ(labels, 21u);
+  EXPECT_EQ(icons, 22u);
+  EXPECT_EQ(labels, 22u);
 }
 
 TEST(Menu, ColourAndWidthIconsStyleTheNextStroke) {

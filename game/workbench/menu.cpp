@@ -24,7 +24,7 @@ bool tool_from(const std::string& name, Workbench& bench) {
 }
 }  // namespace
 
-bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox) {
+bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox, const LayerState& layers) {
   const auto& v = icon.value;
   if (icon.action == "tool") return v.is_string() && tool_from(v.get<std::string>(), bench);
   if (icon.action == "colour") {
@@ -40,6 +40,24 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
   if (icon.action == "layer.new") {
     outbox.push("layer.create", {{"name", v.is_string() ? v.get<std::string>() : std::string("layer")}, {"activate", true}});
     bench.layer = 0;  // draw on the document's active layer, which the new one becomes
+    return true;
+  }
+  if (icon.action == "layer.next") {
+    if (layers.layers.empty()) return false;
+    std::size_t next = 0;
+    for (std::size_t i = 0; i < layers.layers.size(); ++i)
+      if (layers.layers[i].id == layers.active) next = (i + 1) % layers.layers.size();
+    outbox.push("layer.set_active", {{"layer", layers.layers[next].id}});
+    bench.layer = 0;
+    return true;
+  }
+  if (icon.action == "layer.hide" || icon.action == "layer.lock") {
+    const LayerState::Entry* active = layers.find(layers.active);
+    if (!active) return false;
+    if (icon.action == "layer.hide")
+      outbox.push("layer.set_visible", {{"layer", active->id}, {"visible", !active->visible}});
+    else
+      outbox.push("layer.set_locked", {{"layer", active->id}, {"locked", !active->locked}});
     return true;
   }
   if (icon.action == "mirror") {
@@ -70,7 +88,11 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
   return false;
 }
 
-bool icon_is_current(const MenuIcon& icon, const Workbench& bench) {
+bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerState& layers) {
+  if (const LayerState::Entry* active = layers.find(layers.active)) {
+    if (icon.action == "layer.hide") return !active->visible;
+    if (icon.action == "layer.lock") return active->locked;
+  }
   const auto& v = icon.value;
   if (icon.action == "tool" && v.is_string()) {
     const std::string t = v.get<std::string>();

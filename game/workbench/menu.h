@@ -9,6 +9,9 @@
 //   "colour"    [r, g, b, a]
 //   "width"     mm
 //   "layer.new" name    -> `layer.create` (it becomes the active layer)
+//   "layer.next" -      makes the next layer active (`layer.set_active`)
+//   "layer.hide" -      shows or hides the active layer (`layer.set_visible`)
+//   "layer.lock" -      locks or unlocks the active layer (`layer.set_locked`)
 //   "mirror"    -       toggles mirror drawing (and records it: `mirror.toggle`)
 //   "mirror.unlink" -   the selected object and its twin stop following each other (select tool)
 //   "snap"      -       toggles snapping to guides
@@ -41,9 +44,9 @@ bool on_icon(const MenuIcon& icon, const glm::dvec3& p);
 
 // Applies an icon's action; document commands go to `outbox`. Returns false
 // (and changes nothing) for an unknown action or a malformed value.
-bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox);
+bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox, const LayerState& layers = {});
 
 // Whether the icon shows the current setting (for its highlight).
-bool icon_is_current(const MenuIcon& icon, const Workbench& bench);
+bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerState& layers = {});
 
 }  // namespace spatial::workbench

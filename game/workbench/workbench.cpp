@@ -62,6 +62,13 @@ Session::Applied Session::apply(frame::Resources& resources) {
   }
   if (Workspace* w = resources.try_get<Workspace>(); w && w->to_screen != doc_.settings().workspace)
     w->set(doc_.settings().workspace);
+  if (LayerState* layers = resources.try_get<LayerState>()) {
+    layers->layers.clear();
+    for (const document::ObjectId id : doc_.ids())
+      if (const auto* l = registry_.try_get<document::Layer>(doc_.entity(id)))
+        layers->layers.push_back({id, l->name, l->visible, l->locked});
+    layers->active = doc_.settings().active_layer;
+  }
   return all;
 }
 
@@ -154,6 +161,7 @@ void install_workbench(frame::FrameGraphBuilder& graph, frame::Resources& resour
   if (!resources.has<Workbench>()) resources.emplace<Workbench>();
   if (!resources.has<CommandQueue>()) resources.emplace<CommandQueue>();
   if (!resources.has<Workspace>()) resources.emplace<Workspace>();
+  if (!resources.has<LayerState>()) resources.emplace<LayerState>();
   frame::SystemDesc desc;
   desc.name = "workbench.previews";
   desc.phase = frame::Phase::Modeling;
@@ -167,6 +175,7 @@ void install_workbench(frame::FrameGraphBuilder& graph, frame::Resources& resour
   desc.writes.push_back(frame::access_entry<render::MeshDrawable>());
   desc.writes.push_back(frame::access_entry<render::LabelDrawable>());
   desc.reads.push_back(frame::access_entry<const Workbench>());
+  desc.reads.push_back(frame::access_entry<const LayerState>());
   graph.add(std::move(desc), [previews](frame::SystemContext& ctx) {
     PreviewContext preview(ctx);
     for (const PreviewInfo* p : previews) p->show(preview);

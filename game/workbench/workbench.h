@@ -92,6 +92,23 @@ struct Workspace {
   void set(const glm::dmat4& m);
 };
 
+// The document's layers as the menu needs them, mirrored by the Session.
+struct LayerState {
+  static constexpr std::string_view kTypeName = "workbench.LayerState";
+  struct Entry {
+    document::ObjectId id = 0;
+    std::string name;
+    bool visible = true, locked = false;
+  };
+  std::vector<Entry> layers;  // in id order
+  document::ObjectId active = 0;
+  [[nodiscard]] const Entry* find(document::ObjectId id) const {
+    for (const Entry& e : layers)
+      if (e.id == id) return &e;
+    return nullptr;
+  }
+};
+
 struct CommandRequest {
   std::string command;
   nlohmann::json params = nlohmann::json::object();
@@ -174,6 +191,7 @@ class PreviewContext {
   void label(ecs::Entity e, render::LabelDrawable d);
   // The workbench's current choices (for highlights).
   const Workbench& workbench() { return ctx_->resource<const Workbench>(); }
+  const LayerState& layers() { return ctx_->resource<const LayerState>(); }
 
  private:
   template <class D>

@@ -25,7 +25,8 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   ctx.view<const workbench::MenuIcon>().each([&](const workbench::MenuIcon& icon) {
     if (on_menu || !workbench::on_icon(icon, pen.position_mm)) return;
     on_menu = true;
-    if (workbench::apply_menu_action(icon, bench, ctx.resource<Outbox>())) {
+    if (workbench::apply_menu_action(icon, bench, ctx.resource<Outbox>(),
+                                     ctx.resource<const workbench::LayerState>())) {
       click.menu_action = icon.action;
       click.menu_value = icon.value;
     }
@@ -78,6 +79,8 @@ void install_command_switch(frame::FrameGraphBuilder& graph, frame::Resources& r
   if (!resources.has<Outbox>()) resources.emplace<Outbox>();
   if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
   if (!resources.has<input::EyePoints>()) resources.emplace<input::EyePoints>();
+  if (!resources.has<workbench::Workspace>()) resources.emplace<workbench::Workspace>();
+  if (!resources.has<workbench::LayerState>()) resources.emplace<workbench::LayerState>();
   graph.add(CommandSwitchSystem{});
 }
 

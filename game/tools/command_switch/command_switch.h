@@ -33,7 +33,7 @@ struct CommandSwitchSystem {
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<input::PenState, input::EyePoints, document::Stroke, document::Curve,
                                 document::Surface, document::DocObject, workbench::MenuIcon, workbench::Workspace,
-                                workbench::HandleKnob>;
+                                workbench::HandleKnob, workbench::LayerState>;
   using Writes = frame::TypeList<workbench::Workbench, workbench::PenClick, Outbox>;
   void run(frame::Context<CommandSwitchSystem>& ctx);
 

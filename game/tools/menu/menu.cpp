@@ -24,7 +24,9 @@ std::vector<std::vector<workbench::MenuIcon>> default_icons() {
        icon("colour", {0.1, 0.6, 0.2, 1.0}, "GREEN", {0.1f, 0.6f, 0.2f, 1.0f})},
       {icon("width", 1.0, "1 MM", grey), icon("width", 2.0, "2 MM", grey), icon("width", 4.0, "4 MM", grey),
        icon("width", 8.0, "8 MM", grey)},
-      {icon("layer.new", "layer", "LAYER+", grey), icon("mirror", nullptr, "MIRROR", grey), icon("mirror.unlink", nullptr, "UNLINK", grey),
+      {icon("layer.new", "layer", "LAYER+", grey), icon("layer.next", nullptr, "LAYER>", grey),
+       icon("layer.hide", nullptr, "HIDE", grey), icon("layer.lock", nullptr, "LOCK", grey)},
+      { icon("mirror", nullptr, "MIRROR", grey), icon("mirror.unlink", nullptr, "UNLINK", grey),
        icon("snap", nullptr, "SNAP", grey), icon("guides.car", nullptr, "GUIDES", grey)},
       {icon("surface", "ruled", "RULED", grey), icon("surface", "t_type", "T-TYPE", grey),
        icon("surface", "sweep", "SWEEP", grey), icon("surface", "loft", "LOFT", grey),
@@ -91,7 +93,7 @@ void show_icons(workbench::PreviewContext& p) {
     frame.width_mm = 2.5f;
     frame.color = {1.0f, 0.8f, 0.1f, 1.0f};
     frame.flat = true;
-    frame.visible = workbench::icon_is_current(icon, bench);
+    frame.visible = workbench::icon_is_current(icon, bench, p.layers());
     p.line(e, std::move(frame));
   });
 }

@@ -361,8 +361,8 @@ TEST(Menu, IconsFloatAsEntitiesWithLabels) {
         ++icons;
         labels += l.text.empty() ? 0 : 1;
       });
-  EXPECT_EQ(icons, 22u);
-  EXPECT_EQ(labels, 22u);
+  EXPECT_EQ(icons, 25u);
+  EXPECT_EQ(labels, 25u);
 }
 
 TEST(Menu, ColourAndWidthIconsStyleTheNextStroke) {
@@ -398,6 +398,36 @@ TEST(Menu, ToolMirrorAndLayerIcons) {
   EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
   EXPECT_EQ(w.all<document::Layer>().size(), 1u);
   EXPECT_NE(w.session.document().settings().active_layer, 0u);
+}
+
+TEST(Menu, LayersAreMadeChosenHiddenAndLocked) {
+  World w;
+  w.pen({0, 0, 0}, false);
+  w.pen({0, 0, 0}, false);
+  w.click(w.icon("LAYER+"));
+  w.click(w.icon("LAYER+"));
+  const auto& layers = w.resources.get<workbench::LayerState>();
+  ASSERT_EQ(layers.layers.size(), 2u);
+  EXPECT_EQ(layers.active, layers.layers[1].id);
+  w.click(w.icon("LAYER>"));
+  EXPECT_EQ(layers.active, layers.layers[0].id);
+  // Draw on the first layer, hide it: the stroke's drawable is hidden; lock it: the eraser cannot touch it.
+  for (int i = 0; i <= 20; ++i) w.pen({0.0, -50.0 + 5.0 * i, 0.0}, true);
+  w.pen({0.0, 50.0, 0.0}, false);
+  w.click(w.icon("HIDE"));
+  bool visible = true;
+  w.registry.view<const document::Stroke, const render::LineDrawable>().each(
+      [&](const document::Stroke&, const render::LineDrawable& l) { visible = l.visible; });
+  EXPECT_FALSE(visible);
+  w.click(w.icon("HIDE"));
+  w.click(w.icon("LOCK"));
+  EXPECT_TRUE(layers.layers[0].locked);
+  w.click(w.icon("ERASE"));
+  w.pen({0.0, 0.0, 0.0}, true);
+  w.pen({0.0, 0.0, 0.0}, false);
+  EXPECT_EQ(w.all<document::Stroke>().size(), 1u);  // untouched
+  ASSERT_FALSE(w.errors.empty());
+  EXPECT_NE(w.errors.back().find("lock"), std::string::npos);
 }
 
 TEST(Menu, TheSecondaryButtonCallsTheMenuToThePen) {

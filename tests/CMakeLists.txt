@@ -226,3 +226,14 @@ spatial_test(game_tools_clean_up_test
   DEPS game_workbench game_core game_gesture engine_input)
 spatial_link_all_tools(game_tools_clean_up_test)
 target_compile_definitions(game_tools_clean_up_test PRIVATE SPATIAL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# The tools' golden image (the renderer's fixture, every tool linked).
+spatial_test(game_tools_golden_test
+  SOURCES game/tools/tools_golden_test.cpp engine/render/test_scenes.cpp
+  DEPS game_workbench game_core engine_render
+  LABELS golden gpu
+  TIMEOUT 300)
+spatial_link_all_tools(game_tools_golden_test)
+target_compile_definitions(game_tools_golden_test PRIVATE
+  SPATIAL_GOLDEN_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SPATIAL_GOLDEN_OUT_DEFAULT="${CMAKE_CURRENT_BINARY_DIR}/golden_actual")

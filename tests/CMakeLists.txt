@@ -237,3 +237,7 @@ spatial_link_all_tools(game_tools_golden_test)
 target_compile_definitions(game_tools_golden_test PRIVATE
   SPATIAL_GOLDEN_DIR_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SPATIAL_GOLDEN_OUT_DEFAULT="${CMAKE_CURRENT_BINARY_DIR}/golden_actual")
+
+add_test(NAME e2e.replay_session COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/replay_session_test.sh
+         $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_replay_session)
+set_tests_properties(e2e.replay_session PROPERTIES LABELS "e2e;gpu" TIMEOUT 300)

@@ -1,12 +1,18 @@
 // `spatial-sketch replay TRACE`: runs the frame graph headless on a trace
 // file — input (with the sample guards), registration (with the given
-// calibration files), every tool and the drag gesture classifier — and
-// prints what happened. With --record, everything the sources delivered is
-// written back as a trace (it replays to the same result).
+// calibration files), the workbench and every tool, the drag gesture
+// classifier — applying the tools' commands to a design document after each
+// frame, and prints what happened. With --record, everything the sources
+// delivered is written back as a trace (it replays to the same result).
+// With --out DIR it also writes DIR/document.ssk, DIR/model.igs, the last
+// frame drawn in the chosen stereo layout (DIR/final.png; every N frames with
+// --frames-every N) and DIR/summary.json (entities by kind, commands, frames,
+// per-system time percentiles, input-to-frame latency percentiles).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "engine/cli/subcommand.h"
 #include "game/app/calibration_files.h"
@@ -16,6 +22,18 @@
 #include "game/core/tool_registry.h"
 #include "game/gesture/drag_gesture_system.h"
 #include "game/registration/registration_system.h"
+#include "engine/core/atomic_file.h"
+#include "engine/gpu/device.h"
+#include "engine/render/render_prep.h"
+#include "engine/render/scene_renderer.h"
+#include "game/document/document_file.h"
+#include "game/document/iges_export.h"
+#include "game/workbench/workbench.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
 
 namespace spatial::game {
 namespace {
@@ -27,6 +45,11 @@ class ReplayCommand final : public cli::Subcommand {
     app.add_flag("--fast", fast_, "As fast as possible (one frame per sample time) instead of real time at --rate");
     app.add_option("--rate", rate_hz_, "Frame rate for real-time replay, Hz")->check(CLI::Range(1.0, 10000.0));
     app.add_option("--record", record_, "Write what the sources delivered as a trace");
+    app.add_option("--out", out_, "Write the document, model.igs, final.png and summary.json into this folder");
+    app.add_option("--stereo", stereo_, "Stereo layout of the PNGs (see `render --help`)");
+    app.add_option("--size", size_, "PNG size WxH");
+    app.add_option("--screen-mm", screen_, "The screen's size WxH in mm (for the PNGs)");
+    app.add_option("--frames-every", frames_every_, "Also write DIR/frame_NNNNN.png every N frames (0: none)");
     files_.add_options(app);
   }
 
@@ -46,9 +69,54 @@ class ReplayCommand final : public cli::Subcommand {
     input::install_tracker_input(builder, resources, source);
     install_registration(builder, resources);
     install_drag_gesture(builder, resources);
+    workbench::install_workbench(builder, resources);
     install_all_tools(builder, resources);
+    render::install_render_prep(builder, resources);
+    workbench::Session session(registry);
     auto graph = builder.compile();
     if (!graph) return fail(graph.error().message);
+    // What --out needs, checked before the work starts.
+    render::StereoOutput output = render::StereoOutput::SideBySide;
+    std::uint32_t width = 0, height = 0;
+    double screen_w = 0, screen_h = 0;
+    if (!out_.empty()) {
+      auto o = render::parse_stereo_output(stereo_);
+      if (!o) return usage(o.error().message);
+      output = *o;
+      char x = 0;
+      std::istringstream in(size_);
+      if (!(in >> width >> x >> height) || x != 'x' || width < 16 || height < 16 || width > 8192 || height > 8192)
+        return usage("--size '" + size_ + "' is not WxH in pixels (16..8192)");
+      std::istringstream sin(screen_);
+      if (!(sin >> screen_w >> x >> screen_h) || x != 'x' || screen_w <= 0 || screen_h <= 0)
+        return usage("--screen-mm '" + screen_ + "' is not WxH in mm");
+      std::error_code ec;
+      std::filesystem::create_directories(out_, ec);
+      if (ec) return fail("cannot make the folder " + out_ + ": " + ec.message());
+      resources.get<render::ViewSetup>().screen = {screen_w, screen_h, 0.0};
+    }
+    std::unique_ptr<gpu::Device> device;
+    std::unique_ptr<render::SceneRenderer> renderer;
+    auto draw = [&](const std::string& file) -> Result<void> {
+      if (!renderer) {
+        auto d = gpu::Device::create({});
+        if (!d) return d.error();
+        device = std::move(*d);
+        auto r = render::SceneRenderer::create(*device);
+        if (!r) return r.error();
+        renderer = std::move(*r);
+      }
+      const std::uint32_t eye_w = output == render::StereoOutput::SideBySide ? width / 2 : width;
+      std::uint32_t eye_h = output == render::StereoOutput::TopBottom ? height / 2 : height;
+      if (output == render::StereoOutput::QuadBuffer) eye_h = height / 2;
+      auto image = renderer->render_image(resources.get<render::SceneGeometry>().store,
+                                          resources.get<render::RenderViews>().views, output, eye_w, eye_h);
+      if (!image) return image.error();
+      return render::write_png(file, *image);
+    };
+    std::vector<double> latency_ms;
+    std::vector<std::string> command_errors;
+    std::size_t executed = 0;
 
     std::ofstream record_file;
     std::unique_ptr<input::TraceRecorder> recorder;  // made after the first frame, which tells the frame
@@ -63,11 +131,23 @@ class ReplayCommand final : public cli::Subcommand {
     const double dt = 1.0 / rate_hz_;
     while (!source->finished() || frames == 0) {
       graph->run_frame(registry, resources, {frames, t, frames == 0 ? 0.0 : dt});
+      const auto applied = session.apply(resources);
+      executed += applied.executed;
+      for (const std::string& e : applied.errors)
+        if (command_errors.size() < 50) command_errors.push_back(e);
       const auto& raw = resources.get<input::RawTrackerFrame>();
       if (record_file.is_open() && !recorder)
         recorder = std::make_unique<input::TraceRecorder>(record_file, raw.screen_frame);
       if (recorder) recorder->record(raw, nullptr, raw.time_s);
       const bool tracked = resources.get<input::PenState>().tracked;
+      if (tracked) latency_ms.push_back(1000.0 * std::max(0.0, t - resources.get<input::PenState>().sample_time_s));
+      if (!out_.empty() && frames_every_ > 0 && frames % frames_every_ == 0) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05llu.png", static_cast<unsigned long long>(frames));
+        if (auto ok = draw(out_ + "/" + name); !ok) return fail(ok.error().message);
+      }
+      if (frames % 600 == 0 && frames > 0 && !out_.empty())
+        std::fprintf(stderr, "  ... %llu frames, %.1f s of %.1f s\n", static_cast<unsigned long long>(frames), t, duration);
       if (was_tracked && !tracked) ++lost;
       was_tracked = tracked;
       ++frames;
@@ -83,7 +163,10 @@ class ReplayCommand final : public cli::Subcommand {
       std::printf("  drag %.3f-%.3f s: %s (decided after %.3f s)\n", d.started_s, d.ended_s, gesture_name(d.gesture),
                   d.decided_after_s);
     std::printf("entities: %zu\n", registry.alive_count());
-    return cli::kExitOk;
+    std::printf("commands: %zu executed, %zu refused\n", executed, command_errors.size());
+    for (const std::string& e : command_errors) std::printf("  refused: %s\n", e.c_str());
+    if (out_.empty()) return cli::kExitOk;
+    return write_outputs(session, *graph, frames, duration, executed, command_errors, latency_ms, draw);
   }
 
  private:
@@ -91,7 +174,49 @@ class ReplayCommand final : public cli::Subcommand {
     std::cerr << "spatial-sketch replay: error: " << message << "\n";
     return cli::kExitFailure;
   }
-  std::string trace_, record_;
+  template <class Draw>
+  int write_outputs(workbench::Session& session, frame::FrameGraph& graph, std::uint64_t frames, double duration,
+                    std::size_t executed, const std::vector<std::string>& errors, std::vector<double> latency,
+                    Draw& draw) {
+    document::Document& doc = session.document();
+    if (Status s = document::save_document(out_ + "/document.ssk", doc, session.editor().history()); !s)
+      return fail(s.error().message);
+    auto iges = document::export_iges(doc, {.file_name = "model.igs"});
+    if (!iges) return fail(iges.error().message);
+    if (Status s = core::write_file_atomically(out_ + "/model.igs", *iges, {.backups = 0}); !s)
+      return fail(s.error().message);
+    if (auto ok = draw(out_ + "/final.png"); !ok) return fail("final.png: " + ok.error().message);
+    nlohmann::json summary;
+    summary["trace"] = trace_;
+    summary["frames"] = frames;
+    summary["duration_s"] = duration;
+    summary["commands_executed"] = executed;
+    summary["commands_refused"] = errors;
+    summary["history_steps"] = session.editor().history().size();
+    std::map<std::string, int> kinds;
+    for (const document::ObjectId id : doc.ids())
+      if (const auto* o = doc.registry().try_get<document::DocObject>(doc.entity(id))) ++kinds[o->kind];
+    summary["entities"] = kinds;
+    nlohmann::json systems = nlohmann::json::array();
+    for (const auto& s : graph.timing_stats())
+      systems.push_back({{"name", s.name}, {"phase", std::string(frame::phase_name(s.phase))}, {"p50_us", s.p50_us},
+                         {"p95_us", s.p95_us}, {"p99_us", s.p99_us}, {"max_us", s.max_us}, {"mean_us", s.mean_us}});
+    summary["systems"] = systems;
+    std::sort(latency.begin(), latency.end());
+    auto pct = [&](double q) { return latency.empty() ? 0.0 : latency[std::size_t(q * double(latency.size() - 1))]; };
+    summary["input_to_frame_latency_ms"] = {{"p50", pct(0.5)}, {"p95", pct(0.95)}, {"p99", pct(0.99)},
+                                            {"max", latency.empty() ? 0.0 : latency.back()}};
+    if (Status s = core::write_file_atomically(out_ + "/summary.json", summary.dump(2) + "\n", {.backups = 0}); !s)
+      return fail(s.error().message);
+    std::printf("wrote %s/document.ssk, model.igs, final.png, summary.json\n", out_.c_str());
+    return cli::kExitOk;
+  }
+  int usage(const std::string& message) {
+    std::cerr << "spatial-sketch replay: " << message << "\n";
+    return cli::kExitUsage;
+  }
+  std::string trace_, record_, out_, stereo_ = "side-by-side", size_ = "1280x480", screen_ = "1000x750";
+  std::uint64_t frames_every_ = 0;
   CalibrationFiles files_;
   bool fast_ = false;
   double rate_hz_ = 90.0;

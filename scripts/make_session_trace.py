@@ -4,8 +4,10 @@ replay end-to-end test and as a starting point for demo recordings.
 
 The designer, eyes at (700, +-32, 0) mm: draws a line (Rough Sketch), picks
 the ribbon tool from the floating menu and sweeps a ribbon, clicks near the
-right shoulder to switch to Clean Up, and places a curve by three clicks and
-a double-click. Usage: make_session_trace.py OUT.csv
+right shoulder to switch to Clean Up, places two curves by three clicks and
+a double-click each, makes a ruled surface from them (the menu's RULED, then
+both curves), goes back to Rough Sketch and rubs out the middle of the line
+with the eraser. Usage: make_session_trace.py OUT.csv
 """
 import math
 import sys
@@ -75,6 +77,19 @@ click([760.0, 190.0, -230.0])
 for p in ([100.0, -100.0, 120.0], [120.0, -30.0, 150.0], [110.0, 40.0, 130.0]):
     click(p)
 double_click([100.0, 100.0, 110.0])
+# 6. A second curve below it.
+for p in ([100.0, -100.0, 0.0], [120.0, -30.0, 30.0], [110.0, 40.0, 10.0]):
+    click(p)
+double_click([100.0, 100.0, -10.0])
+# 7. RULED (menu row 5, column 0), then the two curves.
+click([150.0, 250.0, 20.0])
+click([120.0, -30.0, 150.0])
+click([120.0, -30.0, 30.0])
+# 8. Back to Rough Sketch, the eraser (menu row 0, column 2), a rub across the line's middle.
+click([760.0, 190.0, -230.0])
+click([150.0, 322.0, 200.0])
+mid = [100 + 20 * math.sin(1.5), 0.0, 30 * math.sin(3.0)]
+drag(lambda u: [mid[0], -6 + 12 * u, mid[2]], 0.25)
 hold(0.5)
 
 with open(sys.argv[1], "w") as f:

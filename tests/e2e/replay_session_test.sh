@@ -24,10 +24,11 @@ for mode in "--fast" ""; do
 import json, sys
 s = json.load(open(sys.argv[1]))
 e = s["entities"]
-assert e.get("stroke") == 1, e
+assert e.get("stroke") == 2, e     # the line, rubbed in two
 assert e.get("ribbon") == 1, e
-assert e.get("curve") == 1, e
-assert s["commands_executed"] == 3 and not s["commands_refused"], s
+assert e.get("curve") == 2, e
+assert e.get("surface") == 1, e    # ruled, from the two curves
+assert s["commands_executed"] >= 6 and not s["commands_refused"], s
 assert s["frames"] > 500, s["frames"]
 assert any(x["name"] == "line_sketch.draw" for x in s["systems"])
 assert "p95" in s["input_to_frame_latency_ms"]

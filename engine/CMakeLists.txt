@@ -39,7 +39,7 @@ spatial_module(engine_input
 # engine/gpu: the only module that talks to Vulkan directly.
 spatial_module(engine_gpu
   SOURCES gpu/offset_allocator.cpp gpu/retire_queue.cpp gpu/device_chooser.cpp gpu/memory.cpp gpu/device.cpp
-          gpu/resources.cpp gpu/window.cpp
+          gpu/resources.cpp gpu/pipeline.cpp gpu/window.cpp
   DEPS engine_core Vulkan::Vulkan
   PRIVATE_DEPS glfw)
 

@@ -7,6 +7,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "engine/gpu/pipeline.h"
 #include "engine/gpu/resources.h"
 #include "spatial/shaders/composite_frag.h"
 #include "spatial/shaders/fullscreen_vert.h"
@@ -241,137 +242,36 @@ Result<void> SceneRenderer::Impl::init(const RendererOptions& options) {
 gpu::Pipeline SceneRenderer::Impl::make_scene_pipeline(bool segment, bool mv, DrawLayer layer, Material material) {
   const std::uint32_t material_value = static_cast<std::uint32_t>(material);
   const VkSpecializationMapEntry entry{0, 0, sizeof(std::uint32_t)};
-  VkSpecializationInfo specialization{1, &entry, sizeof material_value, &material_value};
-  VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-                                               {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = segment ? (mv ? segment_vert_mv.get() : segment_vert.get()) : (mv ? mesh_vert_mv.get() : mesh_vert.get());
-  stages[0].pName = "main";
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = segment ? segment_frag.get() : mesh_frag.get();
-  stages[1].pName = "main";
-  if (!segment) stages[1].pSpecializationInfo = &specialization;
-
-  VkVertexInputBindingDescription binding{};
-  std::vector<VkVertexInputAttributeDescription> attributes;
-  if (!segment) {  // segments read a storage buffer instead
-    binding = {0, sizeof(MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX};
-    attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
-                  {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12},
-                  {2, 0, VK_FORMAT_R8G8B8A8_UNORM, 24}};
+  const VkSpecializationInfo specialization{1, &entry, sizeof material_value, &material_value};
+  gpu::GraphicsPipelineDesc d;
+  d.vertex = segment ? (mv ? segment_vert_mv.get() : segment_vert.get()) : (mv ? mesh_vert_mv.get() : mesh_vert.get());
+  d.fragment = segment ? segment_frag.get() : mesh_frag.get();
+  if (!segment) {  // segments read a storage buffer instead of vertex attributes
+    d.fragment_specialization = &specialization;
+    d.bindings = {{0, sizeof(MeshVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    d.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                    {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12},
+                    {2, 0, VK_FORMAT_R8G8B8A8_UNORM, 24}};
   }
-  VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  vi.vertexBindingDescriptionCount = segment ? 0 : 1;
-  vi.pVertexBindingDescriptions = &binding;
-  vi.vertexAttributeDescriptionCount = static_cast<std::uint32_t>(attributes.size());
-  vi.pVertexAttributeDescriptions = attributes.data();
-  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  vp.viewportCount = 1;
-  vp.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  rs.polygonMode = VK_POLYGON_MODE_FILL;  // never LINE: lavapipe's multiview bug (docs/ARCHITECTURE.md)
-  rs.cullMode = VK_CULL_MODE_NONE;
-  rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-  rs.lineWidth = 1.0f;
-  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  ds.depthTestEnable = layer == DrawLayer::Overlay ? VK_FALSE : VK_TRUE;
-  ds.depthWriteEnable = layer == DrawLayer::Opaque ? VK_TRUE : VK_FALSE;
-  ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-  VkPipelineColorBlendAttachmentState blend{};
-  blend.colorWriteMask = 0xf;
-  if (layer != DrawLayer::Opaque) {
-    blend.blendEnable = VK_TRUE;
-    blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-    blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blend.colorBlendOp = VK_BLEND_OP_ADD;
-    blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blend.alphaBlendOp = VK_BLEND_OP_ADD;
-  }
-  VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  cb.attachmentCount = 1;
-  cb.pAttachments = &blend;
-  const VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-  VkPipelineDynamicStateCreateInfo dyn{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dyn.dynamicStateCount = 2;
-  dyn.pDynamicStates = dynamic;
-  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.viewMask = mv ? 0b11u : 0u;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachmentFormats = &kEyeColorFormat;
-  rendering.depthAttachmentFormat = kDepthFormat;
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-  info.pNext = &rendering;
-  info.stageCount = 2;
-  info.pStages = stages;
-  info.pVertexInputState = &vi;
-  info.pInputAssemblyState = &ia;
-  info.pViewportState = &vp;
-  info.pRasterizationState = &rs;
-  info.pMultisampleState = &ms;
-  info.pDepthStencilState = &ds;
-  info.pColorBlendState = &cb;
-  info.pDynamicState = &dyn;
-  info.layout = scene_layout.get();
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  SPATIAL_VK_CHECK(vkCreateGraphicsPipelines(device->handle(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  return gpu::Pipeline(*device, pipeline);
+  d.depth_test = layer != DrawLayer::Overlay;
+  d.depth_write = layer == DrawLayer::Opaque;
+  d.alpha_blend = layer != DrawLayer::Opaque;
+  d.color_format = kEyeColorFormat;
+  d.depth_format = kDepthFormat;
+  d.view_mask = mv ? 0b11u : 0u;
+  d.layout = scene_layout.get();
+  d.name = std::string(segment ? "segments" : "mesh") + (mv ? " (multiview)" : "");
+  return gpu::make_graphics_pipeline(*device, d);
 }
 
 gpu::Pipeline SceneRenderer::Impl::make_composite_pipeline(VkFormat format) {
-  VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
-                                               {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
-  stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-  stages[0].module = fullscreen_vert.get();
-  stages[0].pName = "main";
-  stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-  stages[1].module = composite_frag.get();
-  stages[1].pName = "main";
-  VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-  VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-  VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-  vp.viewportCount = 1;
-  vp.scissorCount = 1;
-  VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  rs.polygonMode = VK_POLYGON_MODE_FILL;
-  rs.cullMode = VK_CULL_MODE_NONE;
-  rs.lineWidth = 1.0f;
-  VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  VkPipelineColorBlendAttachmentState blend{};
-  blend.colorWriteMask = 0xf;
-  VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  cb.attachmentCount = 1;
-  cb.pAttachments = &blend;
-  const VkDynamicState dynamic[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-  VkPipelineDynamicStateCreateInfo dyn{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dyn.dynamicStateCount = 2;
-  dyn.pDynamicStates = dynamic;
-  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachmentFormats = &format;
-  VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-  info.pNext = &rendering;
-  info.stageCount = 2;
-  info.pStages = stages;
-  info.pVertexInputState = &vi;
-  info.pInputAssemblyState = &ia;
-  info.pViewportState = &vp;
-  info.pRasterizationState = &rs;
-  info.pMultisampleState = &ms;
-  info.pDepthStencilState = &ds;
-  info.pColorBlendState = &cb;
-  info.pDynamicState = &dyn;
-  info.layout = composite_layout.get();
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  SPATIAL_VK_CHECK(vkCreateGraphicsPipelines(device->handle(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  return gpu::Pipeline(*device, pipeline);
+  gpu::GraphicsPipelineDesc d;
+  d.vertex = fullscreen_vert.get();
+  d.fragment = composite_frag.get();
+  d.color_format = format;
+  d.layout = composite_layout.get();
+  d.name = "composite";
+  return gpu::make_graphics_pipeline(*device, d);
 }
 
 PipelineSet& SceneRenderer::Impl::pipelines(bool mv) {

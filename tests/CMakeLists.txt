@@ -223,14 +223,14 @@ spatial_link_all_tools(game_tools_sketch_test)
 # The Clean Up tools: command switching, curves by clicks, select and drag gestures.
 spatial_test(game_tools_clean_up_test
   SOURCES game/tools/clean_up/clean_up_tools_test.cpp
-  DEPS game_workbench game_core game_gesture engine_input)
+  DEPS game_workbench game_core game_gesture game_registration engine_input)
 spatial_link_all_tools(game_tools_clean_up_test)
 target_compile_definitions(game_tools_clean_up_test PRIVATE SPATIAL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 # The tools' golden image (the renderer's fixture, every tool linked).
 spatial_test(game_tools_golden_test
   SOURCES game/tools/tools_golden_test.cpp engine/render/test_scenes.cpp
-  DEPS game_workbench game_core engine_render
+  DEPS game_workbench game_core game_registration engine_render
   LABELS golden gpu
   TIMEOUT 300)
 spatial_link_all_tools(game_tools_golden_test)

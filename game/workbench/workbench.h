@@ -137,6 +137,12 @@ struct OutboxInfo {
 };
 using OutboxRegistry = core::StaticRegistry<OutboxInfo>;
 
+// Emplaces each resource type the world does not have yet (tools' install functions).
+template <class... T>
+void ensure_resources(frame::Resources& resources) {
+  ((resources.has<T>() ? void() : void(resources.emplace<T>())), ...);
+}
+
 // The style fields of a drawing command from the workbench's choices.
 nlohmann::json style_params(const Workbench& bench);
 

@@ -64,10 +64,7 @@ void show_draft(workbench::PreviewContext& p) {
 }  // namespace
 
 void install_clean_up_curve(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
-  if (!resources.has<workbench::PenClick>()) resources.emplace<workbench::PenClick>();
-  if (!resources.has<Outbox>()) resources.emplace<Outbox>();
-  if (!resources.has<workbench::Workspace>()) resources.emplace<workbench::Workspace>();
+  workbench::ensure_resources<workbench::Workbench, workbench::PenClick, Outbox, workbench::Workspace>(resources);
   graph.add(CleanUpCurveSystem{});
 }
 

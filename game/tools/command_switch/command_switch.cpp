@@ -74,13 +74,7 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
 }
 
 void install_command_switch(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
-  if (!resources.has<workbench::PenClick>()) resources.emplace<workbench::PenClick>();
-  if (!resources.has<Outbox>()) resources.emplace<Outbox>();
-  if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
-  if (!resources.has<input::EyePoints>()) resources.emplace<input::EyePoints>();
-  if (!resources.has<workbench::Workspace>()) resources.emplace<workbench::Workspace>();
-  if (!resources.has<workbench::LayerState>()) resources.emplace<workbench::LayerState>();
+  workbench::ensure_resources<workbench::Workbench, workbench::PenClick, Outbox, input::PenState, input::EyePoints, workbench::Workspace, workbench::LayerState>(resources);
   graph.add(CommandSwitchSystem{});
 }
 

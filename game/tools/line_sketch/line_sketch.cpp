@@ -75,10 +75,7 @@ void show_live_stroke(workbench::PreviewContext& p) {
 }  // namespace
 
 void install_line_sketch(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
-  if (!resources.has<Outbox>()) resources.emplace<Outbox>();
-  if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
-  if (!resources.has<workbench::Workspace>()) resources.emplace<workbench::Workspace>();
+  workbench::ensure_resources<workbench::Workbench, Outbox, input::PenState, workbench::Workspace>(resources);
   graph.add(LineSketchSystem{});
 }
 

@@ -100,8 +100,7 @@ void show_icons(workbench::PreviewContext& p) {
 }  // namespace
 
 void install_menu(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  if (!resources.has<MenuLayout>()) resources.emplace<MenuLayout>();
-  if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
+  workbench::ensure_resources<MenuLayout, input::PenState>(resources);
   graph.add(MenuSystem{});
 }
 

@@ -244,11 +244,7 @@ void show_handle(workbench::PreviewContext& p) {
 }  // namespace
 
 void install_select(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
-  if (!resources.has<workbench::PenClick>()) resources.emplace<workbench::PenClick>();
-  if (!resources.has<Selection>()) resources.emplace<Selection>();
-  if (!resources.has<Outbox>()) resources.emplace<Outbox>();
-  if (!resources.has<workbench::Workspace>()) resources.emplace<workbench::Workspace>();
+  workbench::ensure_resources<workbench::Workbench, workbench::PenClick, Selection, Outbox, workbench::Workspace>(resources);
   // The drag gesture is the engine of move / copy / delete; the application
   // may have installed it already (it also feeds the replay report).
   if (!resources.has<game::DragGesture>()) game::install_drag_gesture(graph, resources);

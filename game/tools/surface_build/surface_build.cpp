@@ -46,10 +46,7 @@ void SurfaceBuildSystem::run(frame::Context<SurfaceBuildSystem>& ctx) {
 }
 
 void install_surface_build(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  if (!resources.has<workbench::PenClick>()) resources.emplace<workbench::PenClick>();
-  if (!resources.has<workbench::Workbench>()) resources.emplace<workbench::Workbench>();
-  if (!resources.has<SurfaceBuild>()) resources.emplace<SurfaceBuild>();
-  if (!resources.has<Outbox>()) resources.emplace<Outbox>();
+  workbench::ensure_resources<workbench::PenClick, workbench::Workbench, SurfaceBuild, Outbox>(resources);
   graph.add(SurfaceBuildSystem{});
 }
 

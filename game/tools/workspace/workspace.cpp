@@ -48,10 +48,7 @@ void WorkspaceSystem::run(frame::Context<WorkspaceSystem>& ctx) {
 }
 
 void install_workspace(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  if (!resources.has<workbench::Workspace>()) resources.emplace<workbench::Workspace>();
-  if (!resources.has<NavigationSettings>()) resources.emplace<NavigationSettings>();
-  if (!resources.has<input::NavInput>()) resources.emplace<input::NavInput>();
-  if (!resources.has<Outbox>()) resources.emplace<Outbox>();
+  workbench::ensure_resources<workbench::Workspace, NavigationSettings, input::NavInput, Outbox>(resources);
   graph.add(WorkspaceSystem{});
 }
 

@@ -8,41 +8,12 @@
 #include "game/core/tool_registry.h"
 #include "game/workbench/menu.h"
 #include "game/workbench/workbench.h"
+#include "tests/game/tools/tool_world.h"
 
 namespace spatial::render {
 namespace {
 
-struct ToolWorld {
-  ecs::Registry registry;
-  frame::Resources resources;
-  workbench::Session session{registry};
-  frame::FrameGraph graph = make_graph();
-  std::uint64_t frame_index = 0;
-  double t = 0.0;
-
-  frame::FrameGraph make_graph() {
-    resources.emplace<input::PenState>();
-    auto& eyes = resources.emplace<input::EyePoints>();
-    eyes.left_mm = {700, -32, 0};
-    eyes.right_mm = {700, 32, 0};
-    eyes.tracked = true;
-    frame::FrameGraphBuilder b;
-    workbench::install_workbench(b, resources);
-    game::install_all_tools(b, resources);
-    auto g = b.compile({.worker_threads = 0});
-    SPATIAL_ASSERT(g.ok(), g.ok() ? "" : g.error().message);
-    return std::move(g).value();
-  }
-  void pen(glm::dvec3 p, bool pressed) {
-    auto& s = resources.get<input::PenState>();
-    s.position_mm = s.raw_position_mm = p;
-    s.buttons = pressed ? input::kPenPrimary : 0u;
-    s.tracked = true;
-    s.sample_time_s = t;
-    graph.run_frame(registry, resources, {frame_index++, t, 1.0 / 120});
-    (void)session.apply(resources);
-    t += 1.0 / 120;
-  }
+struct ToolWorld : tools::test::ToolWorld {
   void click(glm::dvec3 p) {
     pen(p, true);
     pen(p, false);

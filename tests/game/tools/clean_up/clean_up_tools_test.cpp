@@ -16,46 +16,14 @@
 #include "game/tools/surface_build/surface_build.h"
 #include "game/workbench/guides.h"
 #include "game/workbench/workbench.h"
+#include "tests/game/tools/tool_world.h"
 
 namespace spatial::tools {
 namespace {
 
 using workbench::Mode;
 
-struct World {
-  ecs::Registry registry;
-  frame::Resources resources;
-  workbench::Session session{registry};
-  frame::FrameGraph graph = make_graph();
-  std::uint64_t frame_index = 0;
-  double t = 0.0;
-  std::vector<std::string> errors;
-
-  frame::FrameGraph make_graph() {
-    resources.emplace<input::PenState>();
-    auto& eyes = resources.emplace<input::EyePoints>();
-    eyes.left_mm = {700, -32, 0};
-    eyes.right_mm = {700, 32, 0};
-    eyes.tracked = true;
-    frame::FrameGraphBuilder b;
-    workbench::install_workbench(b, resources);
-    game::install_all_tools(b, resources);
-    auto g = b.compile({.worker_threads = 0});
-    SPATIAL_ASSERT(g.ok(), g.ok() ? "" : g.error().message);
-    return std::move(g).value();
-  }
-  workbench::Workbench& bench() { return resources.get<workbench::Workbench>(); }
-  void pen(glm::dvec3 p, bool pressed) {
-    auto& s = resources.get<input::PenState>();
-    s.position_mm = s.raw_position_mm = p;
-    s.buttons = pressed ? input::kPenPrimary : 0u;
-    s.tracked = true;
-    s.sample_time_s = t;
-    graph.run_frame(registry, resources, {frame_index++, t, 1.0 / 120});
-    auto applied = session.apply(resources);
-    errors.insert(errors.end(), applied.errors.begin(), applied.errors.end());
-    t += 1.0 / 120;
-  }
+struct World : test::ToolWorld {
   void click(glm::dvec3 p) {
     pen(p, true);
     pen(p, true);
@@ -71,12 +39,6 @@ struct World {
   glm::dvec3 shoulder() {
     game::CommandSwitcher s;
     return s.shoulder(resources.get<input::EyePoints>(), true);
-  }
-  template <class T>
-  std::vector<const T*> all() {
-    std::vector<const T*> out;
-    registry.view<const T>().each([&](const T& x) { out.push_back(&x); });
-    return out;
   }
   glm::dvec3 icon(const std::string& label) {
     glm::dvec3 at(1e9);

@@ -18,6 +18,7 @@
 #include "game/tools/workspace/workspace.h"
 #include "game/workbench/menu.h"
 #include "game/workbench/workbench.h"
+#include "tests/game/tools/tool_world.h"
 
 namespace spatial::tools {
 namespace {
@@ -25,43 +26,8 @@ namespace {
 using workbench::Mode;
 using workbench::Tool;
 
-struct World {
-  ecs::Registry registry;
-  frame::Resources resources;
-  workbench::Session session{registry};
-  frame::FrameGraph graph;
-  std::uint64_t frame_index = 0;
-  std::vector<std::string> errors;
-
-  explicit World(std::shared_ptr<input::TrackerSource> source = nullptr) : graph(make_graph(source)) {}
-
-  frame::FrameGraph make_graph(std::shared_ptr<input::TrackerSource> source) {
-    resources.emplace<input::PenState>();
-    frame::FrameGraphBuilder b;
-    if (source) {
-      input::install_tracker_input(b, resources, source);
-      game::install_registration(b, resources);
-    }
-    workbench::install_workbench(b, resources);
-    game::install_all_tools(b, resources);
-    auto g = b.compile({.worker_threads = 0});
-    SPATIAL_ASSERT(g.ok(), g.ok() ? "" : g.error().message);
-    return std::move(g).value();
-  }
-  workbench::Workbench& bench() { return resources.get<workbench::Workbench>(); }
-  void run(double t) {
-    graph.run_frame(registry, resources, {frame_index++, t, 1.0 / 120});
-    auto applied = session.apply(resources);
-    errors.insert(errors.end(), applied.errors.begin(), applied.errors.end());
-  }
-  void pen(double t, glm::dvec3 p, bool pressed) {
-    auto& s = resources.get<input::PenState>();
-    s.position_mm = s.raw_position_mm = p;
-    s.buttons = pressed ? input::kPenPrimary : 0u;
-    s.tracked = true;
-    s.sample_time_s = t;
-    run(t);
-  }
+struct World : test::ToolWorld {
+  using ToolWorld::ToolWorld;
   // A drag along f(u), u in [0, 1], over `frames` frames at 120 Hz, then a release.
   template <class F>
   double drag(double t0, int frames, F f) {

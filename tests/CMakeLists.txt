@@ -241,3 +241,7 @@ target_compile_definitions(game_tools_golden_test PRIVATE
 add_test(NAME e2e.replay_session COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/replay_session_test.sh
          $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_replay_session)
 set_tests_properties(e2e.replay_session PROPERTIES LABELS "e2e;gpu" TIMEOUT 300)
+
+add_test(NAME e2e.run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_test.sh
+         $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_run)
+set_tests_properties(e2e.run PROPERTIES LABELS "e2e;gpu;window" TIMEOUT 300)

@@ -59,6 +59,13 @@ Result<std::unique_ptr<Window>> Window::create(const WindowOptions& options) {
   glfwSetFramebufferSizeCallback(w->window_, [](GLFWwindow* handle, int, int) {
     static_cast<Window*>(glfwGetWindowUserPointer(handle))->resized_ = true;
   });
+  glfwSetScrollCallback(w->window_, [](GLFWwindow* handle, double, double dy) {
+    static_cast<Window*>(glfwGetWindowUserPointer(handle))->wheel_ += dy;
+  });
+  glfwSetKeyCallback(w->window_, [](GLFWwindow* handle, int key, int, int action, int mods) {
+    if (action == GLFW_PRESS || action == GLFW_REPEAT)
+      static_cast<Window*>(glfwGetWindowUserPointer(handle))->keys_.push_back({key, mods});
+  });
   return w;
 }
 
@@ -108,6 +115,20 @@ bool Window::should_close() const { return glfwWindowShouldClose(window_) == GLF
 void Window::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 void Window::poll_events() { glfwPollEvents(); }
 bool Window::take_resized() { return std::exchange(resized_, false); }
+
+PointerState Window::take_pointer() {
+  PointerState p;
+  glfwGetCursorPos(window_, &p.x, &p.y);
+  glfwGetWindowSize(window_, &p.width, &p.height);
+  p.left = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+  p.right = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+  p.shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  p.space = glfwGetKey(window_, GLFW_KEY_SPACE) == GLFW_PRESS;
+  p.wheel = std::exchange(wheel_, 0.0);
+  return p;
+}
+
+std::vector<KeyPress> Window::take_keys() { return std::exchange(keys_, {}); }
 
 Result<std::unique_ptr<Swapchain>> Swapchain::create(Device& device, VkSurfaceKHR surface, std::uint32_t width,
                                                      std::uint32_t height, const SwapchainOptions& options) {

@@ -34,6 +34,20 @@ struct WindowOptions {
   bool visible = true;
 };
 
+// The mouse over the window, for the desktop pen (engine/input/desktop_pen.h).
+struct PointerState {
+  double x = 0.0, y = 0.0;  // window pixels, origin top-left
+  int width = 1, height = 1;
+  bool left = false, right = false, shift = false, space = false;
+  double wheel = 0.0;  // notches since the last take_pointer()
+};
+
+// A key press (GLFW key code and modifier bits), in the order they came.
+struct KeyPress {
+  int key = 0;
+  int mods = 0;
+};
+
 class Window {
  public:
   static Result<std::unique_ptr<Window>> create(const WindowOptions& options);
@@ -54,6 +68,10 @@ class Window {
   void poll_events();
   // True once after the framebuffer was resized.
   bool take_resized();
+  // The pointer now (the wheel since the last call).
+  PointerState take_pointer();
+  // The keys pressed since the last call.
+  std::vector<KeyPress> take_keys();
 
  private:
   Window() = default;
@@ -61,6 +79,8 @@ class Window {
   VkInstance instance_ = VK_NULL_HANDLE;
   VkSurfaceKHR surface_ = VK_NULL_HANDLE;
   bool resized_ = false;
+  double wheel_ = 0.0;
+  std::vector<KeyPress> keys_;
 };
 
 struct SwapchainOptions {

@@ -1,0 +1,313 @@
+// `spatial-sketch run`: the interactive application in a GLFW window: the
+// stereo wall (a tracker, --stereo quad-buffer or a passive layout,
+// --fullscreen) or the desktop (no tracker: the mouse is the pen, mono).
+//
+// The frame: input (tracker or desktop mouse, 3D mouse) -> registration ->
+// the workbench and every tool -> render.prepare -> render.frame (the
+// window); after each frame the tools' commands are applied to the document
+// (Session). Every command also goes to DOC.journal, so a crash loses
+// nothing: the next `run --open DOC` recovers the journal (and says so). The
+// document is saved every --autosave-s seconds and on quit. Keys: Ctrl+Z
+// undo, Ctrl+Y redo, Ctrl+S save, Tab Rough Sketch / Clean Up, 1-4 line /
+// ribbon / eraser / select, M mirror, Esc quit. A log goes to DOC.log.
+#include <CLI/CLI.hpp>
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "engine/cli/subcommand.h"
+#include "engine/gpu/device.h"
+#include "engine/gpu/window.h"
+#include "engine/input/nav_device.h"
+#include "engine/input/tracker_source.h"
+#include "engine/render/render_system.h"
+#include "engine/render/window_presenter.h"
+#include "game/app/calibration_files.h"
+#include "game/core/tool_registry.h"
+#include "game/document/document_file.h"
+#include "game/document/journal.h"
+#include "game/gesture/drag_gesture_system.h"
+#include "game/registration/registration_system.h"
+#include "game/workbench/workbench.h"
+
+namespace spatial::game {
+namespace {
+
+class Log {
+ public:
+  bool open(const std::string& path) {
+    out_.open(path, std::ios::app);
+    return static_cast<bool>(out_);
+  }
+  void line(const std::string& text, bool also_stderr = false) {
+    const std::time_t now = std::time(nullptr);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M:%S", std::localtime(&now));
+    if (out_) out_ << stamp << "  " << text << "\n" << std::flush;
+    if (also_stderr) std::cerr << "spatial-sketch run: " << text << "\n";
+  }
+
+ private:
+  std::ofstream out_;
+};
+
+class RunCommand final : public cli::Subcommand {
+ public:
+  void configure(CLI::App& app) override {
+    app.add_option("--tracker", tracker_, "desktop (the mouse), replay:FILE, replay-fast:FILE or dtrack:PORT");
+    app.add_option("--nav", nav_, "The 3D mouse: hid or none");
+    app.add_option("--stereo", stereo_, "quad-buffer, side-by-side, side-by-side-half, top-bottom, top-bottom-half, "
+                                        "anaglyph or mono (default: mono at the desktop, side-by-side with a tracker)");
+    app.add_option("--open", doc_, "The document to open (made if missing), saved on quit");
+    app.add_option("--size", size_, "Window size WxH");
+    app.add_flag("--fullscreen", fullscreen_, "Fullscreen on the primary monitor (the wall)");
+    app.add_option("--screen-mm", screen_, "The screen's size WxH in mm (desktop: the virtual screen the window shows)");
+    app.add_option("--frames", frames_, "Quit after this many frames (0: when the window closes)");
+    app.add_option("--autosave-s", autosave_s_, "Save every this many seconds (0: only on quit)");
+    app.add_flag("--validation", validation_, "Run under the Vulkan validation layer; fail on any message");
+    app.add_flag("--discard-journal", discard_journal_, "Do not recover unsaved work from the journal");
+    files_.add_options(app);
+  }
+
+  int run() override {
+    auto spec = input::parse_tracker_spec(tracker_);
+    if (!spec) return usage(spec.error().message);
+    auto nav = input::parse_nav_spec(nav_);
+    if (!nav) return usage(nav.error().message);
+    const bool desktop = spec->kind == input::TrackerSpec::Kind::Desktop;
+    auto output = render::parse_stereo_output(stereo_.empty() ? (desktop ? "mono" : "side-by-side") : stereo_);
+    if (!output) return usage(output.error().message);
+    int w = 0, h = 0;
+    double sw = 0, sh = 0;
+    char x = 0;
+    if (std::istringstream in(size_); !(in >> w >> x >> h) || x != 'x' || w < 64 || h < 64)
+      return usage("--size '" + size_ + "' is not WxH in pixels (at least 64x64)");
+    if (!screen_.empty())
+      if (std::istringstream in(screen_); !(in >> sw >> x >> sh) || x != 'x' || sw <= 0 || sh <= 0)
+        return usage("--screen-mm '" + screen_ + "' is not WxH in mm");
+    if (sw == 0) {  // the desktop's virtual screen has the window's aspect
+      sw = desktop ? 600.0 : 2400.0;
+      sh = sw * h / w;
+    }
+    if (log_.open(doc_ + ".log")) log_.line("start: tracker " + tracker_ + ", stereo " + render::to_string(*output));
+    auto registration = files_.load();
+    if (!registration) return fail(registration.error().message);
+
+    // The document, recovering a crashed session's journal.
+    ecs::Registry registry;
+    workbench::Session session(registry);
+    document::History history;
+    if (std::filesystem::exists(doc_)) {
+      auto loaded = document::load_document(doc_, session.document(), history);
+      if (!loaded) return fail(loaded.error().message);
+      for (const std::string& p : loaded->problems) log_.line("warning: " + p, true);
+    }
+    const std::string journal_path = doc_ + ".journal";
+    if (document::journal_has_records(journal_path)) {
+      if (discard_journal_) {
+        log_.line("discarded the unsaved work in " + journal_path, true);
+      } else {
+        auto r = document::recover_journal(journal_path, session.document(), history);
+        if (!r) return fail(r.error().message + " (run with --discard-journal to drop it)");
+        log_.line("recovered " + std::to_string(r->commands) + " unsaved step(s) from " + journal_path, true);
+      }
+    }
+    session.editor().history() = std::move(history);
+    session.refresh_all();
+    auto journal = document::Journal::start(journal_path, session.document(), session.editor().history());
+    if (!journal) return fail(journal.error().message);
+    journal_ = std::make_unique<document::Journal>(std::move(*journal));
+    session.editor().set_observer(journal_.get());
+
+    // Window, device, renderer.
+    auto window = gpu::Window::create({.title = "Spatial Sketch - " + doc_, .width = std::uint32_t(w),
+                                       .height = std::uint32_t(h), .fullscreen = fullscreen_, .visible = true});
+    if (!window) return fail(window.error().message);
+    gpu::DeviceOptions options;
+    options.validation = validation_;
+    options.instance_extensions = gpu::Window::required_instance_extensions();
+    options.want_swapchain = true;
+    options.present_check = gpu::Window::present_check();
+    auto device = gpu::Device::create(options);
+    if (!device) return fail(device.error().message);
+    log_.line("device: " + (*device)->info().summary());
+    int code = loop(**device, **window, registry, session, *spec, *nav, *output, {sw, sh, 0.0}, std::move(*registration));
+    session.editor().set_observer(nullptr);
+    window.value().reset();  // the surface goes before the device
+    if (validation_ && (*device)->validation().count() > 0) {
+      log_.line(std::to_string((*device)->validation().count()) + " Vulkan validation messages", true);
+      if (code == cli::kExitOk) code = cli::kExitFailure;
+    }
+    return code;
+  }
+
+ private:
+  int loop(gpu::Device& device, gpu::Window& window, ecs::Registry& registry, workbench::Session& session,
+           const input::TrackerSpec& spec, bool nav_hid, render::StereoOutput output, render::ScreenRect screen,
+           calib::Registration registration) {
+    auto renderer = render::SceneRenderer::create(device);
+    if (!renderer) return fail(renderer.error().message);
+    std::string notice;
+    auto presenter = render::WindowPresenter::create(device, window, **renderer, {.output = output}, &notice);
+    if (!presenter) return fail(presenter.error().message);
+    if (!notice.empty()) log_.line(notice, true);
+    render::WindowSink sink(**presenter);
+
+    // The tracker: the desktop mouse reads this window.
+    std::shared_ptr<input::TrackerSource> source;
+    const bool desktop = spec.kind == input::TrackerSpec::Kind::Desktop;
+    input::DesktopPenOptions desk;
+    desk.screen_width_mm = screen.width_mm;
+    desk.screen_height_mm = screen.height_mm;
+    desk.head_mm = {700.0, 0.0, 0.0};
+    desk.plane_depth_mm = 150.0;
+    if (desktop) {
+      source = input::make_desktop_source(
+          [&window] {
+            const gpu::PointerState p = window.take_pointer();
+            input::DesktopInput in;
+            in.cursor_x = p.x;
+            in.cursor_y = p.y;
+            in.window_width = p.width;
+            in.window_height = p.height;
+            in.wheel_notches = p.wheel;
+            in.primary = (p.left && !p.shift) || p.space;
+            in.secondary = p.right;
+            in.aux_primary = p.left && p.shift;
+            return in;
+          },
+          desk);
+    } else {
+      auto s = input::make_tracker_source(spec);
+      if (!s) return fail(s.error().message);
+      source = std::move(*s);
+    }
+    std::shared_ptr<input::NavDevice> nav;
+    if (nav_hid) {
+      hid_ = input::make_hidapi_backend();
+      nav = std::make_shared<input::NavDevice>(*hid_);
+    }
+
+    frame::Resources resources;
+    resources.emplace<RegistrationSettings>(
+        RegistrationSettings{std::make_shared<calib::Registration>(std::move(registration))});
+    frame::FrameGraphBuilder builder;
+    input::install_tracker_input(builder, resources, source, nav);
+    install_registration(builder, resources);
+    install_drag_gesture(builder, resources);
+    workbench::install_workbench(builder, resources);
+    install_all_tools(builder, resources);
+    render::install_renderer(builder, resources, sink);
+    auto graph = builder.compile();
+    if (!graph) return fail(graph.error().message);
+    resources.get<render::ViewSetup>().screen = screen;
+    resources.get<render::RenderSettings>().output = (*presenter)->output();
+    session.view();  // drawables are attached already (refresh_all)
+
+    auto& bench = resources.get<workbench::Workbench>();
+    auto& queue = resources.get<workbench::CommandQueue>();
+    const auto start = std::chrono::steady_clock::now();
+    double last_save = 0.0, last_frame_ms = 0.0;
+    std::uint64_t frame = 0;
+    double t_prev = 0.0;
+    while (!window.should_close() && (frames_ == 0 || frame < frames_)) {
+      window.poll_events();
+      for (const gpu::KeyPress& k : window.take_keys()) {
+        const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
+        if (k.key == GLFW_KEY_ESCAPE) window.request_close();
+        else if (ctrl && k.key == GLFW_KEY_Z) queue.push("history.undo", {});
+        else if (ctrl && k.key == GLFW_KEY_Y) queue.push("history.redo", {});
+        else if (ctrl && k.key == GLFW_KEY_S) save(session);
+        else if (k.key == GLFW_KEY_TAB) {
+          bench.mode = bench.mode == workbench::Mode::RoughSketch ? workbench::Mode::CleanUp : workbench::Mode::RoughSketch;
+          bench.tool = bench.mode == workbench::Mode::CleanUp ? workbench::Tool::Select : workbench::Tool::Line;
+        } else if (k.key >= GLFW_KEY_1 && k.key <= GLFW_KEY_4) {
+          const workbench::Tool tools[] = {workbench::Tool::Line, workbench::Tool::Ribbon, workbench::Tool::Eraser,
+                                           workbench::Tool::Select};
+          bench.tool = tools[k.key - GLFW_KEY_1];
+          bench.mode = bench.tool == workbench::Tool::Select ? workbench::Mode::CleanUp : workbench::Mode::RoughSketch;
+        } else if (k.key == GLFW_KEY_M) {
+          bench.mirror = !bench.mirror;
+          queue.push("mirror.toggle", {{"on", bench.mirror}});
+        }
+      }
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      // The HUD: mode, tool, layer, colour, mirror, tracker, frame time.
+      auto& hud = resources.get<render::HudText>();
+      const auto& layers = resources.get<workbench::LayerState>();
+      const auto* layer = layers.find(layers.active);
+      char colour[48];
+      std::snprintf(colour, sizeof colour, "%.2f %.2f %.2f", bench.colour.r, bench.colour.g, bench.colour.b);
+      char timing[48];
+      std::snprintf(timing, sizeof timing, "%.1f MS", last_frame_ms);
+      hud.lines = {std::string(workbench::to_string(bench.mode)) + "  " + workbench::to_string(bench.tool) +
+                       (bench.mirror ? "  MIRROR" : "") + (bench.snapping ? "  SNAP" : ""),
+                   "LAYER " + (layer ? layer->name : std::string("-")) + "  COLOUR " + colour + "  WIDTH " +
+                       std::to_string(int(bench.width_mm)) + " MM",
+                   std::string("TRACKER ") + (resources.get<input::PenState>().tracked ? "OK" : "LOST") + "  " + timing};
+      const auto frame_start = std::chrono::steady_clock::now();
+      graph->run_frame(registry, resources, {frame, t, frame == 0 ? 0.0 : t - t_prev});
+      t_prev = t;
+      const auto applied = session.apply(resources);
+      for (const std::string& e : applied.errors) log_.line("refused: " + e);
+      if (const auto& r = resources.get<render::RenderedFrame>(); !r.error.empty()) log_.line("frame: " + r.error, true);
+      last_frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
+      if (autosave_s_ > 0 && t - last_save >= autosave_s_) {
+        save(session);
+        last_save = t;
+      }
+      ++frame;
+    }
+    save(session);
+    log_.line("quit after " + std::to_string(frame) + " frames");
+    std::printf("ran %llu frames; saved %s\n", static_cast<unsigned long long>(frame), doc_.c_str());
+    return cli::kExitOk;
+  }
+
+  void save(workbench::Session& session) {
+    if (Status s = document::save_document(doc_, session.document(), session.editor().history()); !s) {
+      log_.line("could not save: " + s.error().message, true);  // the journal still holds the work
+      return;
+    }
+    // Saved: the journal starts afresh from the saved state.
+    session.editor().set_observer(nullptr);
+    journal_.reset();
+    auto j = document::Journal::start(doc_ + ".journal", session.document(), session.editor().history());
+    if (j) {
+      journal_ = std::make_unique<document::Journal>(std::move(*j));
+      session.editor().set_observer(journal_.get());
+    }
+    log_.line("saved " + doc_);
+  }
+  int usage(const std::string& message) {
+    std::cerr << "spatial-sketch run: " << message << "\n";
+    return cli::kExitUsage;
+  }
+  int fail(const std::string& message) {
+    log_.line("error: " + message);
+    std::cerr << "spatial-sketch run: error: " << message << "\n";
+    return cli::kExitFailure;
+  }
+
+  std::string tracker_ = "desktop", nav_ = "none", stereo_, doc_ = "sketch.ssk", size_ = "1280x720", screen_;
+  bool fullscreen_ = false, validation_ = false, discard_journal_ = false;
+  std::uint64_t frames_ = 0;
+  double autosave_s_ = 60.0;
+  CalibrationFiles files_;
+  Log log_;
+  std::unique_ptr<document::Journal> journal_;
+  std::unique_ptr<input::HidBackend> hid_;
+};
+
+}  // namespace
+}  // namespace spatial::game
+
+SPATIAL_REGISTER_SUBCOMMAND("spatial-sketch", "run",
+                            "The interactive application: a window at the wall (tracker) or the desktop (mouse)",
+                            spatial::game::RunCommand)

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# End-to-end checks of `spatial-sketch run` under Xvfb: the desktop mode
+# starts, draws frames and quits cleanly with no validation message; scripted
+# input (a replayed session trace) builds the document in the window; the
+# document and its log are written; bad arguments are named.
+# Usage: run_test.sh SPATIAL_SKETCH SOURCE_DIR WORK_DIR
+set -u
+sketch="$1"; src="$2"; work="$3"
+rm -rf "$work"; mkdir -p "$work"; cd "$work"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+xrun() { xvfb-run -a -s "-screen 0 1280x1024x24" "$@"; }
+
+xrun "$sketch" run --frames 20 --validation --open desk.ssk --size 320x180 >desk.txt 2>&1 || fail "desktop run: $(cat desk.txt)"
+grep -q "ran 20 frames; saved desk.ssk" desk.txt || fail "desktop summary: $(cat desk.txt)"
+[ -s desk.ssk ] || fail "desk.ssk not saved"
+grep -q "quit after 20 frames" desk.ssk.log || fail "log: $(cat desk.ssk.log 2>/dev/null)"
+"$sketch" info desk.ssk >/dev/null 2>&1 || fail "the saved document does not load"
+
+python3 "$src/scripts/make_session_trace.py" session.csv
+xrun "$sketch" run --tracker replay-fast:session.csv --frames 4000 --validation --open wall.ssk --size 320x120 \
+  --stereo side-by-side >wall.txt 2>&1 || fail "scripted run: $(cat wall.txt)"
+"$sketch" info wall.ssk >info.txt 2>&1 || fail "wall.ssk does not load"
+grep -q "curve 2" info.txt && grep -q "surface 1" info.txt && grep -q "ribbon 1" info.txt \
+  || fail "the scripted session's document: $(cat info.txt)"
+# Opening it again continues from the saved state.
+xrun "$sketch" run --frames 5 --open wall.ssk --size 320x180 >again.txt 2>&1 || fail "reopen: $(cat again.txt)"
+"$sketch" info wall.ssk | grep -q "surface 1" || fail "reopening lost work"
+
+"$sketch" run --stereo 3d >bad.txt 2>&1; code=$?
+[ "$code" -eq 2 ] && grep -q "unknown stereo output '3d'" bad.txt || fail "bad --stereo: $code $(cat bad.txt)"
+"$sketch" run --tracker bogus >bad.txt 2>&1; code=$?
+[ "$code" -eq 2 ] || fail "bad --tracker: $code $(cat bad.txt)"
+"$sketch" run --size 10x10 >bad.txt 2>&1; code=$?
+[ "$code" -eq 2 ] && grep -q "size '10x10'" bad.txt || fail "bad --size: $code $(cat bad.txt)"
+
+if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
+echo "run: all checks passed"

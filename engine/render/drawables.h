@@ -32,6 +32,7 @@ struct LineDrawable {
   DrawLayer layer = DrawLayer::Opaque;
   bool visible = true;
   std::uint64_t revision = 0;
+  friend bool operator==(const LineDrawable&, const LineDrawable&) = default;
 };
 
 // Discs facing the eye (control points, passage points, handle knobs, the pen tip).
@@ -43,6 +44,7 @@ struct PointsDrawable {
   DrawLayer layer = DrawLayer::Opaque;
   bool visible = true;
   std::uint64_t revision = 0;
+  friend bool operator==(const PointsDrawable&, const PointsDrawable&) = default;
 };
 
 // A triangle mesh: tessellated NURBS surfaces, ribbons, guide structures, icons.
@@ -59,6 +61,7 @@ struct MeshDrawable {
   DrawLayer layer = DrawLayer::Opaque;  // Transparent for semi-transparent guide structures
   bool visible = true;
   std::uint64_t revision = 0;
+  friend bool operator==(const MeshDrawable&, const MeshDrawable&) = default;
 };
 
 // Text on a plane in space (menu labels), or on the screen plane for the HUD,
@@ -74,6 +77,7 @@ struct LabelDrawable {
   DrawLayer layer = DrawLayer::Overlay;
   bool visible = true;
   std::uint64_t revision = 0;
+  friend bool operator==(const LabelDrawable&, const LabelDrawable&) = default;
 };
 
 // The tube segments of a polyline (one capsule per edge; a single point gives a disc).

@@ -147,7 +147,13 @@ void Session::refresh(const document::Delta& delta) {
 template <class D>
 void PreviewContext::put(ecs::Entity e, D d) {
   const D* existing = ctx_->try_get<const D>(e);
-  d.revision = existing ? existing->revision + 1 : 1;
+  if (existing) {
+    d.revision = existing->revision;
+    if (*existing == d) return;  // unchanged: nothing re-tessellated or re-uploaded
+    d.revision = existing->revision + 1;
+  } else {
+    d.revision = 1;
+  }
   ctx_->commands().emplace(e, std::move(d));
 }
 void PreviewContext::line(ecs::Entity e, render::LineDrawable d) { put(e, std::move(d)); }

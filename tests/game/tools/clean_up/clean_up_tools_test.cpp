@@ -327,6 +327,20 @@ TEST(Menu, IconsFloatAsEntitiesWithLabels) {
   EXPECT_EQ(labels, 25u);
 }
 
+TEST(Menu, UnchangedPreviewsAreNotRebuilt) {
+  World w;
+  for (int i = 0; i < 3; ++i) w.pen({0, 0, 0}, false);
+  auto revisions = [&] {
+    std::uint64_t sum = 0;
+    w.registry.view<const workbench::MenuIcon, const render::LabelDrawable>().each(
+        [&](const workbench::MenuIcon&, const render::LabelDrawable& l) { sum += l.revision; });
+    return sum;
+  };
+  const std::uint64_t before = revisions();
+  for (int i = 0; i < 5; ++i) w.pen({0, 0, 0}, false);
+  EXPECT_EQ(revisions(), before);  // idle frames touch no drawable, so render.prepare re-uploads nothing
+}
+
 TEST(Menu, ColourAndWidthIconsStyleTheNextStroke) {
   World w;
   w.pen({0, 0, 0}, false);

@@ -24,7 +24,16 @@ bool tool_from(const std::string& name, Workbench& bench) {
 }
 }  // namespace
 
-bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox, const LayerState& layers) {
+glm::dmat4 rescaled_workspace(const Workspace& ws, double scale, const glm::dvec3& pivot) {
+  const double factor = scale / ws.scale;
+  glm::dmat4 about(1.0);
+  about[0][0] = about[1][1] = about[2][2] = factor;
+  about[3] = glm::dvec4(pivot - factor * pivot, 1.0);
+  return about * ws.to_screen;
+}
+
+bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox, const LayerState& layers,
+                       const Workspace& workspace) {
   const auto& v = icon.value;
   if (icon.action == "tool") return v.is_string() && tool_from(v.get<std::string>(), bench);
   if (icon.action == "colour") {
@@ -70,6 +79,15 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
     return true;
   }
   if (icon.action == "mirror.unlink") return true;  // the select tool acts on its selection
+  if (icon.action == "workspace.scale") {
+    if (!v.is_number() || !(v.get<double>() > 0.0)) return false;
+    const glm::dmat4 m = rescaled_workspace(workspace, v.get<double>(), glm::dvec3(150.0, 0.0, 0.0));
+    nlohmann::json a = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) a.push_back(m[c][r]);
+    outbox.push("workspace.set", {{"matrix", a}});
+    return true;
+  }
   if (icon.action == "snap") {
     bench.snapping = !bench.snapping;
     return true;
@@ -88,7 +106,7 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
   return false;
 }
 
-bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerState& layers) {
+bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerState& layers, const Workspace& workspace) {
   if (const LayerState::Entry* active = layers.find(layers.active)) {
     if (icon.action == "layer.hide") return !active->visible;
     if (icon.action == "layer.lock") return active->locked;
@@ -104,6 +122,7 @@ bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerSt
            std::abs(v[2].get<float>() - bench.colour.b) < 1e-3f;
   if (icon.action == "width" && v.is_number()) return std::abs(v.get<double>() - bench.width_mm) < 1e-6;
   if (icon.action == "mirror") return bench.mirror;
+  if (icon.action == "workspace.scale" && v.is_number()) return std::abs(v.get<double>() - workspace.scale) < 1e-6;
   if (icon.action == "snap") return bench.snapping;
   return false;
 }

@@ -16,6 +16,8 @@
 //   "mirror.unlink" -   the selected object and its twin stop following each other (select tool)
 //   "snap"      -       toggles snapping to guides
 //   "guides.car" -      adds the car's package guides (ground, wheels, wheelbase)
+//   "workspace.scale" s  sets the workspace's scale to s (e.g. 0.5 for rough sketching, 1 to
+//                       evaluate) about the middle of the pen's working space (`workspace.set`)
 //   "surface"   "ruled" | "loft" | "sweep" | "t_type" | "coons" | "extrude"
 //                       arms the surface function (the surface_build tool)
 #include <glm/vec3.hpp>
@@ -44,9 +46,14 @@ bool on_icon(const MenuIcon& icon, const glm::dvec3& p);
 
 // Applies an icon's action; document commands go to `outbox`. Returns false
 // (and changes nothing) for an unknown action or a malformed value.
-bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox, const LayerState& layers = {});
+bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox, const LayerState& layers = {},
+                       const Workspace& workspace = {});
+
+// The workspace scaled to `scale` about `pivot` (screen frame), keeping its rotation and the pivot's image.
+glm::dmat4 rescaled_workspace(const Workspace& workspace, double scale, const glm::dvec3& pivot);
 
 // Whether the icon shows the current setting (for its highlight).
-bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerState& layers = {});
+bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerState& layers = {},
+                     const Workspace& workspace = {});
 
 }  // namespace spatial::workbench

@@ -182,6 +182,7 @@ void install_workbench(frame::FrameGraphBuilder& graph, frame::Resources& resour
   desc.writes.push_back(frame::access_entry<render::LabelDrawable>());
   desc.reads.push_back(frame::access_entry<const Workbench>());
   desc.reads.push_back(frame::access_entry<const LayerState>());
+  desc.reads.push_back(frame::access_entry<const Workspace>());
   graph.add(std::move(desc), [previews](frame::SystemContext& ctx) {
     PreviewContext preview(ctx);
     for (const PreviewInfo* p : previews) p->show(preview);

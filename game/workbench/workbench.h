@@ -198,6 +198,7 @@ class PreviewContext {
   // The workbench's current choices (for highlights).
   const Workbench& workbench() { return ctx_->resource<const Workbench>(); }
   const LayerState& layers() { return ctx_->resource<const LayerState>(); }
+  const Workspace& workspace() { return ctx_->resource<const Workspace>(); }
 
  private:
   template <class D>

@@ -26,7 +26,8 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
     if (on_menu || !workbench::on_icon(icon, pen.position_mm)) return;
     on_menu = true;
     if (workbench::apply_menu_action(icon, bench, ctx.resource<Outbox>(),
-                                     ctx.resource<const workbench::LayerState>())) {
+                                     ctx.resource<const workbench::LayerState>(),
+                                     ctx.resource<const workbench::Workspace>())) {
       click.menu_action = icon.action;
       click.menu_value = icon.value;
     }

@@ -3,13 +3,20 @@
 #include <glm/geometric.hpp>
 
 #include "game/core/tool_registry.h"
+#include "game/workbench/guides.h"
 
 namespace spatial::tools::eraser {
 
 SampleRun touched_run(const std::vector<document::PenSample>& samples, const glm::dvec3& tip, double radius) {
   SampleRun run;
+  // A sample is touched when it, or a segment to a neighbour, passes within the radius (so the
+  // eraser cannot slip between the samples of a fast, sparse stroke).
+  auto segment_hit = [&](std::size_t a, std::size_t b) {
+    return glm::distance(workbench::closest_on_segment(tip, samples[a].position, samples[b].position), tip) <= radius;
+  };
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const bool hit = glm::distance(samples[i].position, tip) <= radius;
+    const bool hit = glm::distance(samples[i].position, tip) <= radius || (i > 0 && segment_hit(i - 1, i)) ||
+                     (i + 1 < samples.size() && segment_hit(i, i + 1));
     if (hit && !run.found) {
       run.found = true;
       run.from = run.to = i;

@@ -41,7 +41,8 @@ struct EraserSystem {
   std::uint64_t rubs_ = 0;
 };
 
-// The first run of consecutive samples within `radius` of `tip`, or nothing.
+// The first run of consecutive samples touched by a sphere of `radius` at
+// `tip` (a sample, or a segment to a neighbour, within the radius), or nothing.
 struct SampleRun {
   std::size_t from = 0, to = 0;
   bool found = false;

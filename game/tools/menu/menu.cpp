@@ -27,7 +27,8 @@ std::vector<std::vector<workbench::MenuIcon>> default_icons() {
       {icon("layer.new", "layer", "LAYER+", grey), icon("layer.next", nullptr, "LAYER>", grey),
        icon("layer.hide", nullptr, "HIDE", grey), icon("layer.lock", nullptr, "LOCK", grey)},
       { icon("mirror", nullptr, "MIRROR", grey), icon("mirror.unlink", nullptr, "UNLINK", grey),
-       icon("snap", nullptr, "SNAP", grey), icon("guides.car", nullptr, "GUIDES", grey)},
+       icon("snap", nullptr, "SNAP", grey), icon("guides.car", nullptr, "GUIDES", grey),
+       icon("workspace.scale", 0.5, "1:2", grey), icon("workspace.scale", 1.0, "1:1", grey)},
       {icon("surface", "ruled", "RULED", grey), icon("surface", "t_type", "T-TYPE", grey),
        icon("surface", "sweep", "SWEEP", grey), icon("surface", "loft", "LOFT", grey),
        icon("surface", "coons", "COONS", grey)},
@@ -93,7 +94,7 @@ void show_icons(workbench::PreviewContext& p) {
     frame.width_mm = 2.5f;
     frame.color = {1.0f, 0.8f, 0.1f, 1.0f};
     frame.flat = true;
-    frame.visible = workbench::icon_is_current(icon, bench, p.layers());
+    frame.visible = workbench::icon_is_current(icon, bench, p.layers(), p.workspace());
     p.line(e, std::move(frame));
   });
 }

@@ -323,8 +323,8 @@ TEST(Menu, IconsFloatAsEntitiesWithLabels) {
         ++icons;
         labels += l.text.empty() ? 0 : 1;
       });
-  EXPECT_EQ(icons, 25u);
-  EXPECT_EQ(labels, 25u);
+  EXPECT_EQ(icons, 27u);
+  EXPECT_EQ(labels, 27u);
 }
 
 TEST(Menu, UnchangedPreviewsAreNotRebuilt) {
@@ -404,6 +404,22 @@ TEST(Menu, LayersAreMadeChosenHiddenAndLocked) {
   EXPECT_EQ(w.all<document::Stroke>().size(), 1u);  // untouched
   ASSERT_FALSE(w.errors.empty());
   EXPECT_NE(w.errors.back().find("lock"), std::string::npos);
+}
+
+TEST(Menu, WorkspaceScalePresets) {
+  World w;
+  w.pen({0, 0, 0}, false);
+  w.pen({0, 0, 0}, false);
+  w.click(w.icon("1:2"));
+  EXPECT_NEAR(w.resources.get<workbench::Workspace>().scale, 0.5, 1e-12);
+  // The pivot (the working space's middle) stays where it is.
+  EXPECT_NEAR(glm::distance(w.resources.get<workbench::Workspace>().screen_point({150, 0, 0}), glm::dvec3(150, 0, 0)),
+              0.0, 1e-9);
+  w.click(w.icon("1:1"));
+  EXPECT_NEAR(w.resources.get<workbench::Workspace>().scale, 1.0, 1e-12);
+  ASSERT_TRUE(w.session.undo().ok());  // back to 1:2; the Workspace follows the document at the next apply
+  w.pen({0, 0, 0}, false);
+  EXPECT_NEAR(w.resources.get<workbench::Workspace>().scale, 0.5, 1e-12);
 }
 
 TEST(Menu, TheSecondaryButtonCallsTheMenuToThePen) {

@@ -165,6 +165,16 @@ TEST(Eraser, RubbingAnEndShortensTheStroke) {
   EXPECT_GT(w.strokes()[0]->samples.size(), 40u);
 }
 
+TEST(Eraser, CannotSlipBetweenTheSamplesOfASparseStroke) {
+  World w;
+  // Samples 30 mm apart: the tip halfway between two of them is 15 mm from each, but on the line.
+  double t = w.drag(0.0, 6, [](double u) { return glm::dvec3(50.0, 180.0 * u, 0.0); });
+  w.bench().tool = Tool::Eraser;
+  w.pen(t, {50.0, 75.0, 0.0}, true);
+  w.pen(t + 1 / 120.0, {50.0, 75.0, 0.0}, false);
+  ASSERT_EQ(w.strokes().size(), 2u);  // split where it was rubbed
+}
+
 TEST(Eraser, ShowsItsCursorOnlyWhenChosen) {
   World w;
   w.pen(0.0, {0, 0, 0}, false);

@@ -122,7 +122,9 @@ class RenderGraph {
   GraphBuffer import_buffer(std::string name, VkBuffer buffer, ResourceState* state);
   PassBuilder add_pass(std::string name, PassFn record);
 
-  // Checks the declarations and plans the barriers. Errors name the pass and resource.
+  // Checks the declarations and plans the barriers, advancing the imported
+  // ResourceStates to their state after this frame (so execute() must follow).
+  // Errors name the pass and resource.
   Result<void> compile();
   // Records every pass with its barriers. Precondition: compile() succeeded.
   void execute(VkCommandBuffer cmd);

@@ -41,6 +41,15 @@ Result<StereoPath> parse_stereo_path(std::string_view text) {
   return make_error("unknown stereo path '" + std::string(text) + "' (auto, multiview or per-eye)");
 }
 
+EyeSize eye_size_for(StereoOutput o, std::uint32_t w, std::uint32_t h, bool layers_stacked) {
+  EyeSize e{w, h};
+  if (o == StereoOutput::SideBySide) e.width = w / 2;
+  if (o == StereoOutput::TopBottom || (o == StereoOutput::QuadBuffer && layers_stacked)) e.height = h / 2;
+  e.width = e.width > 0 ? e.width : 1;
+  e.height = e.height > 0 ? e.height : 1;
+  return e;
+}
+
 OutputLayout output_layout(StereoOutput o, std::uint32_t w, std::uint32_t h) {
   switch (o) {
     case StereoOutput::QuadBuffer: return {w, h, 2};

@@ -39,6 +39,13 @@ const char* to_string(StereoPath path);
 Result<StereoOutput> parse_stereo_output(std::string_view text);
 Result<StereoPath> parse_stereo_path(std::string_view text);
 OutputLayout output_layout(StereoOutput output, std::uint32_t eye_width, std::uint32_t eye_height);
+// The eye images for an output image of width x height: the inverse of
+// output_layout. With `layers_stacked` (an offscreen quad-buffer read back as
+// the left layer above the right) the height holds both layers.
+struct EyeSize {
+  std::uint32_t width = 1, height = 1;
+};
+EyeSize eye_size_for(StereoOutput output, std::uint32_t width, std::uint32_t height, bool layers_stacked = false);
 // Mono renders one view; every other output renders both eyes.
 inline bool renders_both_eyes(StereoOutput output) { return output != StereoOutput::Mono; }
 

@@ -69,9 +69,8 @@ Result<FrameStats> WindowPresenter::draw(GeometryStore& store, const StereoViews
   state.write_stages = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 
   const std::uint32_t sw = swapchain_->width(), sh = swapchain_->height();
-  std::uint32_t eye_w = sw, eye_h = sh;
-  if (output_ == StereoOutput::SideBySide) eye_w = std::max(1u, sw / 2);
-  if (output_ == StereoOutput::TopBottom) eye_h = std::max(1u, sh / 2);
+  const EyeSize eye = eye_size_for(output_, sw, sh);
+  const std::uint32_t eye_w = eye.width, eye_h = eye.height;
   const OutputLayout layout = output_layout(output_, eye_w, eye_h);
 
   FrameTarget target;

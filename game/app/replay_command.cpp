@@ -14,6 +14,9 @@
 #include <iostream>
 #include <sstream>
 
+#include <tuple>
+
+#include "engine/cli/parse_size.h"
 #include "engine/cli/subcommand.h"
 #include "game/app/calibration_files.h"
 #include "engine/ecs/registry.h"
@@ -83,13 +86,15 @@ class ReplayCommand final : public cli::Subcommand {
       auto o = render::parse_stereo_output(stereo_);
       if (!o) return usage(o.error().message);
       output = *o;
-      char x = 0;
-      std::istringstream in(size_);
-      if (!(in >> width >> x >> height) || x != 'x' || width < 16 || height < 16 || width > 8192 || height > 8192)
+      const auto size = cli::parse_size(size_);
+      if (!size || size->first < 16 || size->second < 16 || size->first > 8192 || size->second > 8192)
         return usage("--size '" + size_ + "' is not WxH in pixels (16..8192)");
-      std::istringstream sin(screen_);
-      if (!(sin >> screen_w >> x >> screen_h) || x != 'x' || screen_w <= 0 || screen_h <= 0)
+      width = static_cast<std::uint32_t>(size->first);
+      height = static_cast<std::uint32_t>(size->second);
+      const auto screen = cli::parse_size(screen_);
+      if (!screen || screen->first <= 0 || screen->second <= 0)
         return usage("--screen-mm '" + screen_ + "' is not WxH in mm");
+      std::tie(screen_w, screen_h) = *screen;
       std::error_code ec;
       std::filesystem::create_directories(out_, ec);
       if (ec) return fail("cannot make the folder " + out_ + ": " + ec.message());
@@ -106,11 +111,9 @@ class ReplayCommand final : public cli::Subcommand {
         if (!r) return r.error();
         renderer = std::move(*r);
       }
-      const std::uint32_t eye_w = output == render::StereoOutput::SideBySide ? width / 2 : width;
-      std::uint32_t eye_h = output == render::StereoOutput::TopBottom ? height / 2 : height;
-      if (output == render::StereoOutput::QuadBuffer) eye_h = height / 2;
+      const render::EyeSize eye = render::eye_size_for(output, width, height, /*layers_stacked=*/true);
       auto image = renderer->render_image(resources.get<render::SceneGeometry>().store,
-                                          resources.get<render::RenderViews>().views, output, eye_w, eye_h);
+                                          resources.get<render::RenderViews>().views, output, eye.width, eye.height);
       if (!image) return image.error();
       return render::write_png(file, *image);
     };

@@ -21,6 +21,9 @@
 #include <iostream>
 #include <sstream>
 
+#include <tuple>
+
+#include "engine/cli/parse_size.h"
 #include "engine/cli/subcommand.h"
 #include "engine/gpu/device.h"
 #include "engine/gpu/window.h"
@@ -83,14 +86,17 @@ class RunCommand final : public cli::Subcommand {
     const bool desktop = spec->kind == input::TrackerSpec::Kind::Desktop;
     auto output = render::parse_stereo_output(stereo_.empty() ? (desktop ? "mono" : "side-by-side") : stereo_);
     if (!output) return usage(output.error().message);
-    int w = 0, h = 0;
-    double sw = 0, sh = 0;
-    char x = 0;
-    if (std::istringstream in(size_); !(in >> w >> x >> h) || x != 'x' || w < 64 || h < 64)
+    const auto size = cli::parse_size(size_);
+    if (!size || size->first < 64 || size->second < 64)
       return usage("--size '" + size_ + "' is not WxH in pixels (at least 64x64)");
-    if (!screen_.empty())
-      if (std::istringstream in(screen_); !(in >> sw >> x >> sh) || x != 'x' || sw <= 0 || sh <= 0)
+    const int w = static_cast<int>(size->first), h = static_cast<int>(size->second);
+    double sw = 0, sh = 0;
+    if (!screen_.empty()) {
+      const auto screen = cli::parse_size(screen_);
+      if (!screen || screen->first <= 0 || screen->second <= 0)
         return usage("--screen-mm '" + screen_ + "' is not WxH in mm");
+      std::tie(sw, sh) = *screen;
+    }
     if (sw == 0) {  // the desktop's virtual screen has the window's aspect
       sw = desktop ? 600.0 : 2400.0;
       sh = sw * h / w;

@@ -158,6 +158,15 @@ Status stroke_draw(CommandContext& ctx) {
   return ctx.tx.put(*obj);
 }
 
+// What remains of n samples after erasing from..to: the runs before and after,
+// each [begin, end), those of fewer than 2 samples dropped.
+std::vector<std::pair<std::size_t, std::size_t>> kept_pieces(std::size_t from, std::size_t to, std::size_t n) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (auto [b, e] : {std::pair{std::size_t{0}, from}, std::pair{to + 1, n}})
+    if (e > b && e - b >= 2) out.emplace_back(b, e);
+  return out;
+}
+
 // Erases the samples of a stroke between two of its sample indices (the part
 // the eraser rubbed), keeping the pieces before and after as new strokes.
 Status stroke_erase_part(CommandContext& ctx) {
@@ -176,8 +185,7 @@ Status stroke_erase_part(CommandContext& ctx) {
                       std::to_string(all.size()) + " samples");
   ctx.tx.erase(id);
   const double tol = obj->value("fit_tolerance_mm", 0.5);
-  for (auto [b, e] : {std::pair{std::size_t{0}, from}, std::pair{to + 1, all.size()}}) {
-    if (e <= b || e - b < 2) continue;  // nothing left, or a single point
+  for (auto [b, e] : kept_pieces(from, to, all.size())) {
     const ObjectId piece = ctx.doc.allocate_id();
     auto p = stroke_object(piece, (*obj)["layer"].get<ObjectId>(), (*obj)["style"],
                            std::vector<PenSample>(all.begin() + static_cast<std::ptrdiff_t>(b),
@@ -259,8 +267,7 @@ Status ribbon_erase_part(CommandContext& ctx) {
                       std::to_string(n) + " samples");
   const json& cage = (*obj)["cage"];
   ctx.tx.erase(id);
-  for (auto [b, e] : {std::pair{std::size_t{0}, from}, std::pair{to + 1, n}}) {
-    if (e <= b || e - b < 2) continue;
+  for (auto [b, e] : kept_pieces(from, to, n)) {
     const ObjectId piece = ctx.doc.allocate_id();
     json part = *obj;
     part["id"] = piece;

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "engine/cli/parse_size.h"
 #include "engine/cli/subcommand.h"
 #include "engine/gpu/device.h"
 #include "engine/gpu/window.h"
@@ -21,12 +22,6 @@ namespace {
 int fail(const std::string& message) {
   std::cerr << "spatial-sketch render: error: " << message << "\n";
   return cli::kExitFailure;
-}
-
-bool parse_pair(const std::string& text, char sep, double& a, double& b) {
-  std::istringstream in(text);
-  char c = 0;
-  return static_cast<bool>(in >> a >> c >> b) && c == sep && in.peek() == std::char_traits<char>::eof();
 }
 
 class RenderCommand final : public cli::Subcommand {
@@ -54,11 +49,14 @@ class RenderCommand final : public cli::Subcommand {
     if (!output) return usage(output.error().message);
     auto path = render::parse_stereo_path(path_);
     if (!path) return usage(path.error().message);
-    double w = 0, h = 0, sw = 0, sh = 0;
-    if (!parse_pair(size_, 'x', w, h) || w < 16 || h < 16 || w > 16384 || h > 16384)
+    const auto size = cli::parse_size(size_);
+    if (!size || size->first < 16 || size->second < 16 || size->first > 16384 || size->second > 16384)
       return usage("--size '" + size_ + "' is not WxH in pixels (16..16384)");
-    if (!parse_pair(screen_, 'x', sw, sh) || sw <= 0 || sh <= 0)
+    const auto screen = cli::parse_size(screen_);
+    if (!screen || screen->first <= 0 || screen->second <= 0)
       return usage("--screen '" + screen_ + "' is not WxH in mm");
+    const auto [w, h] = *size;
+    const auto [sw, sh] = *screen;
     glm::dvec3 head{0.0};
     {
       std::istringstream in(head_);
@@ -138,9 +136,9 @@ class RenderCommand final : public cli::Subcommand {
     eyes.right_mm = head + glm::dvec3(0.0, ipd_ / 2, 0.0);
     auto& settings = resources.get<render::RenderSettings>();
     settings.output = output;
-    settings.eye_width = output == render::StereoOutput::SideBySide ? w / 2 : w;
-    settings.eye_height = output == render::StereoOutput::TopBottom ? h / 2 : h;
-    if (output == render::StereoOutput::QuadBuffer && !window) settings.eye_height = h / 2;  // written as left above right
+    const render::EyeSize eyes_px = render::eye_size_for(output, w, h, /*layers_stacked=*/window == nullptr);
+    settings.eye_width = eyes_px.width;
+    settings.eye_height = eyes_px.height;
     settings.keep_image = !window;
 
     const auto& rendered = resources.get<render::RenderedFrame>();

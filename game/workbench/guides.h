@@ -11,6 +11,7 @@
 
 #include "engine/ecs/view.h"
 #include "game/document/document.h"
+#include "game/workbench/car_package.h"
 
 namespace spatial::workbench {
 
@@ -24,13 +25,6 @@ glm::dvec3 snap_to_guides(const glm::dvec3& p, double radius, const Guides& guid
 // The car's package guides (guide.create parameters): the ground line, the
 // two wheels (circles), the wheel centres and the wheelbase line, in the
 // screen frame: the car's length along Y, up along Z, at depth X = x_mm.
-struct CarPackage {
-  double wheelbase_mm = 540.0;     // a 1:5 model of a 2.7 m wheelbase
-  double wheel_radius_mm = 66.0;
-  double ground_z_mm = -250.0;
-  double centre_y_mm = 0.0;        // midway between the axles
-  double x_mm = 150.0;
-};
 std::vector<nlohmann::json> car_package_guides(const CarPackage& car);
 
 glm::dvec3 closest_on_segment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b);

@@ -38,6 +38,7 @@
 #include "engine/render/drawables.h"
 #include "game/document/editor.h"
 #include "game/view/document_drawables.h"
+#include "game/workbench/car_package.h"
 
 namespace spatial::workbench {
 
@@ -54,7 +55,7 @@ struct Workbench {
   double width_mm = 2.0;
   document::ObjectId layer = 0;  // 0: the document's active layer
   bool mirror = false;
-  glm::dvec4 mirror_plane{0.0, 1.0, 0.0, 0.0};  // n.x = d: the car's centre plane (default Y = 0)
+  glm::dvec4 mirror_plane = CarPackage{}.centre_plane();  // n.x = d: the car's centre plane
   bool snapping = false;
   double snap_mm = 10.0;  // how near a guide a point must be to snap onto it
   double eraser_radius_mm = 8.0;
@@ -175,7 +176,7 @@ class Session {
   Result<document::Editor::Executed> run(const std::string& command, const nlohmann::json& params,
                                          const std::string& key, double time_s);
   ecs::Registry& registry_;
-  glm::dvec4 mirror_plane_{0.0, 1.0, 0.0, 0.0};
+  glm::dvec4 mirror_plane_ = CarPackage{}.centre_plane();
   std::uint64_t auto_keys_ = 0;
   document::Document doc_;
   document::Editor editor_;

@@ -53,8 +53,9 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
   workbench::Pick picked;
   auto hits = [&](const glm::dvec3& p) {
+    // The rough sketch (strokes, ribbons) is what Clean Up refers to, not what it selects:
+    // a click on it places a feature point there.
     picked = workbench::pick_object(ws.document_point(p), bench.pick_radius_mm / ws.scale,
-                                    ctx.view<const document::Stroke, const document::DocObject>(),
                                     ctx.view<const document::Curve, const document::DocObject>(),
                                     ctx.view<const document::Surface, const document::DocObject>());
     return picked.object != 0;

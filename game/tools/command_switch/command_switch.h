@@ -3,8 +3,11 @@
 // workbench. At each press of the pen's primary button it asks the
 // game::CommandSwitcher what the click means: near the dominant shoulder it
 // toggles Rough Sketch / Clean Up; in Clean Up a click on empty space starts
-// or extends a curve (a double-click finishes it) and a click on an object
-// (picked within Workbench::pick_radius_mm) selects it. The meaning is
+// or extends a curve (a double-click finishes it) and a click on a curve or
+// surface (picked within Workbench::pick_radius_mm) selects it. The rough
+// sketch (strokes, ribbons) is the reference Clean Up traces, so a click on it
+// places a feature point rather than selecting it (the paper: "clicking
+// points, referring to the rough sketch"). The meaning is
 // published in the workbench::PenClick resource for the Clean Up tools, and presses that
 // were commands are marked consumed so the drawing tools ignore them.
 // Before all that, a press on a floating-menu icon (workbench::MenuIcon)
@@ -31,7 +34,7 @@ struct Outbox : workbench::CommandOutbox {
 struct CommandSwitchSystem {
   static constexpr std::string_view kName = "command_switch.click";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<input::PenState, input::EyePoints, document::Stroke, document::Curve,
+  using Reads = frame::TypeList<input::PenState, input::EyePoints, document::Curve,
                                 document::Surface, document::DocObject, workbench::MenuIcon, workbench::Workspace,
                                 workbench::HandleKnob, workbench::LayerState>;
   using Writes = frame::TypeList<workbench::Workbench, workbench::PenClick, Outbox>;

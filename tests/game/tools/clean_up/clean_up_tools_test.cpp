@@ -105,6 +105,23 @@ TEST(CleanUpCurve, ClickedPointsAndADoubleClickMakeAnInterpolatingCurve) {
   EXPECT_TRUE(w.all<document::Curve>().empty());
 }
 
+TEST(CleanUpCurve, ClicksOnTheRoughSketchPlaceFeaturePointsThere) {
+  World w;
+  // A rough line in Rough Sketch, then Clean Up clicks right on it.
+  for (int i = 0; i <= 40; ++i) w.pen({100.0, -100.0 + 5.0 * i, 0.0}, true);
+  w.pen({100.0, 100.0, 0.0}, false);
+  ASSERT_EQ(w.all<document::Stroke>().size(), 1u);
+  w.to_clean_up();
+  w.click({100, -100, 0});
+  w.click({100, 0, 0});
+  w.double_click({100, 100, 0});
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const auto curves = w.all<document::Curve>();
+  ASSERT_EQ(curves.size(), 1u);  // the stroke was traced, not selected
+  EXPECT_EQ(curves[0]->passage.size(), 3u);
+  EXPECT_EQ(w.all<document::Stroke>().size(), 1u);
+}
+
 TEST(CleanUpCurve, LeavingCleanUpDropsAnUnfinishedCurve) {
   World w;
   w.to_clean_up();
@@ -284,33 +301,33 @@ TEST(Mirror, TwinsStayLinkedWhileEditingUntilUnlinked) {
   w.to_clean_up();
   w.make_curve({0, 0, 0});
   auto curves = w.all<document::Curve>();
-  ASSERT_EQ(curves.size(), 2u);  // the curve and its mirror image about Y = 0
+  ASSERT_EQ(curves.size(), 2u);  // the curve and its mirror image about the centre plane X = -30
   auto twin_of = [&](const glm::dvec3& p) {
     const document::Curve* found = nullptr;
     for (const document::Curve* c : w.all<document::Curve>())
       if (glm::distance(c->passage[0], p) < 1e-6) found = c;
     return found;
   };
-  ASSERT_NE(twin_of({100, 100, 0}), nullptr);  // (100, -100, 0) mirrored
+  ASSERT_NE(twin_of({-160, -100, 0}), nullptr);  // (100, -100, 0) mirrored
   // Drag a passage point of the original: the twin follows, mirrored, at once.
   const glm::dvec3 start(120, -30, 40);
   w.pen(start, true);
   for (int i = 1; i <= 10; ++i) w.pen(start + glm::dvec3(0, 0, 2.0 * i), true);
   w.pen(start + glm::dvec3(0, 0, 20), false);
   EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
-  const document::Curve* twin = twin_of({100, 100, 0});
+  const document::Curve* twin = twin_of({-160, -100, 0});
   ASSERT_NE(twin, nullptr);
-  EXPECT_NEAR(glm::distance(twin->passage[1], glm::dvec3(120, 30, 60)), 0.0, 1e-9);
+  EXPECT_NEAR(glm::distance(twin->passage[1], glm::dvec3(-180, -30, 60)), 0.0, 1e-9);
   // One undo step takes back the drag on both.
   ASSERT_TRUE(w.session.undo().ok());
-  EXPECT_NEAR(glm::distance(twin_of({100, 100, 0})->passage[1], glm::dvec3(120, 30, 40)), 0.0, 1e-9);
+  EXPECT_NEAR(glm::distance(twin_of({-160, -100, 0})->passage[1], glm::dvec3(-180, -30, 40)), 0.0, 1e-9);
   // Unlinked, the twin no longer follows.
   w.click(w.on_curve_between_points());
   w.click(w.icon("UNLINK"));
   w.pen(start, true);
   for (int i = 1; i <= 5; ++i) w.pen(start + glm::dvec3(0, 0, 2.0 * i), true);
   w.pen(start + glm::dvec3(0, 0, 10), false);
-  EXPECT_NEAR(glm::distance(twin_of({100, 100, 0})->passage[1], glm::dvec3(120, 30, 40)), 0.0, 1e-9);
+  EXPECT_NEAR(glm::distance(twin_of({-160, -100, 0})->passage[1], glm::dvec3(-180, -30, 40)), 0.0, 1e-9);
 }
 
 TEST(Menu, IconsFloatAsEntitiesWithLabels) {

@@ -116,8 +116,10 @@ TEST(LineSketch, MirrorDrawsTheTwinInTheSameUndoStep) {
   const auto strokes = w.strokes();
   ASSERT_EQ(strokes.size(), 2u);
   const glm::dvec3 a = strokes[0]->samples[10].position, b = strokes[1]->samples[10].position;
-  EXPECT_NEAR(a.y, -b.y, 1e-9);  // mirrored about Y = 0
-  EXPECT_NEAR(a.x, b.x, 1e-9);
+  // Mirrored about the car's centre plane X = d (the package's near side minus its half width).
+  const double d = workbench::CarPackage{}.centre_plane().w;
+  EXPECT_NEAR(a.x, 2.0 * d - b.x, 1e-9);
+  EXPECT_NEAR(a.y, b.y, 1e-9);
   EXPECT_NEAR(a.z, b.z, 1e-9);
   ASSERT_TRUE(w.session.undo().ok());
   EXPECT_TRUE(w.strokes().empty());

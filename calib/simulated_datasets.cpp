@@ -9,8 +9,7 @@
 
 namespace spatial::calib {
 
-namespace {
-std::string csv_pairs(const std::vector<PointPair>& pairs, const char* region) {
+std::string point_pairs_csv(const std::vector<PointPair>& pairs, const char* region) {
   std::string out = region ? "region,mx,my,mz,ox,oy,oz\n" : "mx,my,mz,ox,oy,oz\n";
   char line[256];
   for (const PointPair& p : pairs) {
@@ -21,7 +20,32 @@ std::string csv_pairs(const std::vector<PointPair>& pairs, const char* region) {
   }
   return out;
 }
-}  // namespace
+
+std::string screen_grid_csv(const Mat4& screen_to_optical, double noise_mm, std::mt19937& rng) {
+  std::normal_distribution<double> noise(0.0, noise_mm);
+  std::string grid = "i,j,ox,oy,oz\n";
+  char line[160];
+  for (int i = -9; i <= 9; ++i)
+    for (int j = -7; j <= 7; ++j) {
+      const Vec3 p = Vec3(screen_to_optical * glm::dvec4(0.0, 100.0 * i, 100.0 * j, 1.0)) +
+                     Vec3(noise(rng), noise(rng), noise(rng));
+      std::snprintf(line, sizeof line, "%d,%d,%.4f,%.4f,%.4f\n", i, j, p.x, p.y, p.z);
+      grid += line;
+    }
+  return grid;
+}
+
+std::string depth_samples_csv(const std::vector<DepthSample>& samples) {
+  std::string depth = "lx,ly,lz,rx,ry,rz,tx,ty,tz,px,py,pz\n";
+  for (const DepthSample& s : samples) {
+    char buf[400];
+    std::snprintf(buf, sizeof buf, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", s.left.x, s.left.y,
+                  s.left.z, s.right.x, s.right.y, s.right.z, s.target.x, s.target.y, s.target.z, s.pen.x, s.pen.y,
+                  s.pen.z);
+    depth += buf;
+  }
+  return depth;
+}
 
 std::pair<Vec3, Vec3> measured_eyes(std::mt19937& rng) {
   // The designer stands about 900 mm from the screen, eyes 100 mm above its centre.
@@ -58,39 +82,25 @@ Status write_simulated_datasets(const std::string& folder, const DatasetOptions&
       sim.sample_box(o.tracker.eye_centre, o.tracker.eye_size, o.test_points_per_region, test_rng);
   const std::vector<PointPair> test_pen =
       sim.sample_box(o.tracker.pen_centre, o.tracker.pen_size, o.test_points_per_region, test_rng);
-  if (Status s = core::write_file_atomically(folder + "/eye.csv", csv_pairs(eye, nullptr), {.backups = 0}); !s)
+  if (Status s = core::write_file_atomically(folder + "/eye.csv", point_pairs_csv(eye, nullptr), {.backups = 0}); !s)
     return s;
-  if (Status s = core::write_file_atomically(folder + "/pen.csv", csv_pairs(pen, nullptr), {.backups = 0}); !s)
+  if (Status s = core::write_file_atomically(folder + "/pen.csv", point_pairs_csv(pen, nullptr), {.backups = 0}); !s)
     return s;
-  std::string test = csv_pairs(test_eye, "eye");
-  test += csv_pairs(test_pen, "pen").substr(std::string("region,mx,my,mz,ox,oy,oz\n").size());
+  std::string test = point_pairs_csv(test_eye, "eye");
+  test += point_pairs_csv(test_pen, "pen").substr(std::string("region,mx,my,mz,ox,oy,oz\n").size());
   if (Status s = core::write_file_atomically(folder + "/test.csv", test, {.backups = 0}); !s) return s;
 
   // The screen: 2000 x 1500 mm, somewhere in the optical frame, grid 100 mm.
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const Quat q = glm::angleAxis(0.2 * unit(rng), glm::normalize(Vec3(unit(rng), unit(rng), unit(rng))));
   const Vec3 origin(500.0 * unit(rng), 2000.0 + 300.0 * unit(rng), 300.0 * unit(rng));
-  std::normal_distribution<double> optical_noise(0.0, 0.3);
-  std::string grid = "i,j,ox,oy,oz\n";
-  char line[160];
-  for (int i = -9; i <= 9; ++i)
-    for (int j = -7; j <= 7; ++j) {
-      const Vec3 p = origin + q * Vec3(0.0, 100.0 * i, 100.0 * j) +
-                     Vec3(optical_noise(rng), optical_noise(rng), optical_noise(rng));
-      std::snprintf(line, sizeof line, "%d,%d,%.4f,%.4f,%.4f\n", i, j, p.x, p.y, p.z);
-      grid += line;
-    }
+  Mat4 screen_to_optical = glm::mat4_cast(q);
+  screen_to_optical[3] = glm::dvec4(origin, 1.0);
+  const std::string grid = screen_grid_csv(screen_to_optical, 0.3, rng);
   if (Status s = core::write_file_atomically(folder + "/grid.csv", grid, {.backups = 0}); !s) return s;
 
   std::mt19937 depth_rng(o.tracker.seed * 31u + 5u);
-  std::string depth = "lx,ly,lz,rx,ry,rz,tx,ty,tz,px,py,pz\n";
-  for (const DepthSample& s : simulate_depth_samples(o.viewer, o.depth_samples, depth_rng)) {
-    char buf[400];
-    std::snprintf(buf, sizeof buf, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", s.left.x, s.left.y,
-                  s.left.z, s.right.x, s.right.y, s.right.z, s.target.x, s.target.y, s.target.z, s.pen.x, s.pen.y,
-                  s.pen.z);
-    depth += buf;
-  }
+  const std::string depth = depth_samples_csv(simulate_depth_samples(o.viewer, o.depth_samples, depth_rng));
   if (Status s = core::write_file_atomically(folder + "/depth.csv", depth, {.backups = 0}); !s) return s;
 
   const Mat3 r = glm::mat3_cast(q);

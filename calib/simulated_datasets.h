@@ -38,4 +38,11 @@ std::pair<Vec3, Vec3> measured_eyes(std::mt19937& rng);
 
 Status write_simulated_datasets(const std::string& folder, const DatasetOptions& options);
 
+// The files' contents, for other simulated set-ups (calib/simulated_rig.h).
+std::string point_pairs_csv(const std::vector<PointPair>& pairs, const char* region = nullptr);
+// The projected grid (-9..9 x -7..7, 100 mm steps) of a screen whose frame is
+// `screen_to_optical`, measured optically with `noise_mm` per axis.
+std::string screen_grid_csv(const Mat4& screen_to_optical, double noise_mm, std::mt19937& rng);
+std::string depth_samples_csv(const std::vector<DepthSample>& samples);
+
 }  // namespace spatial::calib

@@ -9,6 +9,7 @@
 #include "calib/csv.h"
 #include "calib/depth_correction.h"
 #include "calib/eye_model.h"
+#include "calib/registration.h"
 #include "calib/screen_registration.h"
 #include "engine/cli/subcommand.h"
 #include "engine/core/atomic_file.h"
@@ -107,12 +108,26 @@ class EyesCommand final : public cli::Subcommand {
         ->check(CLI::Range(40.0, 85.0));
     app.add_option("--eye-relief", options_.eye_relief, "Lens mark to eye centre, mm")->check(CLI::Range(0.0, 40.0));
     app.add_option("--out", out_, "Eye model JSON to write")->required();
+    app.add_option("--calibration", calibration_,
+                   "Register raw readings first with this tracker correction (spatial-calib fit)");
+    app.add_option("--screen", screen_, "... and this screen registration (spatial-calib screen)");
   }
   int run() override {
     auto l = read_marks(left_);
     if (!l) return fail("eyes", l.error().message);
     auto r = read_marks(right_);
     if (!r) return fail("eyes", r.error().message);
+    if (!calibration_.empty() || !screen_.empty()) {
+      // Raw tracker readings: both sensors through A and B, so the eye model
+      // lives in the registered head frame the application uses.
+      auto reg = Registration::load(calibration_, screen_, "", "");
+      if (!reg) return fail("eyes", reg.error().message);
+      for (auto* marks : {&*l, &*r})
+        for (EyeMarkSample& m : *marks) {
+          m.head = reg->to_screen(m.head);
+          m.pen_tip = reg->to_screen({m.pen_tip, Quat(1.0, 0.0, 0.0, 0.0)}).position;
+        }
+    }
     auto model = fit_eye_model(*l, *r, options_);
     if (!model) return fail("eyes", model.error().message);
     if (Status s = core::write_file_atomically(out_, to_json(*model).dump(2) + "\n"); !s)
@@ -123,7 +138,7 @@ class EyesCommand final : public cli::Subcommand {
   }
 
  private:
-  std::string left_, right_, out_;
+  std::string left_, right_, out_, calibration_, screen_;
   EyeFitOptions options_;
 };
 

@@ -15,7 +15,10 @@ struct Pick {
 };
 
 // Each view iterates (shape, const DocObject&), e.g.
-// registry.view<const document::Curve, const document::DocObject>().
+// registry.view<const document::Curve, const document::DocObject>(). Views
+// come in priority order: an object of a later view wins over the best so far
+// only if it is nearer by more than a quarter of the radius, so a click on a
+// surface's edge curve takes the curve (the more specific thing under the pen).
 template <class... Views>
 Pick pick_object(const glm::dvec3& at, double radius, const Views&... views);
 
@@ -26,11 +29,16 @@ double distance_to(const document::Surface& s, const glm::dvec3& at);
 template <class... Views>
 Pick pick_object(const glm::dvec3& at, double radius, const Views&... views) {
   Pick best{0, radius};
-  auto consider = [&](const auto& shape, const document::DocObject& o) {
-    const double d = distance_to(shape, at);
-    if (d <= best.distance_mm) best = {o.id, d};
+  auto scan = [&](const auto& view) {
+    Pick nearest{0, radius};  // this view's
+    view.each([&](const auto& shape, const document::DocObject& o) {
+      const double d = distance_to(shape, at);
+      if (d <= nearest.distance_mm) nearest = {o.id, d};
+    });
+    if (nearest.object != 0 && (best.object == 0 || nearest.distance_mm < best.distance_mm - 0.25 * radius))
+      best = nearest;
   };
-  (views.each(consider), ...);
+  (scan(views), ...);
   return best;
 }
 

@@ -85,6 +85,10 @@ Session::Applied Session::apply(CommandOutbox& queue) {
     }
     // Every request gets a merge key, so what follows from it (twins) joins its undo step.
     const std::string key = r.merge_key.empty() ? "session-" + std::to_string(++auto_keys_) : r.merge_key;
+    // The twins of what the command may delete (a deleted object cannot say who its twin was).
+    std::vector<std::pair<document::ObjectId, document::ObjectId>> twins_before;
+    registry_.view<const document::MirrorTwin, const document::DocObject>().each(
+        [&](const document::MirrorTwin& t, const document::DocObject& o) { twins_before.emplace_back(o.id, t.twin); });
     auto done = run(r.command, r.params, key, r.time_s);
     if (!done) {
       out.errors.push_back(r.command + ": " + done.error().message);
@@ -102,7 +106,15 @@ Session::Applied Session::apply(CommandOutbox& queue) {
       if (auto t = run("object.mirror_update", {{"object", id}, {"plane", plane}}, key, r.time_s); !t)
         out.errors.push_back("object.mirror_update: " + t.error().message);
     }
-    if (r.mirror) {
+    // A linked twin goes with its object; what replaces a linked object (the
+    // pieces the eraser leaves) is mirrored and linked in its place.
+    std::vector<document::ObjectId> orphans;
+    for (const auto& [id, twin] : twins_before)
+      if (!doc_.contains(id) && doc_.contains(twin)) orphans.push_back(twin);
+    if (!orphans.empty())
+      if (auto d = run("object.delete", {{"objects", orphans}}, key, r.time_s); !d)
+        out.errors.push_back("object.delete (twins): " + d.error().message);
+    if (r.mirror || !orphans.empty()) {
       for (const document::ObjectId id : done->created) {
         if (auto m = run("object.mirror", {{"object", id}, {"plane", plane}}, key, r.time_s); m) {
           out.created.insert(out.created.end(), m->created.begin(), m->created.end());

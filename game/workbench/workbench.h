@@ -13,7 +13,10 @@
 // - Session: the document on the frame's registry, its Editor, and the
 //   drawables of the objects each command changed (game/view). It keeps
 //   mirror twins linked: after a command changes an object that has a twin
-//   (and not the twin), it queues object.mirror_update into the same undo step.
+//   (and not the twin), it queues object.mirror_update into the same undo step,
+//   deleting one of a linked pair deletes the other in the same step, and
+//   what replaces a linked object (the pieces left by the eraser) gets
+//   linked twins in place of the old one.
 // - Previews: a tool shows what it is doing (the line being drawn, the eraser)
 //   through its own component type and a registered adapter that turns it into
 //   drawables; one system (workbench.previews, modeling phase) runs every

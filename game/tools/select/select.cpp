@@ -193,7 +193,8 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
       out.push("object.delete", {{"objects", objects}}, "", pen.sample_time_s);
       sel.object = 0;
     } else if (gesture == game::Gesture::Copy) {
-      out.push("object.copy", {{"objects", objects}, {"offset", off}}, "", pen.sample_time_s);
+      out.push("object.copy", {{"objects", objects}, {"offset", off}}, "", pen.sample_time_s,
+               ctx.resource<const workbench::Workbench>().mirror);
     } else if (glm::length(offset) >= min_move_mm_) {
       out.push("object.move", {{"objects", objects}, {"offset", off}}, "", pen.sample_time_s);
       sel.grabbed_at_mm = pen_doc;

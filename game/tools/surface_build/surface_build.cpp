@@ -31,7 +31,8 @@ void SurfaceBuildSystem::run(frame::Context<SurfaceBuildSystem>& ctx) {
   if (!is_curve) return;
   auto build = [&] {
     nlohmann::json ids = state.curves;
-    ctx.resource<Outbox>().push("surface.create_" + state.function, {{"curves", ids}}, "", click.time_s);
+    ctx.resource<Outbox>().push("surface.create_" + state.function, {{"curves", ids}}, "", click.time_s,
+                                 ctx.resource<const workbench::Workbench>().mirror);
     state = SurfaceBuild{};
   };
   const bool again = std::find(state.curves.begin(), state.curves.end(), click.object) != state.curves.end();

@@ -216,17 +216,41 @@ TEST(Select, DraggingAControlPointEditsTheSurfaceIncrementally) {
   w.registry.view<const document::Surface, const document::DocObject>().each(
       [&](const document::Surface& s, const document::DocObject& o) {
         id = o.id;
-        cp = s.surface.point(0, 1);
+        cp = s.surface.point(1, 1);  // not a corner: those are the curves' ends, which a press takes first
       });
   w.pen(cp, true);
   for (int i = 1; i <= 10; ++i) w.pen(cp + glm::dvec3(2.0 * i, 0, 0), true);
   w.pen(cp + glm::dvec3(20, 0, 0), false);
   EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
   const document::Surface& s = *w.all<document::Surface>()[0];
-  EXPECT_NEAR(glm::distance(s.surface.point(0, 1), cp + glm::dvec3(20, 0, 0)), 0.0, 1e-9);
+  EXPECT_NEAR(glm::distance(s.surface.point(1, 1), cp + glm::dvec3(20, 0, 0)), 0.0, 1e-9);
   EXPECT_EQ(s.construction, "edited");
   EXPECT_GE(w.session.view().incremental_updates(id), 9u);  // every frame but the first re-used the tessellation
   ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_EQ(w.all<document::Surface>()[0]->construction, "ruled");
+}
+
+TEST(Select, APressOnASurfacesEdgeCurveTakesTheCurve) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.make_curve({0, 0, 120});
+  w.click(w.icon("RULED"));
+  w.click(glm::dvec3(120, -30, 40));
+  w.click(glm::dvec3(120, -30, 160));
+  ASSERT_EQ(w.all<document::Surface>().size(), 1u);
+  // On the lower curve, which is also the surface's edge: the curve moves, the surface stays.
+  const glm::dvec3 on_edge = w.on_curve_between_points();
+  const document::Curve before = *w.all<document::Curve>()[0];
+  w.pen(on_edge, true);
+  for (int i = 1; i <= 10; ++i) w.pen(on_edge + glm::dvec3(0, 0, -3.0 * i), true);
+  w.pen(on_edge + glm::dvec3(0, 0, -30), false);
+  for (int i = 0; i < 10; ++i) w.pen(on_edge + glm::dvec3(0, 0, -30), false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  int moved = 0;
+  for (const document::Curve* c : w.all<document::Curve>())
+    if (std::abs(c->passage[0].z - (before.passage[0].z - 30.0)) < 1e-6) ++moved;
+  EXPECT_EQ(moved, 1);
   EXPECT_EQ(w.all<document::Surface>()[0]->construction, "ruled");
 }
 
@@ -291,6 +315,20 @@ TEST(Handles, TheScaleKnobResizesTheSelectedCurve) {
   w.pen(c + 1.5 * (start - c), false);
   const glm::dvec3 after = w.all<document::Curve>()[0]->passage[3];
   EXPECT_NEAR(glm::distance(after, c + 1.5 * (before - c)), 0.0, 1e-6);
+}
+
+TEST(Mirror, DeletingOneOfALinkedPairDeletesBoth) {
+  World w;
+  w.pen({0, 0, 0}, false);
+  w.click(w.icon("MIRROR"));
+  w.to_clean_up();
+  w.make_curve();
+  ASSERT_EQ(w.all<document::Curve>().size(), 2u);
+  w.gesture_drag(game::Gesture::Delete, w.on_curve_between_points());
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  EXPECT_TRUE(w.all<document::Curve>().empty());
+  ASSERT_TRUE(w.session.undo().ok());  // one step brings both back
+  EXPECT_EQ(w.all<document::Curve>().size(), 2u);
 }
 
 TEST(Mirror, TwinsStayLinkedWhileEditingUntilUnlinked) {

@@ -156,6 +156,26 @@ TEST(Eraser, RubbingTheMiddleSplitsTheStrokeAndUndoRestoresIt) {
   EXPECT_EQ(w.strokes()[0]->samples.size(), 101u);
 }
 
+TEST(Eraser, RubbingOneSideOfAMirroredStrokeSplitsBothSidesInOneStep) {
+  World w;
+  w.bench().mirror = true;
+  double t = w.drag(0.0, 100, [](double u) { return glm::dvec3(50.0, -100.0 + 200.0 * u, 0.0); });
+  ASSERT_EQ(w.strokes().size(), 2u);
+  w.bench().mirror = false;  // the twins stay linked without it
+  w.bench().tool = Tool::Eraser;
+  for (int i = 0; i <= 10; ++i) w.pen(t + i / 120.0, {50.0, -5.0 + i, 1.0}, true);
+  w.pen(t + 11 / 120.0, {50.0, 5.0, 30.0}, false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  // Two pieces on each side, each linked to its mirror image.
+  ASSERT_EQ(w.strokes().size(), 4u);
+  std::size_t linked = 0;
+  w.registry.view<const document::Stroke, const document::MirrorTwin>().each(
+      [&](const document::Stroke&, const document::MirrorTwin&) { ++linked; });
+  EXPECT_EQ(linked, 4u);
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_EQ(w.strokes().size(), 2u);
+}
+
 TEST(Eraser, RubbingAnEndShortensTheStroke) {
   World w;
   double t = w.drag(0.0, 50, [](double u) { return glm::dvec3(50.0, 100.0 * u, 0.0); });

@@ -255,6 +255,14 @@ add_test(NAME e2e.replay_session COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/re
          $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_replay_session)
 set_tests_properties(e2e.replay_session PROPERTIES LABELS "e2e;gpu" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
 
+# The demo recording replayed as scripts/demo.sh does, its IGES read back by OpenCASCADE.
+spatial_executable(iges-summary SOURCES reference/iges_summary.cpp DEPS spatial::reference_occt_iges)
+add_test(NAME e2e.demo_replay COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/demo_replay_test.sh
+         $<TARGET_FILE:spatial-sketch> $<TARGET_FILE:iges-summary> ${PROJECT_SOURCE_DIR}
+         ${CMAKE_CURRENT_BINARY_DIR}/e2e_demo_replay)
+set_tests_properties(e2e.demo_replay PROPERTIES LABELS "e2e;gpu" TIMEOUT 300 ENVIRONMENT
+                     "${SPATIAL_GPU_TEST_ENV};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan_occt.supp")
+
 add_test(NAME e2e.run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_test.sh
          $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_run)
 set_tests_properties(e2e.run PROPERTIES LABELS "e2e;gpu;window" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")

@@ -6,7 +6,9 @@
 // the workbench and every tool -> render.prepare -> render.frame (the
 // window); after each frame the tools' commands are applied to the document
 // (Session). Every command also goes to DOC.journal, so a crash loses
-// nothing: the next `run --open DOC` recovers the journal (and says so). The
+// nothing: the next `run --open DOC` offers to recover the journal (at a
+// terminal it asks; otherwise, or with --recover, it recovers and says so;
+// --discard-journal sets it aside as DOC.journal.discarded). The
 // document is saved every --autosave-s seconds and on quit. Keys: Ctrl+Z
 // undo, Ctrl+Y redo, Ctrl+S save, Tab Rough Sketch / Clean Up, 1-4 line /
 // ribbon / eraser / select, M mirror, Esc quit. A log goes to DOC.log.
@@ -20,6 +22,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <unistd.h>
 
 #include <tuple>
 
@@ -74,7 +77,9 @@ class RunCommand final : public cli::Subcommand {
     app.add_option("--frames", frames_, "Quit after this many frames (0: when the window closes)");
     app.add_option("--autosave-s", autosave_s_, "Save every this many seconds (0: only on quit)");
     app.add_flag("--validation", validation_, "Run under the Vulkan validation layer; fail on any message");
-    app.add_flag("--discard-journal", discard_journal_, "Do not recover unsaved work from the journal");
+    app.add_flag("--discard-journal", discard_journal_,
+                 "Do not recover unsaved work from the journal (it is kept as DOC.journal.discarded)");
+    app.add_flag("--recover", recover_journal_, "Recover unsaved work without asking (the default when not at a terminal)");
     files_.add_options(app);
   }
 
@@ -116,8 +121,23 @@ class RunCommand final : public cli::Subcommand {
     }
     const std::string journal_path = doc_ + ".journal";
     if (document::journal_has_records(journal_path)) {
-      if (discard_journal_) {
-        log_.line("discarded the unsaved work in " + journal_path, true);
+      bool discard = discard_journal_;
+      if (!discard && !recover_journal_ && isatty(STDIN_FILENO)) {
+        // The recovery offer: a person at the terminal chooses; anyone else gets the work back.
+        std::cerr << "spatial-sketch run: " << journal_path
+                  << " holds unsaved work from a session that did not quit cleanly.\n"
+                     "  Recover it? [Y/n] (n keeps it aside as .journal.discarded) ";
+        std::string answer;
+        std::getline(std::cin, answer);
+        discard = !answer.empty() && (answer[0] == 'n' || answer[0] == 'N');
+      }
+      if (discard) {
+        // Kept aside, never deleted: the work can still be recovered by hand.
+        const std::string aside = journal_path + ".discarded";
+        std::error_code ec;
+        std::filesystem::rename(journal_path, aside, ec);
+        if (ec) return fail("cannot move " + journal_path + " aside: " + ec.message());
+        log_.line("set the unsaved work aside in " + aside + " (not recovered)", true);
       } else {
         auto r = document::recover_journal(journal_path, session.document(), history);
         if (!r) return fail(r.error().message + " (run with --discard-journal to drop it)");
@@ -302,7 +322,7 @@ class RunCommand final : public cli::Subcommand {
   }
 
   std::string tracker_ = "desktop", nav_ = "none", stereo_, doc_ = "sketch.ssk", size_ = "1280x720", screen_;
-  bool fullscreen_ = false, validation_ = false, discard_journal_ = false;
+  bool fullscreen_ = false, validation_ = false, discard_journal_ = false, recover_journal_ = false;
   std::uint64_t frames_ = 0;
   double autosave_s_ = 60.0;
   CalibrationFiles files_;

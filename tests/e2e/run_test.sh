@@ -27,6 +27,28 @@ grep -q "curve 2" info.txt && grep -q "surface 1" info.txt && grep -q "ribbon 1"
 xrun "$sketch" run --frames 5 --open wall.ssk --size 320x180 >again.txt 2>&1 || fail "reopen: $(cat again.txt)"
 "$sketch" info wall.ssk | grep -q "surface 1" || fail "reopening lost work"
 
+# A crash (kill -9 mid-session) loses nothing: the next run offers the journal back; not at a
+# terminal it recovers without asking. --discard-journal sets the work aside, never deletes it.
+crash() {
+  xrun "$sketch" run --tracker replay:session.csv --open crash.ssk --size 320x120 --autosave-s 0 >crash.txt 2>&1 &
+  local waited=0
+  while [ "$waited" -lt 40 ] && ! [ "$(wc -l <crash.ssk.journal 2>/dev/null || echo 0)" -ge 3 ]; do
+    sleep 0.5; waited=$((waited + 1))
+  done
+  pkill -9 -f "^$sketch run --tracker replay:session.csv --open crash.ssk" || true
+  wait
+}
+crash
+[ "$(wc -l <crash.ssk.journal 2>/dev/null || echo 0)" -ge 3 ] || fail "no journal after the crash: $(cat crash.txt)"
+xrun "$sketch" run --frames 5 --open crash.ssk --size 320x180 </dev/null >recover.txt 2>&1 || fail "recovery run: $(cat recover.txt)"
+grep -q "recovered [1-9][0-9]* unsaved step(s)" recover.txt || fail "no recovery: $(cat recover.txt)"
+"$sketch" info crash.ssk | grep -q "stroke 1" || fail "the recovered work was not saved: $("$sketch" info crash.ssk)"
+crash
+xrun "$sketch" run --frames 5 --open crash.ssk --size 320x180 --discard-journal </dev/null >discard.txt 2>&1 \
+  || fail "discarding run: $(cat discard.txt)"
+[ -s crash.ssk.journal.discarded ] && grep -q "set the unsaved work aside" discard.txt \
+  || fail "the discarded journal was not kept aside: $(cat discard.txt)"
+
 "$sketch" run --stereo 3d >bad.txt 2>&1; code=$?
 [ "$code" -eq 2 ] && grep -q "unknown stereo output '3d'" bad.txt || fail "bad --stereo: $code $(cat bad.txt)"
 "$sketch" run --tracker bogus >bad.txt 2>&1; code=$?

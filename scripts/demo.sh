@@ -1,42 +1,48 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds Release into build/, and runs the main job.
+# The main job: installs what is missing, builds Release into build/, then
+# replays the demo recording (assets/sessions/demo_car.csv: a designer's
+# session as the magnetic tracker reported it, with its calibration in
+# assets/calib/) headless into out/demo/, and with a display opens the result
+# in the interactive application (desktop mode: the mouse is the pen).
+#   out/demo/document.ssk   the design document (with its whole undo history)
+#   out/demo/model.igs      the NURBS curves and surfaces for CAD (IGES 5.3)
+#   out/demo/final.png      the last frame, side-by-side stereo
+#   out/demo/three_quarter.png, zebra.png   the result from the front, and with reflection lines
+#   out/demo/frame_*.png    every 1200th frame (10 s)
+#   out/demo/summary.json   counts, per-system times, input-to-frame latency
+# SPATIAL_DEMO_HEADLESS=1 skips the window even with a display.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 install_missing_packages
 configure_and_build
+SKETCH="$BUILD_DIR/bin/spatial-sketch"
 OUT_DIR="$ROOT/out/demo"
+rm -rf "$OUT_DIR"
 mkdir -p "$OUT_DIR"
-step "running the headless smoke run of the frame graph with the example tool"
-"$BUILD_DIR/bin/spatial-sketch" smoke --frames 240 \
-  --dump-frame-graph "$OUT_DIR/frame_graph.dot" \
-  --timings "$OUT_DIR/timings.json"
-echo "wrote $OUT_DIR/frame_graph.dot and $OUT_DIR/timings.json"
 
-step "replaying generated Clean Up drags (input, registration, gestures)"
-"$BUILD_DIR/bin/spatial-sketch" gesture-generate --out "$OUT_DIR/drags" --users 1 --per-class 1 --seed 7
-for trace in "$OUT_DIR"/drags/*.csv; do
-  "$BUILD_DIR/bin/spatial-sketch" replay "$trace" --fast | sed -n '2p'
+step "replaying the demo recording headless (input, registration, every tool, the renderer)"
+"$SKETCH" replay "$ROOT/assets/sessions/demo_car.csv" --fast --calib "$ROOT/assets/calib" --out "$OUT_DIR" \
+  --stereo side-by-side --size 1920x720 --frames-every 1200 | grep -v "^  drag"
+"$SKETCH" info "$OUT_DIR/document.ssk"
+
+step "drawing the result from the front, and with reflection lines"
+"$SKETCH" render "$OUT_DIR/document.ssk" --out "$OUT_DIR/three_quarter.png" --stereo mono --size 1280x720 \
+  --screen 1000x562 --head 650,-380,60 2>/dev/null
+"$SKETCH" render "$OUT_DIR/document.ssk" --out "$OUT_DIR/zebra.png" --stereo mono --size 1280x720 \
+  --screen 1000x562 --head 650,380,60 --zebra 2>/dev/null
+
+step "exporting for CAD and the web (OBJ, glTF; the IGES is written by the replay)"
+for format in obj gltf; do
+  "$SKETCH" export "$OUT_DIR/document.ssk" --format "$format" --out "$OUT_DIR/model.$format"
 done
 
-step "calibrating a simulated magnetic tracker (the paper's Table 1 and better methods)"
-"$BUILD_DIR/bin/spatial-calib" simulate --out "$OUT_DIR/calib" --seed 1 >/dev/null
-"$BUILD_DIR/bin/spatial-calib" table --eye "$OUT_DIR/calib/eye.csv" --pen "$OUT_DIR/calib/pen.csv" "$OUT_DIR/calib/test.csv"
+echo ""
+echo "wrote in $OUT_DIR:"
+(cd "$OUT_DIR" && ls -1 | grep -v '^frame_' | sed 's/^/  /' && echo "  frame_*.png ($(ls frame_*.png | wc -l) frames)")
 
-step "building a design document from commands, then exporting it (IGES 5.3, OBJ, glTF)"
-rm -f "$OUT_DIR/demo.ssk" "$OUT_DIR/demo.ssk.journal"
-"$BUILD_DIR/bin/spatial-sketch" edit "$OUT_DIR/demo.ssk" --commands "$ROOT/assets/sessions/demo_commands.json"
-"$BUILD_DIR/bin/spatial-sketch" info "$OUT_DIR/demo.ssk"
-for format in iges obj gltf; do
-  "$BUILD_DIR/bin/spatial-sketch" export "$OUT_DIR/demo.ssk" --format "$format" --out "$OUT_DIR/demo.$format"
-done
-
-step "drawing the document in stereo with the Vulkan renderer (offscreen PNGs)"
-"$BUILD_DIR/bin/spatial-sketch" render "$OUT_DIR/demo.ssk" --out "$OUT_DIR/demo_side_by_side.png" \
-  --stereo side-by-side --size 1280x480 --screen 600x450 --head 700,0,60
-"$BUILD_DIR/bin/spatial-sketch" render "$OUT_DIR/demo.ssk" --out "$OUT_DIR/demo_anaglyph_zebra.png" \
-  --stereo anaglyph --size 640x480 --screen 600x450 --head 700,0,60 --zebra
-if [ -n "${DISPLAY:-}" ]; then
-  step "showing it in a window (close the window to finish)"
-  "$BUILD_DIR/bin/spatial-sketch" render "$OUT_DIR/demo.ssk" --window --stereo side-by-side --size 1280x480 \
-    --screen 600x450 --head 700,0,60 || echo "(no window: see the message above; the PNGs are written)"
+if [ -n "${DISPLAY:-}" ] && [ -z "${SPATIAL_DEMO_HEADLESS:-}" ]; then
+  step "opening the demo document in the application (desktop mode; Esc quits, see README: Keys)"
+  cp "$OUT_DIR/document.ssk" "$OUT_DIR/my_sketch.ssk"
+  "$SKETCH" run --open "$OUT_DIR/my_sketch.ssk" --size 1280x720 \
+    || echo "(the window could not open: see the message above; the files are written)"
 fi

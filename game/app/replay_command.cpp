@@ -7,8 +7,12 @@
 // With --out DIR it also writes DIR/document.ssk, DIR/model.igs, the last
 // frame drawn in the chosen stereo layout (DIR/final.png; every N frames with
 // --frames-every N) and DIR/summary.json (entities by kind, commands, frames,
-// per-system time percentiles, input-to-frame latency percentiles).
+// per-system time percentiles, input-to-frame latency percentiles: the pen
+// sample's age when its frame started, on the virtual clock, plus the frame's
+// measured CPU time; the GPU's time is not in it, as headless replay draws only
+// the PNGs).
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -133,8 +137,11 @@ class ReplayCommand final : public cli::Subcommand {
     double t = 0.0;
     const double dt = 1.0 / rate_hz_;
     while (!source->finished() || frames == 0) {
+      const auto frame_start = std::chrono::steady_clock::now();
       graph->run_frame(registry, resources, {frames, t, frames == 0 ? 0.0 : dt});
       const auto applied = session.apply(resources);
+      const double frame_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
       executed += applied.executed;
       for (const std::string& e : applied.errors)
         if (command_errors.size() < 50) command_errors.push_back(e);
@@ -143,7 +150,10 @@ class ReplayCommand final : public cli::Subcommand {
         recorder = std::make_unique<input::TraceRecorder>(record_file, raw.screen_frame);
       if (recorder) recorder->record(raw, nullptr, raw.time_s);
       const bool tracked = resources.get<input::PenState>().tracked;
-      if (tracked) latency_ms.push_back(1000.0 * std::max(0.0, t - resources.get<input::PenState>().sample_time_s));
+      // Input to frame: how old the pen sample was when the frame started (virtual clock), plus
+      // the CPU time the frame took to use it (measured).
+      if (tracked)
+        latency_ms.push_back(1000.0 * std::max(0.0, t - resources.get<input::PenState>().sample_time_s) + frame_ms);
       if (!out_.empty() && frames_every_ > 0 && frames % frames_every_ == 0) {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05llu.png", static_cast<unsigned long long>(frames));

@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -240,6 +241,7 @@ class RunCommand final : public cli::Subcommand {
     auto& queue = resources.get<workbench::CommandQueue>();
     const auto start = std::chrono::steady_clock::now();
     double last_save = 0.0, last_frame_ms = 0.0;
+    std::vector<double> latency_ms;
     std::uint64_t frame = 0;
     double t_prev = 0.0;
     while (!window.should_close() && (frames_ == 0 || frame < frames_)) {
@@ -284,6 +286,10 @@ class RunCommand final : public cli::Subcommand {
       for (const std::string& e : applied.errors) log_.line("refused: " + e);
       if (const auto& r = resources.get<render::RenderedFrame>(); !r.error.empty()) log_.line("frame: " + r.error, true);
       last_frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
+      // Input to frame: the sources are read at the frame's start (the pen sample's age then,
+      // nonzero for replays), and the frame is presented when render.frame returns.
+      latency_ms.push_back(last_frame_ms +
+                           1000.0 * std::max(0.0, t - resources.get<input::PenState>().sample_time_s));
       if (autosave_s_ > 0 && t - last_save >= autosave_s_) {
         save(session);
         last_save = t;
@@ -291,8 +297,13 @@ class RunCommand final : public cli::Subcommand {
       ++frame;
     }
     save(session);
-    log_.line("quit after " + std::to_string(frame) + " frames");
-    std::printf("ran %llu frames; saved %s\n", static_cast<unsigned long long>(frame), doc_.c_str());
+    std::sort(latency_ms.begin(), latency_ms.end());
+    auto pct = [&](double q) { return latency_ms.empty() ? 0.0 : latency_ms[std::size_t(q * double(latency_ms.size() - 1))]; };
+    char latency[160];
+    std::snprintf(latency, sizeof latency, "input-to-frame latency p50 %.1f ms, p95 %.1f ms, max %.1f ms", pct(0.5),
+                  pct(0.95), latency_ms.empty() ? 0.0 : latency_ms.back());
+    log_.line("quit after " + std::to_string(frame) + " frames; " + latency);
+    std::printf("ran %llu frames; saved %s; %s\n", static_cast<unsigned long long>(frame), doc_.c_str(), latency);
     return cli::kExitOk;
   }
 

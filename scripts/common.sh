@@ -31,7 +31,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev libocct-visualization-dev
   libocct-ocaf-dev libtbb-dev
-  xvfb xauth python3
+  xvfb xauth xdotool python3
   clang-14 libfuzzer-14-dev
 )
 

@@ -10,8 +10,13 @@ void DesktopPen::update(const DesktopInput& in, double t, RawTrackerFrame& out) 
   depth_ = std::clamp(depth_ + in.wheel_notches * options_.wheel_step_mm, options_.min_depth_mm, options_.max_depth_mm);
   const double u = std::clamp(in.cursor_x / std::max(in.window_width, 1), 0.0, 1.0);
   const double v = std::clamp(in.cursor_y / std::max(in.window_height, 1), 0.0, 1.0);
-  // The window shows the screen: Y to the right, Z up (pixel y grows downward).
-  const glm::dvec3 pen(depth_, (u - 0.5) * options_.screen_width_mm, (0.5 - v) * options_.screen_height_mm);
+  // The window shows the screen: Y to the right, Z up (pixel y grows downward). The pen is
+  // where the line from the head through that screen point meets the pen plane, so it is
+  // drawn right under the mouse cursor.
+  const glm::dvec3 on_screen(0.0, (u - 0.5) * options_.screen_width_mm, (0.5 - v) * options_.screen_height_mm);
+  const glm::dvec3& head = options_.head_mm;
+  const double along = head.x > depth_ ? (head.x - depth_) / head.x : 0.0;
+  const glm::dvec3 pen = head + (on_screen - head) * along;
   out.readings.clear();
   out.screen_frame = true;
   out.time_s = t;

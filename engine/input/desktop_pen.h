@@ -2,7 +2,9 @@
 // The desktop fallback, when no wall and no tracker are at hand: the mouse
 // moves the pen on a plane in front of the screen (the wheel moves the plane
 // in depth), keys stand in for the pen buttons and the switching clicks, and
-// a fixed head gives default eye points (interpupillary distance 63 mm).
+// a fixed head gives default eye points (interpupillary distance 63 mm). The
+// pen sits where the line from the head through the cursor's point on the
+// screen meets the plane, so it is drawn under the cursor at any depth.
 // Readings come out in the screen frame (RawTrackerFrame::screen_frame).
 #include <cstdint>
 

@@ -41,6 +41,7 @@
 #include "game/document/journal.h"
 #include "game/gesture/drag_gesture_system.h"
 #include "game/registration/registration_system.h"
+#include "game/tools/menu/menu.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::game {
@@ -234,6 +235,7 @@ class RunCommand final : public cli::Subcommand {
     auto graph = builder.compile();
     if (!graph) return fail(graph.error().message);
     resources.get<render::ViewSetup>().screen = screen;
+    if (desktop) place_menu_in_view(resources.get<tools::menu::MenuLayout>(), desk, screen);
     resources.get<render::RenderSettings>().output = (*presenter)->output();
     session.view();  // drawables are attached already (refresh_all)
 
@@ -305,6 +307,21 @@ class RunCommand final : public cli::Subcommand {
     log_.line("quit after " + std::to_string(frame) + " frames; " + latency);
     std::printf("ran %llu frames; saved %s; %s\n", static_cast<unsigned long long>(frame), doc_.c_str(), latency);
     return cli::kExitOk;
+  }
+
+  // At the desktop the window shows less than a wall: the floating menu goes,
+  // smaller, into the top right of what the fixed head sees at the pen plane.
+  static void place_menu_in_view(tools::menu::MenuLayout& menu, const input::DesktopPenOptions& desk,
+                                 const render::ScreenRect& screen) {
+    const double shrink = (desk.head_mm.x - desk.plane_depth_mm) / desk.head_mm.x;  // screen -> pen plane
+    const double half_w = 0.5 * screen.width_mm * shrink, half_h = 0.5 * screen.height_mm * shrink;
+    menu.icon_mm = std::clamp(half_w / 12.0, 8.0, 30.0);
+    menu.spacing_mm = 1.2 * menu.icon_mm;
+    const double columns = 6.0, rows = 6.0;
+    menu.anchor_mm = {desk.plane_depth_mm, half_w - (columns - 0.5) * menu.spacing_mm,
+                      half_h - 0.5 * menu.spacing_mm};
+    if (rows * menu.spacing_mm > 2.0 * half_h) menu.anchor_mm.z = (rows - 0.5) * menu.spacing_mm - half_h;
+    ++menu.revision;
   }
 
   void save(workbench::Session& session) {

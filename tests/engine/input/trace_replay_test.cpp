@@ -69,11 +69,19 @@ TEST(DesktopPen, MouseOnAPlaneWheelForDepthKeysForButtons) {
   pen.update({.cursor_x = 960, .cursor_y = 540, .window_width = 1920, .window_height = 1080, .primary = true}, 0.0, f);
   ASSERT_EQ(f.readings.size(), 2u);
   EXPECT_TRUE(f.screen_frame);
-  EXPECT_EQ(f.readings[0].position_mm, glm::dvec3(250.0, 0.0, 0.0));  // the centre, 250 mm in front
+  // Under the cursor as the head (900, 0, 100) sees it: on the line from the head to the screen's
+  // centre, 250 mm in front of the screen.
+  const glm::dvec3 head(900.0, 0.0, 100.0);
+  auto under_cursor = [&](glm::dvec3 on_screen, double depth) {
+    return head + (on_screen - head) * ((head.x - depth) / head.x);
+  };
+  EXPECT_LT(glm::distance(f.readings[0].position_mm, under_cursor({0, 0, 0}, 250.0)), 1e-9);
+  EXPECT_NEAR(f.readings[0].position_mm.x, 250.0, 1e-9);
   EXPECT_EQ(f.pen_buttons, kPenPrimary);
   pen.update({.cursor_x = 1920, .cursor_y = 0, .window_width = 1920, .window_height = 1080, .wheel_notches = 3}, 0.1,
              f);
-  EXPECT_EQ(f.readings[0].position_mm, glm::dvec3(280.0, 1000.0, 750.0));  // top right, 3 notches nearer
+  // The top right corner, 3 notches nearer.
+  EXPECT_LT(glm::distance(f.readings[0].position_mm, under_cursor({0, 1000, 750}, 280.0)), 1e-9);
   EXPECT_EQ(f.pen_buttons, 0u);
   const EyePoints e = pen.eye_points();
   EXPECT_NEAR(glm::length(e.right_mm - e.left_mm), 63.0, 1e-12);

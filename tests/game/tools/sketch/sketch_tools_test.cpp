@@ -14,6 +14,7 @@
 #include "game/registration/registration_system.h"
 #include "game/tools/eraser/eraser.h"
 #include "game/tools/line_sketch/line_sketch.h"
+#include "game/tools/pen_cursor/pen_cursor.h"
 #include "game/tools/ribbon_sketch/ribbon_sketch.h"
 #include "game/tools/workspace/workspace.h"
 #include "game/workbench/menu.h"
@@ -45,7 +46,11 @@ struct World : test::ToolWorld {
   std::size_t visible_lines() {
     std::size_t n = 0;
     registry.view<const render::LineDrawable>().each([&](ecs::Entity e, const render::LineDrawable& l) {
-      n += l.visible && registry.try_get<workbench::MenuIcon>(e) == nullptr ? 1 : 0;
+      // Not the menu's frames or the pen cursor's ring.
+      n += l.visible && registry.try_get<workbench::MenuIcon>(e) == nullptr &&
+                   registry.try_get<pen_cursor::PenCursor>(e) == nullptr
+               ? 1
+               : 0;
     });
     return n;
   }

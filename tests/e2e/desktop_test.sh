@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# End-to-end: the desktop fallback driven by real X input (xdotool) under
+# Xvfb: the mouse draws a line, picks the ribbon tool and mirror from the
+# floating menu (placed in view at the desktop), sweeps a ribbon, Tab goes to
+# Clean Up, clicks and a double-click make a curve, Ctrl+Z / Ctrl+Y undo and
+# redo it, Esc quits and saves. Checks the saved document.
+# Usage: desktop_test.sh SPATIAL_SKETCH WORK_DIR   (run inside xvfb-run)
+set -u
+sketch="$1"; work="$2"
+rm -rf "$work"; mkdir -p "$work"; cd "$work"
+W=800; H=450
+"$sketch" run --open desk.ssk --size ${W}x${H} --autosave-s 0 >run.txt 2>&1 &
+app=$!
+win=$(xdotool search --sync --onlyvisible --name "Spatial Sketch" | head -1)
+[ -n "$win" ] || { echo "FAIL: no window: $(cat run.txt)"; kill $app; exit 1; }
+sleep 1.5  # the first frames
+
+# Pen-plane millimetres (the desktop's fixed head at (700, 0, 0), the plane 150 mm in front of
+# a 600 mm wide virtual screen) -> window pixels; the menu's icons as run places them.
+px() { python3 - "$@" <<PY
+import sys
+W, H = $W, $H
+sw, sh = 600.0, 600.0 * H / W
+shrink = (700.0 - 150.0) / 700.0
+def pixel(y, z):
+    return round((y / shrink / sw + 0.5) * W), round((0.5 - z / shrink / sh) * H)
+args = sys.argv[1:]
+if args[0] == "icon":
+    r, c = int(args[1]), int(args[2])
+    half_w, half_h = 0.5 * sw * shrink, 0.5 * sh * shrink
+    icon = min(30.0, max(8.0, half_w / 12.0)); sp = 1.2 * icon
+    y, z = half_w - 5.5 * sp + c * sp, half_h - 0.5 * sp - r * sp
+else:
+    y, z = float(args[0]), float(args[1])
+print(*pixel(y, z))
+PY
+}
+move() { xdotool mousemove --window "$win" $1 $2; }
+click_at() { move $1 $2; sleep 0.15; xdotool mousedown 1; sleep 0.12; xdotool mouseup 1; sleep 0.5; }
+drag_mm() {  # y0 z0 y1 z1 steps
+  read -r x y <<<"$(px "$1" "$2")"; move $x $y; sleep 0.3; xdotool mousedown 1
+  for i in $(seq 1 "$5"); do
+    read -r x y <<<"$(px "$(python3 -c "print($1 + ($3 - $1) * $i / $5)")" "$(python3 -c "import math; print($2 + ($4 - $2) * $i / $5 + 8 * math.sin(3.0 * $i / $5))")")"
+    move $x $y; sleep 0.03
+  done
+  sleep 0.1; xdotool mouseup 1; sleep 0.5
+}
+
+drag_mm -150 -60 50 -40 30                       # a line (Rough Sketch, the line tool)
+click_at $(px icon 4 0)                          # MIRROR
+click_at $(px icon 0 1)                          # RIBBON
+drag_mm -150 -100 60 -110 12                     # a quick ribbon, mirrored
+xdotool key --window "$win" Tab; sleep 0.4       # Clean Up
+for p in "-120 40" "-60 60"; do click_at $(px $p); done
+read -r x y <<<"$(px 0 45)"; move $x $y; sleep 0.3
+xdotool mousedown 1; sleep 0.06; xdotool mouseup 1; sleep 0.06; xdotool mousedown 1; sleep 0.06; xdotool mouseup 1
+sleep 0.6
+xdotool key --window "$win" ctrl+z; sleep 0.4     # undo the curve (and its twin)
+xdotool key --window "$win" ctrl+y; sleep 0.4     # redo
+xdotool key --window "$win" Escape
+wait $app; code=$?
+[ "$code" -eq 0 ] || { echo "FAIL: run exited $code: $(cat run.txt)"; exit 1; }
+"$sketch" info desk.ssk >info.txt 2>&1 || { echo "FAIL: desk.ssk does not load: $(cat info.txt)"; exit 1; }
+cat info.txt
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+grep -q "stroke 1," info.txt || fail "one line (drawn before mirror was on)"
+grep -q "ribbon 2," info.txt || fail "a ribbon and its twin"
+grep -q "curve 2," info.txt || fail "a curve and its twin, back after undo and redo"
+grep -q "branch\|at step" info.txt || fail "history"
+if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
+echo "desktop: all checks passed"

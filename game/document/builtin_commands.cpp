@@ -582,6 +582,24 @@ Status surface_create(CommandContext& ctx, const std::string& construction) {
     auto l = geom::loft(curves, {.degree_v = ctx.params.value("degree_v", 3)});
     if (!l) return l.error();
     s = std::move(l->surface);
+  } else if (construction == "sweep" && ctx.params.contains("path")) {
+    // The paper's sweep: the basis curve dragged along a path; the path becomes a curve too.
+    if (Status st = need(1); !st) return st;
+    std::vector<geom::Vec3> pts;
+    for (const json& p : ctx.params.at("path")) pts.push_back(vec3_param(p));
+    auto layer = target_layer(ctx);
+    if (!layer) return layer.error();
+    const ObjectId path_id = ctx.doc.allocate_id();
+    auto path = curve_object(path_id, *layer, style_from(ctx.params), pts, 3);
+    if (!path) return make_error("the sweep's path: " + path.error().message);
+    for (const geom::Vec3& p : pts) (*path)["passage"].push_back({p.x, p.y, p.z});
+    auto path_curve = curve_from_json((*path)["curve"], "the sweep's path");
+    if (!path_curve) return path_curve.error();
+    s = geom::sweep(curves[0], *path_curve);
+    if (!s) return s.error();
+    if (Status st = ctx.tx.put(*path); !st) return st;
+    ctx.created.push_back(path_id);
+    ids.push_back(path_id);
   } else if (construction == "sweep") {
     if (Status st = need(2); !st) return st;
     s = geom::sweep(curves[0], curves[1]);
@@ -603,6 +621,7 @@ Status surface_create(CommandContext& ctx, const std::string& construction) {
   ctx.created.push_back(id);
   json params = ctx.params;
   params.erase("curves");
+  params.erase("path");
   return ctx.tx.put({{"id", id},
                      {"kind", kSurface},
                      {"layer", *layer},
@@ -689,7 +708,10 @@ SPATIAL_REGISTER_COMMAND("object.set_style", "Colour and width {objects, colour,
 SPATIAL_REGISTER_COMMAND("object.set_layer", "Move objects to a layer {objects, layer}", object_set_layer)
 SPATIAL_REGISTER_COMMAND("surface.create_ruled", "Ruled surface {curves: [a, b]}", surface_ruled)
 SPATIAL_REGISTER_COMMAND("surface.create_loft", "Lofted surface {curves: [...], degree_v}", surface_loft)
-SPATIAL_REGISTER_COMMAND("surface.create_sweep", "Swept surface {curves: [profile, path]}", surface_sweep)
+SPATIAL_REGISTER_COMMAND("surface.create_sweep",
+                         "Swept surface {curves: [profile, path]} or {curves: [profile], path: [points]} (the path "
+                         "made a curve too)",
+                         surface_sweep)
 SPATIAL_REGISTER_COMMAND("surface.create_t_type", "T-type surface {curves: [profile, rail]}", surface_t_type)
 SPATIAL_REGISTER_COMMAND("surface.create_coons", "Coons surface {curves: [4 boundaries]}", surface_coons)
 SPATIAL_REGISTER_COMMAND("surface.create_extrude", "Extrusion {curves: [curve], offset}", surface_extrude)

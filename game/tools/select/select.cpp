@@ -103,6 +103,12 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
       if (k.kind == click.handle) sel.centre_mm = ws.document_point(k.centre_mm);
     });
     ++point_drags_;
+  } else if (click.action == SwitchAction::Selected &&
+             !ctx.resource<const surface_build::SurfaceBuild>().function.empty()) {
+    // A surface function is picking curves (and a drag is the sweep's path): select only marks it.
+    sel = Selection{};
+    sel.object = click.object;
+    sel.grabbed_at_mm = click.position_mm;
   } else if (click.action == SwitchAction::Selected) {
     sel.object = click.object;
     sel.grabbed_at_mm = click.position_mm;
@@ -245,7 +251,8 @@ void show_handle(workbench::PreviewContext& p) {
 }  // namespace
 
 void install_select(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  workbench::ensure_resources<workbench::Workbench, workbench::PenClick, Selection, Outbox, workbench::Workspace>(resources);
+  workbench::ensure_resources<workbench::Workbench, workbench::PenClick, Selection, Outbox, workbench::Workspace,
+                              surface_build::SurfaceBuild>(resources);
   // The drag gesture is the engine of move / copy / delete; the application
   // may have installed it already (it also feeds the replay report).
   if (!resources.has<game::DragGesture>()) game::install_drag_gesture(graph, resources);

@@ -13,7 +13,9 @@
 // real time (`curve.move_point` / `surface.move_point` every frame, merged
 // into one undo step; the surface re-tessellated incrementally by the view).
 // With an object selected, the menu's colour and width icons restyle it
-// (`object.set_style`).
+// (`object.set_style`). While a surface function is armed (surface_build is
+// picking curves, and a drag may be the sweep's path) a click only marks the
+// curve: nothing is moved, copied or deleted.
 //
 // A selected curve or surface shows a handle: a ring around it (in the plane
 // facing the viewer) with a rotate knob on the ring's right and a scale knob
@@ -27,6 +29,7 @@
 #include "engine/frame/frame_graph.h"
 #include "engine/input/pen_state.h"
 #include "game/gesture/drag_gesture_system.h"
+#include "game/tools/surface_build/surface_build.h"
 #include "game/workbench/click.h"
 #include "game/workbench/workbench.h"
 
@@ -63,7 +66,7 @@ struct SelectSystem {
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, input::PenState, game::DragGesture,
                                 document::Curve, document::Surface, document::DocObject, document::Guide,
-                                workbench::Workspace, workbench::HandleKnob>;
+                                workbench::Workspace, workbench::HandleKnob, surface_build::SurfaceBuild>;
   using Writes = frame::TypeList<Selection, SelectionMarker, Outbox>;
   void run(frame::Context<SelectSystem>& ctx);
 

@@ -1,6 +1,7 @@
 #include "game/tools/surface_build/surface_build.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "game/core/tool_registry.h"
 
@@ -10,6 +11,23 @@ int curves_needed(std::string_view f) {
   if (f == "ruled" || f == "t_type" || f == "sweep") return 2;
   if (f == "coons") return 4;
   return 0;  // loft
+}
+
+std::vector<glm::dvec3> resample_path(const std::vector<glm::dvec3>& path, double spacing, int max_points) {
+  if (path.size() < 2) return path;
+  std::vector<double> arc(path.size(), 0.0);
+  for (std::size_t k = 1; k < path.size(); ++k) arc[k] = arc[k - 1] + glm::distance(path[k - 1], path[k]);
+  const double total = arc.back();
+  const int spans = std::clamp(static_cast<int>(std::round(total / spacing)), 1, std::max(1, max_points - 1));
+  std::vector<glm::dvec3> out;
+  std::size_t k = 0;
+  for (int i = 0; i <= spans; ++i) {
+    const double s = total * i / spans;
+    while (k + 2 < path.size() && arc[k + 1] < s) ++k;
+    const double w = arc[k + 1] > arc[k] ? std::clamp((s - arc[k]) / (arc[k + 1] - arc[k]), 0.0, 1.0) : 0.0;
+    out.push_back(glm::mix(path[k], path[k + 1], w));
+  }
+  return out;
 }
 
 void SurfaceBuildSystem::run(frame::Context<SurfaceBuildSystem>& ctx) {
@@ -22,6 +40,26 @@ void SurfaceBuildSystem::run(frame::Context<SurfaceBuildSystem>& ctx) {
   if (click.menu_action == "surface") {
     state = SurfaceBuild{};
     state.function = click.menu_value.get<std::string>();
+    return;
+  }
+  if (state.dragging_path) {
+    const input::PenState& pen = ctx.resource<const input::PenState>();
+    const glm::dvec3 at = ctx.resource<const workbench::Workspace>().document_point(pen.position_mm);
+    if (pen.tracked && pen.pressed(input::kPenPrimary)) {
+      if (glm::distance(at, state.path_mm.back()) >= 2.0) state.path_mm.push_back(at);
+      return;
+    }
+    state.dragging_path = false;
+    double length = 0.0;
+    for (std::size_t k = 1; k < state.path_mm.size(); ++k) length += glm::distance(state.path_mm[k - 1], state.path_mm[k]);
+    if (length >= min_path_mm) {
+      nlohmann::json path = nlohmann::json::array();
+      for (const glm::dvec3& p : resample_path(state.path_mm, path_spacing_mm)) path.push_back({p.x, p.y, p.z});
+      ctx.resource<Outbox>().push("surface.create_sweep", {{"curves", state.curves}, {"path", path}}, "",
+                                  pen.sample_time_s, ctx.resource<const workbench::Workbench>().mirror);
+      state = SurfaceBuild{};
+    }
+    state.path_mm.clear();  // a click: the path curve is picked next
     return;
   }
   if (state.function.empty() || click.action != game::SwitchAction::Selected) return;
@@ -43,11 +81,16 @@ void SurfaceBuildSystem::run(frame::Context<SurfaceBuildSystem>& ctx) {
   }
   state.curves.push_back(click.object);
   state.marks_mm.push_back(click.position_mm);
+  if (state.function == "sweep" && state.curves.size() == 1) {
+    state.dragging_path = true;  // a drag from here is the path
+    state.path_mm = {click.position_mm};
+  }
   if (needed > 0 && int(state.curves.size()) == needed) build();
 }
 
 void install_surface_build(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  workbench::ensure_resources<workbench::PenClick, workbench::Workbench, SurfaceBuild, Outbox>(resources);
+  workbench::ensure_resources<workbench::PenClick, workbench::Workbench, SurfaceBuild, Outbox, input::PenState,
+                              workbench::Workspace>(resources);
   graph.add(SurfaceBuildSystem{});
 }
 

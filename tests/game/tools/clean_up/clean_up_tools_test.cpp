@@ -510,6 +510,51 @@ TEST(SurfaceBuild, RuledFromTwoPickedCurves) {
   EXPECT_TRUE(w.all<document::Surface>().empty());
 }
 
+TEST(SurfaceBuild, SweepByDraggingTheBasisCurve) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  ASSERT_EQ(w.all<document::Curve>().size(), 1u);
+  const document::Curve profile = *w.all<document::Curve>()[0];
+  w.click(w.icon("SWEEP"));
+  // Press on the basis curve and drag it 120 mm toward the viewer and 30 mm up (the paper's sweep).
+  const glm::dvec3 from = w.on_curve_between_points();
+  for (int i = 0; i <= 40; ++i) w.pen(from + glm::dvec3(3.0 * i, 0.0, 30.0 * std::sin(0.0392699 * i)), true);
+  w.pen(from + glm::dvec3(120.0, 0.0, 30.0), false);
+  for (int i = 0; i < 5; ++i) w.pen(from + glm::dvec3(120.0, 0.0, 30.0), false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  ASSERT_EQ(w.all<document::Surface>().size(), 1u);
+  ASSERT_EQ(w.all<document::Curve>().size(), 2u);  // the basis and the path, now a curve
+  const document::Surface& s = *w.all<document::Surface>()[0];
+  EXPECT_EQ(s.construction, "sweep");
+  // The basis did not move (select stays out of the way while a function is armed).
+  int unmoved = 0;
+  for (const document::Curve* c : w.all<document::Curve>())
+    if (c->passage.size() == profile.passage.size() && glm::distance(c->passage[0], profile.passage[0]) < 1e-9) ++unmoved;
+  EXPECT_EQ(unmoved, 1);
+  // The path runs from the press to the release.
+  const document::Curve* path = nullptr;
+  for (const document::Curve* c : w.all<document::Curve>())
+    if (glm::distance(c->passage.front(), from) < 1e-6) path = c;
+  ASSERT_NE(path, nullptr);
+  EXPECT_LT(glm::distance(path->passage.back(), from + glm::dvec3(120.0, 0.0, 30.0)), 1e-6);
+  EXPECT_GE(path->passage.size(), 4u);
+  // One undo step takes back the path and the surface.
+  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_TRUE(w.all<document::Surface>().empty());
+  EXPECT_EQ(w.all<document::Curve>().size(), 1u);
+}
+
+TEST(SurfaceBuild, SweepResampledPathKeepsItsEnds) {
+  std::vector<glm::dvec3> drag;
+  for (int i = 0; i <= 100; ++i) drag.push_back({double(i), 0.0, 0.0});
+  const auto pts = surface_build::resample_path(drag, 25.0);
+  ASSERT_EQ(pts.size(), 5u);
+  EXPECT_EQ(pts.front(), drag.front());
+  EXPECT_NEAR(glm::distance(pts.back(), drag.back()), 0.0, 1e-12);
+  EXPECT_NEAR(pts[2].x, 50.0, 1e-9);
+}
+
 TEST(SurfaceBuild, LoftIsFinishedByPickingACurveAgain) {
   World w;
   w.to_clean_up();

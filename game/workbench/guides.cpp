@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <glm/geometric.hpp>
 
 namespace spatial::workbench {
@@ -12,6 +13,60 @@ glm::dvec3 closest_on_segment(const glm::dvec3& p, const glm::dvec3& a, const gl
   if (len2 <= 0.0) return a;
   const double t = std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0);
   return a + t * ab;
+}
+
+// Ericson, Real-Time Collision Detection, 5.1.5: by the Voronoi regions of the triangle.
+glm::dvec3 closest_on_triangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return a;
+  const glm::dvec3 bp = p - b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return a + ab * (d1 / (d1 - d3));
+  const glm::dvec3 cp = p - c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denom = va + vb + vc;
+  if (!(std::abs(denom) > 0.0)) return closest_on_segment(p, a, b);  // degenerate
+  return a + ab * (vb / denom) + ac * (vc / denom);
+}
+
+glm::dvec3 closest_on_guide(const document::Guide& g, const glm::dvec3& p) {
+  const auto& pts = g.points;
+  glm::dvec3 best = p;
+  double best_d = std::numeric_limits<double>::infinity();
+  auto consider = [&](const glm::dvec3& q) {
+    const double d = glm::distance(q, p);
+    if (d < best_d) {
+      best_d = d;
+      best = q;
+    }
+  };
+  if (g.shape == "mesh") {
+    for (std::size_t i = 0; i + 2 < pts.size(); i += 3) consider(closest_on_triangle(p, pts[i], pts[i + 1], pts[i + 2]));
+  } else if (g.shape == "box" && pts.size() >= 2) {
+    const glm::dvec3 lo = glm::min(pts[0], pts[1]), hi = glm::max(pts[0], pts[1]);
+    const glm::dvec3 inside = glm::clamp(p, lo, hi);
+    if (inside != p) {
+      consider(inside);  // outside: the clamped point is on the surface
+    } else {
+      for (int axis = 0; axis < 3; ++axis)  // inside: the nearest face
+        for (const double face : {lo[axis], hi[axis]}) {
+          glm::dvec3 q = p;
+          q[axis] = face;
+          consider(q);
+        }
+    }
+  } else {
+    for (const auto& [a, b] : guide_segments(g)) consider(closest_on_segment(p, a, b));
+  }
+  return best;
 }
 
 std::vector<std::pair<glm::dvec3, glm::dvec3>> guide_segments(const document::Guide& g) {

@@ -3,9 +3,11 @@
 //
 // Snapping (Workbench::snapping): a point within Workbench::snap_mm of a
 // guide moves onto the nearest point of it: lines and polylines by their
-// segments, boxes by their 12 edges, meshes (known structures) by their
-// triangles' edges. The drawing and editing tools snap what they place.
+// segments, boxes and meshes (known structures) by their surfaces (faces
+// and triangles), so a line can be drawn on the air-conditioner unit. The drawing and editing tools snap what they place.
+#include <cmath>
 #include <glm/vec3.hpp>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -28,20 +30,44 @@ glm::dvec3 snap_to_guides(const glm::dvec3& p, double radius, const Guides& guid
 std::vector<nlohmann::json> car_package_guides(const CarPackage& car);
 
 glm::dvec3 closest_on_segment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b);
+glm::dvec3 closest_on_triangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+// The point of a guide nearest p: on a known structure's surface (a mesh's
+// triangles, a box's faces), else on its segments.
+glm::dvec3 closest_on_guide(const document::Guide& guide, const glm::dvec3& p);
+
+// Clean Up with snapping on: the nearest end (first or last passage point) of
+// any curve within `radius` of p, so a new curve can start or end exactly on
+// another's end (a Coons loop, a T-junction) — a click there places a point
+// instead of selecting that curve. `curves` iterates const document::Curve.
+template <class Curves>
+std::optional<glm::dvec3> snap_to_curve_ends(const glm::dvec3& p, double radius, const Curves& curves) {
+  std::optional<glm::dvec3> best;
+  double best_d = radius;
+  curves.each([&](const document::Curve& c) {
+    if (c.passage.empty()) return;
+    for (const glm::dvec3& end : {c.passage.front(), c.passage.back()}) {
+      const glm::dvec3 d = end - p;
+      const double dist = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+      if (dist <= best_d) {
+        best_d = dist;
+        best = end;
+      }
+    }
+  });
+  return best;
+}
 
 template <class Guides>
 glm::dvec3 snap_to_guides(const glm::dvec3& p, double radius, const Guides& guides) {
   glm::dvec3 best = p;
   double best_d = radius;
   guides.each([&](const document::Guide& g) {
-    for (const auto& [a, b] : guide_segments(g)) {
-      const glm::dvec3 q = closest_on_segment(p, a, b);
-      const glm::dvec3 d = q - p;
-      const double dist = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-      if (dist <= best_d) {
-        best_d = dist;
-        best = q;
-      }
+    const glm::dvec3 q = closest_on_guide(g, p);
+    const glm::dvec3 d = q - p;
+    const double dist = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    if (dist <= best_d) {
+      best_d = dist;
+      best = q;
     }
   });
   return best;

@@ -16,9 +16,15 @@ void CleanUpCurveSystem::run(frame::Context<CleanUpCurveSystem>& ctx) {
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
   using game::SwitchAction;
   if (click.action == SwitchAction::None) return;
-  const glm::dvec3 at = bench.snapping ? workbench::snap_to_guides(click.position_mm, bench.snap_mm / ctx.resource<const workbench::Workspace>().scale,
-                                                                   ctx.view<const document::Guide>())
-                                       : click.position_mm;
+  // With snapping on, a point lands on a curve's end first (to join curves), else on a guide.
+  const double snap = bench.snap_mm / ctx.resource<const workbench::Workspace>().scale;
+  glm::dvec3 at = click.position_mm;
+  if (bench.snapping) {
+    if (auto end = workbench::snap_to_curve_ends(at, snap, ctx.view<const document::Curve>()))
+      at = *end;
+    else
+      at = workbench::snap_to_guides(at, snap, ctx.view<const document::Guide>());
+  }
   ctx.view<CurveDraft>().each([&](CurveDraft& draft) {
     switch (click.action) {
       case SwitchAction::StartedCurve: draft.points_mm = {at}; break;

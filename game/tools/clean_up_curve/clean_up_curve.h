@@ -4,7 +4,9 @@
 // the double-click on the last one makes the interpolating NURBS curve
 // (`curve.create`, degree 3, or lower for fewer points). Switching mode or
 // selecting an object drops an unfinished curve. With snapping on, points
-// near a guide snap onto it (workbench/guides.h).
+// near another curve's end land exactly on it (and a click there starts a
+// curve rather than selecting that one: how a Coons loop is closed), else
+// points near a guide snap onto it (workbench/guides.h).
 #include <glm/vec3.hpp>
 #include <string_view>
 #include <vector>
@@ -28,7 +30,8 @@ struct CurveDraft {
 struct CleanUpCurveSystem {
   static constexpr std::string_view kName = "clean_up_curve.place";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, workbench::Workspace, document::Guide>;
+  using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, workbench::Workspace, document::Guide,
+                                document::Curve>;
   using Writes = frame::TypeList<CurveDraft, Outbox>;
   void run(frame::Context<CleanUpCurveSystem>& ctx);
 

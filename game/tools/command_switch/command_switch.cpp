@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 
 #include "game/core/tool_registry.h"
+#include "game/workbench/guides.h"
 #include "game/workbench/picking.h"
 
 namespace spatial::tools::command_switch {
@@ -53,6 +54,9 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
   workbench::Pick picked;
   auto hits = [&](const glm::dvec3& p) {
+    if (bench.snapping && workbench::snap_to_curve_ends(ws.document_point(p), bench.snap_mm / ws.scale,
+                                                        ctx.view<const document::Curve>()))
+      return false;  // on a curve's end with snapping on: a feature point there, not a selection
     // The rough sketch (strokes, ribbons) is what Clean Up refers to, not what it selects:
     // a click on it places a feature point there.
     picked = workbench::pick_object(ws.document_point(p), bench.pick_radius_mm / ws.scale,

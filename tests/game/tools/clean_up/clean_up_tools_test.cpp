@@ -591,6 +591,63 @@ TEST(Guides, TheCarPackageFromTheMenuAndSnappingOntoIt) {
   EXPECT_NEAR(curves[0]->passage[1].x, car.x_mm + 50.0, 1e-9);  // far from any guide: unchanged
 }
 
+// A view of one guide, for snap_to_guides.
+struct OneGuide {
+  const document::Guide& g;
+  template <class F>
+  void each(F f) const {
+    f(g);
+  }
+};
+
+TEST(Guides, SnappingOntoTheSurfacesOfKnownStructures) {
+  using workbench::closest_on_triangle;
+  const glm::dvec3 a(0, 0, 0), b(100, 0, 0), c(0, 100, 0);
+  EXPECT_EQ(closest_on_triangle({20, 20, 7}, a, b, c), glm::dvec3(20, 20, 0));    // over the face
+  EXPECT_EQ(closest_on_triangle({50, -9, 3}, a, b, c), glm::dvec3(50, 0, 0));     // beside an edge
+  EXPECT_EQ(closest_on_triangle({-5, -5, 1}, a, b, c), a);                        // past a corner
+  EXPECT_LT(glm::distance(closest_on_triangle({80, 80, 0}, a, b, c), glm::dvec3(50, 50, 0)), 1e-9);  // the long edge
+  document::Guide box{"box", {{0, 0, 0}, {100, 50, 40}}};
+  EXPECT_EQ(workbench::closest_on_guide(box, {50, 25, 45}), glm::dvec3(50, 25, 40));  // above the top face
+  EXPECT_EQ(workbench::closest_on_guide(box, {50, 3, 20}), glm::dvec3(50, 0, 20));    // inside: the nearest face
+  document::Guide mesh{"mesh", {a, b, c}};
+  // A point drawn 6 mm above the middle of a face snaps onto the face, not onto an edge 20+ mm away.
+  EXPECT_EQ(workbench::snap_to_guides(glm::dvec3(25, 25, 6), 10.0, OneGuide{mesh}), glm::dvec3(25, 25, 0));
+  EXPECT_EQ(workbench::snap_to_guides(glm::dvec3(25, 25, 16), 10.0, OneGuide{mesh}), glm::dvec3(25, 25, 16));  // too far
+}
+
+TEST(CleanUpCurve, WithSnappingACurveStartsOnAnothersEndAndClosesACoonsLoop) {
+  World w;
+  w.to_clean_up();
+  w.click(w.icon("SNAP"));
+  ASSERT_TRUE(w.bench().snapping);
+  // Four edges of a loop; every curve after the first starts on (or near) an end of another.
+  const glm::dvec3 p00(100, -100, 0), p10(100, 100, 0), p11(100, 100, 150), p01(100, -100, 150);
+  auto edge = [&](glm::dvec3 from, glm::dvec3 mid, glm::dvec3 to) {
+    w.click(from + glm::dvec3(0, 2, -2));  // a little off: snapping puts it on the end
+    w.click(mid);
+    w.double_click(to + glm::dvec3(0, -2, 2));
+  };
+  w.click(p00);
+  w.click({110, 0, -5});
+  w.double_click(p10);
+  edge(p10, {110, 105, 75}, p11);
+  edge(p11, {110, 0, 155}, p01);
+  edge(p01, {110, -105, 75}, p00);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const auto curves = w.all<document::Curve>();
+  ASSERT_EQ(curves.size(), 4u);  // none of the first clicks selected a curve
+  w.click(w.icon("COONS"));
+  // Pick the four edges by their middles.
+  w.click({110, 0, -5});
+  w.click({110, 105, 75});
+  w.click({110, 0, 155});
+  w.click({110, -105, 75});
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  ASSERT_EQ(w.all<document::Surface>().size(), 1u);
+  EXPECT_EQ(w.all<document::Surface>()[0]->construction, "coons");
+}
+
 TEST(Guides, KnownStructuresFromObjFilesAreSemiTransparent) {
   World w;
   workbench::CommandQueue& q = w.resources.get<workbench::CommandQueue>();

@@ -31,4 +31,5 @@ step "calibrating: A (tracker), B (screen), eye model, C (depth)"
 "$CALIB" eyes "$MEAS/left_marks.csv" "$MEAS/right_marks.csv" --ipd 63 \
   --calibration "$OUT_CALIB/tracker.json" --screen "$OUT_CALIB/screen.json" --out "$OUT_CALIB/eyes.json" | sed -n 1p
 "$CALIB" depth "$MEAS/depth.csv" --out "$OUT_CALIB/depth.json" | sed -n 1p
+rm -f "$OUT_CALIB"/*.json.bak*  # spatial-calib keeps backups of what it overwrites; the repository has git
 echo "wrote assets/sessions/demo_car.csv and assets/calib/{tracker,screen,eyes,depth}.json"

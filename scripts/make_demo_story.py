@@ -31,14 +31,12 @@ front at -Y, up Z, the near side at X = 150, the centre plane X = -30):
 Usage: make_demo_story.py OUT.csv
 """
 import math
+import os
 import sys
 
-RATE = 120.0
-ROWS = []
-T = [0.0]
-PEN = [150.0, 0.0, 0.0]
-PEN_Q = [1.0, 0.0, 0.0, 0.0]
-NAV = [0]
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from story import Story, catmull_rom, icon, min_jerk  # noqa: E402
+
 
 # Document -> screen at 1:2 about the menu's pivot (150, 0, 0).
 def screen(doc):
@@ -49,88 +47,17 @@ def head(t):
     return (800.0 + 10.0 * math.sin(0.31 * t), 100.0 + 25.0 * math.sin(0.23 * t), 150.0 + 8.0 * math.sin(0.17 * t))
 
 
-def emit(buttons):
-    t = T[0]
-    h = head(t)
-    ROWS.append((t, "head", h[0], h[1], h[2], 1.0, 0.0, 0.0, 0.0, 0))
-    ROWS.append((t, "pen", PEN[0], PEN[1], PEN[2], PEN_Q[0], PEN_Q[1], PEN_Q[2], PEN_Q[3], buttons))
-    T[0] += 1.0 / RATE
-
-
-def nav(buttons):
-    ROWS.append((T[0], "nav", 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, buttons << 8))
-
-
-def hold(seconds, buttons=0):
-    for _ in range(int(round(seconds * RATE))):
-        emit(buttons)
-
-
-def min_jerk(u):
-    return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u)
-
-
-def move_to(p, seconds=None, settle=0.3):
-    start = list(PEN)
-    if seconds is None:
-        seconds = max(0.25, math.dist(start, p) / 600.0)
-    n = max(1, int(seconds * RATE))
-    for i in range(1, n + 1):
-        u = min_jerk(i / n)
-        for k in range(3):
-            PEN[k] = start[k] + (p[k] - start[k]) * u
-        emit(0)
-    hold(settle)  # the pen settles (it is smoothed) before the press
-
-
-def click(p, press=0.06, after=0.35):
-    move_to(p)
-    hold(press, 1)
-    hold(after)
-
-
-def double_click(p):
-    move_to(p)
-    hold(0.05, 1)
-    hold(0.08)
-    hold(0.05, 1)
-    hold(0.35)
-
-
-def drag(path, seconds, orientation=(1.0, 0.0, 0.0, 0.0)):
-    """Presses at path(0), follows path(u) with an easing, releases."""
-    PEN_Q[:] = orientation
-    move_to(path(0.0))
-    n = int(seconds * RATE)
-    for i in range(n + 1):
-        PEN[:] = path(min_jerk(i / n))
-        emit(1)
-    hold(0.25)
-    PEN_Q[:] = (1.0, 0.0, 0.0, 0.0)
+S = Story(head=head)
+hold, click, double_click, drag = S.hold, S.click, S.double_click, S.drag
 
 
 def through(points):
-    """A smooth path through document points (Catmull-Rom), as screen points."""
-    pts = [points[0]] + list(points) + [points[-1]]
-    spans = len(points) - 1
-
-    def at(u):
-        s = min(spans - 1e-9, max(0.0, u * spans))
-        i = int(s)
-        f = s - i
-        p0, p1, p2, p3 = pts[i], pts[i + 1], pts[i + 2], pts[i + 3]
-        out = []
-        for k in range(3):
-            out.append(0.5 * ((2 * p1[k]) + (-p0[k] + p2[k]) * f + (2 * p0[k] - 5 * p1[k] + 4 * p2[k] - p3[k]) * f * f +
-                              (-p0[k] + 3 * p1[k] - 3 * p2[k] + p3[k]) * f * f * f))
-        return screen(out)
-
-    return at
+    """A smooth path through document points, as screen points."""
+    return catmull_rom(points, screen)
 
 
-# The floating menu (menu.Layout defaults: top-left icon at (150, 250, 200), 36 mm apart).
-def icon(row, column):
-    return [150.0, 250.0 + 36.0 * column, 200.0 - 36.0 * row]
+def linear_drag(path, seconds):
+    S.drag(path, seconds, ease=False)
 
 
 LINE, RIBBON, ERASE = icon(0, 0), icon(0, 1), icon(0, 2)
@@ -141,7 +68,7 @@ SWEEP, LOFT = icon(5, 2), icon(5, 3)
 
 def shoulder_click():
     # Near the right shoulder: the eyes' midpoint + (60 back, 190 right, 230 down), within 170 mm.
-    h = head(T[0])
+    h = head(S.t)
     click([h[0] + 30.0, h[1] + 160.0, h[2] - 190.0])
 
 
@@ -220,25 +147,13 @@ def loop_then_move(u):
     return [end[0], end[1] + (grab[1] - end[1]) * v, end[2] + (grab[2] - 35.0 - end[2]) * v]
 
 
-def linear_drag(path, seconds):
-    move_to(path(0.0))
-    n = int(seconds * RATE)
-    for i in range(n + 1):
-        PEN[:] = path(i / n)
-        emit(1)
-    hold(0.3)
-
-
 linear_drag(loop_then_move, 0.95)
 copy_at = [grab[0], grab[1], grab[2] - 35.0]
 linear_drag(lambda u: [copy_at[0], copy_at[1] + 22.0 * math.sin(2 * math.pi * 4.0 * 0.8 * u),
                        copy_at[2] + 3.0 * math.sin(2 * math.pi * 2.0 * 0.8 * u)], 0.8)
 hold(0.5)
 for button in (1, 1, 2):  # undo (the copy is back), undo (no copy), redo (the copy again)
-    nav(button)
-    hold(0.1)
-    nav(0)
-    hold(0.5)
+    S.nav_button(button)
 
 # 7. Surfaces: LOFT belt -> roof line (a second click on the roof line finishes it), SWEEP section along silhouette.
 click(LOFT)
@@ -270,9 +185,4 @@ click(BLACK)
 drag(through([(152, -150, -80), (152, -140, -140), (152, -120, -190)]), 0.6)
 hold(1.5)
 
-with open(sys.argv[1], "w") as f:
-    f.write("# frame: screen\n")
-    f.write("# The demo session as performed (scripts/make_demo_story.py); head rows: the eyes' midpoint.\n")
-    f.write("t,sensor,x,y,z,qw,qx,qy,qz,buttons\n")
-    for r in ROWS:
-        f.write("%.5f,%s,%.3f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%d\n" % r)
+S.write(sys.argv[1], "The demo session as performed (scripts/make_demo_story.py); head rows: the eyes' midpoint.")

@@ -263,6 +263,11 @@ add_test(NAME e2e.demo_replay COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/demo_
 set_tests_properties(e2e.demo_replay PROPERTIES LABELS "e2e;gpu" TIMEOUT 300 ENVIRONMENT
                      "${SPATIAL_GPU_TEST_ENV};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan_occt.supp")
 
+# The tools the demo does not use, from a replayed trace.
+add_test(NAME e2e.tools_tour COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/tools_tour_test.sh
+         $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_tools_tour)
+set_tests_properties(e2e.tools_tour PROPERTIES LABELS "e2e;gpu" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
+
 # The desktop fallback driven by X input (xdotool) under Xvfb.
 add_test(NAME e2e.desktop COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" bash
          ${CMAKE_CURRENT_SOURCE_DIR}/e2e/desktop_test.sh $<TARGET_FILE:spatial-sketch>

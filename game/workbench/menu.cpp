@@ -1,5 +1,7 @@
 #include "game/workbench/menu.h"
 
+#include <algorithm>
+
 #include "game/workbench/guides.h"
 
 #include <cmath>
@@ -47,7 +49,10 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
     return true;
   }
   if (icon.action == "layer.new") {
-    outbox.push("layer.create", {{"name", v.is_string() ? v.get<std::string>() : std::string("layer")}, {"activate", true}});
+    // A new document draws on an implicit "Layer 1": make it first, so the new layer is the second.
+    if (layers.layers.empty()) outbox.push("layer.create", {{"name", "Layer 1"}, {"activate", true}});
+    const std::size_t n = std::max<std::size_t>(layers.layers.size(), 1) + 1;
+    outbox.push("layer.create", {{"name", "Layer " + std::to_string(n)}, {"activate", true}});
     bench.layer = 0;  // draw on the document's active layer, which the new one becomes
     return true;
   }

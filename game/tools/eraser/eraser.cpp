@@ -56,15 +56,24 @@ void EraserSystem::run(frame::Context<EraserSystem>& ctx) {
   const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
   const glm::dvec3 tip = ws.document_point(pen.position_mm);  // the document's samples are in its coordinates
   const double radius = bench.eraser_radius_mm / ws.scale;
+  // What the designer cannot see or may not change is out of the eraser's reach.
+  const workbench::LayerState& layers = ctx.resource<const workbench::LayerState>();
+  auto reachable = [&](ecs::Entity e) {
+    const auto* ref = ctx.try_get<const document::LayerRef>(e);
+    const workbench::LayerState::Entry* layer = ref ? layers.find(ref->layer) : nullptr;
+    return !layer || (layer->visible && !layer->locked);
+  };
   ctx.view<const document::Stroke, const document::DocObject>().each(
-      [&](const document::Stroke& stroke, const document::DocObject& object) {
+      [&](ecs::Entity e, const document::Stroke& stroke, const document::DocObject& object) {
+        if (!reachable(e)) return;
         const SampleRun run = touched_run(stroke.samples, tip, radius);
         if (!run.found) return;
         queue.push("stroke.erase_part", {{"stroke", object.id}, {"from", run.from}, {"to", run.to}}, key,
                    pen.sample_time_s);
       });
   ctx.view<const document::Ribbon, const document::DocObject>().each(
-      [&](const document::Ribbon& ribbon, const document::DocObject& object) {
+      [&](ecs::Entity e, const document::Ribbon& ribbon, const document::DocObject& object) {
+        if (!reachable(e)) return;
         const SampleRun run = touched_run(ribbon.samples, tip, radius);
         if (!run.found) return;
         queue.push("ribbon.erase_part", {{"ribbon", object.id}, {"from", run.from}, {"to", run.to}}, key,
@@ -87,7 +96,8 @@ void show_cursor(workbench::PreviewContext& p) {
 }  // namespace
 
 void install_eraser(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  workbench::ensure_resources<workbench::Workbench, Outbox, input::PenState, workbench::Workspace>(resources);
+  workbench::ensure_resources<workbench::Workbench, Outbox, input::PenState, workbench::Workspace,
+                              workbench::LayerState>(resources);
   graph.add(EraserSystem{});
 }
 

@@ -4,7 +4,8 @@
 // tip is rubbed out: the touched run of samples is removed and what remains
 // before and after it stays as separate strokes (`stroke.erase_part`). One
 // rub (press to release) is one undo step. The eraser shows as a disc of its
-// radius at the pen tip.
+// radius at the pen tip. Objects on hidden or locked layers are out of its
+// reach (nothing is queued for them).
 #include <glm/vec3.hpp>
 #include <string_view>
 
@@ -31,7 +32,7 @@ struct EraserSystem {
   static constexpr std::string_view kName = "eraser.rub";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<input::PenState, workbench::Workbench, workbench::Workspace, document::Stroke,
-                                document::Ribbon, document::DocObject>;
+                                document::Ribbon, document::DocObject, document::LayerRef, workbench::LayerState>;
   using Writes = frame::TypeList<Outbox, EraserCursor>;
   void run(frame::Context<EraserSystem>& ctx);
 

@@ -427,7 +427,7 @@ TEST(Menu, ToolMirrorAndLayerIcons) {
   EXPECT_TRUE(w.session.document().settings().mirror);  // recorded in the document
   w.click(w.icon("LAYER+"));
   EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
-  EXPECT_EQ(w.all<document::Layer>().size(), 1u);
+  EXPECT_EQ(w.all<document::Layer>().size(), 2u);  // the implicit Layer 1, and Layer 2
   EXPECT_NE(w.session.document().settings().active_layer, 0u);
 }
 
@@ -438,8 +438,10 @@ TEST(Menu, LayersAreMadeChosenHiddenAndLocked) {
   w.click(w.icon("LAYER+"));
   w.click(w.icon("LAYER+"));
   const auto& layers = w.resources.get<workbench::LayerState>();
-  ASSERT_EQ(layers.layers.size(), 2u);
-  EXPECT_EQ(layers.active, layers.layers[1].id);
+  ASSERT_EQ(layers.layers.size(), 3u);  // Layer 1 (made with the first new one), 2, 3
+  EXPECT_EQ(layers.layers[0].name, "Layer 1");
+  EXPECT_EQ(layers.layers[2].name, "Layer 3");
+  EXPECT_EQ(layers.active, layers.layers[2].id);
   w.click(w.icon("LAYER>"));
   EXPECT_EQ(layers.active, layers.layers[0].id);
   // Draw on the first layer, hide it: the stroke's drawable is hidden; lock it: the eraser cannot touch it.
@@ -456,9 +458,9 @@ TEST(Menu, LayersAreMadeChosenHiddenAndLocked) {
   w.click(w.icon("ERASE"));
   w.pen({0.0, 0.0, 0.0}, true);
   w.pen({0.0, 0.0, 0.0}, false);
-  EXPECT_EQ(w.all<document::Stroke>().size(), 1u);  // untouched
-  ASSERT_FALSE(w.errors.empty());
-  EXPECT_NE(w.errors.back().find("lock"), std::string::npos);
+  EXPECT_EQ(w.all<document::Stroke>().size(), 1u);  // untouched: out of the eraser's reach
+  EXPECT_EQ(w.all<document::Stroke>()[0]->samples.size(), 21u);
+  EXPECT_TRUE(w.errors.empty()) << w.errors[0];
 }
 
 TEST(Menu, WorkspaceScalePresets) {

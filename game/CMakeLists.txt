@@ -25,7 +25,7 @@ spatial_module(game_switching
 # The design document: model, commands, history, files (docs/ARCHITECTURE.md).
 # Its commands register themselves: link it with spatial_link_whole.
 spatial_module(game_document
-  SOURCES document/document.cpp document/history.cpp document/editor.cpp document/builtin_commands.cpp
+  SOURCES document/document.cpp document/history.cpp document/editor.cpp document/builtin_commands.cpp document/ribbon_cage.cpp
           document/document_file.cpp document/journal.cpp document/iges_export.cpp document/obj_export.cpp
           document/gltf_export.cpp document/guide_import.cpp
   DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json

@@ -9,6 +9,8 @@
 
 #include "game/document/document_file.h"
 #include "game/document/editor.h"
+#include "game/document/ribbon_cage.h"
+#include "engine/geom/subdivision_surface.h"
 
 namespace {
 
@@ -130,5 +132,24 @@ void BM_Undo_StrokeDraw200Samples(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Undo_StrokeDraw200Samples)->Unit(benchmark::kMicrosecond);
+
+// The ribbon tool's live preview, rebuilt every frame while drawing: the cage
+// of the samples so far and its OpenSubdiv limit surface, tessellated as the
+// preview does (4 per face up to 64 samples, 2 beyond).
+void BM_LiveRibbonPreview(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  std::vector<PenSample> samples;
+  std::vector<double> widths;
+  for (int i = 0; i < n; ++i) {
+    samples.push_back({i / 120.0, {100.0, -200.0 + 4.0 * i, 20.0 * std::sin(0.05 * i)}, glm::dquat(1, 0, 0, 0)});
+    widths.push_back(10.0 + 20.0 * std::sin(0.03 * i) * std::sin(0.03 * i));
+  }
+  for (auto _ : state) {
+    auto sub = geom::SubdivisionSurface::create(geom::grid_cage(2, n, ribbon_cage(samples, widths)));
+    auto mesh = sub->tessellate(n > 64 ? 2 : 4);
+    benchmark::DoNotOptimize(mesh);
+  }
+}
+BENCHMARK(BM_LiveRibbonPreview)->Arg(30)->Arg(60)->Arg(120)->Arg(240)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

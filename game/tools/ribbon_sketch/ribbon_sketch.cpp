@@ -4,6 +4,9 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "engine/geom/subdivision_surface.h"
+#include "engine/render/geom_drawables.h"
+#include "game/document/ribbon_cage.h"
 #include "game/core/tool_registry.h"
 
 namespace spatial::tools::ribbon_sketch {
@@ -43,9 +46,8 @@ void RibbonSketchSystem::run(frame::Context<RibbonSketchSystem>& ctx) {
                       width / ws.scale});
   last_screen_ = pen.position_mm;
   ctx.view<LiveRibbon>().each([&](LiveRibbon& live) {
-    const glm::dvec3 across = pen.orientation * glm::dvec3(0.0, 1.0, 0.0);
-    live.left_mm.emplace_back(pen.position_mm - 0.5 * width * across);
-    live.right_mm.emplace_back(pen.position_mm + 0.5 * width * across);
+    live.samples.push_back({pen.sample_time_s, pen.position_mm, pen.orientation});
+    live.widths_mm.push_back(width);
   });
 }
 
@@ -72,17 +74,16 @@ void RibbonSketchSystem::finish(frame::Context<RibbonSketchSystem>& ctx, const w
 namespace {
 void show_live_ribbon(workbench::PreviewContext& p) {
   p.view<LiveRibbon>().each([&](ecs::Entity e, const LiveRibbon& r) {
+    // Drawn as it will be stored: the limit surface (OpenSubdiv) of the same two-row cage.
+    const std::size_t n = r.samples.size();
     render::MeshDrawable mesh;
-    const std::size_t n = r.left_mm.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      mesh.positions_mm.push_back(r.left_mm[i]);
-      mesh.positions_mm.push_back(r.right_mm[i]);
+    if (n >= 2) {
+      auto sub = geom::SubdivisionSurface::create(
+          geom::grid_cage(2, static_cast<int>(n), document::ribbon_cage(r.samples, r.widths_mm)));
+      if (sub) mesh = render::surface_drawable(sub->tessellate(n > 64 ? 2 : 4), r.colour);
     }
-    for (std::uint32_t i = 0; i + 1 < n; ++i)
-      for (std::uint32_t k : {2 * i, 2 * i + 1, 2 * i + 2, 2 * i + 1, 2 * i + 3, 2 * i + 2}) mesh.indices.push_back(k);
-    mesh.smooth = true;
     mesh.color = r.colour;
-    mesh.visible = n >= 2;
+    mesh.visible = !mesh.positions_mm.empty();
     p.mesh(e, std::move(mesh));
   });
 }

@@ -15,6 +15,7 @@
 
 #include "engine/frame/frame_graph.h"
 #include "engine/input/pen_state.h"
+#include "game/document/document.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::tools::ribbon_sketch {
@@ -23,9 +24,12 @@ struct Outbox : workbench::CommandOutbox {
   static constexpr std::string_view kTypeName = "ribbon_sketch.Outbox";
 };
 
+// The ribbon being drawn, in the screen frame: its samples and widths so far
+// (drawn through document::ribbon_cage, as it will be stored).
 struct LiveRibbon {
   static constexpr std::string_view kTypeName = "ribbon_sketch.LiveRibbon";
-  std::vector<glm::vec3> left_mm, right_mm;  // the two edges so far
+  std::vector<document::PenSample> samples;
+  std::vector<double> widths_mm;
   glm::vec4 colour{0.9f, 0.6f, 0.2f, 1.0f};
 };
 

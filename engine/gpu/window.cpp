@@ -130,6 +130,8 @@ PointerState Window::take_pointer() {
 
 std::vector<KeyPress> Window::take_keys() { return std::exchange(keys_, {}); }
 
+bool Window::key_down(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }
+
 Result<std::unique_ptr<Swapchain>> Swapchain::create(Device& device, VkSurfaceKHR surface, std::uint32_t width,
                                                      std::uint32_t height, const SwapchainOptions& options) {
   std::unique_ptr<Swapchain> s(new Swapchain(device, surface, options));

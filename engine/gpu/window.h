@@ -72,6 +72,8 @@ class Window {
   PointerState take_pointer();
   // The keys pressed since the last call.
   std::vector<KeyPress> take_keys();
+  // Whether a key (GLFW_KEY_*) is held now.
+  bool key_down(int key) const;
 
  private:
   Window() = default;

@@ -21,7 +21,8 @@ void DesktopPen::update(const DesktopInput& in, double t, RawTrackerFrame& out) 
   out.screen_frame = true;
   out.time_s = t;
   // The pen points into the screen (-X): its local +Z axis turned onto -X.
-  const glm::dquat into_screen = glm::angleAxis(-glm::half_pi<double>(), glm::dvec3(0, 1, 0));
+  const glm::dquat into_screen = glm::angleAxis(-glm::half_pi<double>(), glm::dvec3(0, 1, 0)) *
+                                 glm::angleAxis(glm::radians(in.nib_roll_deg), glm::dvec3(0, 0, 1));
   out.readings.push_back({Sensor::Pen, t, pen, into_screen, true});
   out.readings.push_back({Sensor::Head, t, options_.head_mm, glm::dquat(1, 0, 0, 0), true});
   out.pen_buttons =

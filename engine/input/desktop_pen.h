@@ -8,6 +8,7 @@
 // Readings come out in the screen frame (RawTrackerFrame::screen_frame).
 #include <cstdint>
 
+#include "engine/input/nav_device.h"
 #include "engine/input/tracker_frame.h"
 
 namespace spatial::input {
@@ -26,6 +27,9 @@ struct DesktopInput {
   int window_width = 1, window_height = 1;
   double wheel_notches = 0.0;                                    // since the last frame
   bool primary = false, secondary = false, aux_primary = false;  // left button / space, right button, shift+left
+  double nib_roll_deg = 0.0;  // the pen turned about its own axis (the ribbon's across direction)
+  // Keys standing in for the 3D mouse (added to a real one's axes, clamped to [-1, 1]).
+  NavState nav{};
 };
 
 class DesktopPen {

@@ -106,7 +106,14 @@ class DTrackSource final : public TrackerSource {
 class DesktopSource final : public TrackerSource {
  public:
   DesktopSource(std::function<DesktopInput()> input, DesktopPenOptions o) : input_(std::move(input)), pen_(o) {}
-  void poll(double now, RawTrackerFrame& out, NavState&) override { pen_.update(input_(), now, out); }  // stamps now
+  void poll(double now, RawTrackerFrame& out, NavState& nav) override {
+    const DesktopInput in = input_();
+    pen_.update(in, now, out);  // stamps now
+    auto add = [](glm::dvec3& a, const glm::dvec3& b) { a = glm::clamp(a + b, glm::dvec3(-1.0), glm::dvec3(1.0)); };
+    add(nav.translation, in.nav.translation);
+    add(nav.rotation, in.nav.rotation);
+    nav.buttons |= in.nav.buttons;
+  }
   std::string describe() const override { return "desktop mouse (pen on a plane in front of the screen)"; }
 
  private:

@@ -11,12 +11,15 @@
 // --discard-journal sets it aside as DOC.journal.discarded). The
 // document is saved every --autosave-s seconds and on quit. Keys: Ctrl+Z
 // undo, Ctrl+Y redo, Ctrl+S save, Tab Rough Sketch / Clean Up, 1-4 line /
-// ribbon / eraser / select, M mirror, Esc quit. A log goes to DOC.log.
+// ribbon / eraser / select, M mirror, R turn the desktop pen's nib 45 degrees,
+// arrows / Shift+arrows / PgUp PgDn move / turn / scale the workspace (the
+// 3D mouse's axes), Esc quit. A log goes to DOC.log.
 #include <CLI/CLI.hpp>
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -197,7 +200,7 @@ class RunCommand final : public cli::Subcommand {
     desk.plane_depth_mm = 150.0;
     if (desktop) {
       source = input::make_desktop_source(
-          [&window] {
+          [this, &window] {
             const gpu::PointerState p = window.take_pointer();
             input::DesktopInput in;
             in.cursor_x = p.x;
@@ -208,6 +211,19 @@ class RunCommand final : public cli::Subcommand {
             in.primary = (p.left && !p.shift) || p.space;
             in.secondary = p.right;
             in.aux_primary = p.left && p.shift;
+            in.nib_roll_deg = nib_roll_deg_;
+            // The keyboard as a 3D mouse: arrows move the workspace, Shift+arrows turn it,
+            // PgUp / PgDn scale it up / down.
+            const bool shift = p.shift;
+            auto axis = [&](int minus, int plus) {
+              return (window.key_down(plus) ? 0.6 : 0.0) - (window.key_down(minus) ? 0.6 : 0.0);
+            };
+            const double lr = axis(GLFW_KEY_LEFT, GLFW_KEY_RIGHT), ud = axis(GLFW_KEY_DOWN, GLFW_KEY_UP);
+            if (shift) {
+              in.nav.rotation = {-ud, lr, 0.0};
+            } else {
+              in.nav.translation = {lr, ud, axis(GLFW_KEY_PAGE_UP, GLFW_KEY_PAGE_DOWN)};
+            }
             return in;
           },
           desk);
@@ -262,6 +278,9 @@ class RunCommand final : public cli::Subcommand {
                                            workbench::Tool::Select};
           bench.tool = tools[k.key - GLFW_KEY_1];
           bench.mode = bench.tool == workbench::Tool::Select ? workbench::Mode::CleanUp : workbench::Mode::RoughSketch;
+        } else if (k.key == GLFW_KEY_R) {
+          nib_roll_deg_ = std::fmod(nib_roll_deg_ + 45.0, 180.0);  // the desktop pen's nib, for ribbons
+          log_.line("pen nib turned to " + std::to_string(int(nib_roll_deg_)) + " degrees");
         } else if (k.key == GLFW_KEY_M) {
           bench.mirror = !bench.mirror;
           queue.push("mirror.toggle", {{"on", bench.mirror}});
@@ -353,6 +372,7 @@ class RunCommand final : public cli::Subcommand {
   bool fullscreen_ = false, validation_ = false, discard_journal_ = false, recover_journal_ = false;
   std::uint64_t frames_ = 0;
   double autosave_s_ = 60.0;
+  double nib_roll_deg_ = 0.0;
   CalibrationFiles files_;
   Log log_;
   std::unique_ptr<document::Journal> journal_;

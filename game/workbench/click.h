@@ -37,4 +37,12 @@ struct HandleKnob {
   bool visible = false;
 };
 
+// The surface function (menu: RULED, T-TYPE, SWEEP, LOFT, COONS) that is
+// picking curves, if any: written by the surface_build tool, read by select,
+// which then only marks what is clicked (a drag may be the sweep's path).
+struct ArmedSurfaceFunction {
+  static constexpr std::string_view kTypeName = "workbench.ArmedSurfaceFunction";
+  std::string function;  // empty: none
+};
+
 }  // namespace spatial::workbench

@@ -3,7 +3,8 @@
 # Xvfb: the mouse draws a line, picks the ribbon tool and mirror from the
 # floating menu (placed in view at the desktop), sweeps a ribbon, Tab goes to
 # Clean Up, clicks and a double-click make a curve, Ctrl+Z / Ctrl+Y undo and
-# redo it, Esc quits and saves. Checks the saved document.
+# redo it, the Right arrow (the keyboard's stand-in for the 3D mouse) moves the
+# workspace, Esc quits and saves. Checks the saved document.
 # Usage: desktop_test.sh SPATIAL_SKETCH WORK_DIR   (run inside xvfb-run)
 set -u
 sketch="$1"; work="$2"
@@ -57,6 +58,7 @@ xdotool mousedown 1; sleep 0.06; xdotool mouseup 1; sleep 0.06; xdotool mousedow
 sleep 0.6
 xdotool key --window "$win" ctrl+z; sleep 0.4     # undo the curve (and its twin)
 xdotool key --window "$win" ctrl+y; sleep 0.4     # redo
+xdotool keydown --window "$win" Right; sleep 0.5; xdotool keyup --window "$win" Right; sleep 0.3  # the workspace moves
 xdotool key --window "$win" Escape
 wait $app; code=$?
 [ "$code" -eq 0 ] || { echo "FAIL: run exited $code: $(cat run.txt)"; exit 1; }
@@ -67,6 +69,12 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 grep -q "stroke 1," info.txt || fail "one line (drawn before mirror was on)"
 grep -q "ribbon 2," info.txt || fail "a ribbon and its twin"
 grep -q "curve 2," info.txt || fail "a curve and its twin, back after undo and redo"
-grep -q "branch\|at step" info.txt || fail "history"
+python3 - desk.ssk <<'PY' || fail "the arrow key did not move the workspace"
+import json, sys
+d = json.load(open(sys.argv[1]))
+w = d["document"]["settings"]["workspace"]
+assert w[13] > 20.0, w  # moved right along the screen's Y (column-major: [12..14] the translation)
+assert any(n["command"] == "workspace.set" for n in d["history"]["nodes"])
+PY
 if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
 echo "desktop: all checks passed"

@@ -104,7 +104,7 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
     });
     ++point_drags_;
   } else if (click.action == SwitchAction::Selected &&
-             !ctx.resource<const surface_build::SurfaceBuild>().function.empty()) {
+             !ctx.resource<const workbench::ArmedSurfaceFunction>().function.empty()) {
     // A surface function is picking curves (and a drag is the sweep's path): select only marks it.
     sel = Selection{};
     sel.object = click.object;
@@ -252,7 +252,7 @@ void show_handle(workbench::PreviewContext& p) {
 
 void install_select(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
   workbench::ensure_resources<workbench::Workbench, workbench::PenClick, Selection, Outbox, workbench::Workspace,
-                              surface_build::SurfaceBuild>(resources);
+                              workbench::ArmedSurfaceFunction>(resources);
   // The drag gesture is the engine of move / copy / delete; the application
   // may have installed it already (it also feeds the replay report).
   if (!resources.has<game::DragGesture>()) game::install_drag_gesture(graph, resources);

@@ -29,7 +29,6 @@
 #include "engine/frame/frame_graph.h"
 #include "engine/input/pen_state.h"
 #include "game/gesture/drag_gesture_system.h"
-#include "game/tools/surface_build/surface_build.h"
 #include "game/workbench/click.h"
 #include "game/workbench/workbench.h"
 
@@ -66,7 +65,7 @@ struct SelectSystem {
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, input::PenState, game::DragGesture,
                                 document::Curve, document::Surface, document::DocObject, document::Guide,
-                                workbench::Workspace, workbench::HandleKnob, surface_build::SurfaceBuild>;
+                                workbench::Workspace, workbench::HandleKnob, workbench::ArmedSurfaceFunction>;
   using Writes = frame::TypeList<Selection, SelectionMarker, Outbox>;
   void run(frame::Context<SelectSystem>& ctx);
 

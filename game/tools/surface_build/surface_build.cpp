@@ -31,6 +31,12 @@ std::vector<glm::dvec3> resample_path(const std::vector<glm::dvec3>& path, doubl
 }
 
 void SurfaceBuildSystem::run(frame::Context<SurfaceBuildSystem>& ctx) {
+  pick(ctx);
+  // What select needs to know (it stays out of the way while a function picks curves).
+  ctx.resource<workbench::ArmedSurfaceFunction>().function = ctx.resource<const SurfaceBuild>().function;
+}
+
+void SurfaceBuildSystem::pick(frame::Context<SurfaceBuildSystem>& ctx) {
   const workbench::PenClick& click = ctx.resource<const workbench::PenClick>();
   SurfaceBuild& state = ctx.resource<SurfaceBuild>();
   if (ctx.resource<const workbench::Workbench>().mode != workbench::Mode::CleanUp && !state.function.empty()) {
@@ -90,7 +96,7 @@ void SurfaceBuildSystem::run(frame::Context<SurfaceBuildSystem>& ctx) {
 
 void install_surface_build(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
   workbench::ensure_resources<workbench::PenClick, workbench::Workbench, SurfaceBuild, Outbox, input::PenState,
-                              workbench::Workspace>(resources);
+                              workbench::Workspace, workbench::ArmedSurfaceFunction>(resources);
   graph.add(SurfaceBuildSystem{});
 }
 

@@ -48,8 +48,9 @@ struct SurfaceBuildSystem {
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, document::Curve, document::DocObject,
                                 input::PenState, workbench::Workspace>;
-  using Writes = frame::TypeList<SurfaceBuild, Outbox>;
+  using Writes = frame::TypeList<SurfaceBuild, Outbox, workbench::ArmedSurfaceFunction>;
   void run(frame::Context<SurfaceBuildSystem>& ctx);
+  void pick(frame::Context<SurfaceBuildSystem>& ctx);
   double min_path_mm = 20.0;     // shorter drags are clicks
   double path_spacing_mm = 25.0;
 };

@@ -6,6 +6,7 @@
 
 #include "engine/input/desktop_pen.h"
 #include "engine/input/pen_state.h"
+#include "engine/input/tracker_source.h"
 
 namespace spatial::input {
 namespace {
@@ -86,6 +87,24 @@ TEST(DesktopPen, MouseOnAPlaneWheelForDepthKeysForButtons) {
   const EyePoints e = pen.eye_points();
   EXPECT_NEAR(glm::length(e.right_mm - e.left_mm), 63.0, 1e-12);
   EXPECT_TRUE(e.tracked);
+  // The nib turned 90 degrees about the pen's axis: its +Y (a ribbon's across) from screen Y to screen Z.
+  pen.update({.cursor_x = 960, .cursor_y = 540, .window_width = 1920, .window_height = 1080, .nib_roll_deg = 90.0},
+             0.2, f);
+  const glm::dvec3 across = f.readings[0].orientation * glm::dvec3(0, 1, 0);
+  EXPECT_NEAR(std::abs(across.z), 1.0, 1e-12);
+}
+
+TEST(DesktopPen, KeysStandInForThe3DMouse) {
+  DesktopInput keys{.cursor_x = 10, .cursor_y = 10, .window_width = 100, .window_height = 100};
+  keys.nav.translation = {0.6, 0.0, 0.0};
+  auto source = make_desktop_source([&] { return keys; });
+  RawTrackerFrame f;
+  NavState nav;
+  nav.translation = {0.7, 0.0, 0.0};  // a real 3D mouse, pushed the same way: the sum is clamped
+  nav.rotation = {0.0, 0.2, 0.0};
+  source->poll(0.0, f, nav);
+  EXPECT_DOUBLE_EQ(nav.translation.x, 1.0);
+  EXPECT_DOUBLE_EQ(nav.rotation.y, 0.2);
 }
 
 }  // namespace

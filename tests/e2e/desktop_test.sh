@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # End-to-end: the desktop fallback driven by real X input (xdotool) under
 # Xvfb: the mouse draws a line, picks the ribbon tool and mirror from the
-# floating menu (placed in view at the desktop), sweeps a ribbon, Tab goes to
-# Clean Up, clicks and a double-click make a curve, Ctrl+Z / Ctrl+Y undo and
-# redo it, the Right arrow (the keyboard's stand-in for the 3D mouse) moves the
+# floating menu (placed in view at the desktop), sweeps a ribbon, the eraser
+# (key 3) rubs the line in two, Tab goes to Clean Up, clicks and a double-click make a curve, Ctrl+Z / Ctrl+Y undo and
+# redo it, a drag moves it (its mirror twin follows), the Right arrow (the keyboard's stand-in for the 3D mouse) moves the
 # workspace, Esc quits and saves. Checks the saved document.
 # Usage: desktop_test.sh SPATIAL_SKETCH WORK_DIR   (run inside xvfb-run)
 set -u
@@ -51,6 +51,8 @@ drag_mm -150 -60 50 -40 30                       # a line (Rough Sketch, the lin
 click_at $(px icon 4 0)                          # MIRROR
 click_at $(px icon 0 1)                          # RIBBON
 drag_mm -150 -100 60 -110 12                     # a quick ribbon, mirrored
+xdotool key --window "$win" 3; sleep 0.3         # the eraser
+drag_mm -50 -25 -50 -60 12                       # rubbed across the line's middle: two pieces
 xdotool key --window "$win" Tab; sleep 0.4       # Clean Up
 for p in "-120 40" "-60 60"; do click_at $(px $p); done
 read -r x y <<<"$(px 0 45)"; move $x $y; sleep 0.3
@@ -58,6 +60,7 @@ xdotool mousedown 1; sleep 0.06; xdotool mouseup 1; sleep 0.06; xdotool mousedow
 sleep 0.6
 xdotool key --window "$win" ctrl+z; sleep 0.4     # undo the curve (and its twin)
 xdotool key --window "$win" ctrl+y; sleep 0.4     # redo
+drag_mm -90 52 -90 12 20                          # the curve dragged 40 mm down: moved (its twin follows)
 xdotool keydown --window "$win" Right; sleep 0.5; xdotool keyup --window "$win" Right; sleep 0.3  # the workspace moves
 xdotool key --window "$win" Escape
 wait $app; code=$?
@@ -66,7 +69,7 @@ wait $app; code=$?
 cat info.txt
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-grep -q "stroke 1," info.txt || fail "one line (drawn before mirror was on)"
+grep -q "stroke 2," info.txt || fail "one line (drawn before mirror was on), rubbed in two"
 grep -q "ribbon 2," info.txt || fail "a ribbon and its twin"
 grep -q "curve 2," info.txt || fail "a curve and its twin, back after undo and redo"
 python3 - desk.ssk <<'PY' || fail "the arrow key did not move the workspace"
@@ -75,6 +78,11 @@ d = json.load(open(sys.argv[1]))
 w = d["document"]["settings"]["workspace"]
 assert w[13] > 20.0, w  # moved right along the screen's Y (column-major: [12..14] the translation)
 assert any(n["command"] == "workspace.set" for n in d["history"]["nodes"])
+curves = [o for o in d["document"]["objects"] if o["kind"] == "curve"]
+near = [c for c in curves if c["passage"][0][0] > 0][0]
+twin = [c for c in curves if c["passage"][0][0] < 0][0]
+assert abs(near["passage"][0][2] - (40.0 - 38.9)) < 5.0, near["passage"]  # moved down by the drag
+assert abs(near["passage"][0][2] - twin["passage"][0][2]) < 1e-6, (near["passage"], twin["passage"])
 PY
 if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
 echo "desktop: all checks passed"

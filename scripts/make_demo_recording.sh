@@ -24,7 +24,8 @@ trap 'rm -f "$story"' EXIT
 step "the session, as performed (screen frame)"
 python3 "$ROOT/scripts/make_demo_story.py" "$story"
 step "as the simulated magnetic tracker reports it, with the rig's calibration measurements"
-"$CALIB" simulate-session "$story" --out "$ROOT/assets/sessions/demo_car.csv" --measurements "$MEAS" --seed 11
+"$CALIB" simulate-session "$story" --out "$ROOT/assets/sessions/demo_car.csv" --measurements "$MEAS" --seed 11 \
+  --spikes 6
 step "calibrating: A (tracker), B (screen), eye model, C (depth)"
 "$CALIB" fit --eye "$MEAS/eye.csv" --pen "$MEAS/pen.csv" --method best --out "$OUT_CALIB/tracker.json" | sed -n 1p
 "$CALIB" screen "$MEAS/grid.csv" --out "$OUT_CALIB/screen.json" | sed -n 1p

@@ -38,6 +38,9 @@ class SimulateSessionCommand final : public cli::Subcommand {
         ->check(CLI::Range(0.0, 1000.0));
     app.add_option("--noise", options_.noise_at_500mm, "Noise (sigma) at 500 mm from the source, mm")
         ->check(CLI::Range(0.0, 100.0));
+    app.add_option("--spikes", spikes_,
+                   "Pen readings thrown 150 mm off, evenly spread (a magnetic tracker's glitches near metal)")
+        ->check(CLI::Range(0, 1000));
   }
 
   int run() override {
@@ -56,13 +59,21 @@ class SimulateSessionCommand final : public cli::Subcommand {
         << options_.seed << "): register them with the calibration made from its measurements.\n"
         << input::kTraceHeader << "\n";
     std::mt19937 rng(options_.seed * 2654435761u + 99u);
-    std::size_t rows = 0;
+    std::size_t rows = 0, pen_rows = 0, spiked = 0;
+    for (const input::TraceSample& s : story->samples) pen_rows += s.sensor == input::TraceSensor::Pen ? 1 : 0;
+    const std::size_t spike_every = spikes_ > 0 ? pen_rows / (spikes_ + 1) : 0;
+    std::size_t pen_index = 0;
     for (const input::TraceSample& s : story->samples) {
       Pose reading{s.position, s.orientation};
       if (s.sensor == input::TraceSensor::Head)
         reading = rig.raw_reading(rig.head_pose(s.position, s.orientation), rng);
       else if (s.sensor != input::TraceSensor::Nav)
         reading = rig.raw_reading({s.position, s.orientation}, rng);
+      if (s.sensor == input::TraceSensor::Pen && spike_every > 0 && ++pen_index % spike_every == 0 &&
+          spiked < spikes_) {
+        reading.position += Vec3(0.0, 150.0, 40.0);  // one reading far off, the next ones fine again
+        ++spiked;
+      }
       char line[256];
       std::snprintf(line, sizeof line, "%.4f,%s,%.3f,%.3f,%.3f,%.6f,%.6f,%.6f,%.6f,%u\n", s.t,
                     std::string(input::sensor_name(s.sensor)).c_str(), reading.position.x, reading.position.y,
@@ -73,7 +84,8 @@ class SimulateSessionCommand final : public cli::Subcommand {
     }
     out.close();
     if (!out) return fail("writing '" + out_ + "' failed");
-    std::printf("wrote %s (%zu readings, %.1f s) and the rig's measurements in %s\n", out_.c_str(), rows,
+    std::printf("wrote %s (%zu readings, %zu thrown off, %.1f s) and the rig's measurements in %s\n", out_.c_str(),
+                rows, spiked,
                 story->samples.empty() ? 0.0 : story->samples.back().t - story->samples.front().t,
                 measurements_.c_str());
     return cli::kExitOk;
@@ -82,6 +94,7 @@ class SimulateSessionCommand final : public cli::Subcommand {
  private:
   std::string story_, out_, measurements_;
   RigOptions options_;
+  std::size_t spikes_ = 0;
 };
 
 }  // namespace

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # End-to-end: the demo recording (assets/sessions/demo_car.csv: raw magnetic
-# tracker readings, 120 Hz) replayed headless with its calibration
+# tracker readings, 120 Hz, with 6 glitches) replayed headless with its calibration
 # (assets/calib) at reduced resolution, as scripts/demo.sh does. Checks what
 # the designer made (scripts/make_demo_story.py): the counts by kind, mirror
 # twins about the car's centre plane, the copy / delete / undo / undo / redo
@@ -21,6 +21,8 @@ fi
 for f in document.ssk model.igs final.png summary.json frame_00000.png frame_06000.png; do
   [ -s "$out/$f" ] || fail "the replay wrote no $f"
 done
+grep -q "6 readings rejected by the guards, pen lost 0 time" "$work/replay.txt" \
+  || fail "the recording's 6 tracker glitches should be rejected: $(sed -n 1p "$work/replay.txt")"
 grep -q "drag .*: copy" "$work/replay.txt" || fail "no copy gesture: $(grep drag "$work/replay.txt" | tail -5)"
 grep -q "drag .*: delete" "$work/replay.txt" || fail "no delete gesture"
 

@@ -9,6 +9,8 @@ document. In order:
   style    RED and 8 MM, then a line (red, 8 mm)
   guides   GUIDES (the car package), SNAP on, a line drawn 4-6 mm off the
            ground line lands on it; SNAP off
+  2nd hand the non-dominant hand's click picks that line and 1 MM thins it;
+           near its shoulder it switches to the eraser and back
   3D mouse the cap pushed right for 0.5 s (workspace.set), then its undo button
   surfaces Clean Up by the shoulder click; two curves and RULED; a profile
            and a rail crossing it and T-TYPE; with SNAP on, four curves
@@ -65,6 +67,12 @@ click(icon(4, 3))                      # GUIDES: the ground line at X = 150, Z =
 click(icon(4, 2))                      # SNAP on
 drag(lambda u: [154.0, -100 + 200 * u, -246.0 + 2.0 * math.sin(math.pi * u)], 0.6)
 click(icon(4, 2))                      # SNAP off
+# The other hand: picks the snapped line for the menu (1 MM), then near its own shoulder
+# switches to the eraser and back to the line.
+S.aux_click([150.0, 0.0, -250.0])
+click(icon(2, 0))                      # 1 MM: the picked line
+S.aux_click([740.0, -170.0, -200.0])   # eraser
+S.aux_click([740.0, -170.0, -200.0])   # line again
 # The 3D mouse: the cap to the right for half a second, then its first button (undo).
 S.nav(translation=(0.5, 0.0, 0.0))
 hold(0.5)

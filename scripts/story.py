@@ -50,12 +50,15 @@ class Story:
         self.t = 0.0
         self.pen = list(pen)
         self.pen_q = [1.0, 0.0, 0.0, 0.0]
+        self.aux = None           # the non-dominant hand's sensor, while it is used
 
     def emit(self, buttons):
         h = self.head(self.t)
         self.rows.append((self.t, "head", h[0], h[1], h[2], 1.0, 0.0, 0.0, 0.0, 0))
         self.rows.append((self.t, "pen", self.pen[0], self.pen[1], self.pen[2], self.pen_q[0], self.pen_q[1],
                           self.pen_q[2], self.pen_q[3], buttons))
+        if self.aux is not None:  # the frame's buttons are the last row's: the aux row repeats them
+            self.rows.append((self.t, "aux", self.aux[0], self.aux[1], self.aux[2], 1.0, 0.0, 0.0, 0.0, buttons))
         self.t += 1.0 / self.RATE
 
     def nav(self, translation=(0.0, 0.0, 0.0), rotation=(0.0, 0.0, 0.0), buttons=0):
@@ -89,6 +92,14 @@ class Story:
         self.move_to(p)
         self.hold(press, buttons)
         self.hold(after)
+
+    def aux_click(self, p):
+        """The non-dominant hand's click (bit 2) at p, the pen where it is."""
+        self.aux = list(p)
+        self.hold(0.2)
+        self.hold(0.06, 4)
+        self.hold(0.3)
+        self.aux = None
 
     def double_click(self, p):
         self.move_to(p)

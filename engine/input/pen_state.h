@@ -26,6 +26,10 @@ struct PenState {
   std::uint32_t buttons = 0;
   bool tracked = false;
   double sample_time_s = 0.0;
+  // The non-dominant hand's sensor (its clicks: kAuxPrimary), registered, not
+  // smoothed. Without one (the desktop) the aux click is taken at the pen.
+  glm::dvec3 aux_position_mm{0.0};
+  bool aux_tracked = false;
 
   [[nodiscard]] bool pressed(std::uint32_t button) const { return (buttons & button) != 0; }
 };

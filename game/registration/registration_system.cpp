@@ -24,6 +24,9 @@ void RegistrationSystem::run(frame::Context<RegistrationSystem>& ctx) {
       pen.position_mm = pen_position_.filter(p.position, r.time_s);
       pen.orientation = pen_rotation_.filter(p.orientation, r.time_s);
       pen.sample_time_s = r.time_s;
+    } else if (r.sensor == input::Sensor::Aux) {
+      pen.aux_tracked = r.tracked;
+      if (r.tracked) pen.aux_position_mm = reg.to_screen({r.position_mm, r.orientation}).position;
     } else if (r.sensor == input::Sensor::Head) {
       eyes.tracked = r.tracked;
       if (!r.tracked) {

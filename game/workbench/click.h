@@ -23,6 +23,10 @@ struct PenClick {
   // A menu icon was clicked (action is then None): its action and value.
   std::string menu_action;
   nlohmann::json menu_value;
+  // The non-dominant hand's click (aux): action Selected with the object it
+  // picked (either mode), None with object 0 on empty space (drops the pick),
+  // ToggledTool / ToggledMode near its shoulder.
+  bool aux = false;
 };
 
 // A knob of the selection's handle (select tool), in the screen frame;

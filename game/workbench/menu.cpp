@@ -83,7 +83,7 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
     for (nlohmann::json params : car_package_guides(CarPackage{})) outbox.push("guide.create", std::move(params), "guides.car");
     return true;
   }
-  if (icon.action == "mirror.unlink") return true;  // the select tool acts on its selection
+  if (icon.action == "mirror.unlink" || icon.action == "object.to_layer") return true;  // select acts on its selection
   if (icon.action == "workspace.scale") {
     if (!v.is_number() || !(v.get<double>() > 0.0)) return false;
     const glm::dmat4 m = rescaled_workspace(workspace, v.get<double>(), glm::dvec3(150.0, 0.0, 0.0));

@@ -13,6 +13,13 @@ double distance_to(const document::Stroke& s, const glm::dvec3& at) {
   return best;
 }
 
+double distance_to(const document::Ribbon& r, const glm::dvec3& at) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& p : r.cage) best = std::min(best, glm::distance(p, at));  // its edges
+  for (const auto& sample : r.samples) best = std::min(best, glm::distance(sample.position, at));  // its middle
+  return best;
+}
+
 double distance_to(const document::Curve& c, const glm::dvec3& at) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& p : c.passage) best = std::min(best, glm::distance(p, at));

@@ -23,6 +23,7 @@ template <class... Views>
 Pick pick_object(const glm::dvec3& at, double radius, const Views&... views);
 
 double distance_to(const document::Stroke& s, const glm::dvec3& at);
+double distance_to(const document::Ribbon& r, const glm::dvec3& at);
 double distance_to(const document::Curve& c, const glm::dvec3& at);
 double distance_to(const document::Surface& s, const glm::dvec3& at);
 

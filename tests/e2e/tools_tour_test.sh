@@ -36,8 +36,9 @@ assert red["layer"] == layers["Layer 1"]["id"] and red["style"]["width_mm"] == 8
 assert abs(red["style"]["colour"][0] - 0.85) < 1e-6, red["style"]
 snapped = by_z[-250]
 assert all(abs(p[1] - 150.0) < 1e-6 and abs(p[3] + 250.0) < 1e-6 for p in snapped["samples"]), "not on the ground line"
+assert snapped["style"]["width_mm"] == 1.0, snapped["style"]  # picked by the other hand, thinned from the menu
 black = by_z[-420]
-assert black["style"]["colour"][0] < 0.2 and black["style"]["width_mm"] == 8.0, black["style"]
+assert black["style"]["colour"][0] < 0.2 and black["style"]["width_mm"] == 1.0, black["style"]  # 1 MM set the pencil too
 # The 3D mouse moved the workspace, and its undo button took the move back (a branch is left).
 nodes = doc["history"]["nodes"]
 assert any(n["command"] == "workspace.set" for n in nodes)

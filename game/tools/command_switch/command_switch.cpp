@@ -13,6 +13,10 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   workbench::Workbench& bench = ctx.resource<workbench::Workbench>();
   workbench::PenClick& click = ctx.resource<workbench::PenClick>();
   click = workbench::PenClick{};
+  if (bench.tool == workbench::Tool::Line || bench.tool == workbench::Tool::Ribbon) last_sketch_tool_ = bench.tool;
+  const bool aux_down = pen.pressed(input::kAuxPrimary) && (pen.aux_tracked || pen.tracked);
+  if (aux_down && !aux_was_down_) aux_click(ctx, pen, bench, click);
+  aux_was_down_ = aux_down;
   const bool down = pen.tracked && pen.pressed(input::kPenPrimary);
   if (!down) {
     was_down_ = false;
@@ -77,6 +81,38 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   click.position_mm = ws.document_point(pen.position_mm);
   click.object = action == game::SwitchAction::Selected ? picked.object : 0;
   click.time_s = pen.sample_time_s;
+}
+
+void CommandSwitchSystem::aux_click(frame::Context<CommandSwitchSystem>& ctx, const input::PenState& pen,
+                                    workbench::Workbench& bench, workbench::PenClick& click) {
+  const glm::dvec3 at = pen.aux_tracked ? pen.aux_position_mm : pen.position_mm;
+  const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
+  click.aux = true;
+  click.position_mm = ws.document_point(at);
+  click.time_s = pen.sample_time_s;
+  if (switcher.near_shoulder(at, ctx.resource<const input::EyePoints>(), /*dominant=*/false)) {
+    if (bench.mode == workbench::Mode::CleanUp) {
+      bench.mode = workbench::Mode::RoughSketch;
+      bench.tool = last_sketch_tool_;
+      switcher.set_mode(game::Mode::RoughSketch);
+      click.action = game::SwitchAction::ToggledMode;
+    } else {
+      bench.tool = bench.tool == workbench::Tool::Eraser ? last_sketch_tool_ : workbench::Tool::Eraser;
+      click.action = game::SwitchAction::ToggledTool;
+    }
+    return;
+  }
+  const double radius = bench.pick_radius_mm / ws.scale;
+  const glm::dvec3 p = ws.document_point(at);
+  auto curves = ctx.view<const document::Curve, const document::DocObject>();
+  auto surfaces = ctx.view<const document::Surface, const document::DocObject>();
+  auto strokes = ctx.view<const document::Stroke, const document::DocObject>();
+  auto ribbons = ctx.view<const document::Ribbon, const document::DocObject>();
+  const workbench::Pick picked = bench.mode == workbench::Mode::RoughSketch
+                                     ? workbench::pick_object(p, radius, strokes, ribbons, curves, surfaces)
+                                     : workbench::pick_object(p, radius, curves, surfaces, strokes, ribbons);
+  click.object = picked.object;
+  click.action = picked.object != 0 ? game::SwitchAction::Selected : game::SwitchAction::None;
 }
 
 void install_command_switch(frame::FrameGraphBuilder& graph, frame::Resources& resources) {

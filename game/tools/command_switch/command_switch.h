@@ -12,6 +12,13 @@
 // were commands are marked consumed so the drawing tools ignore them.
 // Before all that, a press on a floating-menu icon (workbench::MenuIcon)
 // applies the icon's action (workbench/menu.h) and is reported as a menu click.
+//
+// The non-dominant hand's click (kAuxPrimary, at the aux sensor; at the
+// desktop shift+left at the pen): near its own shoulder it switches the
+// Rough Sketch tool between sketching and the eraser, or leaves Clean Up (the
+// paper, 3.3); elsewhere, in either mode, it picks the object there (strokes
+// and ribbons first in Rough Sketch, curves and surfaces in Clean Up) so the
+// menu's colour, width and TO LAYER icons change its properties.
 #include <glm/vec3.hpp>
 #include <string_view>
 
@@ -36,14 +43,17 @@ struct CommandSwitchSystem {
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<input::PenState, input::EyePoints, document::Curve,
                                 document::Surface, document::DocObject, workbench::MenuIcon, workbench::Workspace,
-                                workbench::HandleKnob, workbench::LayerState>;
+                                workbench::HandleKnob, workbench::LayerState, document::Stroke, document::Ribbon>;
   using Writes = frame::TypeList<workbench::Workbench, workbench::PenClick, Outbox>;
   void run(frame::Context<CommandSwitchSystem>& ctx);
 
   game::CommandSwitcher switcher;
 
  private:
-  bool was_down_ = false;
+  void aux_click(frame::Context<CommandSwitchSystem>& ctx, const input::PenState& pen, workbench::Workbench& bench,
+                 workbench::PenClick& click);
+  bool was_down_ = false, aux_was_down_ = false;
+  workbench::Tool last_sketch_tool_ = workbench::Tool::Line;
 };
 
 void install_command_switch(frame::FrameGraphBuilder& graph, frame::Resources& resources);

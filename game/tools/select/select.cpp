@@ -92,9 +92,17 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
   const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
   const glm::dvec3 pen_doc = ws.document_point(pen.position_mm);  // selections and edits are in document coordinates
   Selection& sel = ctx.resource<Selection>();
-  if (bench.mode != workbench::Mode::CleanUp) sel = Selection{};
+  // Out of Clean Up only what the non-dominant hand picked stays selected (for the menu's properties).
+  if (bench.mode != workbench::Mode::CleanUp && !sel.aux_pick) sel = Selection{};
   using game::SwitchAction;
-  if (!click.handle.empty() && sel.object != 0) {
+  if (click.aux) {
+    sel = Selection{};  // a pick by the other hand (or a click near its shoulder, or on nothing: no selection)
+    if (click.action == SwitchAction::Selected) {
+      sel.object = click.object;
+      sel.grabbed_at_mm = click.position_mm;
+      sel.aux_pick = true;
+    }
+  } else if (!click.handle.empty() && sel.object != 0) {
     // A handle drag: about the object's centre (the knobs hold it in the screen frame).
     sel.handle = click.handle;
     sel.dragging = true;
@@ -120,6 +128,10 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
     }
   } else if (click.menu_action == "mirror.unlink" && sel.object != 0) {
     ctx.resource<Outbox>().push("object.unlink_mirror", {{"objects", {sel.object}}}, "", click.time_s);
+  } else if (click.menu_action == "object.to_layer" && sel.object != 0) {
+    const document::ObjectId layer = ctx.resource<const workbench::LayerState>().active;
+    if (layer != 0)
+      ctx.resource<Outbox>().push("object.set_layer", {{"objects", {sel.object}}, {"layer", layer}}, "", click.time_s);
   } else if (!click.menu_action.empty() && sel.object != 0 &&
              (click.menu_action == "colour" || click.menu_action == "width")) {
     nlohmann::json params = {{"objects", {sel.object}}};
@@ -252,7 +264,7 @@ void show_handle(workbench::PreviewContext& p) {
 
 void install_select(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
   workbench::ensure_resources<workbench::Workbench, workbench::PenClick, Selection, Outbox, workbench::Workspace,
-                              workbench::ArmedSurfaceFunction>(resources);
+                              workbench::ArmedSurfaceFunction, workbench::LayerState>(resources);
   // The drag gesture is the engine of move / copy / delete; the application
   // may have installed it already (it also feeds the replay report).
   if (!resources.has<game::DragGesture>()) game::install_drag_gesture(graph, resources);

@@ -13,7 +13,9 @@
 // real time (`curve.move_point` / `surface.move_point` every frame, merged
 // into one undo step; the surface re-tessellated incrementally by the view).
 // With an object selected, the menu's colour and width icons restyle it
-// (`object.set_style`). While a surface function is armed (surface_build is
+// (`object.set_style`) and TO LAYER moves it to the active layer
+// (`object.set_layer`). The non-dominant hand's click (command_switch) picks
+// an object for that in either mode: a stroke or ribbon in Rough Sketch too. While a surface function is armed (surface_build is
 // picking curves, and a drag may be the sweep's path) a click only marks the
 // curve: nothing is moved, copied or deleted.
 //
@@ -51,6 +53,7 @@ struct Selection {
   glm::dvec3 centre_mm{0.0};
   glm::dvec3 handle_last_mm{0.0};
   game::Gesture last_gesture = game::Gesture::Undecided;  // of the last finished drag
+  bool aux_pick = false;  // picked by the non-dominant hand: kept in Rough Sketch too, never dragged
 };
 
 // The highlight (one tool entity).
@@ -65,7 +68,8 @@ struct SelectSystem {
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, input::PenState, game::DragGesture,
                                 document::Curve, document::Surface, document::DocObject, document::Guide,
-                                workbench::Workspace, workbench::HandleKnob, workbench::ArmedSurfaceFunction>;
+                                workbench::Workspace, workbench::HandleKnob, workbench::ArmedSurfaceFunction,
+                                workbench::LayerState>;
   using Writes = frame::TypeList<Selection, SelectionMarker, Outbox>;
   void run(frame::Context<SelectSystem>& ctx);
 

@@ -368,6 +368,74 @@ TEST(Mirror, TwinsStayLinkedWhileEditingUntilUnlinked) {
   EXPECT_NEAR(glm::distance(twin_of({-160, -100, 0})->passage[1], glm::dvec3(-180, -30, 40)), 0.0, 1e-9);
 }
 
+// The non-dominant hand's click (aux button at the aux sensor) for one frame, then released.
+void aux_click(World& w, glm::dvec3 at) {
+  auto& pen = w.resources.get<input::PenState>();
+  pen.aux_position_mm = at;
+  pen.aux_tracked = true;
+  const glm::dvec3 tip = pen.position_mm;
+  auto press = [&](bool down) {
+    pen.buttons = down ? input::kAuxPrimary : 0u;
+    pen.tracked = true;
+    pen.sample_time_s = w.t;
+    w.run(w.t);
+  };
+  (void)tip;
+  press(true);
+  press(false);
+  for (int i = 0; i < 5; ++i) press(false);
+}
+
+TEST(NonDominantHand, NearItsShoulderSwitchesSketchAndEraserAndLeavesCleanUp) {
+  World w;
+  w.pen({0, 0, 0}, false);
+  game::CommandSwitcher s;
+  const glm::dvec3 left_shoulder = s.shoulder(w.resources.get<input::EyePoints>(), false);
+  w.click(w.icon("RIBBON"));
+  aux_click(w, left_shoulder);
+  EXPECT_EQ(w.bench().tool, workbench::Tool::Eraser);
+  aux_click(w, left_shoulder);
+  EXPECT_EQ(w.bench().tool, workbench::Tool::Ribbon);  // back to the sketch tool it was
+  w.to_clean_up();
+  aux_click(w, left_shoulder);  // the paper: Clean Up is quit by the other hand's shoulder click
+  EXPECT_EQ(w.bench().mode, Mode::RoughSketch);
+  EXPECT_EQ(w.bench().tool, workbench::Tool::Ribbon);
+  EXPECT_TRUE(w.all<document::Stroke>().empty());
+}
+
+TEST(NonDominantHand, PicksAStrokeInRoughSketchForTheMenusColourWidthAndLayer) {
+  World w;
+  w.pen({0, 0, 0}, false);
+  for (int i = 0; i <= 40; ++i) w.pen({100.0, -100.0 + 5.0 * i, 0.0}, true);
+  w.pen({100.0, 100.0, 0.0}, false);
+  ASSERT_EQ(w.all<document::Stroke>().size(), 1u);
+  w.click(w.icon("LAYER+"));  // Layer 1 (the stroke's) and Layer 2, now active
+  aux_click(w, {100.0, 2.0, 1.0});  // the other hand on the stroke
+  EXPECT_EQ(w.bench().mode, Mode::RoughSketch);
+  w.click(w.icon("RED"));
+  w.click(w.icon("8 MM"));
+  w.click(w.icon("TO LAYER"));
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  document::ObjectId stroke_layer = 0;
+  w.registry.view<const document::Stroke, const document::Style, const document::LayerRef>().each(
+      [&](const document::Stroke&, const document::Style& st, const document::LayerRef& l) {
+        EXPECT_NEAR(st.colour[0], 0.85f, 1e-6);
+        EXPECT_EQ(st.width_mm, 8.0);
+        stroke_layer = l.layer;
+      });
+  EXPECT_EQ(stroke_layer, w.resources.get<workbench::LayerState>().active);
+  EXPECT_EQ(w.all<document::Stroke>().size(), 1u);  // nothing drawn by the clicks
+  // A pick on empty space drops the selection: the next colour only sets the pencil.
+  aux_click(w, {100.0, 300.0, -300.0});
+  w.click(w.icon("BLUE"));
+  w.registry.view<const document::Stroke, const document::Style>().each(
+      [&](const document::Stroke&, const document::Style& st) { EXPECT_NEAR(st.colour[0], 0.85f, 1e-6); });
+  // Three undo steps: layer, width, colour.
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(w.session.undo().ok());
+  w.registry.view<const document::Stroke, const document::Style>().each(
+      [&](const document::Stroke&, const document::Style& st) { EXPECT_NEAR(st.colour[0], 0.1f, 1e-6); });
+}
+
 TEST(Menu, IconsFloatAsEntitiesWithLabels) {
   World w;
   w.pen({0, 0, 0}, false);
@@ -378,8 +446,8 @@ TEST(Menu, IconsFloatAsEntitiesWithLabels) {
         ++icons;
         labels += l.text.empty() ? 0 : 1;
       });
-  EXPECT_EQ(icons, 27u);
-  EXPECT_EQ(labels, 27u);
+  EXPECT_EQ(icons, 28u);
+  EXPECT_EQ(labels, 28u);
 }
 
 TEST(Menu, UnchangedPreviewsAreNotRebuilt) {

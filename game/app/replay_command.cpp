@@ -80,7 +80,8 @@ class ReplayCommand final : public cli::Subcommand {
     install_all_tools(builder, resources);
     render::install_render_prep(builder, resources);
     workbench::Session session(registry);
-    auto graph = builder.compile();
+    // Per-system percentiles over the whole replay (up to 65,536 frames, then the latest).
+    auto graph = builder.compile({.timing_window = 65536});
     if (!graph) return fail(graph.error().message);
     // What --out needs, checked before the work starts.
     render::StereoOutput output = render::StereoOutput::SideBySide;

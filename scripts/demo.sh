@@ -10,7 +10,8 @@
 #   out/demo/three_quarter.png, zebra.png   the result from the front, and with reflection lines
 #   out/demo/frame_*.png    every 1200th frame (10 s)
 #   out/demo/summary.json   counts, per-system times, input-to-frame latency
-# SPATIAL_DEMO_HEADLESS=1 skips the window even with a display.
+# SPATIAL_DEMO_HEADLESS=1 skips the window even with a display; SPATIAL_DEMO_LIVE=1
+# first plays the recording live in a window (the session as the wall showed it).
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 install_missing_packages
@@ -41,7 +42,14 @@ echo "wrote in $OUT_DIR:"
 (cd "$OUT_DIR" && ls -1 | grep -v '^frame_' | sed 's/^/  /' && echo "  frame_*.png ($(ls frame_*.png | wc -l) frames)")
 
 if [ -n "${DISPLAY:-}" ] && [ -z "${SPATIAL_DEMO_HEADLESS:-}" ]; then
-  step "opening the demo document in the application (desktop mode; Esc quits, see README: Keys)"
+  if [ -n "${SPATIAL_DEMO_LIVE:-}" ]; then
+    step "playing the recording live in the window, as the wall showed it (side-by-side; Esc quits)"
+    rm -f "$OUT_DIR/live.ssk" "$OUT_DIR/live.ssk.journal"
+    "$SKETCH" run --tracker "replay:$ROOT/assets/sessions/demo_car.csv" --calib "$ROOT/assets/calib" \
+      --stereo side-by-side --size 1600x600 --screen-mm 1000x750 --open "$OUT_DIR/live.ssk" \
+      || echo "(the window could not open: see the message above; the files are written)"
+  fi
+  step "opening the demo document in the application (desktop mode: the mouse is the pen; Esc quits)"
   cp "$OUT_DIR/document.ssk" "$OUT_DIR/my_sketch.ssk"
   "$SKETCH" run --open "$OUT_DIR/my_sketch.ssk" --size 1280x720 \
     || echo "(the window could not open: see the message above; the files are written)"

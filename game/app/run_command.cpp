@@ -107,9 +107,12 @@ class RunCommand final : public cli::Subcommand {
         return usage("--screen-mm '" + screen_ + "' is not WxH in mm");
       std::tie(sw, sh) = *screen;
     }
-    if (sw == 0) {  // the desktop's virtual screen has the window's aspect
+    if (sw == 0) {  // the screen has the aspect of what each eye shows of the window
       sw = desktop ? 600.0 : 2400.0;
-      sh = sw * h / w;
+      double aspect_w = w, aspect_h = h;  // full-size side-by-side / top-bottom: an eye is half the window
+      if (*output == render::StereoOutput::SideBySide) aspect_w = 0.5 * w;
+      if (*output == render::StereoOutput::TopBottom) aspect_h = 0.5 * h;
+      sh = sw * aspect_h / aspect_w;
     }
     if (log_.open(doc_ + ".log")) log_.line("start: tracker " + tracker_ + ", stereo " + render::to_string(*output));
     auto registration = files_.load();

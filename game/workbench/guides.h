@@ -5,7 +5,7 @@
 // guide moves onto the nearest point of it: lines and polylines by their
 // segments, boxes and meshes (known structures) by their surfaces (faces
 // and triangles), so a line can be drawn on the air-conditioner unit. The drawing and editing tools snap what they place.
-#include <cmath>
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 #include <optional>
 #include <nlohmann/json.hpp>
@@ -39,38 +39,35 @@ glm::dvec3 closest_on_guide(const document::Guide& guide, const glm::dvec3& p);
 // any curve within `radius` of p, so a new curve can start or end exactly on
 // another's end (a Coons loop, a T-junction) — a click there places a point
 // instead of selecting that curve. `curves` iterates const document::Curve.
+// The nearest of the points offered within a distance of `from`.
+struct NearestWithin {
+  glm::dvec3 from;
+  double distance;
+  std::optional<glm::dvec3> point;
+  void offer(const glm::dvec3& q) {
+    if (const double d = glm::distance(q, from); d <= distance) {
+      distance = d;
+      point = q;
+    }
+  }
+};
+
 template <class Curves>
 std::optional<glm::dvec3> snap_to_curve_ends(const glm::dvec3& p, double radius, const Curves& curves) {
-  std::optional<glm::dvec3> best;
-  double best_d = radius;
+  NearestWithin nearest{p, radius, std::nullopt};
   curves.each([&](const document::Curve& c) {
     if (c.passage.empty()) return;
-    for (const glm::dvec3& end : {c.passage.front(), c.passage.back()}) {
-      const glm::dvec3 d = end - p;
-      const double dist = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-      if (dist <= best_d) {
-        best_d = dist;
-        best = end;
-      }
-    }
+    nearest.offer(c.passage.front());
+    nearest.offer(c.passage.back());
   });
-  return best;
+  return nearest.point;
 }
 
 template <class Guides>
 glm::dvec3 snap_to_guides(const glm::dvec3& p, double radius, const Guides& guides) {
-  glm::dvec3 best = p;
-  double best_d = radius;
-  guides.each([&](const document::Guide& g) {
-    const glm::dvec3 q = closest_on_guide(g, p);
-    const glm::dvec3 d = q - p;
-    const double dist = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-    if (dist <= best_d) {
-      best_d = dist;
-      best = q;
-    }
-  });
-  return best;
+  NearestWithin nearest{p, radius, std::nullopt};
+  guides.each([&](const document::Guide& g) { nearest.offer(closest_on_guide(g, p)); });
+  return nearest.point.value_or(p);
 }
 
 }  // namespace spatial::workbench

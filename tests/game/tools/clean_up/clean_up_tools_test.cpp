@@ -64,6 +64,15 @@ struct World : test::ToolWorld {
     for (int i = 0; i < 3; ++i) click(pts[i] + offset);
     double_click(pts[3] + offset);
   }
+  // In Clean Up: two curves, 120 mm apart, and the ruled surface between them.
+  void make_ruled_surface() {
+    to_clean_up();
+    make_curve();
+    make_curve({0, 0, 120});
+    click(icon("RULED"));
+    click(glm::dvec3(120, -30, 40));
+    click(glm::dvec3(120, -30, 160));
+  }
   // A generated drag of the given kind, starting at `from`.
   void gesture_drag(game::Gesture kind, glm::dvec3 from, std::uint32_t seed = 5) {
     std::mt19937 rng(seed);
@@ -204,12 +213,7 @@ TEST(Select, DraggingAPassagePointReshapesTheCurveInRealTime) {
 
 TEST(Select, DraggingAControlPointEditsTheSurfaceIncrementally) {
   World w;
-  w.to_clean_up();
-  w.make_curve();
-  w.make_curve({0, 0, 120});
-  w.click(w.icon("RULED"));
-  w.click(glm::dvec3(120, -30, 40));
-  w.click(glm::dvec3(120, -30, 160));
+  w.make_ruled_surface();
   ASSERT_EQ(w.all<document::Surface>().size(), 1u);
   document::ObjectId id = 0;
   glm::dvec3 cp(0.0);
@@ -232,12 +236,7 @@ TEST(Select, DraggingAControlPointEditsTheSurfaceIncrementally) {
 
 TEST(Select, APressOnASurfacesEdgeCurveTakesTheCurve) {
   World w;
-  w.to_clean_up();
-  w.make_curve();
-  w.make_curve({0, 0, 120});
-  w.click(w.icon("RULED"));
-  w.click(glm::dvec3(120, -30, 40));
-  w.click(glm::dvec3(120, -30, 160));
+  w.make_ruled_surface();
   ASSERT_EQ(w.all<document::Surface>().size(), 1u);
   // On the lower curve, which is also the surface's edge: the curve moves, the surface stays.
   const glm::dvec3 on_edge = w.on_curve_between_points();

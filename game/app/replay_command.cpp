@@ -23,6 +23,7 @@
 #include "engine/cli/parse_size.h"
 #include "engine/cli/subcommand.h"
 #include "game/app/calibration_files.h"
+#include "game/app/workbench_options.h"
 #include "engine/ecs/registry.h"
 #include "engine/frame/frame_graph.h"
 #include "engine/input/tracker_source.h"
@@ -58,6 +59,7 @@ class ReplayCommand final : public cli::Subcommand {
     app.add_option("--screen-mm", screen_, "The screen's size WxH in mm (for the PNGs)");
     app.add_option("--frames-every", frames_every_, "Also write DIR/frame_NNNNN.png every N frames (0: none)");
     files_.add_options(app);
+    settings_.add_options(app);
   }
 
   int run() override {
@@ -80,6 +82,8 @@ class ReplayCommand final : public cli::Subcommand {
     install_all_tools(builder, resources);
     render::install_render_prep(builder, resources);
     workbench::Session session(registry);
+    if (Status s = settings_.apply(resources.get<workbench::Workbench>()); !s) return usage(s.error().message);
+    settings_.queue_guides(resources.get<workbench::CommandQueue>(), session.document());
     // Per-system percentiles over the whole replay (up to 65,536 frames, then the latest).
     auto graph = builder.compile({.timing_window = 65536});
     if (!graph) return fail(graph.error().message);
@@ -232,6 +236,7 @@ class ReplayCommand final : public cli::Subcommand {
   std::string trace_, record_, out_, stereo_ = "side-by-side", size_ = "1280x480", screen_ = "1000x750";
   std::uint64_t frames_every_ = 0;
   CalibrationFiles files_;
+  WorkbenchOptions settings_;
   bool fast_ = false;
   double rate_hz_ = 90.0;
 };

@@ -39,6 +39,7 @@
 #include "engine/render/render_system.h"
 #include "engine/render/window_presenter.h"
 #include "game/app/calibration_files.h"
+#include "game/app/workbench_options.h"
 #include "game/core/tool_registry.h"
 #include "game/document/document_file.h"
 #include "game/document/journal.h"
@@ -86,6 +87,7 @@ class RunCommand final : public cli::Subcommand {
                  "Do not recover unsaved work from the journal (it is kept as DOC.journal.discarded)");
     app.add_flag("--recover", recover_journal_, "Recover unsaved work without asking (the default when not at a terminal)");
     files_.add_options(app);
+    settings_.add_options(app);
   }
 
   int run() override {
@@ -114,6 +116,8 @@ class RunCommand final : public cli::Subcommand {
       if (*output == render::StereoOutput::TopBottom) aspect_h = 0.5 * h;
       sh = sw * aspect_h / aspect_w;
     }
+    if (workbench::Workbench check; !settings_.apply(check))  // bad settings are named before any window opens
+      return usage(settings_.apply(check).error().message);
     if (log_.open(doc_ + ".log")) log_.line("start: tracker " + tracker_ + ", stereo " + render::to_string(*output));
     auto registration = files_.load();
     if (!registration) return fail(registration.error().message);
@@ -260,6 +264,8 @@ class RunCommand final : public cli::Subcommand {
 
     auto& bench = resources.get<workbench::Workbench>();
     auto& queue = resources.get<workbench::CommandQueue>();
+    (void)settings_.apply(bench);  // checked at the start
+    settings_.queue_guides(queue, session.document());
     const auto start = std::chrono::steady_clock::now();
     double last_save = 0.0, last_frame_ms = 0.0;
     std::vector<double> latency_ms;
@@ -377,6 +383,7 @@ class RunCommand final : public cli::Subcommand {
   double autosave_s_ = 60.0;
   double nib_roll_deg_ = 0.0;
   CalibrationFiles files_;
+  WorkbenchOptions settings_;
   Log log_;
   std::unique_ptr<document::Journal> journal_;
   std::unique_ptr<input::HidBackend> hid_;

@@ -55,6 +55,7 @@ class CommandSwitcher {
     mode_ = mode;
   }
   RoughTool tool() const { return tool_; }
+  void set_handedness(Handedness h) { options_.handedness = h; }
   bool drawing_curve() const { return curve_points_ > 0; }
 
   // A pen (dominant hand) click at `pen` (screen frame) at time t, with the

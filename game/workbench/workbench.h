@@ -59,6 +59,7 @@ struct Workbench {
   document::ObjectId layer = 0;  // 0: the document's active layer
   bool mirror = false;
   glm::dvec4 mirror_plane = CarPackage{}.centre_plane();  // n.x = d: the car's centre plane
+  bool left_handed = false;  // the pen in the left hand: command switching swaps the shoulders
   bool snapping = false;
   double snap_mm = 10.0;  // how near a guide a point must be to snap onto it
   double eraser_radius_mm = 8.0;

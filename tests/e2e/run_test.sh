@@ -49,6 +49,13 @@ xrun "$sketch" run --frames 5 --open crash.ssk --size 320x180 --discard-journal 
 [ -s crash.ssk.journal.discarded ] && grep -q "set the unsaved work aside" discard.txt \
   || fail "the discarded journal was not kept aside: $(cat discard.txt)"
 
+# A known structure from --guide is imported once per document (reopening does not add it again).
+for i in 1 2; do
+  xrun "$sketch" run --frames 5 --open guides.ssk --size 320x180 --guide "$src/assets/guides/occupant_package.obj" \
+    --guide-scale 0.2 >guide$i.txt 2>&1 || fail "run --guide: $(cat guide$i.txt)"
+done
+"$sketch" info guides.ssk | grep -q "guide 1," || fail "the --guide structure: $("$sketch" info guides.ssk)"
+
 "$sketch" run --stereo 3d >bad.txt 2>&1; code=$?
 [ "$code" -eq 2 ] && grep -q "unknown stereo output '3d'" bad.txt || fail "bad --stereo: $code $(cat bad.txt)"
 "$sketch" run --tracker bogus >bad.txt 2>&1; code=$?

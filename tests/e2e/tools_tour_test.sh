@@ -57,4 +57,28 @@ ribbon = [o for o in objs if o["kind"] == "ribbon"][0]
 assert max(ribbon["widths_mm"]) > 3 * min(ribbon["widths_mm"]), "the ribbon's width should follow the speed"
 print(f"tour: handle length {length:.1f} mm, angle {angle:.1f} deg")
 PY
+# The session's settings: the ribbon's width mapping, known structures, handedness; bad values named.
+if ! "$sketch" replay "$work/tour.csv" --fast --out "$work/set" --size 64x32 --ribbon-width 3,0,3 \
+    --guide "$src/assets/guides/hvac_unit.obj" --guide-scale 0.2 --guide-at 150,-100,-150 >"$work/set.txt" 2>&1; then
+  echo "FAIL: replay with settings: $(cat "$work/set.txt")"; exit 1
+fi
+python3 - "$work/set/document.ssk" <<'PY' || { echo "FAIL: the settings did not take"; exit 1; }
+import json, sys
+objs = json.load(open(sys.argv[1]))["document"]["objects"]
+ribbon = [o for o in objs if o["kind"] == "ribbon"][0]
+assert all(abs(w - 3.0) < 1e-9 for w in ribbon["widths_mm"]), ribbon["widths_mm"][:5]
+hvac = [o for o in objs if o["kind"] == "guide" and o.get("name") == "hvac_unit"]
+assert len(hvac) == 1 and hvac[0]["shape"] == "mesh", [o.get("name") for o in objs if o["kind"] == "guide"]
+xs = [p[0] for p in hvac[0]["points"]]
+assert 150 - 0.2 * 130 < min(xs) and max(xs) < 150 + 0.2 * 130, (min(xs), max(xs))  # scaled, placed
+PY
+"$sketch" replay "$work/tour.csv" --fast --ribbon-width 3,0 >"$work/bad.txt" 2>&1; code=$?
+[ "$code" -eq 2 ] && grep -q "needs 3 numbers" "$work/bad.txt" || { echo "FAIL: bad --ribbon-width: $code $(cat "$work/bad.txt")"; exit 1; }
+"$sketch" replay "$work/tour.csv" --fast --guide /nowhere.obj >"$work/bad.txt" 2>&1; code=$?
+[ "$code" -eq 2 ] && grep -q "no such file" "$work/bad.txt" || { echo "FAIL: bad --guide: $code $(cat "$work/bad.txt")"; exit 1; }
+# Left-handed, the tour's clicks near the right shoulder are the other hand's side: no Clean Up, no surfaces.
+"$sketch" replay "$work/tour.csv" --fast --out "$work/left" --size 64x32 --left-handed >/dev/null 2>&1 \
+  || { echo "FAIL: left-handed replay"; exit 1; }
+python3 -c "import json,sys; e=json.load(open(sys.argv[1]))['entities']; assert e.get('surface', 0) < 3, e" \
+  "$work/left/summary.json" || { echo "FAIL: --left-handed changed nothing"; exit 1; }
 echo "tools tour: all checks passed"

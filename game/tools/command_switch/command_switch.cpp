@@ -13,6 +13,7 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   workbench::Workbench& bench = ctx.resource<workbench::Workbench>();
   workbench::PenClick& click = ctx.resource<workbench::PenClick>();
   click = workbench::PenClick{};
+  switcher.set_handedness(bench.left_handed ? game::Handedness::Left : game::Handedness::Right);
   if (bench.tool == workbench::Tool::Line || bench.tool == workbench::Tool::Ribbon) last_sketch_tool_ = bench.tool;
   const bool aux_down = pen.pressed(input::kAuxPrimary) && (pen.aux_tracked || pen.tracked);
   if (aux_down && !aux_was_down_) aux_click(ctx, pen, bench, click);

@@ -95,6 +95,17 @@ TEST(CommandSwitch, AShoulderClickTogglesTheModeAndDrawsNothing) {
   EXPECT_TRUE(w.all<document::Stroke>().empty());  // the clicks were commands, not lines
 }
 
+TEST(CommandSwitch, LeftHandedTheLeftShoulderTogglesTheMode) {
+  World w;
+  w.bench().left_handed = true;
+  game::CommandSwitcher right_handed;
+  const auto& eyes = w.resources.get<input::EyePoints>();
+  w.click(right_handed.shoulder(eyes, true));  // the right shoulder: now the other hand's side
+  EXPECT_EQ(w.bench().mode, Mode::RoughSketch);
+  w.click(right_handed.shoulder(eyes, false));  // the left one
+  EXPECT_EQ(w.bench().mode, Mode::CleanUp);
+}
+
 TEST(CleanUpCurve, ClickedPointsAndADoubleClickMakeAnInterpolatingCurve) {
   World w;
   w.to_clean_up();

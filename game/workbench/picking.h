@@ -3,6 +3,7 @@
 // shapes within a radius — strokes (their samples), curves (the NURBS or its
 // passage points), surfaces (the NURBS or its control points).
 #include <glm/vec3.hpp>
+#include <utility>
 
 #include "engine/ecs/view.h"
 #include "game/document/document.h"
@@ -21,6 +22,25 @@ struct Pick {
 // surface's edge curve takes the curve (the more specific thing under the pen).
 template <class... Views>
 Pick pick_object(const glm::dvec3& at, double radius, const Views&... views);
+
+// A view of (shape, DocObject, LayerRef) that offers pick_object only the
+// objects on visible layers: what the designer cannot see cannot be picked.
+template <class View, class Layers>
+struct OnVisibleLayers {
+  View view;
+  const Layers& layers;  // workbench::LayerState
+  template <class F>
+  void each(F f) const {
+    view.each([&](const auto& shape, const document::DocObject& o, const document::LayerRef& l) {
+      const auto* layer = layers.find(l.layer);
+      if (!layer || layer->visible) f(shape, o);
+    });
+  }
+};
+template <class View, class Layers>
+OnVisibleLayers<View, Layers> on_visible_layers(View view, const Layers& layers) {
+  return {std::move(view), layers};
+}
 
 double distance_to(const document::Stroke& s, const glm::dvec3& at);
 double distance_to(const document::Ribbon& r, const glm::dvec3& at);

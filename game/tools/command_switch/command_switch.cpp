@@ -64,9 +64,11 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
       return false;  // on a curve's end with snapping on: a feature point there, not a selection
     // The rough sketch (strokes, ribbons) is what Clean Up refers to, not what it selects:
     // a click on it places a feature point there.
-    picked = workbench::pick_object(ws.document_point(p), bench.pick_radius_mm / ws.scale,
-                                    ctx.view<const document::Curve, const document::DocObject>(),
-                                    ctx.view<const document::Surface, const document::DocObject>());
+    const auto& layers = ctx.resource<const workbench::LayerState>();
+    picked = workbench::pick_object(
+        ws.document_point(p), bench.pick_radius_mm / ws.scale,
+        workbench::on_visible_layers(ctx.view<const document::Curve, const document::DocObject, const document::LayerRef>(), layers),
+        workbench::on_visible_layers(ctx.view<const document::Surface, const document::DocObject, const document::LayerRef>(), layers));
     return picked.object != 0;
   };
   const game::SwitchAction action =
@@ -105,10 +107,15 @@ void CommandSwitchSystem::aux_click(frame::Context<CommandSwitchSystem>& ctx, co
   }
   const double radius = bench.pick_radius_mm / ws.scale;
   const glm::dvec3 p = ws.document_point(at);
-  auto curves = ctx.view<const document::Curve, const document::DocObject>();
-  auto surfaces = ctx.view<const document::Surface, const document::DocObject>();
-  auto strokes = ctx.view<const document::Stroke, const document::DocObject>();
-  auto ribbons = ctx.view<const document::Ribbon, const document::DocObject>();
+  const auto& layers = ctx.resource<const workbench::LayerState>();
+  auto curves = workbench::on_visible_layers(
+      ctx.view<const document::Curve, const document::DocObject, const document::LayerRef>(), layers);
+  auto surfaces = workbench::on_visible_layers(
+      ctx.view<const document::Surface, const document::DocObject, const document::LayerRef>(), layers);
+  auto strokes = workbench::on_visible_layers(
+      ctx.view<const document::Stroke, const document::DocObject, const document::LayerRef>(), layers);
+  auto ribbons = workbench::on_visible_layers(
+      ctx.view<const document::Ribbon, const document::DocObject, const document::LayerRef>(), layers);
   const workbench::Pick picked = bench.mode == workbench::Mode::RoughSketch
                                      ? workbench::pick_object(p, radius, strokes, ribbons, curves, surfaces)
                                      : workbench::pick_object(p, radius, curves, surfaces, strokes, ribbons);

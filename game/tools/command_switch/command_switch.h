@@ -43,7 +43,8 @@ struct CommandSwitchSystem {
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<input::PenState, input::EyePoints, document::Curve,
                                 document::Surface, document::DocObject, workbench::MenuIcon, workbench::Workspace,
-                                workbench::HandleKnob, workbench::LayerState, document::Stroke, document::Ribbon>;
+                                workbench::HandleKnob, workbench::LayerState, document::Stroke, document::Ribbon,
+                                document::LayerRef>;
   using Writes = frame::TypeList<workbench::Workbench, workbench::PenClick, Outbox>;
   void run(frame::Context<CommandSwitchSystem>& ctx);
 

@@ -446,6 +446,24 @@ TEST(NonDominantHand, PicksAStrokeInRoughSketchForTheMenusColourWidthAndLayer) {
       [&](const document::Stroke&, const document::Style& st) { EXPECT_NEAR(st.colour[0], 0.1f, 1e-6); });
 }
 
+TEST(Select, ObjectsOnHiddenLayersCannotBePicked) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  ASSERT_EQ(w.all<document::Curve>().size(), 1u);
+  w.click(w.icon("HIDE"));
+  const glm::dvec3 on = w.on_curve_between_points();
+  w.click(on);  // not a selection: the first point of a new curve
+  EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+  aux_click(w, on);  // nor for the other hand
+  EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+  w.click(w.icon("HIDE"));  // shown again: picked
+  w.click(w.shoulder());
+  w.click(w.shoulder());
+  w.click(on);
+  EXPECT_NE(w.resources.get<select::Selection>().object, 0u);
+}
+
 TEST(Menu, IconsFloatAsEntitiesWithLabels) {
   World w;
   w.pen({0, 0, 0}, false);

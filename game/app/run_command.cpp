@@ -18,6 +18,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -46,6 +47,7 @@
 #include "game/gesture/drag_gesture_system.h"
 #include "game/registration/registration_system.h"
 #include "game/tools/menu/menu.h"
+#include "game/workbench/click.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::game {
@@ -304,8 +306,13 @@ class RunCommand final : public cli::Subcommand {
       std::snprintf(colour, sizeof colour, "%.2f %.2f %.2f", bench.colour.r, bench.colour.g, bench.colour.b);
       char timing[48];
       std::snprintf(timing, sizeof timing, "%.1f MS", last_frame_ms);
+      std::string armed;  // a surface function picking curves
+      if (const auto* f = resources.try_get<workbench::ArmedSurfaceFunction>(); f && !f->function.empty()) {
+        armed = "  " + f->function + ": PICK CURVES";
+        for (char& c : armed) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      }
       hud.lines = {std::string(workbench::to_string(bench.mode)) + "  " + workbench::to_string(bench.tool) +
-                       (bench.mirror ? "  MIRROR" : "") + (bench.snapping ? "  SNAP" : ""),
+                       (bench.mirror ? "  MIRROR" : "") + (bench.snapping ? "  SNAP" : "") + armed,
                    "LAYER " + (layer ? layer->name : std::string("-")) + "  COLOUR " + colour + "  WIDTH " +
                        std::to_string(int(bench.width_mm)) + " MM",
                    std::string("TRACKER ") + (resources.get<input::PenState>().tracked ? "OK" : "LOST") + "  " + timing};

@@ -164,7 +164,7 @@ class ReplayCommand final : public cli::Subcommand {
         std::snprintf(name, sizeof name, "frame_%05llu.png", static_cast<unsigned long long>(frames));
         if (auto ok = draw(out_ + "/" + name); !ok) return fail(ok.error().message);
       }
-      if (frames % 600 == 0 && frames > 0 && !out_.empty())
+      if (frames % 600 == 0 && frames > 0 && duration > 20.0)  // a long replay says how far it is
         std::fprintf(stderr, "  ... %llu frames, %.1f s of %.1f s\n", static_cast<unsigned long long>(frames), t, duration);
       if (was_tracked && !tracked) ++lost;
       was_tracked = tracked;

@@ -36,6 +36,7 @@
 #include "engine/gpu/device.h"
 #include "engine/gpu/window.h"
 #include "engine/input/nav_device.h"
+#include "engine/input/trace_replay.h"
 #include "engine/input/tracker_source.h"
 #include "engine/render/render_system.h"
 #include "engine/render/window_presenter.h"
@@ -87,6 +88,8 @@ class RunCommand final : public cli::Subcommand {
     app.add_flag("--validation", validation_, "Run under the Vulkan validation layer; fail on any message");
     app.add_flag("--discard-journal", discard_journal_,
                  "Do not recover unsaved work from the journal (it is kept as DOC.journal.discarded)");
+    app.add_option("--record", record_,
+                   "Record what the tracker, mouse and 3D mouse delivered as a trace (replay it with `replay`)");
     app.add_flag("--recover", recover_journal_, "Recover unsaved work without asking (the default when not at a terminal)");
     files_.add_options(app);
     settings_.add_options(app);
@@ -264,6 +267,12 @@ class RunCommand final : public cli::Subcommand {
     resources.get<render::RenderSettings>().output = (*presenter)->output();
     session.view();  // drawables are attached already (refresh_all)
 
+    std::ofstream record_file;
+    std::unique_ptr<input::TraceRecorder> recorder;  // made at the first frame, which says the frame
+    if (!record_.empty()) {
+      record_file.open(record_);
+      if (!record_file) return fail("cannot write '" + record_ + "'");
+    }
     auto& bench = resources.get<workbench::Workbench>();
     auto& queue = resources.get<workbench::CommandQueue>();
     (void)settings_.apply(bench);  // checked at the start
@@ -320,6 +329,11 @@ class RunCommand final : public cli::Subcommand {
       graph->run_frame(registry, resources, {frame, t, frame == 0 ? 0.0 : t - t_prev});
       t_prev = t;
       const auto applied = session.apply(resources);
+      if (record_file.is_open()) {
+        const auto& raw = resources.get<input::RawTrackerFrame>();
+        if (!recorder) recorder = std::make_unique<input::TraceRecorder>(record_file, raw.screen_frame);
+        recorder->record(raw, &resources.get<input::NavInput>().state, t);
+      }
       for (const std::string& e : applied.errors) log_.line("refused: " + e);
       if (const auto& r = resources.get<render::RenderedFrame>(); !r.error.empty()) log_.line("frame: " + r.error, true);
       last_frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
@@ -334,6 +348,10 @@ class RunCommand final : public cli::Subcommand {
       ++frame;
     }
     save(session);
+    if (recorder) {
+      recorder->flush();
+      log_.line("recorded the session's input in " + record_, true);
+    }
     std::sort(latency_ms.begin(), latency_ms.end());
     auto pct = [&](double q) { return latency_ms.empty() ? 0.0 : latency_ms[std::size_t(q * double(latency_ms.size() - 1))]; };
     char latency[160];
@@ -384,6 +402,7 @@ class RunCommand final : public cli::Subcommand {
     return cli::kExitFailure;
   }
 
+  std::string record_;
   std::string tracker_ = "desktop", nav_ = "none", stereo_, doc_ = "sketch.ssk", size_ = "1280x720", screen_;
   bool fullscreen_ = false, validation_ = false, discard_journal_ = false, recover_journal_ = false;
   std::uint64_t frames_ = 0;

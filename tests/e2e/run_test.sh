@@ -19,7 +19,11 @@ grep -q "quit after 20 frames" desk.ssk.log || fail "log: $(cat desk.ssk.log 2>/
 
 python3 "$src/scripts/make_session_trace.py" session.csv
 xrun "$sketch" run --tracker replay-fast:session.csv --frames 4000 --validation --open wall.ssk --size 320x120 \
-  --stereo side-by-side >wall.txt 2>&1 || fail "scripted run: $(cat wall.txt)"
+  --stereo side-by-side --record wall_input.csv >wall.txt 2>&1 || fail "scripted run: $(cat wall.txt)"
+# What the run recorded replays headless to the same design.
+"$sketch" replay wall_input.csv --fast --out wall_replay --size 64x32 >rec.txt 2>&1 || fail "replaying the record: $(cat rec.txt)"
+[ "$("$sketch" info wall.ssk | grep objects)" = "$("$sketch" info wall_replay/document.ssk | grep objects)" ] \
+  || fail "the recorded input gives another design: $("$sketch" info wall_replay/document.ssk | grep objects)"
 "$sketch" info wall.ssk >info.txt 2>&1 || fail "wall.ssk does not load"
 grep -q "curve 2" info.txt && grep -q "surface 1" info.txt && grep -q "ribbon 1" info.txt \
   || fail "the scripted session's document: $(cat info.txt)"

@@ -56,7 +56,7 @@ drag_mm -50 -25 -50 -60 12                       # rubbed across the line's midd
 xdotool key --window "$win" Tab; sleep 0.4       # Clean Up
 for p in "-120 40" "-60 60"; do click_at $(px $p); done
 read -r x y <<<"$(px 0 45)"; move $x $y; sleep 0.3
-xdotool mousedown 1; sleep 0.06; xdotool mouseup 1; sleep 0.06; xdotool mousedown 1; sleep 0.06; xdotool mouseup 1
+xdotool mousedown 1; sleep 0.1; xdotool mouseup 1; sleep 0.12; xdotool mousedown 1; sleep 0.1; xdotool mouseup 1  # a double-click (0.4 s)
 sleep 0.6
 xdotool key --window "$win" ctrl+z; sleep 0.4     # undo the curve (and its twin)
 xdotool key --window "$win" ctrl+y; sleep 0.4     # redo

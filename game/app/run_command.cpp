@@ -149,9 +149,10 @@ class RunCommand final : public cli::Subcommand {
         discard = !answer.empty() && (answer[0] == 'n' || answer[0] == 'N');
       }
       if (discard) {
-        // Kept aside, never deleted: the work can still be recovered by hand.
-        const std::string aside = journal_path + ".discarded";
+        // Kept aside, never deleted (nor overwritten): the work can still be recovered by hand.
+        std::string aside = journal_path + ".discarded";
         std::error_code ec;
+        for (int n = 2; std::filesystem::exists(aside, ec); ++n) aside = journal_path + ".discarded." + std::to_string(n);
         std::filesystem::rename(journal_path, aside, ec);
         if (ec) return fail("cannot move " + journal_path + " aside: " + ec.message());
         log_.line("set the unsaved work aside in " + aside + " (not recovered)", true);

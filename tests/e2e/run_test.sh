@@ -52,6 +52,12 @@ xrun "$sketch" run --frames 5 --open crash.ssk --size 320x180 --discard-journal 
   || fail "discarding run: $(cat discard.txt)"
 [ -s crash.ssk.journal.discarded ] && grep -q "set the unsaved work aside" discard.txt \
   || fail "the discarded journal was not kept aside: $(cat discard.txt)"
+# At a terminal the next run asks; "n" sets the work aside too, next to (not over) the first.
+crash
+printf 'n\n' | xrun script -qec "$sketch run --frames 5 --open crash.ssk --size 320x180" /dev/null >ask.txt 2>&1 \
+  || fail "the asking run: $(cat ask.txt)"
+grep -q "Recover it? \[Y/n\]" ask.txt && [ -s crash.ssk.journal.discarded.2 ] && [ -s crash.ssk.journal.discarded ] \
+  || fail "the recovery offer at a terminal: $(cat ask.txt; ls crash.ssk*)"
 
 # A known structure from --guide is imported once per document (reopening does not add it again).
 for i in 1 2; do

@@ -82,7 +82,8 @@ class ReplayCommand final : public cli::Subcommand {
     install_all_tools(builder, resources);
     render::install_render_prep(builder, resources);
     workbench::Session session(registry);
-    if (Status s = settings_.apply(resources.get<workbench::Workbench>()); !s) return usage(s.error().message);
+    if (Status s = settings_.check(); !s) return usage(s.error().message);
+    settings_.apply(resources.get<workbench::Workbench>());
     settings_.queue_guides(resources.get<workbench::CommandQueue>(), session.document());
     // Per-system percentiles over the whole replay (up to 65,536 frames, then the latest).
     auto graph = builder.compile({.timing_window = 65536});

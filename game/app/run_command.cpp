@@ -121,8 +121,7 @@ class RunCommand final : public cli::Subcommand {
       if (*output == render::StereoOutput::TopBottom) aspect_h = 0.5 * h;
       sh = sw * aspect_h / aspect_w;
     }
-    if (workbench::Workbench check; !settings_.apply(check))  // bad settings are named before any window opens
-      return usage(settings_.apply(check).error().message);
+    if (Status s = settings_.check(); !s) return usage(s.error().message);  // before any window opens
     if (log_.open(doc_ + ".log")) log_.line("start: tracker " + tracker_ + ", stereo " + render::to_string(*output));
     auto registration = files_.load();
     if (!registration) return fail(registration.error().message);
@@ -276,7 +275,7 @@ class RunCommand final : public cli::Subcommand {
     }
     auto& bench = resources.get<workbench::Workbench>();
     auto& queue = resources.get<workbench::CommandQueue>();
-    (void)settings_.apply(bench);  // checked at the start
+    settings_.apply(bench);
     settings_.queue_guides(queue, session.document());
     const auto start = std::chrono::steady_clock::now();
     double last_save = 0.0, last_frame_ms = 0.0;

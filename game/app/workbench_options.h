@@ -53,18 +53,13 @@ struct WorkbenchOptions {
     return out;
   }
 
-  // Checks the values and sets the workbench; errors name the option.
-  Status apply(workbench::Workbench& bench) const {
-    bench.left_handed = left_handed;
+  // The values, checked; errors name the option.
+  Status check() const {
     if (!ribbon_width.empty()) {
       auto v = numbers(ribbon_width, 3, "--ribbon-width");
       if (!v) return v.error();
-      const double min = (*v)[0], gain = (*v)[1], max = (*v)[2];
-      if (!(min > 0.0) || !(gain >= 0.0) || !(max >= min))
+      if (!((*v)[0] > 0.0) || !((*v)[1] >= 0.0) || !((*v)[2] >= (*v)[0]))
         return make_error("--ribbon-width '" + ribbon_width + "': needs MIN > 0, GAIN >= 0 and MAX >= MIN");
-      bench.ribbon_min_width_mm = min;
-      bench.ribbon_width_per_speed_s = gain;
-      bench.ribbon_max_width_mm = max;
     }
     for (const std::string& g : guides) {
       std::error_code ec;
@@ -74,7 +69,17 @@ struct WorkbenchOptions {
     return {};
   }
 
-  // Queues the --guide imports the document does not have yet (by file name).
+  // Sets the workbench (after check()).
+  void apply(workbench::Workbench& bench) const {
+    bench.left_handed = left_handed;
+    if (ribbon_width.empty()) return;
+    const std::vector<double> v = numbers(ribbon_width, 3, "--ribbon-width").value();
+    bench.ribbon_min_width_mm = v[0];
+    bench.ribbon_width_per_speed_s = v[1];
+    bench.ribbon_max_width_mm = v[2];
+  }
+
+  // Queues the --guide imports the document does not have yet (by file name; after check()).
   void queue_guides(workbench::CommandOutbox& queue, const document::Document& doc) const {
     const std::vector<double> at = numbers(guide_at, 3, "--guide-at").value();
     for (const std::string& g : guides) {

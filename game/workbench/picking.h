@@ -32,8 +32,7 @@ struct OnVisibleLayers {
   template <class F>
   void each(F f) const {
     view.each([&](const auto& shape, const document::DocObject& o, const document::LayerRef& l) {
-      const auto* layer = layers.find(l.layer);
-      if (!layer || layer->visible) f(shape, o);
+      if (layers.shows(l.layer)) f(shape, o);
     });
   }
 };

@@ -38,6 +38,7 @@
 
 #include "engine/core/static_registry.h"
 #include "engine/frame/frame_graph.h"
+#include "engine/input/pen_state.h"
 #include "engine/render/drawables.h"
 #include "game/document/editor.h"
 #include "game/view/document_drawables.h"
@@ -112,7 +113,23 @@ struct LayerState {
       if (e.id == id) return &e;
     return nullptr;
   }
+  // Whether the designer sees what is on a layer (picking), and may also change it (the eraser).
+  [[nodiscard]] bool shows(document::ObjectId id) const {
+    const Entry* e = find(id);
+    return !e || e->visible;
+  }
+  [[nodiscard]] bool editable(document::ObjectId id) const {
+    const Entry* e = find(id);
+    return !e || (e->visible && !e->locked);
+  }
 };
+
+// The pen draws with `tool`: Rough Sketch with that tool chosen, the primary
+// button held on a tracked pen, and the press not taken by a command.
+[[nodiscard]] inline bool drawing_with(const Workbench& bench, Tool tool, const input::PenState& pen) {
+  return bench.mode == Mode::RoughSketch && bench.tool == tool && pen.tracked && pen.pressed(input::kPenPrimary) &&
+         !bench.pen_consumed;
+}
 
 struct CommandRequest {
   std::string command;

@@ -32,17 +32,18 @@ SampleRun touched_run(const std::vector<document::PenSample>& samples, const glm
 void EraserSystem::run(frame::Context<EraserSystem>& ctx) {
   const input::PenState& pen = ctx.resource<const input::PenState>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
-  const bool active = bench.mode == workbench::Mode::RoughSketch && bench.tool == workbench::Tool::Eraser && pen.tracked;
+  // The cursor shows whenever the eraser is chosen and the pen tracked.
+  const bool shown = bench.mode == workbench::Mode::RoughSketch && bench.tool == workbench::Tool::Eraser && pen.tracked;
   if (!cursor_made_) {
     ctx.emplace(ctx.create(), EraserCursor{});
     cursor_made_ = true;
   }
   ctx.view<EraserCursor>().each([&](EraserCursor& c) {
-    c.visible = active;
+    c.visible = shown;
     c.position_mm = glm::vec3(pen.position_mm);
     c.radius_mm = static_cast<float>(bench.eraser_radius_mm);
   });
-  const bool down = active && pen.pressed(input::kPenPrimary) && !bench.pen_consumed;
+  const bool down = workbench::drawing_with(bench, workbench::Tool::Eraser, pen);
   if (!down) {
     rubbing_ = false;
     return;
@@ -58,27 +59,18 @@ void EraserSystem::run(frame::Context<EraserSystem>& ctx) {
   const double radius = bench.eraser_radius_mm / ws.scale;
   // What the designer cannot see or may not change is out of the eraser's reach.
   const workbench::LayerState& layers = ctx.resource<const workbench::LayerState>();
-  auto reachable = [&](ecs::Entity e) {
-    const auto* ref = ctx.try_get<const document::LayerRef>(e);
-    const workbench::LayerState::Entry* layer = ref ? layers.find(ref->layer) : nullptr;
-    return !layer || (layer->visible && !layer->locked);
+  // Strokes and ribbons alike: the touched run of samples, by `<kind>.erase_part`.
+  auto rub = [&](const char* kind) {
+    return [&, kind](ecs::Entity e, const auto& shape, const document::DocObject& object) {
+      if (const auto* ref = ctx.try_get<const document::LayerRef>(e); ref && !layers.editable(ref->layer)) return;
+      const SampleRun run = touched_run(shape.samples, tip, radius);
+      if (!run.found) return;
+      queue.push(std::string(kind) + ".erase_part", {{kind, object.id}, {"from", run.from}, {"to", run.to}}, key,
+                 pen.sample_time_s);
+    };
   };
-  ctx.view<const document::Stroke, const document::DocObject>().each(
-      [&](ecs::Entity e, const document::Stroke& stroke, const document::DocObject& object) {
-        if (!reachable(e)) return;
-        const SampleRun run = touched_run(stroke.samples, tip, radius);
-        if (!run.found) return;
-        queue.push("stroke.erase_part", {{"stroke", object.id}, {"from", run.from}, {"to", run.to}}, key,
-                   pen.sample_time_s);
-      });
-  ctx.view<const document::Ribbon, const document::DocObject>().each(
-      [&](ecs::Entity e, const document::Ribbon& ribbon, const document::DocObject& object) {
-        if (!reachable(e)) return;
-        const SampleRun run = touched_run(ribbon.samples, tip, radius);
-        if (!run.found) return;
-        queue.push("ribbon.erase_part", {{"ribbon", object.id}, {"from", run.from}, {"to", run.to}}, key,
-                   pen.sample_time_s);
-      });
+  ctx.view<const document::Stroke, const document::DocObject>().each(rub("stroke"));
+  ctx.view<const document::Ribbon, const document::DocObject>().each(rub("ribbon"));
 }
 
 namespace {

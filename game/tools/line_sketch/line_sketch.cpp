@@ -11,8 +11,7 @@ namespace spatial::tools::line_sketch {
 void LineSketchSystem::run(frame::Context<LineSketchSystem>& ctx) {
   const input::PenState& pen = ctx.resource<const input::PenState>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
-  const bool active = bench.mode == workbench::Mode::RoughSketch && bench.tool == workbench::Tool::Line;
-  const bool down = active && pen.tracked && pen.pressed(input::kPenPrimary) && !bench.pen_consumed;
+  const bool down = workbench::drawing_with(bench, workbench::Tool::Line, pen);
   if (!down) {
     if (drawing_) finish(ctx, bench);
     return;

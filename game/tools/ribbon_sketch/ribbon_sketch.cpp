@@ -19,8 +19,7 @@ double ribbon_width(const workbench::Workbench& bench, double speed) {
 void RibbonSketchSystem::run(frame::Context<RibbonSketchSystem>& ctx) {
   const input::PenState& pen = ctx.resource<const input::PenState>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
-  const bool active = bench.mode == workbench::Mode::RoughSketch && bench.tool == workbench::Tool::Ribbon;
-  const bool down = active && pen.tracked && pen.pressed(input::kPenPrimary) && !bench.pen_consumed;
+  const bool down = workbench::drawing_with(bench, workbench::Tool::Ribbon, pen);
   if (!down) {
     if (drawing_) finish(ctx, bench);
     return;

@@ -3,6 +3,11 @@
 // triangle meshes, adaptive to a chordal tolerance (mm) and a normal-angle
 // tolerance. Surfaces are sampled on a tensor grid whose lines are refined
 // per knot span, so the mesh is conforming (crack-free) inside a surface.
+// A surface's mesh is within the chord of it across the surface, and its
+// boundary polyline within the chord of the boundary curves in every
+// direction, so a flat patch (a loft between coplanar arcs) is drawn out to
+// its curved edges; in-plane stretching inside a patch costs no triangles
+// (tessellate.cpp says what is bounded and how).
 //
 //   SurfaceTessellator tess(surface, {.chord = 0.1});
 //   upload(tess.mesh());
@@ -18,7 +23,7 @@
 namespace spatial::geom {
 
 struct TessellationTolerance {
-  double chord = 0.1;                 // max distance between the mesh and the surface, mm
+  double chord = 0.1;                 // max distance between the mesh and the surface (and its edges), mm
   double angle = 0.1745329251994330;  // max normal (or tangent) turn per segment, radians (10 degrees)
   int max_segments_per_span = 512;
 };

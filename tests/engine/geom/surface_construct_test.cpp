@@ -100,6 +100,29 @@ TEST(Sweep, CircleAlongAStraightPathIsACylinder) {
   });
 }
 
+TEST(Sweep, AlongAPathInAPlaneKeepsEveryProfilePointAtItsDistanceFromThatPlane) {
+  // The demo's hood: a section from the car's centre plane (x = -30) out to
+  // the side silhouette (in the plane x = 150), swept along the silhouette.
+  // Frames carried along a planar path keep their binormal, the plane's
+  // normal, so the hood's edge stays on the centre plane and meets its mirror
+  // twin there. (The demo's white crack along that seam came from its input:
+  // the section clicked 1.06 mm off the centre plane and a silhouette 0.7 mm
+  // out of its plane, which the frames follow.)
+  std::vector<Vec3> silhouette;
+  const double yz[7][2] = {{-440, -150}, {-300, -100}, {-160, -82}, {-20, 24}, {200, 20}, {340, -55}, {430, -70}};
+  for (const auto& p : yz) silhouette.emplace_back(150.0, p[0], p[1]);
+  const std::vector<Vec3> section{{-30, -440, -128}, {40, -440, -132}, {100, -440, -140}, {150, -440, -150}};
+  auto path = interpolate(silhouette, {.degree = 3});
+  auto profile = interpolate(section, {.degree = 3});
+  ASSERT_TRUE(path && profile);
+  auto s = sweep(*profile, *path);
+  ASSERT_TRUE(s) << s.error().message;
+  for (int i = 0; i <= 10; ++i) {
+    const double x = evaluate(*profile, i / 10.0).x;
+    for (int k = 0; k <= 200; ++k) EXPECT_NEAR(evaluate(*s, i / 10.0, k / 200.0).x, x, 1e-9) << i << " " << k;
+  }
+}
+
 TEST(Sweep, CircleAlongAQuarterArcIsATorusPiece) {
   // Path: a quarter circle of radius 200 in the XZ plane, starting at the
   // origin heading +Z. Profile: a circle of radius 20 around the start, in the

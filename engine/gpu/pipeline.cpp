@@ -28,13 +28,14 @@ Pipeline make_graphics_pipeline(Device& device, const GraphicsPipelineDesc& d) {
   rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   rs.lineWidth = 1.0f;
   VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  ms.rasterizationSamples = d.samples;
+  ms.alphaToCoverageEnable = d.alpha_to_coverage ? VK_TRUE : VK_FALSE;
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   ds.depthTestEnable = d.depth_test ? VK_TRUE : VK_FALSE;
   ds.depthWriteEnable = d.depth_write ? VK_TRUE : VK_FALSE;
   ds.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
   VkPipelineColorBlendAttachmentState blend{};
-  blend.colorWriteMask = 0xf;
+  blend.colorWriteMask = d.write_alpha ? 0xfu : 0x7u;
   if (d.alpha_blend) {
     blend.blendEnable = VK_TRUE;
     blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;

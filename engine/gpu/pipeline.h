@@ -3,7 +3,7 @@
 // differs between our pipelines (shaders, vertex layout, depth, blending,
 // attachment formats, multiview mask) is named; the rest is fixed (filled
 // triangles — never polygonMode LINE, see docs/ARCHITECTURE.md — no culling,
-// one sample, dynamic viewport and scissor).
+// dynamic viewport and scissor).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -22,6 +22,12 @@ struct GraphicsPipelineDesc {
   bool depth_test = false;
   bool depth_write = false;
   bool alpha_blend = false;  // premultiplied-free "over": src alpha, one minus src alpha
+  // Anti-aliasing: the attachments' sample count, and whether the fragment's
+  // alpha is its coverage (alpha-to-coverage; the target's alpha is then not
+  // written, see write_alpha).
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  bool alpha_to_coverage = false;
+  bool write_alpha = true;
   VkFormat color_format = VK_FORMAT_R8G8B8A8_UNORM;
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   std::uint32_t view_mask = 0;  // multiview: one bit per view

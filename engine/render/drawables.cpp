@@ -20,10 +20,32 @@ std::vector<SegmentInstance> line_segments(const LineDrawable& line) {
   }
   const std::size_t edges = line.closed ? n : n - 1;
   out.reserve(edges);
+  auto direction = [&](std::size_t i) {  // of edge i, or zero when it has no length
+    const glm::vec3 d = line.points_mm[(i + 1) % n] - line.points_mm[i % n];
+    const float len = glm::length(d);
+    return len > 0.0f ? d / len : glm::vec3(0.0f);
+  };
   for (std::size_t i = 0; i < edges; ++i) {
     const glm::vec3& a = line.points_mm[i];
     const glm::vec3& b = line.points_mm[(i + 1) % n];
-    out.push_back({glm::vec4(a, r), glm::vec4(b, r), rgba, flags});
+    SegmentInstance s{glm::vec4(a, r), glm::vec4(b, r), rgba, flags};
+    const glm::vec3 d = direction(i);
+    // The joints' bisecting planes (none where an edge is degenerate or turns back).
+    if (i > 0 || line.closed) {
+      const glm::vec3 m = direction((i + edges - 1) % edges) + d;
+      if (glm::length(m) > 1e-3f && d != glm::vec3(0.0f)) {
+        s.joint_a = pack_unit_vector(glm::normalize(m));
+        s.flags |= kSegmentJointA;
+      }
+    }
+    if (i + 1 < edges || line.closed) {
+      const glm::vec3 m = d + direction((i + 1) % edges);
+      if (glm::length(m) > 1e-3f && d != glm::vec3(0.0f)) {
+        s.joint_b = pack_unit_vector(glm::normalize(m));
+        s.flags |= kSegmentJointB;
+      }
+    }
+    out.push_back(s);
   }
   return out;
 }

@@ -14,6 +14,22 @@ std::uint32_t pack_rgba(const glm::vec4& c) {
   return byte(c.r) | (byte(c.g) << 8) | (byte(c.b) << 16) | (byte(c.a) << 24);
 }
 
+std::uint32_t pack_unit_vector(const glm::vec3& n) {
+  const float l1 = std::abs(n.x) + std::abs(n.y) + std::abs(n.z);
+  float x = l1 > 0.0f ? n.x / l1 : 0.0f, y = l1 > 0.0f ? n.y / l1 : 0.0f;
+  if (n.z < 0.0f) {  // fold the lower half over the diagonals
+    const float fx = (1.0f - std::abs(y)) * (x >= 0.0f ? 1.0f : -1.0f);
+    const float fy = (1.0f - std::abs(x)) * (y >= 0.0f ? 1.0f : -1.0f);
+    x = fx;
+    y = fy;
+  }
+  auto snorm = [](float v) {
+    return static_cast<std::uint32_t>(static_cast<std::uint16_t>(
+        static_cast<std::int16_t>(std::lround(std::clamp(v, -1.0f, 1.0f) * 32767.0f))));
+  };
+  return snorm(x) | (snorm(y) << 16);  // GLSL unpackSnorm2x16: x in the low half
+}
+
 std::uint64_t PoolChanges::elements(std::uint64_t capacity) const {
   if (full) return capacity;
   std::uint64_t n = 0;

@@ -22,19 +22,30 @@ namespace spatial::render {
 
 // A capsule: the segment a-b swept by a sphere of radius a.w (mm), drawn as a
 // camera-facing quad, shaded like a tube. a == b draws a disc (a point).
-// a.w < 0 marks an empty slot.
+// a.w < 0 marks an empty slot. Where the segment joins its polyline's
+// neighbour, joint_a / joint_b hold the joint's bisecting plane (the normal
+// dir_before + dir_after, octahedral, snorm16 x 2): blended layers cut each
+// capsule there, so neighbours cover their shared joint exactly once (no
+// darker dot at every joint of a semi-transparent line). Opaque tubes need
+// no cut: their fragments' true depths resolve the overlap.
 struct SegmentInstance {
   glm::vec4 a{0.0f, 0.0f, 0.0f, -1.0f};
   glm::vec4 b{0.0f};
   std::uint32_t rgba = 0;   // R in the low byte (VK_FORMAT_R8G8B8A8_UNORM)
   std::uint32_t flags = 0;  // SegmentFlags
+  std::uint32_t joint_a = 0, joint_b = 0;
 };
-static_assert(sizeof(SegmentInstance) == 40);
+static_assert(sizeof(SegmentInstance) == 48);
 
 enum SegmentFlags : std::uint32_t {
   kSegmentFlat = 1u << 0,     // no tube shading (HUD, menu)
   kSegmentMinPixel = 1u << 1, // never thinner than the view's minimum pixel radius
+  kSegmentJointA = 1u << 2,   // joint_a holds a joint's plane
+  kSegmentJointB = 1u << 3,   // joint_b holds a joint's plane
 };
+
+// A unit vector as two snorm16 (octahedral mapping; GLSL: unpackSnorm2x16 + decode).
+std::uint32_t pack_unit_vector(const glm::vec3& n);
 
 struct MeshVertex {
   glm::vec3 position{0.0f};

@@ -7,6 +7,7 @@ namespace spatial::render {
 Result<FrameStats> OffscreenSink::draw(GeometryStore& store, const StereoViews& views, const RenderSettings& settings,
                                        RgbaImage* image) {
   FrameStats stats;
+  renderer_->set_zebra_stripes(settings.zebra_stripes);
   auto result = renderer_->render_image(store, views, settings.output, settings.eye_width, settings.eye_height, &stats,
                                         image != nullptr);
   if (!result) return result.error();
@@ -14,8 +15,9 @@ Result<FrameStats> OffscreenSink::draw(GeometryStore& store, const StereoViews& 
   return stats;
 }
 
-Result<FrameStats> WindowSink::draw(GeometryStore& store, const StereoViews& views, const RenderSettings&,
+Result<FrameStats> WindowSink::draw(GeometryStore& store, const StereoViews& views, const RenderSettings& settings,
                                     RgbaImage* image) {
+  presenter_->renderer().set_zebra_stripes(settings.zebra_stripes);
   auto stats = presenter_->draw(store, views);
   if (stats && image) {
     if (auto shown = presenter_->last_capture()) *image = std::move(*shown);

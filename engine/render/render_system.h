@@ -27,6 +27,7 @@ struct RenderSettings {
   StereoOutput output = StereoOutput::SideBySide;
   std::uint32_t eye_width = 640, eye_height = 480;  // offscreen; a window uses its own size
   bool keep_image = false;                          // offscreen: read the frame back into RenderedFrame::image
+  float zebra_stripes = 14.0f;                      // reflection lines per half circle (Material::Zebra)
 };
 
 struct RenderedFrame {

@@ -75,9 +75,10 @@ struct Slot {
 };
 
 struct EyeTarget {
-  gpu::Image color, depth;
+  gpu::Image color, depth;  // color: single-sampled (resolved); depth: at the scene's sample count
+  gpu::Image msaa_color;    // with anti-aliasing: the multisampled colour, resolved into `color`
   std::uint32_t width = 0, height = 0;
-  ResourceState color_state, depth_state;
+  ResourceState color_state, depth_state, msaa_state;
 };
 
 struct Offscreen {
@@ -116,6 +117,8 @@ struct SceneRenderer::Impl {
   std::uint64_t frame = 0;
   EyeTarget eyes;
   Offscreen offscreen;
+
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
 
   Result<void> init(const RendererOptions& options);
   gpu::Pipeline make_scene_pipeline(bool segment, bool multiview_variant, DrawLayer layer,
@@ -256,6 +259,12 @@ gpu::Pipeline SceneRenderer::Impl::make_scene_pipeline(bool segment, bool mv, Dr
   d.depth_test = layer != DrawLayer::Overlay;
   d.depth_write = layer == DrawLayer::Opaque;
   d.alpha_blend = layer != DrawLayer::Opaque;
+  d.samples = samples;
+  // Opaque tubes' edges: the fragment's alpha is its coverage of the outline.
+  if (segment && layer == DrawLayer::Opaque) {
+    d.alpha_to_coverage = true;
+    d.write_alpha = false;
+  }
   d.color_format = kEyeColorFormat;
   d.depth_format = kDepthFormat;
   d.view_mask = mv ? 0b11u : 0u;
@@ -287,16 +296,27 @@ PipelineSet& SceneRenderer::Impl::pipelines(bool mv) {
 Result<void> SceneRenderer::Impl::ensure_eye_target(std::uint32_t w, std::uint32_t h) {
   if (eyes.color && eyes.width == w && eyes.height == h) return {};
   gpu::ImageDesc color{w, h, 2, kEyeColorFormat,
-                       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                       VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                           VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                        VK_SAMPLE_COUNT_1_BIT, "eye colour (2 layers)"};
   auto c = gpu::Image::create(*device, color);
   if (!c) return c.error();
-  gpu::ImageDesc depth{w, h, 2, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_SAMPLE_COUNT_1_BIT,
+  gpu::ImageDesc depth{w, h, 2, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples,
                        "eye depth (2 layers)"};
   auto z = gpu::Image::create(*device, depth);
   if (!z) return z.error();
+  gpu::Image msaa;
+  if (samples != VK_SAMPLE_COUNT_1_BIT) {
+    gpu::ImageDesc ms{w, h, 2, kEyeColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, samples,
+                      "eye colour, multisampled (2 layers)"};
+    auto mc = gpu::Image::create(*device, ms);
+    if (!mc) return mc.error();
+    msaa = std::move(*mc);
+  }
   eyes.color = std::move(*c);  // the old images are retired until the GPU is done with them
   eyes.depth = std::move(*z);
+  eyes.msaa_color = std::move(msaa);
+  eyes.msaa_state = {};
   eyes.width = w;
   eyes.height = h;
   eyes.color_state = {};
@@ -332,9 +352,20 @@ void SceneRenderer::set_path(StereoPath path) {
   options_.path = path;
 }
 
+std::uint32_t SceneRenderer::samples() const { return static_cast<std::uint32_t>(impl_->samples); }
+
 Result<std::unique_ptr<SceneRenderer>> SceneRenderer::create(gpu::Device& device, const RendererOptions& options) {
   std::unique_ptr<SceneRenderer> r(new SceneRenderer(device, options));
   r->set_path(options.path);
+  // The largest supported sample count not above the one asked for, for both
+  // colour and depth attachments (lavapipe: 1 and 4; GPUs: up to 8 or more).
+  VkPhysicalDeviceProperties props;
+  vkGetPhysicalDeviceProperties(device.physical(), &props);
+  const VkSampleCountFlags supported =
+      props.limits.framebufferColorSampleCounts & props.limits.framebufferDepthSampleCounts;
+  std::uint32_t want = std::max<std::uint32_t>(1, options.samples);
+  while (want > 1 && (supported & want) == 0) want >>= 1;
+  r->impl_->samples = static_cast<VkSampleCountFlagBits>(want);
   if (auto ok = r->impl_->init(options); !ok) return ok.error();
   return r;
 }
@@ -475,6 +506,9 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
   RenderGraph graph;
   const GraphImage eye_color = graph.import_image("eye colour", info_of(m.eyes.color), &m.eyes.color_state);
   const GraphImage eye_depth = graph.import_image("eye depth", info_of(m.eyes.depth), &m.eyes.depth_state);
+  const bool msaa = static_cast<bool>(m.eyes.msaa_color);
+  GraphImage eye_msaa;
+  if (msaa) eye_msaa = graph.import_image("eye colour (multisampled)", info_of(m.eyes.msaa_color), &m.eyes.msaa_state);
   const GraphImage out = graph.import_image("output", target.image, target.state);
   const GraphBuffer uniforms = graph.import_buffer("views uniforms", slot.uniforms.handle(), &slot.uniform_state);
   GraphBuffer seg[kDrawLayerCount];
@@ -576,7 +610,8 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
             (void)ctx.buffer(seg[l]);  // read through set 1
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.scene_layout.get(), 1, 1,
                                     &slot.segment_sets[l], 0, nullptr);
-            const ScenePush push{view_index, 0, 0.0f, 0};
+            // Blended layers cut capsules at their joints (segment.frag), so no joint is blended twice.
+            const ScenePush push{view_index, 0, 0.0f, l == std::size_t(DrawLayer::Opaque) ? 0u : 1u};
             vkCmdPushConstants(cmd, m.scene_layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof push, &push);
             vkCmdBindIndexBuffer(cmd, ctx.buffer(quads), 0, VK_INDEX_TYPE_UINT32);
@@ -585,26 +620,47 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
         }
         vkCmdEndRendering(cmd);
       };
+      // Multisampled: drawn into the MSAA image, resolved by the "resolve" pass below.
+      const GraphImage target = msaa ? eye_msaa : eye_color;
       if (use_multiview) {
-        begin(ctx.view(eye_color), ctx.view(eye_depth), 0b11u);
+        begin(ctx.view(target), ctx.view(eye_depth), 0b11u);
         draw(0);
       } else if (both) {
         for (std::uint32_t eye = 0; eye < 2; ++eye) {
-          begin(ctx.layer_view(eye_color, eye), ctx.layer_view(eye_depth, eye), 0u);
+          begin(ctx.layer_view(target, eye), ctx.layer_view(eye_depth, eye), 0u);
           draw(eye);
         }
       } else {
-        begin(ctx.layer_view(eye_color, 0), ctx.layer_view(eye_depth, 0), 0u);
+        begin(ctx.layer_view(target, 0), ctx.layer_view(eye_depth, 0), 0u);
         draw(2);
       }
     });
-    pass.use(eye_color, Use::ColorWrite).use(eye_depth, Use::DepthWrite).use(uniforms, Use::UniformRead);
+    pass.use(msaa ? eye_msaa : eye_color, Use::ColorWrite).use(eye_depth, Use::DepthWrite).use(uniforms, Use::UniformRead);
     for (std::size_t l = 0; l < kDrawLayerCount; ++l)
       if (segment_counts[l] > 0) pass.use(seg[l], Use::StorageRead);
     if (stats.segment_instances > 0) pass.use(quads, Use::IndexRead);
     bool meshes = false;
     for (const auto& d : mesh_draws) meshes = meshes || !d.empty();
     if (meshes) pass.use(vtx, Use::VertexRead).use(idx, Use::IndexRead);
+  }
+
+  // Resolve: the multisampled eye layers averaged into the eye images, both
+  // layers in one command. (A resolve attachment on the rendering would save
+  // this pass, but lavapipe 22.3 loses the second layer's resolve on an eye
+  // target's first frame when the eyes are drawn one rendering each.)
+  if (msaa) {
+    graph
+        .add_pass("resolve",
+                  [&](PassContext& ctx) {
+                    VkImageResolve r{};
+                    r.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 2};
+                    r.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 2};
+                    r.extent = {eye_w, eye_h, 1};
+                    vkCmdResolveImage(ctx.cmd(), ctx.image(eye_msaa), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                      ctx.image(eye_color), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &r);
+                  })
+        .use(eye_msaa, Use::TransferSrc)
+        .use(eye_color, Use::TransferDst);
   }
 
   // Composite.

@@ -36,6 +36,10 @@ struct RendererOptions {
   glm::vec4 clear_color{0.92f, 0.93f, 0.95f, 1.0f};
   float min_radius_px = 0.75f;   // lines and points never get thinner than this
   float zebra_stripes = 14.0f;   // stripes over the half circle of reflected elevations
+  // Anti-aliasing: multisampled scene rendering resolved into the eye images
+  // (1 = off). The device's largest supported count not above this is used
+  // (samples()); opaque tubes add alpha-to-coverage on their outlines.
+  std::uint32_t samples = 4;
   std::uint32_t frames_in_flight = 2;
   // Compose stereo layouts by copies/blits where the target allows (false: always the shader pass).
   bool transfer_composite = true;
@@ -83,10 +87,14 @@ class SceneRenderer {
                                  std::uint32_t eye_width, std::uint32_t eye_height, FrameStats* stats = nullptr,
                                  bool read_back = true);
 
+  // Reflection lines per half circle of reflected elevations (Material::Zebra), from the next frame.
+  void set_zebra_stripes(float stripes) { options_.zebra_stripes = stripes; }
   // Auto resolves against the device (see StereoPath).
   void set_path(StereoPath path);
   [[nodiscard]] StereoPath path() const { return options_.path; }
   [[nodiscard]] const RendererOptions& options() const { return options_; }
+  // The scene's sample count in use (1: no anti-aliasing).
+  [[nodiscard]] std::uint32_t samples() const;
   [[nodiscard]] gpu::Device& device() { return *device_; }
   // The passes of the last frame, in order (for logs and tests).
   [[nodiscard]] const std::vector<std::string>& last_passes() const { return last_passes_; }

@@ -41,6 +41,14 @@ Result<StereoPath> parse_stereo_path(std::string_view text) {
   return make_error("unknown stereo path '" + std::string(text) + "' (auto, multiview or per-eye)");
 }
 
+Result<std::uint32_t> parse_antialiasing(std::string_view text) {
+  if (text == "off" || text == "1") return 1u;
+  if (text == "2") return 2u;
+  if (text == "4") return 4u;
+  if (text == "8") return 8u;
+  return make_error("--aa '" + std::string(text) + "' is not off, 2, 4 or 8 (samples per pixel)");
+}
+
 EyeSize eye_size_for(StereoOutput o, std::uint32_t w, std::uint32_t h, bool layers_stacked) {
   EyeSize e{w, h};
   if (o == StereoOutput::SideBySide) e.width = w / 2;

@@ -38,6 +38,8 @@ const char* to_string(StereoOutput output);
 const char* to_string(StereoPath path);
 Result<StereoOutput> parse_stereo_output(std::string_view text);
 Result<StereoPath> parse_stereo_path(std::string_view text);
+// `--aa off|2|4|8`: the scene's samples per pixel (off = 1).
+Result<std::uint32_t> parse_antialiasing(std::string_view text);
 OutputLayout output_layout(StereoOutput output, std::uint32_t eye_width, std::uint32_t eye_height);
 // The eye images for an output image of width x height: the inverse of
 // output_layout. With `layers_stacked` (an offscreen quad-buffer read back as

@@ -31,6 +31,7 @@ class WindowPresenter {
   Result<FrameStats> draw(GeometryStore& store, const StereoViews& views);
   [[nodiscard]] StereoOutput output() const { return output_; }
   [[nodiscard]] const gpu::Swapchain& swapchain() const { return *swapchain_; }
+  [[nodiscard]] SceneRenderer& renderer() { return *renderer_; }
   // The last frame drawn, as RGBA (capture must be on); waits for it.
   Result<RgbaImage> last_capture();
 

@@ -56,6 +56,7 @@ class ReplayCommand final : public cli::Subcommand {
     app.add_option("--out", out_, "Write the document, model.igs, final.png and summary.json into this folder");
     app.add_option("--stereo", stereo_, "Stereo layout of the PNGs (see `render --help`)");
     app.add_option("--size", size_, "PNG size WxH");
+    app.add_option("--aa", aa_, "Anti-aliasing: off, 2, 4 or 8 samples per pixel (default 4; the device's largest supported count not above it)");
     app.add_option("--screen-mm", screen_, "The screen's size WxH in mm (for the PNGs)");
     app.add_option("--frames-every", frames_every_, "Also write DIR/frame_NNNNN.png every N frames (0: none)");
     files_.add_options(app);
@@ -90,6 +91,9 @@ class ReplayCommand final : public cli::Subcommand {
     if (!graph) return fail(graph.error().message);
     // What --out needs, checked before the work starts.
     render::StereoOutput output = render::StereoOutput::SideBySide;
+    auto aa = render::parse_antialiasing(aa_);
+    if (!aa) return usage(aa.error().message);
+    const std::uint32_t samples = *aa;
     std::uint32_t width = 0, height = 0;
     double screen_w = 0, screen_h = 0;
     if (!out_.empty()) {
@@ -117,7 +121,9 @@ class ReplayCommand final : public cli::Subcommand {
         auto d = gpu::Device::create({});
         if (!d) return d.error();
         device = std::move(*d);
-        auto r = render::SceneRenderer::create(*device);
+        render::RendererOptions ro;
+        ro.samples = samples;
+        auto r = render::SceneRenderer::create(*device, ro);
         if (!r) return r.error();
         renderer = std::move(*r);
       }
@@ -239,6 +245,7 @@ class ReplayCommand final : public cli::Subcommand {
   CalibrationFiles files_;
   WorkbenchOptions settings_;
   bool fast_ = false;
+  std::string aa_ = "4";
   double rate_hz_ = 90.0;
 };
 

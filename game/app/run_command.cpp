@@ -81,6 +81,7 @@ class RunCommand final : public cli::Subcommand {
                                         "anaglyph or mono (default: mono at the desktop, side-by-side with a tracker)");
     app.add_option("--open", doc_, "The document to open (made if missing), saved on quit");
     app.add_option("--size", size_, "Window size WxH");
+    app.add_option("--aa", aa_, "Anti-aliasing: off, 2, 4 or 8 samples per pixel (default 4; the device's largest supported count not above it)");
     app.add_flag("--fullscreen", fullscreen_, "Fullscreen on the primary monitor (the wall)");
     app.add_option("--screen-mm", screen_, "The screen's size WxH in mm (desktop: the virtual screen the window shows)");
     app.add_option("--frames", frames_, "Quit after this many frames (0: when the window closes)");
@@ -103,6 +104,9 @@ class RunCommand final : public cli::Subcommand {
     const bool desktop = spec->kind == input::TrackerSpec::Kind::Desktop;
     auto output = render::parse_stereo_output(stereo_.empty() ? (desktop ? "mono" : "side-by-side") : stereo_);
     if (!output) return usage(output.error().message);
+    auto aa = render::parse_antialiasing(aa_);
+    if (!aa) return usage(aa.error().message);
+    samples_ = *aa;
     const auto size = cli::parse_size(size_);
     if (!size || size->first < 64 || size->second < 64)
       return usage("--size '" + size_ + "' is not WxH in pixels (at least 64x64)");
@@ -194,7 +198,9 @@ class RunCommand final : public cli::Subcommand {
   int loop(gpu::Device& device, gpu::Window& window, ecs::Registry& registry, workbench::Session& session,
            const input::TrackerSpec& spec, bool nav_hid, render::StereoOutput output, render::ScreenRect screen,
            calib::Registration registration) {
-    auto renderer = render::SceneRenderer::create(device);
+    render::RendererOptions ro;
+    ro.samples = samples_;
+    auto renderer = render::SceneRenderer::create(device, ro);
     if (!renderer) return fail(renderer.error().message);
     std::string notice;
     auto presenter = render::WindowPresenter::create(device, window, **renderer, {.output = output}, &notice);
@@ -403,6 +409,8 @@ class RunCommand final : public cli::Subcommand {
   }
 
   std::string record_;
+  std::string aa_ = "4";
+  std::uint32_t samples_ = 4;
   std::string tracker_ = "desktop", nav_ = "none", stereo_, doc_ = "sketch.ssk", size_ = "1280x720", screen_;
   bool fullscreen_ = false, validation_ = false, discard_journal_ = false, recover_journal_ = false;
   std::uint64_t frames_ = 0;

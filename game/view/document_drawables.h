@@ -45,6 +45,8 @@ class DocumentView {
   // How many edits of `id`'s surface were re-tessellated incrementally.
   std::uint64_t incremental_updates(document::ObjectId id) const;
   [[nodiscard]] const ViewStyle& style() const { return style_; }
+  // A new look for what is attached from now on (call attach_all to redraw everything in it).
+  void set_style(const ViewStyle& style) { style_ = style; }
 
  private:
   struct Caches;

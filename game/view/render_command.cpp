@@ -36,6 +36,7 @@ class RenderCommand final : public cli::Subcommand {
     app.add_option("--head", head_, "Midpoint between the eyes X,Y,Z in mm (screen frame)");
     app.add_option("--ipd", ipd_, "Distance between the eyes, mm")->check(CLI::Range(20.0, 90.0));
     app.add_option("--path", path_, "Stereo path: auto, multiview or per-eye");
+    app.add_option("--aa", aa_, "Anti-aliasing: off, 2, 4 or 8 samples per pixel (default 4; the device's largest supported count not above it)");
     app.add_flag("--zebra", zebra_, "Surfaces with reflection lines");
     app.add_flag("--control-points", control_points_, "Show surfaces' control points");
     app.add_flag("--validation", validation_, "Run under the Vulkan validation layer; fail on any message");
@@ -49,6 +50,9 @@ class RenderCommand final : public cli::Subcommand {
     if (!output) return usage(output.error().message);
     auto path = render::parse_stereo_path(path_);
     if (!path) return usage(path.error().message);
+    auto aa = render::parse_antialiasing(aa_);
+    if (!aa) return usage(aa.error().message);
+    samples_ = *aa;
     const auto size = cli::parse_size(size_);
     if (!size || size->first < 16 || size->second < 16 || size->first > 16384 || size->second > 16384)
       return usage("--size '" + size_ + "' is not WxH in pixels (16..16384)");
@@ -110,6 +114,7 @@ class RenderCommand final : public cli::Subcommand {
            std::size_t drawn) {
     render::RendererOptions ro;
     ro.path = path;
+    ro.samples = samples_;
     auto renderer = render::SceneRenderer::create(device, ro);
     if (!renderer) return fail(renderer.error().message);
     frame::Resources resources;
@@ -166,6 +171,8 @@ class RenderCommand final : public cli::Subcommand {
   std::string doc_, out_, stereo_ = "side-by-side", size_ = "1280x480", screen_ = "2400x1350", head_ = "1000,0,0",
                           path_ = "auto";
   double ipd_ = render::kDefaultInterpupillaryMm;
+  std::string aa_ = "4";
+  std::uint32_t samples_ = 4;
   bool zebra_ = false, control_points_ = false, validation_ = false, window_ = false, fullscreen_ = false;
   std::uint64_t frames_ = 0;
 };

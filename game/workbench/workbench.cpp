@@ -62,6 +62,13 @@ Session::Applied Session::apply(frame::Resources& resources) {
   }
   if (Workspace* w = resources.try_get<Workspace>(); w && w->to_screen != doc_.settings().workspace)
     w->set(doc_.settings().workspace);
+  // The designer's view choices that change how the document is drawn.
+  if (const Workbench* bench = resources.try_get<Workbench>(); bench && bench->view.zebra != view_.style().zebra) {
+    view::ViewStyle style = view_.style();
+    style.zebra = bench->view.zebra;
+    view_.set_style(style);
+    refresh_all();
+  }
   if (LayerState* layers = resources.try_get<LayerState>()) {
     layers->layers.clear();
     for (const document::ObjectId id : doc_.ids())

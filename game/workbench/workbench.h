@@ -71,10 +71,20 @@ struct Workbench {
   bool pen_consumed = false;
   double fit_tolerance_mm = 0.5;
   // Surface Sketch: the ribbon's width from the pen's speed v (mm/s):
-  // min + v * per_speed, at most max, smoothed over about 50 ms.
+  // min + v * per_speed, at most max, smoothed over about 0.15 s
+  // (tools/ribbon_sketch/ribbon_sketch.h).
   double ribbon_min_width_mm = 6.0;
   double ribbon_width_per_speed_s = 0.08;
   double ribbon_max_width_mm = 80.0;
+  // What the view shows besides the design (the menu's view icons, keys).
+  struct ViewCues {
+    bool floor_grid = true;    // a grid on the car's ground plane
+    bool pen_shadow = true;    // a drop line and a shadow on the floor under the pen tip
+    bool mirror_plane = true;  // the mirror plane, faintly, while mirror drawing is on
+    bool zebra = false;        // surfaces with reflection lines instead of the studio
+    double zebra_stripes = 14.0;  // stripes over the half circle of reflected elevations
+    friend bool operator==(const ViewCues&, const ViewCues&) = default;
+  } view;
 };
 
 // The workspace transform (document -> screen frame), mirrored from the

@@ -16,6 +16,33 @@ double ribbon_width(const workbench::Workbench& bench, double speed) {
                     bench.ribbon_min_width_mm, bench.ribbon_max_width_mm);
 }
 
+void RibbonWidthFilter::reset(double width_mm) {
+  recent_.clear();
+  travel_ = 0.0;
+  stage_ = out_ = width_mm;
+}
+
+double RibbonWidthFilter::update(const workbench::Workbench& bench, double t, const glm::dvec3& p) {
+  if (recent_.empty()) {
+    recent_.emplace_back(t, p);
+    return out_;
+  }
+  const double dt = std::max(t - recent_.back().first, 1e-3);
+  travel_ += glm::distance(recent_.back().second, p);
+  recent_.emplace_back(t, p);
+  // Keep one sample at or before the window's start, so the window is full.
+  while (recent_.size() > 2 && t - recent_[1].first >= kSpeedWindowS) {
+    travel_ -= glm::distance(recent_[0].second, recent_[1].second);
+    recent_.erase(recent_.begin());
+  }
+  const double span = std::max(t - recent_.front().first, 1e-3);
+  const double speed = std::max(travel_, 0.0) / span;
+  const double alpha = 1.0 - std::exp(-dt / kWidthLagS);
+  stage_ += alpha * (ribbon_width(bench, speed) - stage_);
+  out_ += alpha * (stage_ - out_);
+  return out_;
+}
+
 void RibbonSketchSystem::run(frame::Context<RibbonSketchSystem>& ctx) {
   const input::PenState& pen = ctx.resource<const input::PenState>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
@@ -27,18 +54,11 @@ void RibbonSketchSystem::run(frame::Context<RibbonSketchSystem>& ctx) {
   if (!drawing_) {
     drawing_ = true;
     samples_.clear();
-    smoothed_width_ = bench.ribbon_min_width_mm;
+    width_.reset(bench.ribbon_min_width_mm);
     ctx.emplace(ctx.create(), LiveRibbon{{}, {}, bench.colour});
   }
   if (!samples_.empty() && glm::distance(last_screen_, pen.position_mm) < 0.5) return;  // held still
-  double width = smoothed_width_;
-  if (!samples_.empty()) {
-    const double dt = std::max(pen.sample_time_s - samples_.back().t, 1e-3);
-    const double speed = glm::distance(pen.position_mm, last_screen_) / dt;
-    const double alpha = 1.0 - std::exp(-dt / 0.05);  // ~50 ms time constant
-    smoothed_width_ += alpha * (ribbon_width(bench, speed) - smoothed_width_);
-    width = smoothed_width_;
-  }
+  const double width = width_.update(bench, pen.sample_time_s, pen.position_mm);
   // Stored in document coordinates; the preview (below) in the screen frame.
   const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
   samples_.push_back({pen.sample_time_s, ws.document_point(pen.position_mm), ws.document_rotation() * pen.orientation,

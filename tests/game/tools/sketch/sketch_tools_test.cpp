@@ -12,6 +12,7 @@
 #include "engine/input/tracker_source.h"
 #include "game/core/tool_registry.h"
 #include "game/registration/registration_system.h"
+#include "game/tools/depth_cues/depth_cues.h"
 #include "game/tools/eraser/eraser.h"
 #include "game/tools/line_sketch/line_sketch.h"
 #include "game/tools/pen_cursor/pen_cursor.h"
@@ -46,9 +47,10 @@ struct World : test::ToolWorld {
   std::size_t visible_lines() {
     std::size_t n = 0;
     registry.view<const render::LineDrawable>().each([&](ecs::Entity e, const render::LineDrawable& l) {
-      // Not the menu's frames or the pen cursor's ring.
+      // Not the menu's frames, the pen cursor's ring or the depth cues (the pen's drop line).
       n += l.visible && registry.try_get<workbench::MenuIcon>(e) == nullptr &&
-                   registry.try_get<pen_cursor::PenCursor>(e) == nullptr
+                   registry.try_get<pen_cursor::PenCursor>(e) == nullptr &&
+                   registry.try_get<depth_cues::DepthCues>(e) == nullptr
                ? 1
                : 0;
     });
@@ -239,7 +241,8 @@ TEST(RibbonSketch, WidthFollowsSpeedAndDirectionFollowsThePen) {
   ASSERT_EQ(r.cage.size(), 2 * n);
   const auto& b = w.bench();
   EXPECT_NEAR(r.widths_mm[35], ribbon_sketch::ribbon_width(b, 120.0), 1.0);  // settled at the slow speed
-  EXPECT_NEAR(r.widths_mm[n - 2], ribbon_sketch::ribbon_width(b, 720.0), 2.0);
+  // The width follows a change of pace within about a third of a second (two cascaded lags).
+  EXPECT_NEAR(r.widths_mm[n - 2], ribbon_sketch::ribbon_width(b, 720.0), 3.0);
   // Across = the pen's +Y (identity orientation), the cage rows a width apart.
   for (std::size_t i = 0; i < n; i += 10) {
     const glm::dvec3 d = r.cage[n + i] - r.cage[i];
@@ -364,6 +367,36 @@ TEST(LineSketch, FromAReplayedTraceThroughInputAndRegistration) {
     worst = std::max(worst, glm::distance(geom::closest_point(s.curve, target).point, target));
   }
   EXPECT_LT(worst, 5.0);
+}
+
+
+TEST(RibbonWidthFilter, ASteadyHandWithTrackerNoiseGivesACleanEdge) {
+  // 300 mm/s with +-0.4 mm of tracker noise at 120 Hz: sample-to-sample speeds
+  // swing by about +-100 mm/s, which the speed window and the lags smooth out.
+  workbench::Workbench bench;
+  ribbon_sketch::RibbonWidthFilter filter;
+  filter.reset(bench.ribbon_min_width_mm);
+  std::vector<double> widths;
+  std::uint32_t seed = 12345;
+  auto noise = [&] {
+    seed = seed * 1664525u + 1013904223u;
+    return (static_cast<double>(seed >> 8) / double(1u << 24) - 0.5) * 0.8;
+  };
+  for (int i = 0; i < 240; ++i) {
+    const double t = i / 120.0;
+    widths.push_back(filter.update(bench, t, {noise(), 300.0 * t + noise(), noise()}));
+  }
+  const double target = ribbon_sketch::ribbon_width(bench, 300.0);
+  double lo = 1e9, hi = -1e9;
+  for (std::size_t i = 60; i < widths.size(); ++i) {  // after the first half second
+    lo = std::min(lo, widths[i]);
+    hi = std::max(hi, widths[i]);
+  }
+  EXPECT_NEAR(0.5 * (lo + hi), target, 1.5);
+  EXPECT_LT(hi - lo, 1.5) << "the edge wobbles";
+  // And it starts at the minimum width, without a jump.
+  EXPECT_NEAR(widths[0], bench.ribbon_min_width_mm, 1e-9);
+  for (std::size_t i = 1; i < 20; ++i) EXPECT_LT(std::abs(widths[i] - widths[i - 1]), 3.0) << i;
 }
 
 }  // namespace

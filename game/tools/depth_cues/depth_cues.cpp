@@ -1,0 +1,192 @@
+#include "game/tools/depth_cues/depth_cues.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "game/core/tool_registry.h"
+
+namespace spatial::tools::depth_cues {
+
+namespace {
+constexpr double kMinorMm = 100.0, kMajorMm = 500.0;
+constexpr double kGridHalfLengthMm = 1500.0;  // along Y (the car's length) from its centre
+constexpr double kGridHalfWidthMm = 1000.0;   // along X from the centre plane
+}  // namespace
+
+std::vector<glm::dvec3> floor_grid_quads(const workbench::CarPackage& car, double line_mm) {
+  std::vector<glm::dvec3> quads;
+  const double z = car.ground_z_mm;
+  const double cx = car.x_mm - car.half_width_mm, cy = car.centre_y_mm;
+  const double x0 = cx - kGridHalfWidthMm, x1 = cx + kGridHalfWidthMm;
+  const double y0 = cy - kGridHalfLengthMm, y1 = cy + kGridHalfLengthMm;
+  auto width_of = [&](double offset) {
+    const double k = std::round(offset / kMajorMm) * kMajorMm;
+    return std::abs(offset - k) < 1e-6 ? 2.0 * line_mm : line_mm;
+  };
+  for (double y = y0; y <= y1 + 1e-6; y += kMinorMm) {  // lines across the car
+    const double h = 0.5 * width_of(y - cy);
+    quads.insert(quads.end(), {{x0, y - h, z}, {x1, y - h, z}, {x1, y + h, z}, {x0, y + h, z}});
+  }
+  for (double x = x0; x <= x1 + 1e-6; x += kMinorMm) {  // lines along the car
+    const double h = 0.5 * width_of(x - cx);
+    quads.insert(quads.end(), {{x - h, y0, z}, {x + h, y0, z}, {x + h, y1, z}, {x - h, y1, z}});
+  }
+  return quads;
+}
+
+glm::dvec3 drop_to_floor(const workbench::CarPackage& car, const glm::dvec3& p) { return {p.x, p.y, car.ground_z_mm}; }
+
+void DepthCuesSystem::run(frame::Context<DepthCuesSystem>& ctx) {
+  if (!made_) {
+    made_ = true;
+    for (DepthCues::Part part : {DepthCues::Part::Grid, DepthCues::Part::Drop, DepthCues::Part::MirrorPlane}) {
+      DepthCues c;
+      c.part = part;
+      ctx.emplace(ctx.create(), c);
+    }
+    return;
+  }
+  const input::PenState& pen = ctx.resource<const input::PenState>();
+  const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
+  const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
+  const workbench::CarPackage car;
+  const glm::vec3 up(glm::normalize(ws.to_screen * glm::dvec4(0.0, 0.0, 1.0, 0.0)));
+  const bool grid_moved = grid_for_ != ws.to_screen;
+  grid_for_ = ws.to_screen;
+  ctx.view<DepthCues>().each([&](DepthCues& c) {
+    c.floor_normal = up;
+    switch (c.part) {
+      case DepthCues::Part::Grid: {
+        c.visible = bench.view.floor_grid;
+        if (grid_moved || c.points_mm.empty()) {
+          c.points_mm.clear();
+          // Lines about 1 mm wide on the screen, whatever the workspace's scale.
+          for (const glm::dvec3& p : floor_grid_quads(car, 1.0 / std::max(ws.scale, 1e-6)))
+            c.points_mm.emplace_back(ws.screen_point(p));
+          ++c.revision;
+        }
+        break;
+      }
+      case DepthCues::Part::Drop: {
+        const bool drawing_surface = bench.mode == workbench::Mode::RoughSketch;
+        c.visible = bench.view.pen_shadow && pen.tracked;
+        const glm::dvec3 tip = ws.document_point(pen.position_mm);
+        const glm::dvec3 foot = drop_to_floor(car, tip);
+        const std::vector<glm::vec3> points = {glm::vec3(pen.position_mm), glm::vec3(ws.screen_point(foot))};
+        // The shadow grows a little with height, like a soft light's.
+        const float height = static_cast<float>(std::max(tip.z - car.ground_z_mm, 0.0) * ws.scale);
+        const float shadow = static_cast<float>(8.0 + 0.04 * height) * (drawing_surface ? 1.0f : 0.8f);
+        if (points != c.points_mm || shadow != c.shadow_mm) {
+          c.points_mm = points;
+          c.shadow_mm = shadow;
+          ++c.revision;
+        }
+        break;
+      }
+      case DepthCues::Part::MirrorPlane: {
+        c.visible = bench.view.mirror_plane && bench.mirror;
+        if (grid_moved || c.points_mm.empty()) {
+          const double x = bench.mirror_plane.w / std::max(std::abs(bench.mirror_plane.x), 1e-9);
+          const double z0 = car.ground_z_mm, z1 = car.ground_z_mm + 600.0;
+          const double y0 = car.centre_y_mm - 900.0, y1 = car.centre_y_mm + 900.0;
+          c.points_mm.clear();
+          for (const glm::dvec3& p : {glm::dvec3(x, y0, z0), glm::dvec3(x, y1, z0), glm::dvec3(x, y1, z1),
+                                      glm::dvec3(x, y0, z1)})
+            c.points_mm.emplace_back(ws.screen_point(p));
+          ++c.revision;
+        }
+        break;
+      }
+    }
+  });
+}
+
+namespace {
+
+void show_cues(workbench::PreviewContext& p) {
+  p.view<DepthCues>().each([&](ecs::Entity e, const DepthCues& c) {
+    switch (c.part) {
+      case DepthCues::Part::Grid: {
+        render::MeshDrawable grid;
+        grid.positions_mm = c.points_mm;
+        for (std::uint32_t q = 0; q + 3 < grid.positions_mm.size(); q += 4)
+          grid.indices.insert(grid.indices.end(), {q, q + 1, q + 2, q, q + 2, q + 3});
+        grid.color = {0.35f, 0.38f, 0.44f, 0.45f};
+        grid.material = render::Material::Unlit;
+        grid.layer = render::DrawLayer::Transparent;
+        grid.visible = c.visible;
+        p.mesh(e, std::move(grid));
+        break;
+      }
+      case DepthCues::Part::Drop: {
+        if (c.points_mm.size() < 2) return;
+        render::LineDrawable drop;
+        const glm::vec3 tip = c.points_mm[0], foot = c.points_mm[1];
+        drop.points_mm = {tip, foot};
+        drop.width_mm = 0.8f;
+        drop.flat = true;
+        drop.color = {0.25f, 0.27f, 0.32f, 0.55f};
+        drop.layer = render::DrawLayer::Transparent;
+        drop.visible = c.visible;
+        p.line(e, std::move(drop));
+        // The shadow: a disc on the floor, darkest in the middle (a centre and two rings).
+        render::MeshDrawable shadow;
+        const glm::vec3 n = c.floor_normal;
+        const glm::vec3 a = glm::normalize(std::abs(n.x) < 0.9f ? glm::cross(n, glm::vec3(1, 0, 0))
+                                                                  : glm::cross(n, glm::vec3(0, 1, 0)));
+        const glm::vec3 b = glm::cross(n, a);
+        const glm::vec3 centre = foot + n * 0.5f;  // just above the grid
+        constexpr int kSides = 24;
+        shadow.positions_mm.push_back(centre);
+        const float r = 0.5f * c.shadow_mm;
+        for (int k = 0; k < kSides; ++k) {
+          const float t = 6.2831853f * static_cast<float>(k) / kSides;
+          shadow.positions_mm.push_back(centre + r * (std::cos(t) * a + std::sin(t) * b));
+        }
+        for (std::uint32_t k = 0; k < kSides; ++k)
+          shadow.indices.insert(shadow.indices.end(), {0u, 1u + k, 1u + (k + 1) % kSides});
+        shadow.color = {0.05f, 0.05f, 0.08f, 0.35f};
+        shadow.material = render::Material::Unlit;
+        shadow.layer = render::DrawLayer::Transparent;
+        shadow.visible = c.visible;
+        p.mesh(e, std::move(shadow));
+        break;
+      }
+      case DepthCues::Part::MirrorPlane: {
+        render::MeshDrawable plane;
+        plane.positions_mm = c.points_mm;
+        if (plane.positions_mm.size() == 4) plane.indices = {0, 1, 2, 0, 2, 3};
+        plane.color = {0.3f, 0.55f, 0.95f, 0.10f};
+        plane.material = render::Material::Unlit;
+        plane.layer = render::DrawLayer::Transparent;
+        plane.visible = c.visible;
+        p.mesh(e, std::move(plane));
+        render::LineDrawable edge;
+        edge.points_mm = c.points_mm;
+        edge.closed = true;
+        edge.width_mm = 0.8f;
+        edge.flat = true;
+        edge.color = {0.3f, 0.55f, 0.95f, 0.45f};
+        edge.layer = render::DrawLayer::Transparent;
+        edge.visible = c.visible;
+        p.line(e, std::move(edge));
+        break;
+      }
+    }
+  });
+}
+
+}  // namespace
+
+void install_depth_cues(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
+  workbench::ensure_resources<workbench::Workbench, input::PenState, workbench::Workspace>(resources);
+  graph.add(DepthCuesSystem{});
+}
+
+}  // namespace spatial::tools::depth_cues
+
+SPATIAL_REGISTER_TOOL("depth_cues", "Depth cues: the floor grid, the pen's drop line and shadow, the mirror plane",
+                      spatial::tools::depth_cues::install_depth_cues)
+SPATIAL_REGISTER_PREVIEW("depth_cues", spatial::tools::depth_cues::DepthCues, spatial::tools::depth_cues::show_cues)

@@ -1,10 +1,9 @@
 #include "game/workbench/menu.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "game/workbench/guides.h"
-
-#include <cmath>
 
 namespace spatial::workbench {
 
@@ -24,7 +23,23 @@ bool tool_from(const std::string& name, Workbench& bench) {
   bench.mode = bench.tool == Tool::Select ? Mode::CleanUp : Mode::RoughSketch;
   return true;
 }
+
+// The view cue a "view.*" toggle icon switches, or null.
+template <class Cues>
+auto view_toggle(const std::string& action, Cues& view) -> decltype(&view.floor_grid) {
+  if (action == "view.grid") return &view.floor_grid;
+  if (action == "view.shadow") return &view.pen_shadow;
+  if (action == "view.mirror_plane") return &view.mirror_plane;
+  if (action == "view.zebra") return &view.zebra;
+  return nullptr;
+}
 }  // namespace
+
+double next_zebra_stripes(double stripes) {
+  for (const double step : kZebraStripeSteps)
+    if (step > stripes + 1e-9) return step;
+  return kZebraStripeSteps[0];
+}
 
 glm::dmat4 rescaled_workspace(const Workspace& ws, double scale, const glm::dvec3& pivot) {
   const double factor = scale / ws.scale;
@@ -97,6 +112,14 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
     bench.snapping = !bench.snapping;
     return true;
   }
+  if (bool* cue = view_toggle(icon.action, bench.view)) {
+    *cue = !*cue;
+    return true;
+  }
+  if (icon.action == "view.zebra_density") {
+    bench.view.zebra_stripes = next_zebra_stripes(bench.view.zebra_stripes);
+    return true;
+  }
   if (icon.action == "surface") {
     static const char* kFunctions[] = {"ruled", "loft", "sweep", "t_type", "coons", "extrude"};
     if (!v.is_string()) return false;
@@ -111,10 +134,12 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
   return false;
 }
 
-bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerState& layers, const Workspace& workspace) {
-  if (const LayerState::Entry* active = layers.find(layers.active)) {
-    if (icon.action == "layer.hide") return !active->visible;
-    if (icon.action == "layer.lock") return active->locked;
+bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerState& layers, const Workspace& workspace,
+                     const ArmedSurfaceFunction& armed) {
+  if (icon.action == "layer.hide" || icon.action == "layer.lock") {
+    const LayerState::Entry* active = layers.find(layers.active);
+    if (!active) return false;
+    return icon.action == "layer.hide" ? !active->visible : active->locked;
   }
   const auto& v = icon.value;
   if (icon.action == "tool" && v.is_string()) {
@@ -129,6 +154,9 @@ bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerSt
   if (icon.action == "mirror") return bench.mirror;
   if (icon.action == "workspace.scale" && v.is_number()) return std::abs(v.get<double>() - workspace.scale) < 1e-6;
   if (icon.action == "snap") return bench.snapping;
+  if (const bool* cue = view_toggle(icon.action, bench.view)) return *cue;
+  if (icon.action == "surface" && v.is_string())
+    return !armed.function.empty() && v.get<std::string>() == armed.function;
   return false;
 }
 

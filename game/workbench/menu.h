@@ -20,12 +20,25 @@
 //                       evaluate) about the middle of the pen's working space (`workspace.set`)
 //   "surface"   "ruled" | "loft" | "sweep" | "t_type" | "coons" | "extrude"
 //                       arms the surface function (the surface_build tool)
+// View settings (Workbench::view; no document command, nothing to undo):
+//   "view.grid" -       shows or hides the floor grid (ViewCues::floor_grid)
+//   "view.shadow" -     shows or hides the pen's drop line and shadow (ViewCues::pen_shadow)
+//   "view.mirror_plane" - shows or hides the mirror plane while mirroring (ViewCues::mirror_plane)
+//   "view.zebra" -      reflection lines on the surfaces, or the studio (ViewCues::zebra)
+//   "view.zebra_density" - the next reflection-line density: 8 -> 14 -> 24 -> 8 stripes
+//
+// An icon is current (icon_is_current: highlighted) when it names the current
+// tool, colour, width or workspace scale, the armed surface function, or a
+// toggle that is on: mirror, snap, the view toggles, and the active layer
+// hidden or locked. Commands (layer.new, layer.next, mirror.unlink,
+// object.to_layer, guides.car) and view.zebra_density never are.
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 
+#include "game/workbench/click.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::workbench {
@@ -37,8 +50,8 @@ struct MenuIcon {
   std::string label;
   glm::dvec3 centre_mm{0.0};  // the icon faces the viewer (+X): a square in the Y-Z plane
   double size_mm = 40.0;
-  glm::vec4 colour{0.5f, 0.5f, 0.55f, 1.0f};
-  bool highlighted = false;  // its setting is the current one
+  glm::vec4 colour{0.5f, 0.5f, 0.55f, 1.0f};  // its background (a colour icon shows its value as a swatch)
+  bool highlighted = false;  // its setting is the current one (icon_is_current; the menu tool keeps it)
 };
 
 // Whether a pen tip at `p` is on the icon (within the square, +-size/2 in depth).
@@ -52,8 +65,13 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
 // The workspace scaled to `scale` about `pivot` (screen frame), keeping its rotation and the pivot's image.
 glm::dmat4 rescaled_workspace(const Workspace& workspace, double scale, const glm::dvec3& pivot);
 
-// Whether the icon shows the current setting (for its highlight).
+// Whether the icon shows the current setting (for its highlight); see above.
 bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerState& layers = {},
-                     const Workspace& workspace = {});
+                     const Workspace& workspace = {}, const ArmedSurfaceFunction& armed = {});
+
+// The reflection-line densities view.zebra_density steps through, and the one after `stripes`
+// (the next larger step; the first after the last, or after a value past it).
+inline constexpr double kZebraStripeSteps[] = {8.0, 14.0, 24.0};
+double next_zebra_stripes(double stripes);
 
 }  // namespace spatial::workbench

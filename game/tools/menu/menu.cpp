@@ -1,38 +1,38 @@
 #include "game/tools/menu/menu.h"
 
+#include <unordered_map>
+
 #include "game/core/tool_registry.h"
+#include "game/tools/menu/icon_drawables.h"
+#include "game/tools/menu/menu_glyphs.h"
 
 namespace spatial::tools::menu {
 
 std::vector<std::vector<workbench::MenuIcon>> default_icons() {
   using workbench::MenuIcon;
-  auto icon = [](std::string action, nlohmann::json value, std::string label, glm::vec4 colour) {
+  auto icon = [](std::string action, nlohmann::json value, std::string label) {
     MenuIcon i;
     i.action = std::move(action);
     i.value = std::move(value);
     i.label = std::move(label);
-    i.colour = colour;
+    i.colour = kPalette.panel;
     return i;
   };
-  const glm::vec4 grey(0.55f, 0.57f, 0.62f, 1.0f);
   return {
-      {icon("tool", "line", "LINE", grey), icon("tool", "ribbon", "RIBBON", grey), icon("tool", "eraser", "ERASE", grey),
-       icon("tool", "select", "CLEAN", grey)},
-      {icon("colour", {0.1, 0.1, 0.1, 1.0}, "BLACK", {0.1f, 0.1f, 0.1f, 1.0f}),
-       icon("colour", {0.85, 0.15, 0.1, 1.0}, "RED", {0.85f, 0.15f, 0.1f, 1.0f}),
-       icon("colour", {0.1, 0.35, 0.85, 1.0}, "BLUE", {0.1f, 0.35f, 0.85f, 1.0f}),
-       icon("colour", {0.1, 0.6, 0.2, 1.0}, "GREEN", {0.1f, 0.6f, 0.2f, 1.0f})},
-      {icon("width", 1.0, "1 MM", grey), icon("width", 2.0, "2 MM", grey), icon("width", 4.0, "4 MM", grey),
-       icon("width", 8.0, "8 MM", grey)},
-      {icon("layer.new", "layer", "LAYER+", grey), icon("layer.next", nullptr, "LAYER>", grey),
-       icon("layer.hide", nullptr, "HIDE", grey), icon("layer.lock", nullptr, "LOCK", grey),
-       icon("object.to_layer", nullptr, "TO LAYER", grey)},
-      { icon("mirror", nullptr, "MIRROR", grey), icon("mirror.unlink", nullptr, "UNLINK", grey),
-       icon("snap", nullptr, "SNAP", grey), icon("guides.car", nullptr, "GUIDES", grey),
-       icon("workspace.scale", 0.5, "1:2", grey), icon("workspace.scale", 1.0, "1:1", grey)},
-      {icon("surface", "ruled", "RULED", grey), icon("surface", "t_type", "T-TYPE", grey),
-       icon("surface", "sweep", "SWEEP", grey), icon("surface", "loft", "LOFT", grey),
-       icon("surface", "coons", "COONS", grey)},
+      {icon("tool", "line", "LINE"), icon("tool", "ribbon", "RIBBON"), icon("tool", "eraser", "ERASE"),
+       icon("tool", "select", "CLEAN")},
+      {icon("colour", {0.1, 0.1, 0.1, 1.0}, "BLACK"), icon("colour", {0.85, 0.15, 0.1, 1.0}, "RED"),
+       icon("colour", {0.1, 0.35, 0.85, 1.0}, "BLUE"), icon("colour", {0.1, 0.6, 0.2, 1.0}, "GREEN")},
+      {icon("width", 1.0, "1 MM"), icon("width", 2.0, "2 MM"), icon("width", 4.0, "4 MM"), icon("width", 8.0, "8 MM")},
+      {icon("layer.new", "layer", "LAYER+"), icon("layer.next", nullptr, "LAYER>"), icon("layer.hide", nullptr, "HIDE"),
+       icon("layer.lock", nullptr, "LOCK"), icon("object.to_layer", nullptr, "TO LAYER")},
+      {icon("mirror", nullptr, "MIRROR"), icon("mirror.unlink", nullptr, "UNLINK"), icon("snap", nullptr, "SNAP"),
+       icon("guides.car", nullptr, "GUIDES"), icon("workspace.scale", 0.5, "1:2"), icon("workspace.scale", 1.0, "1:1")},
+      {icon("surface", "ruled", "RULED"), icon("surface", "t_type", "T-TYPE"), icon("surface", "sweep", "SWEEP"),
+       icon("surface", "loft", "LOFT"), icon("surface", "coons", "COONS")},
+      {icon("view.grid", nullptr, "GRID"), icon("view.shadow", nullptr, "SHADOW"),
+       icon("view.mirror_plane", nullptr, "PLANE"), icon("view.zebra", nullptr, "ZEBRA"),
+       icon("view.zebra_density", nullptr, "STRIPES")},
   };
 }
 
@@ -54,6 +54,14 @@ void MenuSystem::run(frame::Context<MenuSystem>& ctx) {
     placed_revision_ = layout.revision;
     return;
   }
+  if (!parts_made_) {  // the icons exist now: their parts can name them
+    parts_made_ = true;
+    ctx.view<const workbench::MenuIcon, const MenuSlot>().each(
+        [&](ecs::Entity e, const workbench::MenuIcon& icon, const MenuSlot&) {
+          const std::size_t dot_sets = icon_glyph(icon, glyph_box(icon)).dots.size();
+          for (std::size_t i = 0; i <= dot_sets; ++i) ctx.emplace(ctx.create(), MenuIconPart{e, std::uint32_t(i)});
+        });
+  }
   const bool secondary = pen.tracked && pen.pressed(input::kPenSecondary);
   if (secondary && !secondary_was_down_) {
     layout.anchor_mm = pen.position_mm + layout.call_offset_mm;
@@ -68,46 +76,58 @@ void MenuSystem::run(frame::Context<MenuSystem>& ctx) {
   });
 }
 
+void MenuHighlightSystem::run(frame::Context<MenuHighlightSystem>& ctx) {
+  const auto& bench = ctx.resource<const workbench::Workbench>();
+  const auto& layers = ctx.resource<const workbench::LayerState>();
+  const auto& workspace = ctx.resource<const workbench::Workspace>();
+  const auto& armed = ctx.resource<const workbench::ArmedSurfaceFunction>();
+  ctx.view<workbench::MenuIcon>().each([&](workbench::MenuIcon& icon) {
+    icon.highlighted = workbench::icon_is_current(icon, bench, layers, workspace, armed);
+  });
+}
+
 namespace {
+// The icon's own drawables: its background, label and the glyph's polyline (all Overlay).
 void show_icons(workbench::PreviewContext& p) {
-  const workbench::Workbench& bench = p.workbench();
   p.view<workbench::MenuIcon>().each([&](ecs::Entity e, const workbench::MenuIcon& icon) {
-    const glm::vec3 c(icon.centre_mm);
-    const float h = 0.5f * static_cast<float>(icon.size_mm);
-    render::MeshDrawable square;
-    square.positions_mm = {c + glm::vec3(0, -h, h), c + glm::vec3(0, h, h), c + glm::vec3(0, h, -h),
-                           c + glm::vec3(0, -h, -h)};
-    square.indices = {0, 1, 2, 0, 2, 3};
-    square.color = icon.colour;
-    square.material = render::Material::Unlit;
-    p.mesh(e, std::move(square));
-    render::LabelDrawable label;
-    label.text = icon.label;
-    label.height_mm = 0.3f * static_cast<float>(icon.size_mm);
-    label.origin_mm = c + glm::vec3(1.0f, -h + 1.5f, -h + label.height_mm + 1.0f);  // along the icon's bottom edge
-    label.color = {1.0f, 1.0f, 1.0f, 1.0f};
-    label.layer = render::DrawLayer::Opaque;
-    p.label(e, std::move(label));
-    render::LineDrawable frame;
-    frame.points_mm = {c + glm::vec3(0.5f, -h, h), c + glm::vec3(0.5f, h, h), c + glm::vec3(0.5f, h, -h),
-                       c + glm::vec3(0.5f, -h, -h)};
-    frame.closed = true;
-    frame.width_mm = 2.5f;
-    frame.color = {1.0f, 0.8f, 0.1f, 1.0f};
-    frame.flat = true;
-    frame.visible = workbench::icon_is_current(icon, bench, p.layers(), p.workspace());
-    p.line(e, std::move(frame));
+    p.mesh(e, icon_background(icon));
+    p.label(e, icon_label(icon));
+    p.line(e, icon_glyph(icon, glyph_box(icon)).stroke);
+  });
+}
+
+// The parts: the highlight frame and the glyph's dots. (The icons are read
+// through the MenuIcon preview's declaration: both run in workbench.previews.)
+void show_icon_parts(workbench::PreviewContext& p) {
+  std::unordered_map<std::uint64_t, const workbench::MenuIcon*> icons;
+  p.view<workbench::MenuIcon>().each(
+      [&](ecs::Entity e, const workbench::MenuIcon& icon) { icons.emplace(e.raw(), &icon); });
+  std::unordered_map<std::uint64_t, Glyph> glyphs;  // each icon's, made once
+  p.view<MenuIconPart>().each([&](ecs::Entity e, const MenuIconPart& part) {
+    const auto found = icons.find(part.icon.raw());
+    if (found == icons.end()) return;
+    const workbench::MenuIcon& icon = *found->second;
+    if (part.index == 0) {
+      p.mesh(e, icon_frame(icon));
+      return;
+    }
+    auto glyph = glyphs.find(part.icon.raw());
+    if (glyph == glyphs.end()) glyph = glyphs.emplace(part.icon.raw(), icon_glyph(icon, glyph_box(icon))).first;
+    if (part.index <= glyph->second.dots.size()) p.points(e, glyph->second.dots[part.index - 1]);
   });
 }
 }  // namespace
 
 void install_menu(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  workbench::ensure_resources<MenuLayout, input::PenState>(resources);
+  workbench::ensure_resources<MenuLayout, input::PenState, workbench::Workbench, workbench::LayerState,
+                              workbench::Workspace, workbench::ArmedSurfaceFunction>(resources);
   graph.add(MenuSystem{});
+  graph.add(MenuHighlightSystem{});
 }
 
 }  // namespace spatial::tools::menu
 
-SPATIAL_REGISTER_TOOL("menu", "The 3D floating menu: tools, colours, widths, layers, mirror, snapping, surfaces",
+SPATIAL_REGISTER_TOOL("menu", "The 3D floating menu: tools, colours, widths, layers, mirror, snapping, surfaces, view",
                       spatial::tools::menu::install_menu)
 SPATIAL_REGISTER_PREVIEW("menu", spatial::workbench::MenuIcon, spatial::tools::menu::show_icons)
+SPATIAL_REGISTER_PREVIEW("menu.parts", spatial::tools::menu::MenuIconPart, spatial::tools::menu::show_icon_parts)

@@ -1,15 +1,25 @@
 #pragma once
 // menu: the 3D floating menu (paper 3.2). Icons float in space as ECS
-// entities (workbench::MenuIcon): tools, pencil colours, line widths, a new
-// layer, mirror, snapping and the surface functions, each a labelled square
-// facing the viewer; the current settings are framed. Clicking an icon with
-// the pen applies it (command_switch tests icons first). Pressing the pen's
-// secondary button calls the menu to the pen's side (its top-left icon
-// placed MenuLayout::call_offset_mm from the tip).
+// entities (workbench::MenuIcon): tools, pencil colours, line widths, layers,
+// mirror, snapping, the surface functions and what the view shows, each a
+// square facing the viewer with a glyph and a label (icon_drawables.h,
+// menu_glyphs.h), drawn in the Overlay layer so the model never hides it.
+// The current settings and the toggles that are on are lit and framed
+// (workbench::icon_is_current). Clicking an icon with the pen applies it
+// (command_switch tests icons first). Pressing the pen's secondary button
+// calls the menu to the pen's side (its top-left icon placed
+// MenuLayout::call_offset_mm from the tip).
+//
+// Each icon's entity holds its background (MeshDrawable), label
+// (LabelDrawable) and the glyph's polyline (LineDrawable); the highlight frame
+// and the glyph's dots are on part entities (MenuIconPart), one drawable of a
+// kind per entity.
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <string_view>
 #include <vector>
 
+#include "engine/ecs/entity.h"
 #include "engine/frame/frame_graph.h"
 #include "engine/input/pen_state.h"
 #include "game/workbench/menu.h"
@@ -31,20 +41,46 @@ struct MenuSlot {
   int row = 0, column = 0;
 };
 
-// The default icons, row by row (tools, colours, widths, layer/mirror/snap, surfaces).
+// A drawing of an icon that needs an entity of its own: index 0 is the
+// highlight frame, index i > 0 the glyph's dot set i - 1 (Glyph::dots).
+struct MenuIconPart {
+  static constexpr std::string_view kTypeName = "menu.IconPart";
+  ecs::Entity icon;
+  std::uint32_t index = 0;
+};
+
+// The default icons, row by row: tools, colours, widths, layers, mirror / snap /
+// guides / scale, surfaces, view. Rows and columns are where traces click
+// (scripts/story.py's icon(row, column)): add icons at the ends.
 std::vector<std::vector<workbench::MenuIcon>> default_icons();
 
+// Makes the icons (first frame) and their parts (the next), places them, and
+// calls the menu to the pen.
 struct MenuSystem {
   static constexpr std::string_view kName = "menu.place";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<input::PenState>;
-  using Writes = frame::TypeList<workbench::MenuIcon, MenuSlot, MenuLayout>;
+  using Writes = frame::TypeList<workbench::MenuIcon, MenuSlot, MenuLayout, MenuIconPart>;
   void run(frame::Context<MenuSystem>& ctx);
 
  private:
   bool made_ = false;
+  bool parts_made_ = false;
   bool secondary_was_down_ = false;
   std::uint64_t placed_revision_ = ~std::uint64_t{0};
+};
+
+// Marks the icons whose setting is current (MenuIcon::highlighted, from
+// workbench::icon_is_current). In the modeling phase, after the interaction
+// phase has applied this frame's clicks and armed any surface function, and
+// before workbench.previews draws the icons.
+struct MenuHighlightSystem {
+  static constexpr std::string_view kName = "menu.highlight";
+  static constexpr frame::Phase kPhase = frame::Phase::Modeling;
+  using Reads = frame::TypeList<workbench::Workbench, workbench::LayerState, workbench::Workspace,
+                                workbench::ArmedSurfaceFunction>;
+  using Writes = frame::TypeList<workbench::MenuIcon>;
+  void run(frame::Context<MenuHighlightSystem>& ctx);
 };
 
 void install_menu(frame::FrameGraphBuilder& graph, frame::Resources& resources);

@@ -39,7 +39,7 @@ target_link_libraries(game_document_cli PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,gam
 
 # How the document looks: drawables for its objects, and `spatial-sketch render`.
 spatial_module(game_view
-  SOURCES view/document_drawables.cpp
+  SOURCES view/document_drawables.cpp view/framing.cpp view/floor_grid.cpp
   DEPS engine_render)
 target_link_libraries(game_view PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_document>")
 spatial_module(game_view_cli

@@ -26,11 +26,13 @@ step "replaying the demo recording headless (input, registration, every tool, th
   --stereo side-by-side --size 1920x720 --frames-every 1200 | grep -v "^  drag"
 "$SKETCH" info "$OUT_DIR/document.ssk"
 
-step "drawing the result from the front, and with reflection lines"
+step "drawing the result framed: front three-quarter, front, and three-quarter with reflection lines"
 "$SKETCH" render "$OUT_DIR/document.ssk" --out "$OUT_DIR/three_quarter.png" --stereo mono --size 1280x720 \
-  --screen 1000x562 --head 650,-380,60 2>/dev/null
+  --screen 1000x562 --view three-quarter 2>/dev/null
+"$SKETCH" render "$OUT_DIR/document.ssk" --out "$OUT_DIR/front.png" --stereo mono --size 1280x720 \
+  --screen 1000x562 --view front 2>/dev/null
 "$SKETCH" render "$OUT_DIR/document.ssk" --out "$OUT_DIR/zebra.png" --stereo mono --size 1280x720 \
-  --screen 1000x562 --head 650,380,60 --zebra 2>/dev/null
+  --screen 1000x562 --view three-quarter --zebra 2>/dev/null
 
 step "exporting for CAD and the web (OBJ, glTF; the IGES is written by the replay)"
 for format in obj gltf; do

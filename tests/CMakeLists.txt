@@ -232,6 +232,17 @@ spatial_test(game_tools_sketch_test
   DEPS game_workbench game_core game_registration engine_input game_gesture)
 spatial_link_all_tools(game_tools_sketch_test)
 
+# The floating menu: glyphs, labels, the view icons, highlights (plain functions and the tools' world).
+spatial_test(game_tools_menu_test
+  SOURCES game/tools/menu/menu_test.cpp
+  DEPS game_workbench game_core game_registration engine_input)
+spatial_link_all_tools(game_tools_menu_test)
+
+# The depth cues and the picture framing (plain functions).
+spatial_test(game_view_framing_test
+  SOURCES game/view/framing_test.cpp
+  DEPS game_view)
+
 # The Clean Up tools: command switching, curves by clicks, select and drag gestures.
 spatial_test(game_tools_clean_up_test
   SOURCES game/tools/clean_up/clean_up_tools_test.cpp

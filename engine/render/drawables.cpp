@@ -120,8 +120,9 @@ void label_mesh(const LabelDrawable& label, std::vector<MeshVertex>& vertices, s
   vertices.clear();
   indices.clear();
   if (label.text.empty()) return;
-  // stb_easy_font emits 4 vertices (x, y, z, rgba) = 16 bytes per quad, about 270 bytes per character.
-  std::vector<char> buffer(label.text.size() * 300 + 64);
+  // stb_easy_font emits 4 vertices (x, y, z, rgba) = 16 bytes per quad: up to 9 quads (576 bytes) for
+  // letters like B, R or 8; a smaller buffer silently drops the last strokes.
+  std::vector<char> buffer(label.text.size() * 640 + 64);
   std::string text = label.text;
   const int quads = stb_easy_font_print(0.0f, 0.0f, text.data(), nullptr, buffer.data(), static_cast<int>(buffer.size()));
   const float scale = label.height_mm / kFontLineUnits;

@@ -347,10 +347,22 @@ void transform_object(json& o, const glm::dmat4& m) {
   for (const char* key : {"passage", "cage", "points"})
     if (o.contains(key) && o[key].is_array())
       for (json& p : o[key]) point(p);
+  // The same for a ribbon's two-row cage: swapping its rows keeps its front the front.
+  if (det < 0.0 && o.contains("cage") && o["cage"].is_array() && o["cage"].size() % 2 == 0) {
+    json& cage = o["cage"];
+    const std::size_t n = cage.size() / 2;
+    for (std::size_t i = 0; i < n; ++i) std::swap(cage[i], cage[n + i]);
+  }
   if (o.contains("curve"))
     for (json& p : o["curve"]["points"]) point(p);
-  if (o.contains("surface"))
+  if (o.contains("surface")) {
     for (json& p : o["surface"]["points"]) point(p);
+    // A mirror turns Su x Sv inside out: reversing u keeps the twin's normal
+    // the mirror image of the original's (its front stays the front).
+    if (det < 0.0)
+      if (auto surface = surface_from_json(o["surface"], "surface"); surface)
+        o["surface"] = surface_to_json(geom::reverse(*surface, geom::Direction::U));
+  }
 }
 
 Result<glm::dmat4> matrix_param(const json& p) {
@@ -420,6 +432,28 @@ Result<glm::dmat4> mirror_matrix(const json& plane) {
   return m;
 }
 
+// A surface that reaches the mirror plane within kWeldMm has its control
+// points there moved onto it, so it and its twin meet without a gap along
+// the car's centre line (a section clicked a millimetre short of the plane
+// would otherwise leave a visible slit between the halves).
+constexpr double kWeldMm = 4.0;
+void weld_to_plane(json& o, const json& plane) {
+  if (!o.contains("surface") || !plane.is_array() || plane.size() != 4) return;
+  glm::dvec3 n(plane[0].get<double>(), plane[1].get<double>(), plane[2].get<double>());
+  const double len = glm::length(n);
+  if (!(len > 0.0)) return;
+  const double d = plane[3].get<double>() / len;
+  n /= len;
+  for (json& p : o["surface"]["points"]) {
+    const glm::dvec3 v(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    const double off = glm::dot(n, v) - d;
+    if (off != 0.0 && std::abs(off) <= kWeldMm) {
+      const glm::dvec3 w = v - off * n;
+      p = {w.x, w.y, w.z};
+    }
+  }
+}
+
 // The mirror image of an object (drawn or edited on one side of the car's
 // centre plane), linked to it: editing either one later updates the other
 // (the workbench's Session queues object.mirror_update) until unlinked.
@@ -430,6 +464,7 @@ Status object_mirror(CommandContext& ctx) {
   if ((*obj)["kind"] == kLayer) return make_error("object " + std::to_string(id) + " is a layer");
   auto m = mirror_matrix(ctx.params.at("plane"));
   if (!m) return m.error();
+  weld_to_plane(*obj, ctx.params.at("plane"));
   json twin = *obj;
   const ObjectId twin_id = ctx.doc.allocate_id();
   twin["id"] = twin_id;
@@ -437,10 +472,10 @@ Status object_mirror(CommandContext& ctx) {
   if (ctx.params.value("link", true)) {
     twin["mirror_twin"] = id;
     (*obj)["mirror_twin"] = twin_id;
-    if (Status s = ctx.tx.put(*obj); !s) return s;
   } else {
     twin.erase("mirror_twin");
   }
+  if (Status s = ctx.tx.put(*obj); !s) return s;
   ctx.created.push_back(twin_id);
   return ctx.tx.put(twin);
 }
@@ -457,7 +492,11 @@ Status object_mirror_update(CommandContext& ctx) {
                                    " is gone");
   auto m = mirror_matrix(ctx.params.at("plane"));
   if (!m) return m.error();
-  json twin = *obj;
+  json welded = *obj;
+  weld_to_plane(welded, ctx.params.at("plane"));
+  if (welded != *obj)
+    if (Status s = ctx.tx.put(welded); !s) return s;
+  json twin = welded;
   twin["id"] = twin_id;
   twin["mirror_twin"] = id;
   transform_object(twin, *m);

@@ -113,7 +113,7 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
     caches_->surfaces.erase(id);
     return false;
   }
-  const glm::dmat4 workspace = doc.settings().workspace;
+  const glm::dmat4 workspace = style.frame * doc.settings().workspace;
   const geom::TessellationTolerance tolerance{.chord = style.chord_mm};
   bool count = false;
   {
@@ -162,7 +162,12 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
       transform(mesh, workspace);
       mesh.visible = visible;
       put(r, e, std::move(mesh));
-      if (style.control_points) put(r, e, render::control_points(surface->surface, {0.9f, 0.2f, 0.1f, 1.0f}, 4.0f));
+      if (style.control_points) {  // where the surface is drawn (the workspace applied, as for the mesh)
+        render::PointsDrawable points = render::control_points(surface->surface, {0.9f, 0.2f, 0.1f, 1.0f}, 4.0f);
+        for (glm::vec3& p : points.points_mm) p = glm::vec3(workspace * glm::dvec4(glm::dvec3(p), 1.0));
+        points.visible = visible;
+        put(r, e, std::move(points));
+      }
       count = true;
     } else if (const auto* ribbon = r.try_get<document::Ribbon>(e)) {
       const int columns = static_cast<int>(ribbon->cage.size() / 2);

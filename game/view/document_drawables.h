@@ -16,6 +16,8 @@
 #include <cstdint>
 #include <memory>
 
+#include <glm/mat4x4.hpp>
+
 #include "game/document/document.h"
 
 namespace spatial::view {
@@ -24,6 +26,9 @@ struct ViewStyle {
   bool zebra = false;           // surfaces with reflection lines
   bool control_points = false;  // curves' and surfaces' control polygons
   double chord_mm = 0.2;        // display tessellation tolerance
+  // Applied after the document's workspace (screen frame -> screen frame): a
+  // picture's framing (game/view/framing.h); identity in the application.
+  glm::dmat4 frame{1.0};
 };
 
 // The view of one document. It keeps each surface's tessellator by object id

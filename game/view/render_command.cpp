@@ -15,9 +15,39 @@
 #include "engine/render/window_presenter.h"
 #include "game/document/document_file.h"
 #include "game/view/document_drawables.h"
+#include "game/view/floor_grid.h"
+#include "game/view/framing.h"
+#include "game/workbench/car_package.h"  // header only: where the car stands (the floor grid)
 
 namespace spatial::view {
 namespace {
+
+// The bounding box of everything drawn (screen frame).
+Box drawn_box(ecs::Registry& registry) {
+  Box box;
+  // What the design is made of: guides and known structures (the long ground line) do not count.
+  registry.view<const render::LineDrawable>().each([&](const render::LineDrawable& d) {
+    if (d.visible && d.layer == render::DrawLayer::Opaque) for (const glm::vec3& p : d.points_mm) box.add(glm::dvec3(p));
+  });
+  registry.view<const render::MeshDrawable>().each([&](const render::MeshDrawable& d) {
+    if (d.visible && d.layer == render::DrawLayer::Opaque) for (const glm::vec3& p : d.positions_mm) box.add(glm::dvec3(p));
+  });
+  registry.view<const render::PointsDrawable>().each([&](const render::PointsDrawable& d) {
+    if (d.visible) for (const glm::vec3& p : d.points_mm) box.add(glm::dvec3(p));
+  });
+  return box;
+}
+
+// The floor grid under the car (the depth_cues tool's, in the application).
+void add_floor_grid(ecs::Registry& registry, const glm::dmat4& to_screen) {
+  const workbench::CarPackage car;
+  FloorGridPlacement at;
+  at.ground_z_mm = car.ground_z_mm;
+  at.centre_mm = {car.x_mm - car.half_width_mm, car.centre_y_mm, car.ground_z_mm};
+  render::MeshDrawable grid = floor_grid_drawable(at, to_screen);
+  grid.revision = 1;
+  registry.emplace<render::MeshDrawable>(registry.create(), std::move(grid));
+}
 
 int fail(const std::string& message) {
   std::cerr << "spatial-sketch render: error: " << message << "\n";
@@ -33,7 +63,13 @@ class RenderCommand final : public cli::Subcommand {
                    "quad-buffer, side-by-side, side-by-side-half, top-bottom, top-bottom-half, anaglyph or mono");
     app.add_option("--size", size_, "Output image size WxH in pixels (offscreen) or the window's size");
     app.add_option("--screen", screen_, "The screen's size WxH in mm");
-    app.add_option("--head", head_, "Midpoint between the eyes X,Y,Z in mm (screen frame)");
+    head_option_ = app.add_option("--head", head_,
+                                  "Midpoint between the eyes X,Y,Z in mm (screen frame): the document drawn where it "
+                                  "is, seen from there (no framing)");
+    view_option_ = app.add_option("--view", view_,
+                   "Without --head: front, side, top, three-quarter or saved (the document's orientation), framed "
+                   "to fill the picture from its bounding box (default saved)");
+    app.add_flag("--no-floor", no_floor_, "Without the floor grid under the model");
     app.add_option("--ipd", ipd_, "Distance between the eyes, mm")->check(CLI::Range(20.0, 90.0));
     app.add_option("--path", path_, "Stereo path: auto, multiview or per-eye");
     app.add_option("--aa", aa_, "Anti-aliasing: off, 2, 4 or 8 samples per pixel (default 4; the device's largest supported count not above it)");
@@ -69,6 +105,10 @@ class RenderCommand final : public cli::Subcommand {
         return usage("--head '" + head_ + "' is not X,Y,Z in mm with X > 0 (in front of the screen)");
     }
     if (!window_ && out_.empty()) return usage("--out FILE.png is needed (or --window)");
+    auto preset = parse_view_preset(view_);
+    if (!preset) return usage(preset.error().message);
+    const bool framed = head_option_->count() == 0;
+    if (!framed && view_option_->count() > 0) return usage("--view frames the model; it cannot be combined with --head");
 
     ecs::Registry registry;
     document::Document doc(registry);
@@ -76,7 +116,17 @@ class RenderCommand final : public cli::Subcommand {
     auto loaded = document::load_document(doc_, doc, history);
     if (!loaded) return fail(loaded.error().message);
     for (const std::string& p : loaded->problems) std::cerr << "spatial-sketch render: warning: " << p << "\n";
-    const std::size_t drawn = attach_document_drawables(doc, {.zebra = zebra_, .control_points = control_points_});
+    ViewStyle style{.zebra = zebra_, .control_points = control_points_};
+    std::size_t drawn = attach_document_drawables(doc, style);
+    if (framed) {
+      // Frame what is drawn: its bounding box as drawn today, turned by the preset and fitted to the screen.
+      Box box = drawn_box(registry);
+      const Framing f = frame_box(box, *preset, sw, sh, 1.6 * std::max(sw, sh));
+      style.frame = f.transform;
+      head = f.head_mm;
+      drawn = attach_document_drawables(doc, style);
+    }
+    if (!no_floor_) add_floor_grid(registry, style.frame * doc.settings().workspace);
 
     std::unique_ptr<gpu::Window> window;
     gpu::DeviceOptions options;
@@ -173,6 +223,10 @@ class RenderCommand final : public cli::Subcommand {
   double ipd_ = render::kDefaultInterpupillaryMm;
   std::string aa_ = "4";
   std::uint32_t samples_ = 4;
+  std::string view_ = "saved";
+  CLI::Option* head_option_ = nullptr;
+  CLI::Option* view_option_ = nullptr;
+  bool no_floor_ = false;
   bool zebra_ = false, control_points_ = false, validation_ = false, window_ = false, fullscreen_ = false;
   std::uint64_t frames_ = 0;
 };

@@ -6,34 +6,15 @@
 #include <glm/geometric.hpp>
 
 #include "game/core/tool_registry.h"
+#include "game/view/floor_grid.h"
 
 namespace spatial::tools::depth_cues {
 
-namespace {
-constexpr double kMinorMm = 100.0, kMajorMm = 500.0;
-constexpr double kGridHalfLengthMm = 1500.0;  // along Y (the car's length) from its centre
-constexpr double kGridHalfWidthMm = 1000.0;   // along X from the centre plane
-}  // namespace
-
-std::vector<glm::dvec3> floor_grid_quads(const workbench::CarPackage& car, double line_mm) {
-  std::vector<glm::dvec3> quads;
-  const double z = car.ground_z_mm;
-  const double cx = car.x_mm - car.half_width_mm, cy = car.centre_y_mm;
-  const double x0 = cx - kGridHalfWidthMm, x1 = cx + kGridHalfWidthMm;
-  const double y0 = cy - kGridHalfLengthMm, y1 = cy + kGridHalfLengthMm;
-  auto width_of = [&](double offset) {
-    const double k = std::round(offset / kMajorMm) * kMajorMm;
-    return std::abs(offset - k) < 1e-6 ? 2.0 * line_mm : line_mm;
-  };
-  for (double y = y0; y <= y1 + 1e-6; y += kMinorMm) {  // lines across the car
-    const double h = 0.5 * width_of(y - cy);
-    quads.insert(quads.end(), {{x0, y - h, z}, {x1, y - h, z}, {x1, y + h, z}, {x0, y + h, z}});
-  }
-  for (double x = x0; x <= x1 + 1e-6; x += kMinorMm) {  // lines along the car
-    const double h = 0.5 * width_of(x - cx);
-    quads.insert(quads.end(), {{x - h, y0, z}, {x + h, y0, z}, {x + h, y1, z}, {x - h, y1, z}});
-  }
-  return quads;
+view::FloorGridPlacement grid_placement(const workbench::CarPackage& car) {
+  view::FloorGridPlacement at;
+  at.ground_z_mm = car.ground_z_mm;
+  at.centre_mm = {car.x_mm - car.half_width_mm, car.centre_y_mm, car.ground_z_mm};
+  return at;
 }
 
 glm::dvec3 drop_to_floor(const workbench::CarPackage& car, const glm::dvec3& p) { return {p.x, p.y, car.ground_z_mm}; }
@@ -61,10 +42,8 @@ void DepthCuesSystem::run(frame::Context<DepthCuesSystem>& ctx) {
       case DepthCues::Part::Grid: {
         c.visible = bench.view.floor_grid;
         if (grid_moved || c.points_mm.empty()) {
-          c.points_mm.clear();
           // Lines about 1 mm wide on the screen, whatever the workspace's scale.
-          for (const glm::dvec3& p : floor_grid_quads(car, 1.0 / std::max(ws.scale, 1e-6)))
-            c.points_mm.emplace_back(ws.screen_point(p));
+          c.points_mm = view::floor_grid_drawable(grid_placement(car), ws.to_screen).positions_mm;
           ++c.revision;
         }
         break;
@@ -109,11 +88,11 @@ void show_cues(workbench::PreviewContext& p) {
   p.view<DepthCues>().each([&](ecs::Entity e, const DepthCues& c) {
     switch (c.part) {
       case DepthCues::Part::Grid: {
-        render::MeshDrawable grid;
+        render::MeshDrawable grid;  // view::floor_grid_drawable's, already in the screen frame
         grid.positions_mm = c.points_mm;
         for (std::uint32_t q = 0; q + 3 < grid.positions_mm.size(); q += 4)
           grid.indices.insert(grid.indices.end(), {q, q + 1, q + 2, q, q + 2, q + 3});
-        grid.color = {0.35f, 0.38f, 0.44f, 0.45f};
+        grid.color = view::kFloorGridColour;
         grid.material = render::Material::Unlit;
         grid.layer = render::DrawLayer::Transparent;
         grid.visible = c.visible;

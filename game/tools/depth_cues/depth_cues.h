@@ -19,6 +19,7 @@
 
 #include "engine/frame/frame_graph.h"
 #include "engine/input/pen_state.h"
+#include "game/view/floor_grid.h"
 #include "game/workbench/car_package.h"
 #include "game/workbench/workbench.h"
 
@@ -37,8 +38,8 @@ struct DepthCues {
   friend bool operator==(const DepthCues&, const DepthCues&) = default;
 };
 
-// The grid's lines as thin quads on the ground plane, document frame.
-std::vector<glm::dvec3> floor_grid_quads(const workbench::CarPackage& car, double line_mm);
+// Where the floor grid goes for a car (game/view/floor_grid.h draws it).
+view::FloorGridPlacement grid_placement(const workbench::CarPackage& car);
 // Where a point (document frame) drops onto the ground plane.
 glm::dvec3 drop_to_floor(const workbench::CarPackage& car, const glm::dvec3& p);
 

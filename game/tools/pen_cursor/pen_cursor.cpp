@@ -33,6 +33,7 @@ void show_cursor(workbench::PreviewContext& p) {
     dot.diameter_mm = c.dot_mm;
     dot.color = c.colour;
     dot.visible = c.visible;
+    dot.layer = render::DrawLayer::Overlay;  // over the menu, whose icons are drawn on top of the model
     p.points(e, std::move(dot));
     render::LineDrawable ring;  // in the plane of the screen, around the dot
     const float r = 3.0f * c.dot_mm;

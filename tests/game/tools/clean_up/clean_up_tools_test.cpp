@@ -474,8 +474,8 @@ TEST(Menu, IconsFloatAsEntitiesWithLabels) {
         ++icons;
         labels += l.text.empty() ? 0 : 1;
       });
-  EXPECT_EQ(icons, 28u);
-  EXPECT_EQ(labels, 28u);
+  EXPECT_EQ(icons, 33u);  // 28 and the VIEW row (grid, shadow, mirror plane, zebra, stripes)
+  EXPECT_EQ(labels, 33u);
 }
 
 TEST(Menu, UnchangedPreviewsAreNotRebuilt) {

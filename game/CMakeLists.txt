@@ -64,7 +64,7 @@ endforeach()
 
 spatial_module(game_app
   SOURCES app/scripted_pen.cpp app/smoke_command.cpp app/replay_command.cpp app/track_command.cpp
-          app/run_command.cpp
+          app/run_command.cpp app/hud.cpp
   DEPS game_core engine_input engine_cli game_registration game_gesture game_workbench engine_render
   PRIVATE_DEPS CLI11::CLI11 glfw)
 

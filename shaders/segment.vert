@@ -1,13 +1,14 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Tubes: each segment a-b with radius a.w is drawn as a quad in the plane
-// facing this eye, extended past both ends by the radius (plus a pixel for
-// the anti-aliased edge); the fragment shader cuts the swept sphere (a
-// capsule) out of it, shades it as a tube and writes the depth of the tube's
-// surface. Because every fragment carries its true depth, the capsules of a
-// polyline overlap at the joints into one continuous tube with round caps
-// only at its ends: the nearest surface wins per pixel, so no joint shows a
-// seam. The segments are read from a storage buffer, four vertices per
+// facing this eye, extended past both ends by the radius (plus most of a
+// pixel for the anti-aliased edge, with AA on); the fragment shader cuts the
+// swept sphere (a capsule) out of it, shades it as a tube and writes the
+// depth of the tube's surface. Because every fragment carries its true
+// depth, the capsules of a polyline overlap at the joints into one
+// continuous tube with round caps only at its ends: the nearest surface wins
+// per pixel, so no joint shows a seam. Blended layers cannot rely on depth:
+// there each capsule is trimmed at its joints' bisecting planes instead. The segments are read from a storage buffer, four vertices per
 // segment, in one non-instanced indexed draw (indices 4i + {0,1,2, 2,1,3})
 // per layer: lavapipe runs its vertex pipeline per instance, and this was
 // about 10% faster than one instance per segment (docs/PERFORMANCE.md).
@@ -22,13 +23,16 @@ layout(location = 0) out vec2 out_local;        // (along from a, across) in mm
 layout(location = 1) flat out vec2 out_shape;   // (length, radius) in mm
 layout(location = 2) flat out vec4 out_color;
 layout(location = 3) flat out uint out_flags;
-layout(location = 4) out vec2 out_clip_zw;      // clip z, w of this point of the quad
-layout(location = 5) flat out vec2 out_push_zw; // clip z, w of the unit vector toward the eye (w = 0)
-layout(location = 6) flat out vec3 out_dir;     // the segment's frame: along, across, toward the eye
-layout(location = 7) flat out vec3 out_side;
-layout(location = 8) flat out vec3 out_to_eye;
-layout(location = 9) flat out vec3 out_joint_a;  // zero: no joint (a round end)
-layout(location = 10) flat out vec3 out_joint_b;
+// The fragment shader works in the segment's frame (along, across, toward
+// the eye); these are the frame's components of what it dots with there.
+layout(location = 6) flat out vec3 out_key;      // the studio's key light
+layout(location = 7) flat out vec3 out_half;     // the key light's half vector
+layout(location = 8) flat out vec3 out_joint_a;  // the joints' planes (zero: a round end)
+layout(location = 9) flat out vec3 out_joint_b;
+layout(location = 10) flat out vec2 out_push_zw;  // clip z, w of the unit vector toward the eye (w = 0)
+layout(location = 11) out vec2 out_clip_zw;       // clip z, w of this point of the quad
+
+const vec3 kTubeKey = normalize(vec3(0.55, -0.45, 0.70));  // studio_lighting.glsl's kKeyLight
 
 vec3 decode_unit(uint word) {
   vec2 e = unpackSnorm2x16(word);
@@ -53,11 +57,8 @@ void main() {
   uint in_flags = words[base + 9];
   out_color = unpackUnorm4x8(words[base + 8]);
   out_flags = in_flags;
-  out_clip_zw = vec2(0.0);
-  out_push_zw = vec2(0.0);
-  out_dir = out_side = out_to_eye = vec3(0.0);
-  out_joint_a = (in_flags & 4u) != 0u ? decode_unit(words[base + 10]) : vec3(0.0);
-  out_joint_b = (in_flags & 8u) != 0u ? decode_unit(words[base + 11]) : vec3(0.0);
+  out_key = out_half = out_joint_a = out_joint_b = vec3(0.0);
+  out_push_zw = out_clip_zw = vec2(0.0);
   if (in_a.w < 0.0) {  // an empty slot: a degenerate quad, rasterises nothing
     gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
     out_local = vec2(0.0);
@@ -79,18 +80,20 @@ void main() {
   vec3 side = cross(dir, to_eye);
   side = length(side) > 1e-4 ? normalize(side) : any_perpendicular(dir);
   int corner = gl_VertexIndex % 4;  // (a,-) (a,+) (b,-) (b,+)
-  float reach = r + 1.5 * mm_per_pixel;  // room for the anti-aliased edge
+  float reach = r + view.params.z * mm_per_pixel;  // room for the anti-aliased edge, if any
   float along = corner < 2 ? -reach : len + reach;
   float across = (corner & 1) == 0 ? -reach : reach;
   // Lifted toward the eye by the radius: the quad is the tube's front-most
   // plane, and the fragment shader pushes each pixel back onto the tube.
   vec3 p = a + dir * along + side * across + to_eye * r;
   gl_Position = view.view_projection * vec4(p, 1.0);
-  out_clip_zw = gl_Position.zw;
   out_push_zw = (view.view_projection * vec4(to_eye, 0.0)).zw;
+  out_clip_zw = gl_Position.zw;
   out_local = vec2(along, across);
   out_shape = vec2(len, r);
-  out_dir = dir;
-  out_side = side;
-  out_to_eye = to_eye;
+  mat3 frame = mat3(dir, side, to_eye);  // columns; v * frame = the components of v in it
+  out_key = kTubeKey * frame;
+  out_half = normalize(kTubeKey + to_eye) * frame;
+  if ((in_flags & 4u) != 0u) out_joint_a = decode_unit(words[base + 10]) * frame;
+  if ((in_flags & 8u) != 0u) out_joint_b = decode_unit(words[base + 11]) * frame;
 }

@@ -12,7 +12,8 @@
 struct ViewData {
   mat4 view_projection;  // screen frame (mm) -> Vulkan clip space, this eye
   vec4 eye_position_mm;  // xyz: the eye point in the screen frame
-  vec4 params;           // x: pixels per mm at 1 mm depth; y: minimum radius in pixels
+  vec4 params;           // x: pixels per mm at 1 mm depth; y: minimum radius in pixels;
+                         // z: the anti-aliased edge's reach beyond a tube's outline, pixels (0: no AA)
 };
 
 layout(set = 0, binding = 0) uniform Views { ViewData views[3]; };

@@ -238,6 +238,11 @@ spatial_test(game_tools_menu_test
   DEPS game_workbench game_core game_registration engine_input)
 spatial_link_all_tools(game_tools_menu_test)
 
+# The application's HUD (plain functions).
+spatial_test(game_app_hud_test
+  SOURCES game/app/hud_test.cpp
+  DEPS game_app)
+
 # The depth cues and the picture framing (plain functions).
 spatial_test(game_view_framing_test
   SOURCES game/view/framing_test.cpp

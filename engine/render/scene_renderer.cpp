@@ -246,6 +246,9 @@ gpu::Pipeline SceneRenderer::Impl::make_scene_pipeline(bool segment, bool mv, Dr
   const std::uint32_t material_value = static_cast<std::uint32_t>(material);
   const VkSpecializationMapEntry entry{0, 0, sizeof(std::uint32_t)};
   const VkSpecializationInfo specialization{1, &entry, sizeof material_value, &material_value};
+  const VkBool32 coverage_aa = samples != VK_SAMPLE_COUNT_1_BIT ? VK_TRUE : VK_FALSE;
+  const VkSpecializationMapEntry coverage_entry{0, 0, sizeof(VkBool32)};
+  const VkSpecializationInfo coverage_specialization{1, &coverage_entry, sizeof coverage_aa, &coverage_aa};
   gpu::GraphicsPipelineDesc d;
   d.vertex = segment ? (mv ? segment_vert_mv.get() : segment_vert.get()) : (mv ? mesh_vert_mv.get() : mesh_vert.get());
   d.fragment = segment ? segment_frag.get() : mesh_frag.get();
@@ -261,7 +264,8 @@ gpu::Pipeline SceneRenderer::Impl::make_scene_pipeline(bool segment, bool mv, Dr
   d.alpha_blend = layer != DrawLayer::Opaque;
   d.samples = samples;
   // Opaque tubes' edges: the fragment's alpha is its coverage of the outline.
-  if (segment && layer == DrawLayer::Opaque) {
+  if (segment) d.fragment_specialization = &coverage_specialization;
+  if (segment && layer == DrawLayer::Opaque && coverage_aa) {
     d.alpha_to_coverage = true;
     d.write_alpha = false;
   }
@@ -297,7 +301,7 @@ Result<void> SceneRenderer::Impl::ensure_eye_target(std::uint32_t w, std::uint32
   if (eyes.color && eyes.width == w && eyes.height == h) return {};
   gpu::ImageDesc color{w, h, 2, kEyeColorFormat,
                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                           VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                           (samples != VK_SAMPLE_COUNT_1_BIT ? VkImageUsageFlags{VK_IMAGE_USAGE_TRANSFER_DST_BIT} : VkImageUsageFlags{0}),
                        VK_SAMPLE_COUNT_1_BIT, "eye colour (2 layers)"};
   auto c = gpu::Image::create(*device, color);
   if (!c) return c.error();
@@ -372,7 +376,7 @@ Result<std::unique_ptr<SceneRenderer>> SceneRenderer::create(gpu::Device& device
 
 namespace {
 
-void fill_view(ViewData& out, const EyeView& view, float eye_height_px, float min_radius_px) {
+void fill_view(ViewData& out, const EyeView& view, float eye_height_px, float min_radius_px, float aa_reach_px) {
   const glm::mat4 m(view.view_projection);
   std::memcpy(out.view_projection, glm::value_ptr(m), sizeof out.view_projection);
   out.eye_position_mm[0] = static_cast<float>(view.eye_mm.x);
@@ -381,7 +385,8 @@ void fill_view(ViewData& out, const EyeView& view, float eye_height_px, float mi
   out.eye_position_mm[3] = 1.0f;
   out.params[0] = static_cast<float>(view.pixels_per_mm_at_unit_depth(eye_height_px));
   out.params[1] = min_radius_px;
-  out.params[2] = out.params[3] = 0.0f;
+  out.params[2] = aa_reach_px;  // the coverage ramp ends half a pixel beyond the outline
+  out.params[3] = 0.0f;
 }
 
 struct PoolUpload {
@@ -479,9 +484,10 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
 
   // Views.
   auto* view_data = static_cast<ViewData*>(slot.uniforms.mapped());
-  fill_view(view_data[0], views.left, float(eye_h), options_.min_radius_px);
-  fill_view(view_data[1], views.right, float(eye_h), options_.min_radius_px);
-  fill_view(view_data[2], views.centre, float(eye_h), options_.min_radius_px);
+  const float aa_reach = m.samples == VK_SAMPLE_COUNT_1_BIT ? 0.0f : 0.75f;
+  fill_view(view_data[0], views.left, float(eye_h), options_.min_radius_px, aa_reach);
+  fill_view(view_data[1], views.right, float(eye_h), options_.min_radius_px, aa_reach);
+  fill_view(view_data[2], views.centre, float(eye_h), options_.min_radius_px, aa_reach);
 
   // Composite descriptor: this frame's eye target.
   VkDescriptorImageInfo ii{m.sampler.get(), m.eyes.color.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
@@ -610,7 +616,7 @@ Result<FrameStats> SceneRenderer::render(GeometryStore& store, const StereoViews
             (void)ctx.buffer(seg[l]);  // read through set 1
             vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m.scene_layout.get(), 1, 1,
                                     &slot.segment_sets[l], 0, nullptr);
-            // Blended layers cut capsules at their joints (segment.frag), so no joint is blended twice.
+            // Blended layers trim capsules at their joints (segment.frag), so no joint is blended twice.
             const ScenePush push{view_index, 0, 0.0f, l == std::size_t(DrawLayer::Opaque) ? 0u : 1u};
             vkCmdPushConstants(cmd, m.scene_layout.get(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                sizeof push, &push);

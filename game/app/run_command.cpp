@@ -11,7 +11,8 @@
 // --discard-journal sets it aside as DOC.journal.discarded). The
 // document is saved every --autosave-s seconds and on quit. Keys: Ctrl+Z
 // undo, Ctrl+Y redo, Ctrl+S save, Tab Rough Sketch / Clean Up, 1-4 line /
-// ribbon / eraser / select, M mirror, R turn the desktop pen's nib 45 degrees,
+// ribbon / eraser / select, M mirror, R turn the desktop pen's nib 45 degrees, Z zebra on/off,
+// Shift+Z zebra stripe density, G the floor grid,
 // arrows / Shift+arrows / PgUp PgDn move / turn / scale the workspace (the
 // 3D mouse's axes), Esc quit. A log goes to DOC.log.
 #include <CLI/CLI.hpp>
@@ -41,10 +42,12 @@
 #include "engine/render/render_system.h"
 #include "engine/render/window_presenter.h"
 #include "game/app/calibration_files.h"
+#include "game/app/hud.h"
 #include "game/app/workbench_options.h"
 #include "game/core/tool_registry.h"
 #include "game/document/document_file.h"
 #include "game/document/journal.h"
+#include "game/workbench/menu.h"
 #include "game/gesture/drag_gesture_system.h"
 #include "game/registration/registration_system.h"
 #include "game/tools/menu/menu.h"
@@ -159,10 +162,12 @@ class RunCommand final : public cli::Subcommand {
         std::filesystem::rename(journal_path, aside, ec);
         if (ec) return fail("cannot move " + journal_path + " aside: " + ec.message());
         log_.line("set the unsaved work aside in " + aside + " (not recovered)", true);
+        messages_.post("unsaved work set aside in " + std::filesystem::path(aside).filename().string(), 0.0);
       } else {
         auto r = document::recover_journal(journal_path, session.document(), history);
         if (!r) return fail(r.error().message + " (run with --discard-journal to drop it)");
         log_.line("recovered " + std::to_string(r->commands) + " unsaved step(s) from " + journal_path, true);
+        messages_.post("recovered " + std::to_string(r->commands) + " unsaved step(s)", 0.0);
       }
     }
     session.editor().history() = std::move(history);
@@ -307,30 +312,39 @@ class RunCommand final : public cli::Subcommand {
         } else if (k.key == GLFW_KEY_R) {
           nib_roll_deg_ = std::fmod(nib_roll_deg_ + 45.0, 180.0);  // the desktop pen's nib, for ribbons
           log_.line("pen nib turned to " + std::to_string(int(nib_roll_deg_)) + " degrees");
+          messages_.post("nib turned to " + std::to_string(int(nib_roll_deg_)) + " degrees", now_s_);
         } else if (k.key == GLFW_KEY_M) {
           bench.mirror = !bench.mirror;
           queue.push("mirror.toggle", {{"on", bench.mirror}});
+        } else if (k.key == GLFW_KEY_Z && (k.mods & GLFW_MOD_SHIFT) != 0) {
+          bench.view.zebra_stripes = workbench::next_zebra_stripes(bench.view.zebra_stripes);
+          bench.view.zebra = true;
+          messages_.post("zebra: " + std::to_string(int(bench.view.zebra_stripes)) + " stripes", now_s_);
+        } else if (k.key == GLFW_KEY_Z) {
+          bench.view.zebra = !bench.view.zebra;
+          messages_.post(bench.view.zebra ? "zebra on" : "zebra off", now_s_);
+        } else if (k.key == GLFW_KEY_G) {
+          bench.view.floor_grid = !bench.view.floor_grid;
+          messages_.post(bench.view.floor_grid ? "floor grid on" : "floor grid off", now_s_);
         }
       }
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      // The HUD: mode, tool, layer, colour, mirror, tracker, frame time.
-      auto& hud = resources.get<render::HudText>();
-      const auto& layers = resources.get<workbench::LayerState>();
-      const auto* layer = layers.find(layers.active);
-      char colour[48];
-      std::snprintf(colour, sizeof colour, "%.2f %.2f %.2f", bench.colour.r, bench.colour.g, bench.colour.b);
-      char timing[48];
-      std::snprintf(timing, sizeof timing, "%.1f MS", last_frame_ms);
-      std::string armed;  // a surface function picking curves
-      if (const auto* f = resources.try_get<workbench::ArmedSurfaceFunction>(); f && !f->function.empty()) {
-        armed = "  " + f->function + ": PICK CURVES";
-        for (char& c : armed) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      now_s_ = t;
+      // The HUD (game/app/hud.h): mode, tool, layer and its state, colour, width, scale, the pen's
+      // depth at the desktop, tracker, frame time, and what just happened.
+      {
+        app::HudInputs in;
+        in.bench = &bench;
+        in.layers = &resources.get<workbench::LayerState>();
+        in.workspace = &resources.get<workbench::Workspace>();
+        if (const auto* f = resources.try_get<workbench::ArmedSurfaceFunction>()) in.armed_function = f->function;
+        in.tracked = resources.get<input::PenState>().tracked;
+        in.desktop = desktop;
+        in.pen_depth_mm = resources.get<input::PenState>().position_mm.x;
+        in.frame_ms = last_frame_ms;
+        resources.get<render::HudText>().lines = app::hud_lines(in, messages_.shown(t));
       }
-      hud.lines = {std::string(workbench::to_string(bench.mode)) + "  " + workbench::to_string(bench.tool) +
-                       (bench.mirror ? "  MIRROR" : "") + (bench.snapping ? "  SNAP" : "") + armed,
-                   "LAYER " + (layer ? layer->name : std::string("-")) + "  COLOUR " + colour + "  WIDTH " +
-                       std::to_string(int(bench.width_mm)) + " MM",
-                   std::string("TRACKER ") + (resources.get<input::PenState>().tracked ? "OK" : "LOST") + "  " + timing};
+      resources.get<render::RenderSettings>().zebra_stripes = static_cast<float>(bench.view.zebra_stripes);
       const auto frame_start = std::chrono::steady_clock::now();
       graph->run_frame(registry, resources, {frame, t, frame == 0 ? 0.0 : t - t_prev});
       t_prev = t;
@@ -340,7 +354,10 @@ class RunCommand final : public cli::Subcommand {
         if (!recorder) recorder = std::make_unique<input::TraceRecorder>(record_file, raw.screen_frame);
         recorder->record(raw, &resources.get<input::NavInput>().state, t);
       }
-      for (const std::string& e : applied.errors) log_.line("refused: " + e);
+      for (const std::string& e : applied.errors) {
+        log_.line("refused: " + e);
+        messages_.post("refused: " + e, t);
+      }
       if (const auto& r = resources.get<render::RenderedFrame>(); !r.error.empty()) log_.line("frame: " + r.error, true);
       last_frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
       // Input to frame: the sources are read at the frame's start (the pen sample's age then,
@@ -386,6 +403,7 @@ class RunCommand final : public cli::Subcommand {
   void save(workbench::Session& session) {
     if (Status s = document::save_document(doc_, session.document(), session.editor().history()); !s) {
       log_.line("could not save: " + s.error().message, true);  // the journal still holds the work
+      messages_.post("could not save: " + s.error().message + " (the journal keeps the work)", now_s_);
       return;
     }
     // Saved: the journal starts afresh from the saved state.
@@ -397,6 +415,7 @@ class RunCommand final : public cli::Subcommand {
       session.editor().set_observer(journal_.get());
     }
     log_.line("saved " + doc_);
+    messages_.post("saved " + std::filesystem::path(doc_).filename().string(), now_s_);
   }
   int usage(const std::string& message) {
     std::cerr << "spatial-sketch run: " << message << "\n";
@@ -409,6 +428,8 @@ class RunCommand final : public cli::Subcommand {
   }
 
   std::string record_;
+  app::HudMessages messages_;
+  double now_s_ = 0.0;
   std::string aa_ = "4";
   std::uint32_t samples_ = 4;
   std::string tracker_ = "desktop", nav_ = "none", stereo_, doc_ = "sketch.ssk", size_ = "1280x720", screen_;

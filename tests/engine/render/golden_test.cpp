@@ -21,6 +21,12 @@ namespace spatial::render {
 namespace {
 
 TEST_F(GoldenTest, Strokes) { expect_golden("strokes", render("strokes", StereoOutput::Mono, 320, 240)); }
+TEST_F(GoldenTest, ThickStrokesAreContinuousTubes) {
+  expect_golden("thick_strokes", render("thick_strokes", StereoOutput::Mono, 320, 240));
+}
+TEST_F(GoldenTest, PlanarSurfacesCoverTheirCurves) {
+  expect_golden("planar_surfaces", render("planar_surfaces", StereoOutput::Mono, 320, 240));
+}
 TEST_F(GoldenTest, Ribbons) { expect_golden("ribbons", render("ribbons", StereoOutput::Mono, 320, 240)); }
 TEST_F(GoldenTest, NurbsPatchWithControlNet) {
   expect_golden("nurbs_patch", render("nurbs_patch", StereoOutput::Mono, 320, 240));

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/geom/fit.h"
+#include "engine/geom/surface_construct.h"
 #include "engine/render/geom_drawables.h"
 
 namespace spatial::render::test {
@@ -50,6 +52,78 @@ void strokes(ecs::Registry& r) {
   dots.points_mm = {{0, -150, 120}, {50, 0, 120}, {-100, 150, 120}};
   dots.diameter_mm = 14.0f;
   add(r, dots);
+}
+
+// Tubes from 0.5 to 40 mm wide along smooth curves tessellated as the
+// document's are (a few degrees per joint) with one sharp corner each (no
+// seam may show at any joint; round caps only at the ends), and a
+// semi-transparent one over them (no darker dot at its joints).
+void thick_strokes(ecs::Registry& r) {
+  const float widths[] = {0.5f, 2.0f, 6.0f, 14.0f, 40.0f};
+  for (int k = 0; k < 5; ++k) {
+    LineDrawable line;
+    const float z = 130.0f - 62.0f * float(k);
+    for (int i = 0; i <= 48; ++i) {
+      const float t = float(i) / 48.0f;
+      line.points_mm.emplace_back(10.0f * float(k), -150.0f + 250.0f * t, z + 14.0f * std::sin(2.0f * kPi * t));
+    }
+    line.points_mm.emplace_back(10.0f * float(k), 100.0f, z - 25.0f);  // a sharp corner, then a straight run
+    line.points_mm.emplace_back(10.0f * float(k), 150.0f, z - 25.0f);
+    line.width_mm = widths[k];
+    line.color = k % 2 == 0 ? glm::vec4(0.12f, 0.12f, 0.12f, 1.0f) : glm::vec4(0.8f, 0.25f, 0.1f, 1.0f);
+    add(r, line);
+  }
+  LineDrawable veil;  // semi-transparent, across the others
+  for (int i = 0; i <= 30; ++i) {
+    const float t = float(i) / 30.0f;
+    veil.points_mm.emplace_back(60.0f, -120.0f + 30.0f * std::sin(6.0f * kPi * t), -140.0f + 280.0f * t);
+  }
+  veil.width_mm = 10.0f;
+  veil.color = {0.1f, 0.4f, 0.9f, 0.45f};
+  veil.layer = DrawLayer::Transparent;
+  add(r, veil);
+}
+
+// Surfaces between coplanar curves (the desktop's common case), drawn where
+// their exact evaluation is: a loft between two arcs, a ruled patch, a Coons
+// patch and a T-type surface, all in the plane X = 0, each with its source
+// curves drawn over it (the curves must lie on the patch's edges).
+geom::NurbsCurve planar_arc(double y0, double y1, double z, double bulge) {
+  std::vector<geom::Vec3> pts;
+  for (int i = 0; i <= 4; ++i) {
+    const double t = i / 4.0;
+    pts.emplace_back(0.0, y0 + (y1 - y0) * t, z + bulge * 4.0 * t * (1.0 - t));
+  }
+  return *geom::interpolate(pts);
+}
+void planar_surfaces(ecs::Registry& r) {
+  const glm::vec4 clay{0.62f, 0.66f, 0.72f, 1.0f}, ink{0.1f, 0.1f, 0.1f, 1.0f};
+  auto show = [&](const geom::NurbsSurface& s, std::initializer_list<const geom::NurbsCurve*> curves) {
+    add(r, surface_drawable(geom::tessellate(s, {.chord = 0.5, .angle = 0.35}), clay));
+    for (const geom::NurbsCurve* c : curves) add(r, curve_drawable(*c, ink, 1.5f));
+  };
+  // Loft: two arcs bulging the same way, one above the other.
+  const geom::NurbsCurve l0 = planar_arc(-150, -20, 20, 40), l1 = planar_arc(-150, -20, 110, 40);
+  const geom::NurbsCurve sections[] = {l0, l1};
+  show(geom::loft(sections)->surface, {&l0, &l1});
+  // Ruled: an arc and a straight line.
+  const geom::NurbsCurve r0 = planar_arc(20, 150, 20, -35), r1 = planar_arc(20, 150, 110, 0.0);
+  show(*geom::ruled_surface(r0, r1), {&r0, &r1});
+  // Coons: four curved boundaries meeting at the corners.
+  auto line = [](geom::Vec3 a, geom::Vec3 m, geom::Vec3 b) {
+    const geom::Vec3 pts[] = {a, m, b};
+    return *geom::interpolate(pts);
+  };
+  const geom::NurbsCurve c0 = line({0, -150, -130}, {0, -85, -110}, {0, -20, -130});
+  const geom::NurbsCurve c1 = line({0, -20, -130}, {0, -5, -85}, {0, -20, -40});
+  const geom::NurbsCurve c2 = line({0, -20, -40}, {0, -85, -60}, {0, -150, -40});
+  const geom::NurbsCurve c3 = line({0, -150, -40}, {0, -165, -85}, {0, -150, -130});
+  const geom::NurbsCurve loop[] = {c0, c1, c2, c3};
+  show(*geom::coons_surface(loop), {&c0, &c1, &c2, &c3});
+  // T-type: an arc profile slid along a crossing arc rail.
+  const geom::NurbsCurve profile = line({0, 30, -130}, {0, 55, -80}, {0, 30, -30});
+  const geom::NurbsCurve rail = line({0, 55, -80}, {0, 100, -95}, {0, 150, -80});
+  if (auto t = geom::t_type_surface(profile, rail)) show(*t, {&profile, &rail});
 }
 
 void ribbons(ecs::Registry& r) {
@@ -186,12 +260,15 @@ void guide_structure(ecs::Registry& r) {
 StereoViews test_views() { return stereo_views(kTestScreen, {600, -32, 20}, {600, 32, 20}); }
 
 std::vector<std::string> scene_names() {
-  return {"strokes", "ribbons", "nurbs_patch", "zebra", "handles_menu", "guide_structure", "stereo"};
+  return {"strokes", "thick_strokes", "ribbons", "nurbs_patch", "zebra", "handles_menu", "guide_structure",
+          "planar_surfaces", "stereo"};
 }
 
 void build_scene(const std::string& name, ecs::Registry& r, HudText& hud) {
   hud.lines.clear();
   if (name == "strokes") strokes(r);
+  else if (name == "thick_strokes") thick_strokes(r);
+  else if (name == "planar_surfaces") planar_surfaces(r);
   else if (name == "ribbons") ribbons(r);
   else if (name == "nurbs_patch") patch(r, Material::Shaded, true);
   else if (name == "zebra") patch(r, Material::Zebra, false);

@@ -137,7 +137,7 @@ void show_cues(workbench::PreviewContext& p) {
         render::MeshDrawable plane;
         plane.positions_mm = c.points_mm;
         if (plane.positions_mm.size() == 4) plane.indices = {0, 1, 2, 0, 2, 3};
-        plane.color = {0.3f, 0.55f, 0.95f, 0.10f};
+        plane.color = {0.3f, 0.55f, 0.95f, 0.05f};
         plane.material = render::Material::Unlit;
         plane.layer = render::DrawLayer::Transparent;
         plane.visible = c.visible;
@@ -145,9 +145,9 @@ void show_cues(workbench::PreviewContext& p) {
         render::LineDrawable edge;
         edge.points_mm = c.points_mm;
         edge.closed = true;
-        edge.width_mm = 0.8f;
+        edge.width_mm = 0.6f;
         edge.flat = true;
-        edge.color = {0.3f, 0.55f, 0.95f, 0.45f};
+        edge.color = {0.3f, 0.55f, 0.95f, 0.22f};
         edge.layer = render::DrawLayer::Transparent;
         edge.visible = c.visible;
         p.line(e, std::move(edge));

@@ -69,7 +69,8 @@ std::vector<std::string> hud_lines(const HudInputs& in, std::vector<std::string>
   std::string layer = "LAYER -";
   if (in.layers) {
     if (const auto* l = in.layers->find(in.layers->active)) {
-      layer = "LAYER " + upper(l->name);
+      const std::string name = upper(l->name);
+      layer = name.rfind("LAYER", 0) == 0 ? name : "LAYER " + name;  // "LAYER 1", not "LAYER LAYER 1"
       if (!l->visible) layer += " (HIDDEN)";
       if (l->locked) layer += " (LOCKED)";
     }

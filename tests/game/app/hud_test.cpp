@@ -33,6 +33,9 @@ TEST(Hud, SaysColoursScalesAndLayerStateInWords) {
   EXPECT_NE(lines[1].find("SCALE 1:2"), std::string::npos) << lines[1];
   EXPECT_NE(lines[2].find("PEN 150 MM OUT"), std::string::npos) << lines[2];
   EXPECT_EQ(lines[3], "SAVED A.SSK");
+  layers.layers[0].name = "Layer 1";
+  EXPECT_NE(hud_lines(in, {})[1].find("LAYER 1 (HIDDEN)"), std::string::npos);
+  EXPECT_EQ(hud_lines(in, {})[1].find("LAYER LAYER"), std::string::npos);
   // At the wall the pen's depth is not a number the designer needs.
   in.desktop = false;
   EXPECT_EQ(hud_lines(in, {})[2].find("PEN"), std::string::npos);

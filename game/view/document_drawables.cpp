@@ -114,6 +114,8 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
     return false;
   }
   const glm::dmat4 workspace = style.frame * doc.settings().workspace;
+  // Widths are document mm: drawn at the workspace's (and a picture's framing) scale.
+  const float scale = static_cast<float>(std::cbrt(std::abs(glm::determinant(glm::dmat3(workspace)))));
   const geom::TessellationTolerance tolerance{.chord = style.chord_mm};
   bool count = false;
   {
@@ -133,7 +135,7 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
       render::LineDrawable line;
       for (const auto& p : points) line.points_mm.push_back(to_screen(workspace, p));
       line.color = colour;
-      line.width_mm = width;
+      line.width_mm = width * scale;
       line.visible = visible;
       return line;
     };
@@ -150,7 +152,7 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
       render::PointsDrawable passage;
       for (const auto& p : curve->passage) passage.points_mm.push_back(to_screen(workspace, p));
       passage.color = {0.1f, 0.45f, 0.95f, 1.0f};
-      passage.diameter_mm = std::max(3.0f * width, 4.0f);
+      passage.diameter_mm = std::max(3.0f * width * scale, 4.0f);
       passage.visible = visible;
       put(r, e, passage);
       count = true;

@@ -29,9 +29,10 @@ glm::dquat Workspace::document_rotation() const {
   return glm::normalize(glm::quat_cast(glm::dmat3(to_document) * scale));
 }
 
-nlohmann::json style_params(const Workbench& bench) {
+nlohmann::json style_params(const Workbench& bench, double workspace_scale) {
+  const double scale = workspace_scale > 0.0 ? workspace_scale : 1.0;
   nlohmann::json p = {{"colour", {bench.colour.r, bench.colour.g, bench.colour.b, bench.colour.a}},
-                      {"width_mm", bench.width_mm}};
+                      {"width_mm", bench.width_mm / scale}};
   if (bench.layer != 0) p["layer"] = bench.layer;
   return p;
 }

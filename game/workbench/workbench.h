@@ -176,7 +176,11 @@ void ensure_resources(frame::Resources& resources) {
 }
 
 // The style fields of a drawing command from the workbench's choices.
-nlohmann::json style_params(const Workbench& bench);
+// Widths: the designer chooses the width as drawn (what WIDTH 2 MM looks like
+// now, at the workspace's scale); the document stores it in document mm
+// (width / scale) and the view draws stored x scale, so a line keeps its
+// thickness on the model when the workspace is scaled (docs/ARCHITECTURE.md).
+nlohmann::json style_params(const Workbench& bench, double workspace_scale = 1.0);
 
 class Session {
  public:

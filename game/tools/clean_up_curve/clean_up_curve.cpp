@@ -32,7 +32,7 @@ void CleanUpCurveSystem::run(frame::Context<CleanUpCurveSystem>& ctx) {
       case SwitchAction::FinishedCurve: {
         // The double-click's second click lands on the last point: it adds none.
         if (draft.points_mm.size() >= 2) {
-          nlohmann::json params = workbench::style_params(bench);
+          nlohmann::json params = workbench::style_params(bench, ctx.resource<const workbench::Workspace>().scale);
           nlohmann::json points = nlohmann::json::array();
           for (const glm::dvec3& p : draft.points_mm) points.push_back({p.x, p.y, p.z});
           params["points"] = points;

@@ -51,8 +51,7 @@ void LineSketchSystem::finish(frame::Context<LineSketchSystem>& ctx, const workb
     return rows;
   };
   const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
-  nlohmann::json params = workbench::style_params(bench);
-  params["width_mm"] = bench.width_mm / ws.scale;  // the chosen width as seen now
+  nlohmann::json params = workbench::style_params(bench, ws.scale);  // the chosen width as seen now
   params["tolerance_mm"] = bench.fit_tolerance_mm / ws.scale;
   params["samples"] = samples_json();
   const std::string key = "line_sketch-" + std::to_string(++strokes_);

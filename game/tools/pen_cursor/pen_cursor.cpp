@@ -20,8 +20,9 @@ void PenCursorSystem::run(frame::Context<PenCursorSystem>& ctx) {
     c.visible = pen.tracked && !erasing;
     c.position_mm = glm::vec3(pen.position_mm);
     c.colour = bench.colour;
-    // The pencil's width as drawn (document width at the workspace's scale), at least 3 mm.
-    c.dot_mm = static_cast<float>(std::max(3.0, bench.width_mm * ws.scale + 1.0));
+    // The pencil's width as drawn (the chosen width is what a line looks like now), at least 3 mm.
+    c.dot_mm = static_cast<float>(std::max(3.0, bench.width_mm + 1.0));
+    (void)ws;
   });
 }
 

@@ -75,7 +75,7 @@ void RibbonSketchSystem::finish(frame::Context<RibbonSketchSystem>& ctx, const w
   ctx.view<LiveRibbon>().each([&](ecs::Entity e, LiveRibbon&) { ctx.destroy(e); });
   if (samples_.size() < 2) return;
   auto params = [&] {
-    nlohmann::json params = workbench::style_params(bench);
+    nlohmann::json params = workbench::style_params(bench, ctx.resource<const workbench::Workspace>().scale);
     nlohmann::json rows = nlohmann::json::array(), widths = nlohmann::json::array();
     for (const Sample& s : samples_) {
       rows.push_back({s.t, s.p.x, s.p.y, s.p.z, s.q.w, s.q.x, s.q.y, s.q.z});

@@ -135,7 +135,12 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
   } else if (!click.menu_action.empty() && sel.object != 0 &&
              (click.menu_action == "colour" || click.menu_action == "width")) {
     nlohmann::json params = {{"objects", {sel.object}}};
-    params[click.menu_action == "colour" ? "colour" : "width_mm"] = click.menu_value;
+    if (click.menu_action == "colour")
+      params["colour"] = click.menu_value;
+    else if (click.menu_value.is_number())  // as drawn now: document mm at the workspace's scale
+      params["width_mm"] = click.menu_value.get<double>() / std::max(ctx.resource<const workbench::Workspace>().scale, 1e-9);
+    else
+      params["width_mm"] = click.menu_value;
     ctx.resource<Outbox>().push("object.set_style", params, "", click.time_s);
   } else if (click.action == SwitchAction::StartedCurve || click.action == SwitchAction::ToggledMode) {
     sel = Selection{};

@@ -401,3 +401,48 @@ TEST(RibbonWidthFilter, ASteadyHandWithTrackerNoiseGivesACleanEdge) {
 
 }  // namespace
 }  // namespace spatial::tools
+
+namespace spatial::tools {
+namespace {
+
+// One rule for widths (workbench::style_params): WIDTH is what a line looks
+// like when drawn, stored in document mm (width / scale), drawn at stored x
+// scale. Lines and Clean Up curves at 1:1, 1:2 and 1:10.
+TEST(Widths, AreWhatTheDesignerChoseAtEveryWorkspaceScale) {
+  for (double scale : {1.0, 0.5, 0.1}) {
+    World w;
+    w.pen({0, 0, 0}, false);
+    nlohmann::json m = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m.push_back(c == r ? (c == 3 ? 1.0 : scale) : 0.0);
+    w.resources.get<workbench::CommandQueue>().push("workspace.set", {{"matrix", m}});
+    w.pen({0, 0, 0}, false);
+    ASSERT_NEAR(w.resources.get<workbench::Workspace>().scale, scale, 1e-12);
+    w.bench().width_mm = 2.0;
+    for (int i = 0; i <= 40; ++i) w.pen(wave(i / 40.0), true);
+    w.pen(wave(1.0), false);
+    ASSERT_EQ(w.strokes().size(), 1u) << scale;
+    // Stored on the model in document mm; drawn as chosen.
+    double stored = 0.0;
+    float drawn = 0.0f;
+    w.registry.view<const document::Stroke, const document::Style>().each(
+        [&](ecs::Entity e, const document::Stroke&, const document::Style& s) {
+          stored = s.width_mm;
+          drawn = w.registry.get<render::LineDrawable>(e).width_mm;
+        });
+    EXPECT_NEAR(stored, 2.0 / scale, 1e-9) << scale;
+    EXPECT_NEAR(drawn, 2.0f, 1e-4f) << scale;
+    // Zoomed back to 1:1 the line keeps its thickness on the model: 2 / scale mm on the screen.
+    nlohmann::json one = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) one.push_back(c == r ? 1.0 : 0.0);
+    w.resources.get<workbench::CommandQueue>().push("workspace.set", {{"matrix", one}});
+    w.pen({0, 0, 0}, false);
+    w.registry.view<const document::Stroke, const render::LineDrawable>().each(
+        [&](const document::Stroke&, const render::LineDrawable& l) { drawn = l.width_mm; });
+    EXPECT_NEAR(drawn, 2.0f / float(scale), 1e-3f) << scale;
+  }
+}
+
+}  // namespace
+}  // namespace spatial::tools

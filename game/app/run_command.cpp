@@ -12,7 +12,7 @@
 // document is saved every --autosave-s seconds and on quit. Keys: Ctrl+Z
 // undo, Ctrl+Y redo, Ctrl+S save, Tab Rough Sketch / Clean Up, 1-4 line /
 // ribbon / eraser / select, M mirror, R turn the desktop pen's nib 45 degrees, Z zebra on/off,
-// Shift+Z zebra stripe density, G the floor grid,
+// Shift+Z zebra stripe density, G the floor grid, F frame all (also when a document opens out of view),
 // arrows / Shift+arrows / PgUp PgDn move / turn / scale the workspace (the
 // 3D mouse's axes), Esc quit. A log goes to DOC.log.
 #include <CLI/CLI.hpp>
@@ -47,6 +47,7 @@
 #include "game/core/tool_registry.h"
 #include "game/document/document_file.h"
 #include "game/document/journal.h"
+#include "game/view/framing.h"
 #include "game/workbench/menu.h"
 #include "game/gesture/drag_gesture_system.h"
 #include "game/registration/registration_system.h"
@@ -288,6 +289,34 @@ class RunCommand final : public cli::Subcommand {
     auto& queue = resources.get<workbench::CommandQueue>();
     settings_.apply(bench);
     settings_.queue_guides(queue, session.document());
+    // Frame all (F, and at the desktop on opening a document whose model is
+    // out of view or lost in it): one workspace.set, undoable like a 3D-mouse move.
+    auto frame_all = [&](bool only_if_lost) {
+      const view::Box box = view::drawn_box(registry);
+      if (box.empty()) return false;
+      if (only_if_lost) {
+        const render::EyeView eye = render::off_axis_view(screen, desk.head_mm);
+        double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+        for (int k = 0; k < 8; ++k) {
+          const glm::dvec3 c(k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y, k & 4 ? box.hi.z : box.lo.z);
+          const glm::dvec4 p = eye.view_projection * glm::dvec4(c, 1.0);
+          if (p.w <= 0.0) return false;
+          x0 = std::min(x0, p.x / p.w), x1 = std::max(x1, p.x / p.w), y0 = std::min(y0, p.y / p.w), y1 = std::max(y1, p.y / p.w);
+        }
+        const bool inside = x0 >= -1.0 && x1 <= 1.0 && y0 >= -1.0 && y1 <= 1.0;
+        const bool tiny = std::max(x1 - x0, y1 - y0) < 0.2;  // under a tenth of the view
+        if (inside && !tiny) return false;
+      }
+      const glm::dmat4 m = view::framed_workspace(box, session.document().settings().workspace, screen.width_mm,
+                                                  screen.height_mm, desk.head_mm.x);
+      nlohmann::json matrix = nlohmann::json::array();
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) matrix.push_back(m[c][r]);
+      queue.push("workspace.set", {{"matrix", matrix}}, "frame-all");
+      messages_.post("framed the model", now_s_);
+      return true;
+    };
+    if (desktop && frame_all(/*only_if_lost=*/true)) log_.line("the model was out of view: framed it");
     const auto start = std::chrono::steady_clock::now();
     double last_save = 0.0, last_frame_ms = 0.0;
     std::vector<double> latency_ms;
@@ -323,6 +352,8 @@ class RunCommand final : public cli::Subcommand {
         } else if (k.key == GLFW_KEY_Z) {
           bench.view.zebra = !bench.view.zebra;
           messages_.post(bench.view.zebra ? "zebra on" : "zebra off", now_s_);
+        } else if (k.key == GLFW_KEY_F) {
+          if (!frame_all(/*only_if_lost=*/false)) messages_.post("nothing to frame", now_s_);
         } else if (k.key == GLFW_KEY_G) {
           bench.view.floor_grid = !bench.view.floor_grid;
           messages_.post(bench.view.floor_grid ? "floor grid on" : "floor grid off", now_s_);
@@ -391,9 +422,11 @@ class RunCommand final : public cli::Subcommand {
                                  const render::ScreenRect& screen) {
     const double shrink = (desk.head_mm.x - desk.plane_depth_mm) / desk.head_mm.x;  // screen -> pen plane
     const double half_w = 0.5 * screen.width_mm * shrink, half_h = 0.5 * screen.height_mm * shrink;
-    menu.icon_mm = std::clamp(half_w / 12.0, 8.0, 30.0);
+    // About 40 px icons at 1280 px: the menu keeps to a corner (a fifth of the
+    // width), its glyphs still legible.
+    menu.icon_mm = std::clamp(half_w / 16.0, 8.0, 30.0);
     menu.spacing_mm = 1.2 * menu.icon_mm;
-    const double columns = 6.0, rows = 6.0;
+    const double columns = 6.0, rows = 7.0;
     menu.anchor_mm = {desk.plane_depth_mm, half_w - (columns - 0.5) * menu.spacing_mm,
                       half_h - 0.5 * menu.spacing_mm};
     if (rows * menu.spacing_mm > 2.0 * half_h) menu.anchor_mm.z = (rows - 0.5) * menu.spacing_mm - half_h;

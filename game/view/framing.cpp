@@ -6,6 +6,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/render/drawables.h"
+
 namespace spatial::view {
 
 Result<ViewPreset> parse_view_preset(std::string_view text) {
@@ -71,6 +73,29 @@ Framing frame_box(const Box& box, ViewPreset preset, double width_mm, double hei
   const glm::dmat4 T = glm::translate(glm::dmat4(1.0), -s * mid);
   f.transform = T * glm::scale(glm::dmat4(1.0), glm::dvec3(s)) * R * glm::translate(glm::dmat4(1.0), -centre);
   return f;
+}
+
+Box drawn_box(ecs::Registry& registry) {
+  Box box;
+  registry.view<const render::LineDrawable>().each([&](const render::LineDrawable& d) {
+    if (d.visible && d.layer == render::DrawLayer::Opaque)
+      for (const glm::vec3& p : d.points_mm) box.add(glm::dvec3(p));
+  });
+  registry.view<const render::MeshDrawable>().each([&](const render::MeshDrawable& d) {
+    if (d.visible && d.layer == render::DrawLayer::Opaque)
+      for (const glm::vec3& p : d.positions_mm) box.add(glm::dvec3(p));
+  });
+  registry.view<const render::PointsDrawable>().each([&](const render::PointsDrawable& d) {
+    if (d.visible && d.layer == render::DrawLayer::Opaque)
+      for (const glm::vec3& p : d.points_mm) box.add(glm::dvec3(p));
+  });
+  return box;
+}
+
+glm::dmat4 framed_workspace(const Box& box, const glm::dmat4& workspace, double width_mm, double height_mm,
+                            double head_distance_mm, double fill) {
+  if (box.empty()) return workspace;
+  return frame_box(box, ViewPreset::Saved, width_mm, height_mm, head_distance_mm, fill).transform * workspace;
 }
 
 }  // namespace spatial::view

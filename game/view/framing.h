@@ -19,6 +19,7 @@
 #include <glm/vec3.hpp>
 
 #include "engine/core/result.h"
+#include "engine/ecs/registry.h"
 
 namespace spatial::view {
 
@@ -50,5 +51,16 @@ struct Framing {
 // screen's centre. An empty box gives the identity and the default head.
 Framing frame_box(const Box& box, ViewPreset preset, double width_mm, double height_mm, double head_distance_mm,
                   double fill = 0.8);
+
+// The bounding box of what is drawn of the design (screen frame): visible
+// opaque lines, meshes and points (guides and known structures, in the
+// Transparent layer, and overlays do not count).
+Box drawn_box(ecs::Registry& registry);
+
+// Frame all: the workspace that shows everything in `box` (screen frame, as
+// drawn with `workspace`) in the middle of a screen of width x height mm,
+// seen from `head_distance_mm`, keeping the workspace's rotation.
+glm::dmat4 framed_workspace(const Box& box, const glm::dmat4& workspace, double width_mm, double height_mm,
+                            double head_distance_mm, double fill = 0.7);
 
 }  // namespace spatial::view

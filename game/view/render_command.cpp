@@ -22,22 +22,6 @@
 namespace spatial::view {
 namespace {
 
-// The bounding box of everything drawn (screen frame).
-Box drawn_box(ecs::Registry& registry) {
-  Box box;
-  // What the design is made of: guides and known structures (the long ground line) do not count.
-  registry.view<const render::LineDrawable>().each([&](const render::LineDrawable& d) {
-    if (d.visible && d.layer == render::DrawLayer::Opaque) for (const glm::vec3& p : d.points_mm) box.add(glm::dvec3(p));
-  });
-  registry.view<const render::MeshDrawable>().each([&](const render::MeshDrawable& d) {
-    if (d.visible && d.layer == render::DrawLayer::Opaque) for (const glm::vec3& p : d.positions_mm) box.add(glm::dvec3(p));
-  });
-  registry.view<const render::PointsDrawable>().each([&](const render::PointsDrawable& d) {
-    if (d.visible) for (const glm::vec3& p : d.points_mm) box.add(glm::dvec3(p));
-  });
-  return box;
-}
-
 // The floor grid under the car (the depth_cues tool's, in the application).
 void add_floor_grid(ecs::Registry& registry, const glm::dmat4& to_screen) {
   const workbench::CarPackage car;

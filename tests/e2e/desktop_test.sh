@@ -29,7 +29,7 @@ args = sys.argv[1:]
 if args[0] == "icon":
     r, c = int(args[1]), int(args[2])
     half_w, half_h = 0.5 * sw * shrink, 0.5 * sh * shrink
-    icon = min(30.0, max(8.0, half_w / 12.0)); sp = 1.2 * icon
+    icon = min(30.0, max(8.0, half_w / 16.0)); sp = 1.2 * icon
     y, z = half_w - 5.5 * sp + c * sp, half_h - 0.5 * sp - r * sp
 else:
     y, z = float(args[0]), float(args[1])

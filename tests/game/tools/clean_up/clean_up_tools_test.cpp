@@ -12,6 +12,7 @@
 #include "game/gesture/gesture_generator.h"
 #include "game/tools/command_switch/command_switch.h"
 #include "game/tools/menu/menu.h"
+#include "game/tools/depth_cues/depth_cues.h"
 #include "game/tools/select/select.h"
 #include "game/tools/surface_build/surface_build.h"
 #include "game/workbench/guides.h"
@@ -770,6 +771,67 @@ TEST(Guides, KnownStructuresFromObjFilesAreSemiTransparent) {
   ASSERT_EQ(w.errors.size(), 1u);
   EXPECT_NE(w.errors[0].find("/nonexistent/unit.obj"), std::string::npos);
   EXPECT_EQ(w.all<document::Guide>().size(), 1u);
+}
+
+TEST(ViewCues, ZebraSwitchesTheSurfacesInTheApplication) {
+  World w;
+  w.make_ruled_surface();
+  auto surface_material = [&] {
+    render::Material m = render::Material::Unlit;
+    w.registry.view<const document::Surface, const render::MeshDrawable>().each(
+        [&](const document::Surface&, const render::MeshDrawable& d) { m = d.material; });
+    return m;
+  };
+  EXPECT_EQ(surface_material(), render::Material::Shaded);
+  w.bench().view.zebra = true;
+  w.pen({0, 0, 0}, false);
+  EXPECT_EQ(surface_material(), render::Material::Zebra);
+  w.bench().view.zebra = false;
+  w.pen({0, 0, 0}, false);
+  EXPECT_EQ(surface_material(), render::Material::Shaded);
+}
+
+TEST(ViewCues, TheFloorGridThePensDropAndTheMirrorPlane) {
+  World w;
+  w.pen({150, 40, 60}, false);
+  w.pen({150, 40, 60}, false);
+  const workbench::CarPackage car;
+  auto cue = [&](depth_cues::DepthCues::Part part) {
+    const depth_cues::DepthCues* found = nullptr;
+    w.registry.view<const depth_cues::DepthCues>().each([&](const depth_cues::DepthCues& c) {
+      if (c.part == part) found = &c;
+    });
+    return found;
+  };
+  using Part = depth_cues::DepthCues::Part;
+  ASSERT_NE(cue(Part::Grid), nullptr);
+  EXPECT_TRUE(cue(Part::Grid)->visible);
+  for (const glm::vec3& p : cue(Part::Grid)->points_mm) ASSERT_NEAR(p.z, car.ground_z_mm, 1e-3);
+  // The drop: from the pen's tip straight down onto the floor.
+  const depth_cues::DepthCues* drop = cue(Part::Drop);
+  ASSERT_NE(drop, nullptr);
+  ASSERT_EQ(drop->points_mm.size(), 2u);
+  EXPECT_NEAR(glm::distance(glm::dvec3(drop->points_mm[0]), glm::dvec3(150, 40, 60)), 0.0, 1e-3);
+  EXPECT_NEAR(glm::distance(glm::dvec3(drop->points_mm[1]), glm::dvec3(150, 40, car.ground_z_mm)), 0.0, 1e-3);
+  EXPECT_TRUE(drop->visible);
+  // The mirror plane only while mirror drawing is on.
+  EXPECT_FALSE(cue(Part::MirrorPlane)->visible);
+  w.bench().mirror = true;
+  w.pen({150, 40, 60}, false);
+  EXPECT_TRUE(cue(Part::MirrorPlane)->visible);
+  for (const glm::vec3& p : cue(Part::MirrorPlane)->points_mm) EXPECT_NEAR(p.x, car.x_mm - car.half_width_mm, 1e-3);
+  // At half scale the grid follows the workspace like the model.
+  w.click(w.icon("1:2"));
+  w.pen({150, 40, 60}, false);
+  const workbench::Workspace& ws = w.resources.get<workbench::Workspace>();
+  for (const glm::vec3& p : cue(Part::Grid)->points_mm)
+    ASSERT_NEAR(ws.document_point(glm::dvec3(p)).z, car.ground_z_mm, 1e-2);
+  // Each switched off by the view cues.
+  w.bench().view.floor_grid = w.bench().view.pen_shadow = w.bench().view.mirror_plane = false;
+  w.pen({150, 40, 60}, false);
+  EXPECT_FALSE(cue(Part::Grid)->visible);
+  EXPECT_FALSE(cue(Part::Drop)->visible);
+  EXPECT_FALSE(cue(Part::MirrorPlane)->visible);
 }
 
 }  // namespace

@@ -84,19 +84,27 @@ void DepthCuesSystem::run(frame::Context<DepthCuesSystem>& ctx) {
 
 namespace {
 
+// What every cue's surface is: unlit, semi-transparent, shown while the cue is on.
+render::MeshDrawable veil(std::vector<glm::vec3> positions, std::vector<std::uint32_t> indices, glm::vec4 colour,
+                          bool visible) {
+  render::MeshDrawable m;
+  m.positions_mm = std::move(positions);
+  m.indices = std::move(indices);
+  m.color = colour;
+  m.material = render::Material::Unlit;
+  m.layer = render::DrawLayer::Transparent;
+  m.visible = visible;
+  return m;
+}
+
 void show_cues(workbench::PreviewContext& p) {
   p.view<DepthCues>().each([&](ecs::Entity e, const DepthCues& c) {
     switch (c.part) {
       case DepthCues::Part::Grid: {
-        render::MeshDrawable grid;  // view::floor_grid_drawable's, already in the screen frame
-        grid.positions_mm = c.points_mm;
-        for (std::uint32_t q = 0; q + 3 < grid.positions_mm.size(); q += 4)
-          grid.indices.insert(grid.indices.end(), {q, q + 1, q + 2, q, q + 2, q + 3});
-        grid.color = view::kFloorGridColour;
-        grid.material = render::Material::Unlit;
-        grid.layer = render::DrawLayer::Transparent;
-        grid.visible = c.visible;
-        p.mesh(e, std::move(grid));
+        std::vector<std::uint32_t> quads;  // view::floor_grid_drawable's, already in the screen frame
+        for (std::uint32_t q = 0; q + 3 < c.points_mm.size(); q += 4)
+          quads.insert(quads.end(), {q, q + 1, q + 2, q, q + 2, q + 3});
+        p.mesh(e, veil(c.points_mm, std::move(quads), view::kFloorGridColour, c.visible));
         break;
       }
       case DepthCues::Part::Drop: {
@@ -111,37 +119,29 @@ void show_cues(workbench::PreviewContext& p) {
         drop.visible = c.visible;
         p.line(e, std::move(drop));
         // The shadow: a disc on the floor, darkest in the middle (a centre and two rings).
-        render::MeshDrawable shadow;
+        std::vector<glm::vec3> disc;
+        std::vector<std::uint32_t> fan;
         const glm::vec3 n = c.floor_normal;
         const glm::vec3 a = glm::normalize(std::abs(n.x) < 0.9f ? glm::cross(n, glm::vec3(1, 0, 0))
                                                                   : glm::cross(n, glm::vec3(0, 1, 0)));
         const glm::vec3 b = glm::cross(n, a);
         const glm::vec3 centre = foot + n * 0.5f;  // just above the grid
         constexpr int kSides = 24;
-        shadow.positions_mm.push_back(centre);
+        disc.push_back(centre);
         const float r = 0.5f * c.shadow_mm;
         for (int k = 0; k < kSides; ++k) {
           const float t = 6.2831853f * static_cast<float>(k) / kSides;
-          shadow.positions_mm.push_back(centre + r * (std::cos(t) * a + std::sin(t) * b));
+          disc.push_back(centre + r * (std::cos(t) * a + std::sin(t) * b));
         }
         for (std::uint32_t k = 0; k < kSides; ++k)
-          shadow.indices.insert(shadow.indices.end(), {0u, 1u + k, 1u + (k + 1) % kSides});
-        shadow.color = {0.05f, 0.05f, 0.08f, 0.35f};
-        shadow.material = render::Material::Unlit;
-        shadow.layer = render::DrawLayer::Transparent;
-        shadow.visible = c.visible;
-        p.mesh(e, std::move(shadow));
+          fan.insert(fan.end(), {0u, 1u + k, 1u + (k + 1) % kSides});
+        p.mesh(e, veil(std::move(disc), std::move(fan), {0.05f, 0.05f, 0.08f, 0.35f}, c.visible));
         break;
       }
       case DepthCues::Part::MirrorPlane: {
-        render::MeshDrawable plane;
-        plane.positions_mm = c.points_mm;
-        if (plane.positions_mm.size() == 4) plane.indices = {0, 1, 2, 0, 2, 3};
-        plane.color = {0.3f, 0.55f, 0.95f, 0.05f};
-        plane.material = render::Material::Unlit;
-        plane.layer = render::DrawLayer::Transparent;
-        plane.visible = c.visible;
-        p.mesh(e, std::move(plane));
+        std::vector<std::uint32_t> quad;
+        if (c.points_mm.size() == 4) quad = {0, 1, 2, 0, 2, 3};
+        p.mesh(e, veil(c.points_mm, std::move(quad), {0.3f, 0.55f, 0.95f, 0.05f}, c.visible));
         render::LineDrawable edge;
         edge.points_mm = c.points_mm;
         edge.closed = true;

@@ -134,13 +134,21 @@ std::span<const SegmentInstance> GeometryStore::segment_pool(DrawLayer layer) co
 }
 
 std::vector<MeshDraw> GeometryStore::mesh_draws(DrawLayer layer) const {
-  std::vector<MeshDraw> out;
+  std::vector<std::pair<std::uint32_t, MeshDraw>> parts;  // (owner part, draw)
   for (const auto& [k, o] : owners_)
     if (o.index_count > 0 && o.mesh_layer == layer)
-      out.push_back({static_cast<std::uint32_t>(o.index_first), static_cast<std::uint32_t>(o.index_count),
-                     static_cast<std::int32_t>(o.vertex_first), o.material, o.mesh_layer});
-  // A stable order (the map's is not): by position in the pools.
-  std::sort(out.begin(), out.end(), [](const MeshDraw& a, const MeshDraw& b) { return a.first_index < b.first_index; });
+      parts.push_back({k.part, {static_cast<std::uint32_t>(o.index_first), static_cast<std::uint32_t>(o.index_count),
+                                static_cast<std::int32_t>(o.vertex_first), o.material, o.mesh_layer}});
+  // A stable order (the map's is not): by part, so an owner's text (a higher
+  // part, render_prep.h) comes after every mesh of its layer — a menu label is
+  // drawn on its icon in the Overlay layer, whatever their places in the pools
+  // — then by position in the pools.
+  std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : a.second.first_index < b.second.first_index;
+  });
+  std::vector<MeshDraw> out;
+  out.reserve(parts.size());
+  for (const auto& p : parts) out.push_back(p.second);
   return out;
 }
 

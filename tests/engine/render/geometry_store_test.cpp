@@ -59,6 +59,21 @@ TEST(GeometryStore, MeshDrawsCarryMaterialAndOffsets) {
   EXPECT_TRUE(store.mesh_draws(DrawLayer::Opaque).empty());
 }
 
+TEST(GeometryStore, TextIsDrawnAfterTheMeshesOfItsLayerWhereverItLies) {
+  // A menu label made before its icon's background (lower in the pools) still comes after it.
+  GeometryStore store;
+  const std::vector<MeshVertex> v(4);
+  const std::vector<std::uint32_t> idx = {0, 1, 2, 0, 2, 3};
+  store.set_mesh({5, kPartLabel}, DrawLayer::Overlay, Material::Unlit, v, idx);
+  store.set_mesh({5, kPartMesh}, DrawLayer::Overlay, Material::Unlit, v, idx);
+  store.set_mesh({6, kPartMesh}, DrawLayer::Overlay, Material::Unlit, v, idx);
+  const auto draws = store.mesh_draws(DrawLayer::Overlay);
+  ASSERT_EQ(draws.size(), 3u);
+  EXPECT_EQ(draws[0].first_index, 6u);   // the background of owner 5
+  EXPECT_EQ(draws[1].first_index, 12u);  // owner 6's mesh
+  EXPECT_EQ(draws[2].first_index, 0u);   // the label, last
+}
+
 TEST(Drawables, LinesBecomeCapsulesAndPointsDiscs) {
   LineDrawable line;
   line.points_mm = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}};

@@ -13,6 +13,7 @@
 // per layer: lavapipe runs its vertex pipeline per instance, and this was
 // about 10% faster than one instance per segment (docs/PERFORMANCE.md).
 #include "view_uniforms.glsl"
+#include "studio_lighting.glsl"  // the key light the tubes are lit by
 
 // render::SegmentInstance, 12 words: a (xyz mm, w radius mm; < 0 an empty
 // slot), b (xyz mm, w unused), rgba (unorm8x4, R low), flags, the joints'
@@ -32,7 +33,6 @@ layout(location = 9) flat out vec3 out_joint_b;
 layout(location = 10) flat out vec2 out_push_zw;  // clip z, w of the unit vector toward the eye (w = 0)
 layout(location = 11) out vec2 out_clip_zw;       // clip z, w of this point of the quad
 
-const vec3 kTubeKey = normalize(vec3(0.55, -0.45, 0.70));  // studio_lighting.glsl's kKeyLight
 
 vec3 decode_unit(uint word) {
   vec2 e = unpackSnorm2x16(word);
@@ -92,8 +92,8 @@ void main() {
   out_local = vec2(along, across);
   out_shape = vec2(len, r);
   mat3 frame = mat3(dir, side, to_eye);  // columns; v * frame = the components of v in it
-  out_key = kTubeKey * frame;
-  out_half = normalize(kTubeKey + to_eye) * frame;
+  out_key = kKeyLight * frame;
+  out_half = normalize(kKeyLight + to_eye) * frame;
   if ((in_flags & 4u) != 0u) out_joint_a = decode_unit(words[base + 10]) * frame;
   if ((in_flags & 8u) != 0u) out_joint_b = decode_unit(words[base + 11]) * frame;
 }

@@ -28,10 +28,10 @@ std::string colour_name(const glm::vec4& c) {
     glm::vec3 rgb;
   };
   static const Named kPalette[] = {
-      {"BLACK", {0.1f, 0.1f, 0.1f}},     {"RED", {0.85f, 0.15f, 0.1f}},      {"BLUE", {0.1f, 0.35f, 0.85f}},
-      {"GREEN", {0.1f, 0.6f, 0.2f}},     {"WHITE", {0.95f, 0.95f, 0.95f}},   {"GREY", {0.5f, 0.5f, 0.5f}},
-      {"ORANGE", {0.95f, 0.55f, 0.1f}},  {"YELLOW", {0.95f, 0.85f, 0.15f}},  {"PURPLE", {0.55f, 0.2f, 0.75f}},
-      {"CYAN", {0.1f, 0.75f, 0.85f}},    {"BROWN", {0.5f, 0.3f, 0.15f}},     {"PINK", {0.95f, 0.5f, 0.7f}},
+      {"BLACK", {0.1f, 0.1f, 0.1f}},    {"RED", {0.85f, 0.15f, 0.1f}},     {"BLUE", {0.1f, 0.35f, 0.85f}},
+      {"GREEN", {0.1f, 0.6f, 0.2f}},    {"WHITE", {0.95f, 0.95f, 0.95f}},  {"GREY", {0.5f, 0.5f, 0.5f}},
+      {"ORANGE", {0.95f, 0.55f, 0.1f}}, {"YELLOW", {0.95f, 0.85f, 0.15f}}, {"PURPLE", {0.55f, 0.2f, 0.75f}},
+      {"CYAN", {0.1f, 0.75f, 0.85f}},   {"BROWN", {0.5f, 0.3f, 0.15f}},    {"PINK", {0.95f, 0.5f, 0.7f}},
   };
   for (const Named& n : kPalette)
     if (std::abs(n.rgb.r - c.r) < 0.03f && std::abs(n.rgb.g - c.g) < 0.03f && std::abs(n.rgb.b - c.b) < 0.03f)

@@ -8,10 +8,9 @@
 //   PEN 150 MM OUT  TRACKER OK  16.7 MS
 //   SAVED SKETCH.SSK                        <- transient messages, newest last
 #include <deque>
+#include <glm/vec4.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/vec4.hpp>
 
 #include "game/workbench/workbench.h"
 
@@ -41,8 +40,8 @@ struct HudInputs {
   const workbench::Workspace* workspace = nullptr;
   std::string armed_function;  // a surface function picking curves, or empty
   bool tracked = false;
-  bool desktop = false;        // the mouse pen: show its depth
-  double pen_depth_mm = 0.0;   // the pen plane's distance in front of the screen
+  bool desktop = false;       // the mouse pen: show its depth
+  double pen_depth_mm = 0.0;  // the pen plane's distance in front of the screen
   double frame_ms = 0.0;
 };
 std::vector<std::string> hud_lines(const HudInputs& in, std::vector<std::string> messages);

@@ -295,17 +295,9 @@ class RunCommand final : public cli::Subcommand {
       const view::Box box = view::drawn_box(registry);
       if (box.empty()) return false;
       if (only_if_lost) {
-        const render::EyeView eye = render::off_axis_view(screen, desk.head_mm);
-        double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-        for (int k = 0; k < 8; ++k) {
-          const glm::dvec3 c(k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y, k & 4 ? box.hi.z : box.lo.z);
-          const glm::dvec4 p = eye.view_projection * glm::dvec4(c, 1.0);
-          if (p.w <= 0.0) return false;
-          x0 = std::min(x0, p.x / p.w), x1 = std::max(x1, p.x / p.w), y0 = std::min(y0, p.y / p.w), y1 = std::max(y1, p.y / p.w);
-        }
-        const bool inside = x0 >= -1.0 && x1 <= 1.0 && y0 >= -1.0 && y1 <= 1.0;
-        const bool tiny = std::max(x1 - x0, y1 - y0) < 0.2;  // under a tenth of the view
-        if (inside && !tiny) return false;
+        const auto seen = view::projected_extent(box, glm::dmat4(1.0), screen, desk.head_mm);
+        if (!seen) return false;
+        if (seen->inside() && seen->span() >= 0.2) return false;  // in view, and more than a tenth of it
       }
       const glm::dmat4 m = view::framed_workspace(box, session.document().settings().workspace, screen.width_mm,
                                                   screen.height_mm, desk.head_mm.x);

@@ -3,11 +3,10 @@
 // millimetres (minor lines every 100 mm, major every 500 mm), so it scales and
 // turns with the workspace like the model. Drawn by the depth_cues tool in
 // the application and by `spatial-sketch render` under the model.
-#include <vector>
-
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <vector>
 
 #include "engine/render/drawables.h"
 

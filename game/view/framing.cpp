@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
-
 #include <glm/gtc/matrix_transform.hpp>
+#include <string>
 
 #include "engine/render/drawables.h"
 
@@ -21,29 +20,37 @@ Result<ViewPreset> parse_view_preset(std::string_view text) {
 
 const char* to_string(ViewPreset preset) {
   switch (preset) {
-    case ViewPreset::Saved: return "saved";
-    case ViewPreset::Side: return "side";
-    case ViewPreset::Front: return "front";
-    case ViewPreset::Top: return "top";
-    case ViewPreset::ThreeQuarter: return "three-quarter";
+    case ViewPreset::Saved:
+      return "saved";
+    case ViewPreset::Side:
+      return "side";
+    case ViewPreset::Front:
+      return "front";
+    case ViewPreset::Top:
+      return "top";
+    case ViewPreset::ThreeQuarter:
+      return "three-quarter";
   }
   return "?";
 }
 
 glm::dmat4 preset_rotation(ViewPreset preset) {
   const glm::dmat4 I(1.0);
-  const glm::dvec3 x(1, 0, 0), y(0, 1, 0), z(0, 0, 1);
+  const glm::dvec3 y(0, 1, 0), z(0, 0, 1);
   switch (preset) {
     case ViewPreset::Saved:
-    case ViewPreset::Side: return I;
+    case ViewPreset::Side:
+      return I;
     // The car's front (-Y) turned to face the viewer (+X).
-    case ViewPreset::Front: return glm::rotate(I, glm::radians(90.0), z);
+    case ViewPreset::Front:
+      return glm::rotate(I, glm::radians(90.0), z);
     // Its roof (+Z) turned to face the viewer; the length stays along Y.
-    case ViewPreset::Top: return glm::rotate(I, glm::radians(90.0), y);
+    case ViewPreset::Top:
+      return glm::rotate(I, glm::radians(90.0), y);
     // The front turned 35 degrees toward the viewer, then seen from 20 degrees above.
-    case ViewPreset::ThreeQuarter: return glm::rotate(I, glm::radians(20.0), y) * glm::rotate(I, glm::radians(35.0), z);
+    case ViewPreset::ThreeQuarter:
+      return glm::rotate(I, glm::radians(20.0), y) * glm::rotate(I, glm::radians(35.0), z);
   }
-  (void)x;
   return I;
 }
 
@@ -73,6 +80,22 @@ Framing frame_box(const Box& box, ViewPreset preset, double width_mm, double hei
   const glm::dmat4 T = glm::translate(glm::dmat4(1.0), -s * mid);
   f.transform = T * glm::scale(glm::dmat4(1.0), glm::dvec3(s)) * R * glm::translate(glm::dmat4(1.0), -centre);
   return f;
+}
+
+std::optional<ViewExtent> projected_extent(const Box& box, const glm::dmat4& transform,
+                                           const render::ScreenRect& screen, const glm::dvec3& eye_mm) {
+  const render::EyeView eye = render::off_axis_view(screen, eye_mm);
+  ViewExtent e;
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec3 c(k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y, k & 4 ? box.hi.z : box.lo.z);
+    const glm::dvec4 p = eye.view_projection * (transform * glm::dvec4(c, 1.0));
+    if (p.w <= 0.0) return std::nullopt;
+    e.x0 = std::min(e.x0, p.x / p.w);
+    e.x1 = std::max(e.x1, p.x / p.w);
+    e.y0 = std::min(e.y0, p.y / p.w);
+    e.y1 = std::max(e.y1, p.y / p.w);
+  }
+  return e;
 }
 
 Box drawn_box(ecs::Registry& registry) {

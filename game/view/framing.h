@@ -12,14 +12,15 @@
 //   top            from above, front to the left
 //   three-quarter  the front three-quarter from slightly above
 //   saved          the document's own workspace orientation
+#include <algorithm>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string_view>
 
-#include <glm/mat4x4.hpp>
-#include <glm/vec3.hpp>
-
 #include "engine/core/result.h"
 #include "engine/ecs/registry.h"
+#include "engine/render/stereo_projection.h"
 
 namespace spatial::view {
 
@@ -51,6 +52,17 @@ struct Framing {
 // screen's centre. An empty box gives the identity and the default head.
 Framing frame_box(const Box& box, ViewPreset preset, double width_mm, double height_mm, double head_distance_mm,
                   double fill = 0.8);
+
+// Where a box's corners land in normalised device coordinates seen from an
+// eye at `eye_mm` through `screen` (-1..1 is the screen); nullopt if a corner
+// is behind the eye.
+struct ViewExtent {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  [[nodiscard]] bool inside() const { return x0 >= -1.0 && x1 <= 1.0 && y0 >= -1.0 && y1 <= 1.0; }
+  [[nodiscard]] double span() const { return std::max(x1 - x0, y1 - y0); }  // 2: the whole view
+};
+std::optional<ViewExtent> projected_extent(const Box& box, const glm::dmat4& transform,
+                                           const render::ScreenRect& screen, const glm::dvec3& eye_mm);
 
 // The bounding box of what is drawn of the design (screen frame): visible
 // opaque lines, meshes and points (guides and known structures, in the

@@ -24,11 +24,7 @@ namespace {
 
 // The floor grid under the car (the depth_cues tool's, in the application).
 void add_floor_grid(ecs::Registry& registry, const glm::dmat4& to_screen) {
-  const workbench::CarPackage car;
-  FloorGridPlacement at;
-  at.ground_z_mm = car.ground_z_mm;
-  at.centre_mm = {car.x_mm - car.half_width_mm, car.centre_y_mm, car.ground_z_mm};
-  render::MeshDrawable grid = floor_grid_drawable(at, to_screen);
+  render::MeshDrawable grid = floor_grid_drawable(workbench::CarPackage{}.floor_grid(), to_screen);
   grid.revision = 1;
   registry.emplace<render::MeshDrawable>(registry.create(), std::move(grid));
 }

@@ -9,6 +9,8 @@
 // X = x_mm - half_width_mm.
 #include <glm/vec4.hpp>
 
+#include "game/view/floor_grid.h"
+
 namespace spatial::workbench {
 
 struct CarPackage {
@@ -21,6 +23,13 @@ struct CarPackage {
 
   // The centre plane as (n, d) with n.p = d: the mirror plane of the twins.
   [[nodiscard]] glm::dvec4 centre_plane() const { return {1.0, 0.0, 0.0, x_mm - half_width_mm}; }
+  // Where the floor grid goes: the ground plane, centred under the car.
+  [[nodiscard]] view::FloorGridPlacement floor_grid() const {
+    view::FloorGridPlacement at;
+    at.ground_z_mm = ground_z_mm;
+    at.centre_mm = {x_mm - half_width_mm, centre_y_mm, ground_z_mm};
+    return at;
+  }
 };
 
 }  // namespace spatial::workbench

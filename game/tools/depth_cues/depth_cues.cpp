@@ -2,20 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/geometric.hpp>
 
 #include "game/core/tool_registry.h"
 #include "game/view/floor_grid.h"
 
 namespace spatial::tools::depth_cues {
-
-view::FloorGridPlacement grid_placement(const workbench::CarPackage& car) {
-  view::FloorGridPlacement at;
-  at.ground_z_mm = car.ground_z_mm;
-  at.centre_mm = {car.x_mm - car.half_width_mm, car.centre_y_mm, car.ground_z_mm};
-  return at;
-}
 
 glm::dvec3 drop_to_floor(const workbench::CarPackage& car, const glm::dvec3& p) { return {p.x, p.y, car.ground_z_mm}; }
 
@@ -43,25 +35,20 @@ void DepthCuesSystem::run(frame::Context<DepthCuesSystem>& ctx) {
         c.visible = bench.view.floor_grid;
         if (grid_moved || c.points_mm.empty()) {
           // Lines about 1 mm wide on the screen, whatever the workspace's scale.
-          c.points_mm = view::floor_grid_drawable(grid_placement(car), ws.to_screen).positions_mm;
-          ++c.revision;
+          c.points_mm = view::floor_grid_drawable(car.floor_grid(), ws.to_screen).positions_mm;
         }
         break;
       }
       case DepthCues::Part::Drop: {
-        const bool drawing_surface = bench.mode == workbench::Mode::RoughSketch;
         c.visible = bench.view.pen_shadow && pen.tracked;
         const glm::dvec3 tip = ws.document_point(pen.position_mm);
         const glm::dvec3 foot = drop_to_floor(car, tip);
         const std::vector<glm::vec3> points = {glm::vec3(pen.position_mm), glm::vec3(ws.screen_point(foot))};
         // The shadow grows a little with height, like a soft light's.
         const float height = static_cast<float>(std::max(tip.z - car.ground_z_mm, 0.0) * ws.scale);
-        const float shadow = static_cast<float>(8.0 + 0.04 * height) * (drawing_surface ? 1.0f : 0.8f);
-        if (points != c.points_mm || shadow != c.shadow_mm) {
-          c.points_mm = points;
-          c.shadow_mm = shadow;
-          ++c.revision;
-        }
+        const float shadow = static_cast<float>(8.0 + 0.04 * height);
+        c.points_mm = points;
+        c.shadow_mm = shadow;
         break;
       }
       case DepthCues::Part::MirrorPlane: {
@@ -71,10 +58,9 @@ void DepthCuesSystem::run(frame::Context<DepthCuesSystem>& ctx) {
           const double z0 = car.ground_z_mm, z1 = car.ground_z_mm + 600.0;
           const double y0 = car.centre_y_mm - 900.0, y1 = car.centre_y_mm + 900.0;
           c.points_mm.clear();
-          for (const glm::dvec3& p : {glm::dvec3(x, y0, z0), glm::dvec3(x, y1, z0), glm::dvec3(x, y1, z1),
-                                      glm::dvec3(x, y0, z1)})
+          for (const glm::dvec3& p :
+               {glm::dvec3(x, y0, z0), glm::dvec3(x, y1, z0), glm::dvec3(x, y1, z1), glm::dvec3(x, y0, z1)})
             c.points_mm.emplace_back(ws.screen_point(p));
-          ++c.revision;
         }
         break;
       }
@@ -123,7 +109,7 @@ void show_cues(workbench::PreviewContext& p) {
         std::vector<std::uint32_t> fan;
         const glm::vec3 n = c.floor_normal;
         const glm::vec3 a = glm::normalize(std::abs(n.x) < 0.9f ? glm::cross(n, glm::vec3(1, 0, 0))
-                                                                  : glm::cross(n, glm::vec3(0, 1, 0)));
+                                                                : glm::cross(n, glm::vec3(0, 1, 0)));
         const glm::vec3 b = glm::cross(n, a);
         const glm::vec3 centre = foot + n * 0.5f;  // just above the grid
         constexpr int kSides = 24;
@@ -133,8 +119,7 @@ void show_cues(workbench::PreviewContext& p) {
           const float t = 6.2831853f * static_cast<float>(k) / kSides;
           disc.push_back(centre + r * (std::cos(t) * a + std::sin(t) * b));
         }
-        for (std::uint32_t k = 0; k < kSides; ++k)
-          fan.insert(fan.end(), {0u, 1u + k, 1u + (k + 1) % kSides});
+        for (std::uint32_t k = 0; k < kSides; ++k) fan.insert(fan.end(), {0u, 1u + k, 1u + (k + 1) % kSides});
         p.mesh(e, veil(std::move(disc), std::move(fan), {0.05f, 0.05f, 0.08f, 0.35f}, c.visible));
         break;
       }

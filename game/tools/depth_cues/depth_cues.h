@@ -31,15 +31,12 @@ struct DepthCues {
   enum class Part { Grid, Drop, MirrorPlane };
   Part part = Part::Grid;
   bool visible = false;
-  std::vector<glm::vec3> points_mm;  // Grid: quads (4 corners each); Drop: tip, foot; MirrorPlane: 4 corners
+  std::vector<glm::vec3> points_mm;          // Grid: quads (4 corners each); Drop: tip, foot; MirrorPlane: 4 corners
   glm::vec3 floor_normal{0.0f, 0.0f, 1.0f};  // the floor's up in the screen frame (Drop: the shadow's plane)
   float shadow_mm = 0.0f;                    // Drop: the shadow disc's diameter
-  std::uint64_t revision = 0;                // bumped when points change
   friend bool operator==(const DepthCues&, const DepthCues&) = default;
 };
 
-// Where the floor grid goes for a car (game/view/floor_grid.h draws it).
-view::FloorGridPlacement grid_placement(const workbench::CarPackage& car);
 // Where a point (document frame) drops onto the ground plane.
 glm::dvec3 drop_to_floor(const workbench::CarPackage& car, const glm::dvec3& p);
 

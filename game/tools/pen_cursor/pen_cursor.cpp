@@ -14,7 +14,6 @@ void PenCursorSystem::run(frame::Context<PenCursorSystem>& ctx) {
   }
   const input::PenState& pen = ctx.resource<const input::PenState>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
-  const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
   const bool erasing = bench.mode == workbench::Mode::RoughSketch && bench.tool == workbench::Tool::Eraser;
   ctx.view<PenCursor>().each([&](PenCursor& c) {
     c.visible = pen.tracked && !erasing;
@@ -22,7 +21,6 @@ void PenCursorSystem::run(frame::Context<PenCursorSystem>& ctx) {
     c.colour = bench.colour;
     // The pencil's width as drawn (the chosen width is what a line looks like now), at least 3 mm.
     c.dot_mm = static_cast<float>(std::max(3.0, bench.width_mm + 1.0));
-    (void)ws;
   });
 }
 

@@ -20,29 +20,18 @@ Box car_box() {
 }
 
 // The NDC extent of the box's corners seen from the framing's head (cyclopean eye).
-struct Extent {
-  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-};
-Extent projected(const Box& box, const Framing& f, double w, double h) {
-  const render::ScreenRect screen{w, h, 0.0};
-  const render::EyeView view = render::off_axis_view(screen, f.head_mm);
-  Extent e;
-  for (int k = 0; k < 8; ++k) {
-    const glm::dvec3 c(k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y, k & 4 ? box.hi.z : box.lo.z);
-    const glm::dvec4 p = view.view_projection * (f.transform * glm::dvec4(c, 1.0));
-    e.x0 = std::min(e.x0, p.x / p.w);
-    e.x1 = std::max(e.x1, p.x / p.w);
-    e.y0 = std::min(e.y0, p.y / p.w);
-    e.y1 = std::max(e.y1, p.y / p.w);
-  }
-  return e;
+ViewExtent projected(const Box& box, const Framing& f, double w, double h) {
+  const auto e = projected_extent(box, f.transform, render::ScreenRect{w, h, 0.0}, f.head_mm);
+  EXPECT_TRUE(e.has_value());
+  return e.value_or(ViewExtent{});
 }
 
 TEST(Framing, EveryPresetFillsThePictureWithoutCuttingTheModel) {
   const double w = 1000.0, h = 562.0;
-  for (ViewPreset p : {ViewPreset::Saved, ViewPreset::Side, ViewPreset::Front, ViewPreset::Top, ViewPreset::ThreeQuarter}) {
+  for (ViewPreset p :
+       {ViewPreset::Saved, ViewPreset::Side, ViewPreset::Front, ViewPreset::Top, ViewPreset::ThreeQuarter}) {
     const Framing f = frame_box(car_box(), p, w, h, 1.6 * w);
-    const Extent e = projected(car_box(), f, w, h);
+    const ViewExtent e = projected(car_box(), f, w, h);
     EXPECT_GE(e.x0, -1.0) << to_string(p);
     EXPECT_LE(e.x1, 1.0) << to_string(p);
     EXPECT_GE(e.y0, -1.0) << to_string(p);

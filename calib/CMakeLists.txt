@@ -3,6 +3,7 @@ spatial_module(calib
   SOURCES csv.cpp point_set.cpp correction.cpp paper_correction.cpp polynomial_correction.cpp rbf_correction.cpp
           fit_correction.cpp tracker_simulator.cpp calibration_file.cpp screen_registration.cpp depth_correction.cpp
           eye_model.cpp simulated_datasets.cpp simulated_rig.cpp mixed_correction.cpp registration.cpp
+          field_reader.cpp
   DEPS engine_core third_party::glm nlohmann_json::nlohmann_json
   PRIVATE_DEPS Eigen3::Eigen)
 

@@ -3,18 +3,29 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "calib/field_reader.h"
 #include "calib/mixed_correction.h"
 #include "calib/paper_correction.h"
 #include "calib/polynomial_correction.h"
 #include "calib/rbf_correction.h"
+#include "engine/core/format.h"
 
 namespace spatial::calib {
 
 Mat3 nearest_rotation(const Mat3& m) {
+  // A singular, mirroring or non-finite Jacobian (possible far outside a
+  // poly/RBF correction's fitted box) has no rotation as its polar factor:
+  // leave the orientation uncorrected rather than turn it into NaN.
+  double size = 0.0;
+  for (int c = 0; c < 3; ++c) size = std::max(size, glm::length(m[c]));
+  const double det = glm::determinant(m);
+  if (!std::isfinite(size) || !std::isfinite(det) || !(det > 1e-9 * size * size * size)) return Mat3(1.0);
   // Higham: R <- (R + R^-T) / 2 converges quadratically to the polar factor.
   Mat3 r = m;
   for (int it = 0; it < 20; ++it) {
     const Mat3 next = 0.5 * (r + glm::transpose(glm::inverse(r)));
+    for (int c = 0; c < 3; ++c)
+      if (!std::isfinite(next[c].x) || !std::isfinite(next[c].y) || !std::isfinite(next[c].z)) return Mat3(1.0);
     double change = 0.0;
     for (int c = 0; c < 3; ++c) change = std::max(change, glm::length(next[c] - r[c]));
     r = next;
@@ -33,90 +44,87 @@ Pose PositionCorrection::correct(const Pose& magnetic) const {
 
 namespace {
 
-struct JsonError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using limits::kCoefficientMm;
+using limits::kLengthMm;
 
-Vec3 vec3(const nlohmann::json& j, const std::string& what) {
-  if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
-    throw JsonError(what + " must be [x, y, z]");
-  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
-}
-
-std::vector<Vec3> vec3s(const nlohmann::json& j, const std::string& what) {
-  if (!j.is_array()) throw JsonError(what + " must be an array");
-  std::vector<Vec3> out;
-  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(vec3(j[i], what + "[" + std::to_string(i) + "]"));
-  return out;
-}
-
-Mat4 matrix(const nlohmann::json& j, const std::string& what) {
-  if (!j.is_array() || j.size() != 4) throw JsonError(what + " must be 4 rows of 4 numbers");
-  Mat4 m(1.0);
-  for (int r = 0; r < 4; ++r) {
-    const auto& row = j[static_cast<std::size_t>(r)];
-    if (!row.is_array() || row.size() != 4) throw JsonError(what + " must be 4 rows of 4 numbers");
-    for (int c = 0; c < 4; ++c) {
-      if (!row[static_cast<std::size_t>(c)].is_number()) throw JsonError(what + " must be 4 rows of 4 numbers");
-      m[c][r] = row[static_cast<std::size_t>(c)].get<double>();
-    }
+// A poly or RBF correction is a formula that is only meaningful near its
+// fitting points: probe it there (the centre and the corners of its box).
+void probe(const PositionCorrection& c, const Vec3& centre, double scale, const std::string& path) {
+  for (int k = -1; k < 8; ++k) {
+    const Vec3 corner = k < 0 ? Vec3(0.0) : Vec3(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0);
+    const Vec3 x = centre + scale * corner;
+    const Vec3 y = c.apply(x);
+    for (int a = 0; a < 3; ++a)
+      if (!kLengthMm.contains(y[a]))
+        throw FieldError("field '" + path + "' maps the magnetic point (" + format_number(x.x) + ", " +
+                         format_number(x.y) + ", " + format_number(x.z) + ") of its fitted box to coordinate " +
+                         format_number(y[a]) + "; expected " + describe_range(kLengthMm, "mm"));
   }
-  return m;
+  check_linear_gain(c.jacobian(centre), path + " (its Jacobian at the centre)");
 }
 
-double number(const nlohmann::json& j, const char* key) {
-  if (!j.contains(key) || !j[key].is_number()) throw JsonError(std::string("'") + key + "' must be a number");
-  return j[key].get<double>();
+std::unique_ptr<PositionCorrection> read_correction(const FieldReader& f, const std::string& path, bool allow_mixed) {
+  const std::string method = f.string("method");
+  if (method == "affine") {
+    const Mat4 m = f.matrix4("matrix", kLengthMm);
+    check_affine(m, f.field("matrix"));
+    return std::make_unique<AffineCorrection>(m);
+  }
+  if (method == "paper") {
+    const Mat4 a1 = f.matrix4("A1", kLengthMm), a2 = f.matrix4("A2", kLengthMm);
+    check_affine(a1, f.field("A1"));
+    check_affine(a2, f.field("A2"));
+    return std::make_unique<PaperCorrection>(a1, a2, f.number("s", limits::kBlendStartMm, "mm"),
+                                             f.number("t", limits::kBlendWidthMm, "mm"));
+  }
+  if (method == "poly") {
+    const int degree = f.integer("degree", limits::kPolyDegree);
+    const std::size_t terms = PolynomialCorrection::exponents(degree).size();
+    std::vector<Vec3> coeffs = f.vec3s("coefficients", kCoefficientMm, "mm", terms, terms);
+    const Vec3 centre = f.vec3("centre", kLengthMm, "mm");
+    const double scale = f.number("scale", limits::kScaleMm, "mm");
+    auto c = std::make_unique<PolynomialCorrection>(degree, centre, scale, std::move(coeffs));
+    probe(*c, centre, scale, path);
+    return c;
+  }
+  if (method == "rbf") {
+    const std::string kernel = f.string("kernel");
+    if (kernel != "thin_plate" && kernel != "cubic" && kernel != "multiquadric")
+      f.fail("kernel", "is \"" + kernel + "\"; expected thin_plate, cubic or multiquadric");
+    const auto max_nodes = static_cast<std::size_t>(limits::kMaxRbfNodes);
+    std::vector<Vec3> nodes = f.vec3s("nodes", limits::kRbfNode, "", 1, max_nodes);
+    std::vector<Vec3> weights = f.vec3s("weights", kCoefficientMm, "mm", nodes.size(), nodes.size());
+    const std::vector<Vec3> aff = f.vec3s("affine", kCoefficientMm, "mm", 4, 4);
+    const Vec3 centre = f.vec3("centre", kLengthMm, "mm");
+    const double scale = f.number("scale", limits::kScaleMm, "mm");
+    auto c = std::make_unique<RbfCorrection>(
+        kernel == "cubic"          ? RbfKernel::Cubic
+        : kernel == "multiquadric" ? RbfKernel::Multiquadric
+                                   : RbfKernel::ThinPlate,
+        f.number_or("shape", 0.5, limits::kRbfShape, ""), f.number("lambda", limits::kRbfLambda, ""), centre, scale,
+        std::move(nodes), std::move(weights), std::array<Vec3, 4>{aff[0], aff[1], aff[2], aff[3]});
+    probe(*c, centre, scale, path);
+    return c;
+  }
+  if (method == "mixed") {
+    // One level only: a mixed part of a mixed correction would evaluate both
+    // of its parts in every blend shell, 2^depth evaluations per reading.
+    if (!allow_mixed) f.fail("method", "is \"mixed\" inside a mixed correction; expected affine, paper, poly or rbf");
+    const double s = f.number("s", limits::kBlendStartMm, "mm"), t = f.number("t", limits::kBlendWidthMm, "mm");
+    std::shared_ptr<const PositionCorrection> eye = read_correction(f.object("eye"), f.field("eye"), false);
+    std::shared_ptr<const PositionCorrection> pen = read_correction(f.object("pen"), f.field("pen"), false);
+    return std::make_unique<MixedCorrection>(std::move(eye), std::move(pen), s, t);
+  }
+  f.fail("method", "is \"" + method + "\"; expected affine, paper, poly, rbf or mixed");
 }
 
 }  // namespace
 
-Result<std::unique_ptr<PositionCorrection>> correction_from_json(const nlohmann::json& j) {
+Result<std::unique_ptr<PositionCorrection>> correction_from_json(const nlohmann::json& j, const std::string& path) {
   try {
-    if (!j.is_object() || !j.contains("method") || !j["method"].is_string())
-      throw JsonError("the correction has no \"method\"");
-    const std::string method = j["method"];
-    if (method == "affine")
-      return std::unique_ptr<PositionCorrection>(new AffineCorrection(matrix(j.at("matrix"), "matrix")));
-    if (method == "paper")
-      return std::unique_ptr<PositionCorrection>(
-          new PaperCorrection(matrix(j.at("A1"), "A1"), matrix(j.at("A2"), "A2"), number(j, "s"), number(j, "t")));
-    if (method == "poly") {
-      const int degree = static_cast<int>(number(j, "degree"));
-      const std::vector<Vec3> coeffs = vec3s(j.at("coefficients"), "coefficients");
-      if (degree < 1 || degree > 4 || coeffs.size() != PolynomialCorrection::exponents(degree).size())
-        throw JsonError("poly: degree and coefficient count do not match");
-      return std::unique_ptr<PositionCorrection>(
-          new PolynomialCorrection(degree, vec3(j.at("centre"), "centre"), number(j, "scale"), coeffs));
-    }
-    if (method == "rbf") {
-      const std::string kernel = j.value("kernel", "");
-      if (kernel != "thin_plate" && kernel != "cubic" && kernel != "multiquadric")
-        throw JsonError("rbf: kernel must be thin_plate, cubic or multiquadric");
-      std::vector<Vec3> nodes = vec3s(j.at("nodes"), "nodes"), weights = vec3s(j.at("weights"), "weights");
-      const std::vector<Vec3> aff = vec3s(j.at("affine"), "affine");
-      if (nodes.size() != weights.size() || aff.size() != 4)
-        throw JsonError("rbf: nodes, weights and affine do not match");
-      return std::unique_ptr<PositionCorrection>(new RbfCorrection(
-          kernel == "cubic"          ? RbfKernel::Cubic
-          : kernel == "multiquadric" ? RbfKernel::Multiquadric
-                                     : RbfKernel::ThinPlate,
-          j.value("shape", 0.5), number(j, "lambda"), vec3(j.at("centre"), "centre"), number(j, "scale"),
-          std::move(nodes), std::move(weights), {aff[0], aff[1], aff[2], aff[3]}));
-    }
-    if (method == "mixed") {
-      auto eye = correction_from_json(j.at("eye"));
-      if (!eye) throw JsonError("mixed: eye: " + eye.error().message);
-      auto pen = correction_from_json(j.at("pen"));
-      if (!pen) throw JsonError("mixed: pen: " + pen.error().message);
-      return std::unique_ptr<PositionCorrection>(
-          new MixedCorrection(std::move(*eye), std::move(*pen), number(j, "s"), number(j, "t")));
-    }
-    throw JsonError("unknown method '" + method + "' (affine, paper, poly, rbf or mixed)");
-  } catch (const JsonError& e) {
-    return make_error(std::string("calibration: ") + e.what());
-  } catch (const nlohmann::json::exception& e) {
-    return make_error(std::string("calibration: ") + e.what());
+    return read_correction(FieldReader(j, path), path, true);
+  } catch (const FieldError& e) {
+    return make_error(std::string("tracker correction: ") + e.what());
   }
 }
 

@@ -35,9 +35,13 @@ class PositionCorrection {
   Pose correct(const Pose& magnetic) const;
 };
 
-// The rotation nearest to m (the polar factor), by Higham's iteration.
+// The rotation nearest to m (the polar factor), by Higham's iteration; the
+// identity where m is singular, mirrors (det <= 0) or is not finite.
 Mat3 nearest_rotation(const Mat3& m);
 
-Result<std::unique_ptr<PositionCorrection>> correction_from_json(const nlohmann::json& j);
+// Reads and checks a correction (every field against calib/calibration_limits.h);
+// `path` names the object in messages ("correction" in tracker.json).
+Result<std::unique_ptr<PositionCorrection>> correction_from_json(const nlohmann::json& j,
+                                                                 const std::string& path = "correction");
 
 }  // namespace spatial::calib

@@ -3,8 +3,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
+
+#include "calib/field_reader.h"
+#include "engine/core/format.h"
+#include "engine/core/json_text.h"
 
 namespace spatial::calib {
 
@@ -67,11 +69,9 @@ Result<CsvTable> parse_csv(std::string_view text, std::string name) {
 }
 
 Result<CsvTable> read_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return make_error("cannot open '" + path + "'");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return parse_csv(buffer.str(), path);
+  auto text = core::read_text_file(path, kMaxCsvBytes);
+  if (!text) return text.error();
+  return parse_csv(*text, path);
 }
 
 Result<std::vector<std::vector<double>>> numeric_columns(const CsvTable& table,
@@ -94,6 +94,10 @@ Result<std::vector<std::vector<double>>> numeric_columns(const CsvTable& table,
       if (field.empty() || end != field.c_str() + field.size() || errno == ERANGE || !std::isfinite(v))
         return make_error(table.name + ":" + std::to_string(table.lines[r]) + ": column '" + std::string(names[k]) +
                           "' is not a finite number ('" + field + "')");
+      if (!limits::kLengthMm.contains(v))
+        return make_error(table.name + ":" + std::to_string(table.lines[r]) + ": column '" + std::string(names[k]) +
+                          "' is " + format_number(v) + ", outside " + describe_range(limits::kLengthMm, "") +
+                          " (measurements are millimetres within 100 m)");
       row.push_back(v);
     }
     out.push_back(std::move(row));

@@ -22,9 +22,12 @@ struct CsvTable {
 };
 
 Result<CsvTable> parse_csv(std::string_view text, std::string name);
+inline constexpr std::size_t kMaxCsvBytes = std::size_t{256} << 20;
 Result<CsvTable> read_csv(const std::string& path);
 
-// The named columns as finite numbers, rows x names.size().
+// The named columns as finite numbers within limits::kLengthMm (+-1e5: every
+// calibration measurement is millimetres, a grid index or a quaternion
+// component), rows x names.size().
 Result<std::vector<std::vector<double>>> numeric_columns(const CsvTable& table,
                                                          std::span<const std::string_view> names);
 

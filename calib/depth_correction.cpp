@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "calib/csv.h"
+#include "calib/field_reader.h"
+#include "engine/core/format.h"
 
 namespace spatial::calib {
 
@@ -50,7 +52,9 @@ Result<DepthFit> fit_depth_correction(std::span<const DepthSample> samples) {
     const DepthSample& s = samples[k];
     for (const Vec3* v : {&s.left, &s.right, &s.target, &s.pen})
       for (int c = 0; c < 3; ++c)
-        if (!std::isfinite((*v)[c])) return make_error("depth: sample " + std::to_string(k) + " is not finite");
+        if (!limits::kLengthMm.contains((*v)[c]))
+          return make_error("depth: sample " + std::to_string(k) + " has coordinate " + format_number((*v)[c]) +
+                            "; expected a finite number in " + describe_range(limits::kLengthMm, "mm"));
     if (glm::length(s.left - s.right) < 20.0)
       return make_error("depth: sample " + std::to_string(k) + ": the eye points are less than 20 mm apart");
     if (s.left.x <= s.target.x || s.right.x <= s.target.x)
@@ -128,14 +132,13 @@ nlohmann::json to_json(const DepthCorrection& c) {
 
 Result<DepthCorrection> depth_from_json(const nlohmann::json& j) {
   try {
+    const FieldReader f(j, "");
     DepthCorrection c;
-    for (int k = 0; k < 3; ++k) {
-      c.left_offset[k] = j.at("left_eye_offset_mm").at(static_cast<std::size_t>(k)).get<double>();
-      c.right_offset[k] = j.at("right_eye_offset_mm").at(static_cast<std::size_t>(k)).get<double>();
-    }
-    c.screen_offset = j.at("screen_offset_mm").get<double>();
+    c.left_offset = f.vec3("left_eye_offset_mm", limits::kEyeOffsetMm, "mm");
+    c.right_offset = f.vec3("right_eye_offset_mm", limits::kEyeOffsetMm, "mm");
+    c.screen_offset = f.number("screen_offset_mm", limits::kScreenOffsetMm, "mm");
     return c;
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const FieldError& e) {
     return make_error(std::string("depth correction: ") + e.what());
   }
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "calib/field_reader.h"
 #include "engine/core/format.h"
 
 namespace spatial::calib {
@@ -20,7 +21,18 @@ Result<Vec3> mark_in_head(std::span<const EyeMarkSample> samples, const char* wh
                       " mark, at least 3 needed");
   std::vector<Vec3> local;
   Vec3 mean(0.0);
-  for (const EyeMarkSample& s : samples) {
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const EyeMarkSample& s = samples[k];
+    const double values[] = {s.head.position.x, s.head.position.y, s.head.position.z,
+                             s.pen_tip.x,       s.pen_tip.y,       s.pen_tip.z};
+    for (double v : values)
+      if (!limits::kLengthMm.contains(v))
+        return make_error(std::string("eye points: reading ") + std::to_string(k) + " of the " + which +
+                          " mark has coordinate " + format_number(v) + "; expected a finite number in " +
+                          describe_range(limits::kLengthMm, "mm"));
+    if (!(std::abs(glm::length(s.head.orientation) - 1.0) <= 1e-3))
+      return make_error(std::string("eye points: reading ") + std::to_string(k) + " of the " + which +
+                        " mark has a head orientation that is not a unit quaternion");
     local.push_back(glm::inverse(s.head.orientation) * (s.pen_tip - s.head.position));
     mean += local.back();
   }
@@ -39,6 +51,8 @@ Result<EyeModel> fit_eye_model(std::span<const EyeMarkSample> left, std::span<co
                                const EyeFitOptions& o) {
   if (!(o.ipd >= 40.0 && o.ipd <= 85.0))
     return make_error("eye points: interpupillary distance " + format_number(o.ipd) + " mm is outside 40..85 mm");
+  if (!(o.eye_relief >= 0.0 && o.eye_relief <= 40.0))
+    return make_error("eye points: eye relief " + format_number(o.eye_relief) + " mm is outside 0..40 mm");
   auto l = mark_in_head(left, "left");
   if (!l) return l.error();
   auto r = mark_in_head(right, "right");
@@ -50,7 +64,10 @@ Result<EyeModel> fit_eye_model(std::span<const EyeMarkSample> left, std::span<co
   EyeModel m;
   m.ipd = std::round(o.ipd * 2.0) / 2.0;
   m.axis_in_head = (*r - *l) / apart;
-  const Vec3 forward = glm::normalize(o.forward_in_head - glm::dot(o.forward_in_head, m.axis_in_head) * m.axis_in_head);
+  const Vec3 across = o.forward_in_head - glm::dot(o.forward_in_head, m.axis_in_head) * m.axis_in_head;
+  if (!(glm::length(across) > 0.1 * glm::length(o.forward_in_head)))
+    return make_error("eye points: the glasses' forward axis is (nearly) along the line between the marks");
+  const Vec3 forward = glm::normalize(across);
   m.midpoint_in_head = 0.5 * (*l + *r) - o.eye_relief * forward;
   return m;
 }
@@ -63,16 +80,17 @@ nlohmann::json to_json(const EyeModel& m) {
 
 Result<EyeModel> eye_model_from_json(const nlohmann::json& j) {
   try {
+    const FieldReader f(j, "");
     EyeModel m;
-    m.ipd = j.at("ipd_mm").get<double>();
-    for (int k = 0; k < 3; ++k) {
-      m.midpoint_in_head[k] = j.at("midpoint_in_head_mm").at(static_cast<std::size_t>(k)).get<double>();
-      m.axis_in_head[k] = j.at("axis_in_head").at(static_cast<std::size_t>(k)).get<double>();
-    }
-    if (!(glm::length(m.axis_in_head) > 0.5)) return make_error("eye model: axis_in_head is not a direction");
-    m.axis_in_head = glm::normalize(m.axis_in_head);
+    m.ipd = f.number("ipd_mm", limits::kIpdMm, "mm");
+    m.midpoint_in_head = f.vec3("midpoint_in_head_mm", limits::kEyeMidpointMm, "mm");
+    const Vec3 axis = f.vec3("axis_in_head", {-limits::kAxisLength.hi, limits::kAxisLength.hi}, "");
+    if (!limits::kAxisLength.contains(glm::length(axis)))
+      f.fail("axis_in_head", "has length " + format_number(glm::length(axis)) + "; expected a unit vector (" +
+                                 describe_range(limits::kAxisLength, "") + ")");
+    m.axis_in_head = glm::normalize(axis);
     return m;
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const FieldError& e) {
     return make_error(std::string("eye model: ") + e.what());
   }
 }

@@ -219,6 +219,12 @@ Result<FitReport> fit_correction(std::span<const PointPair> eye, std::span<const
       last_error = c.label + ": " + score.error().message;
       continue;
     }
+    // A candidate whose held-out predictions are not finite numbers (a fit
+    // that blew up) is refused like one that could not be fitted.
+    if (!std::isfinite(score->score())) {
+      last_error = c.label + ": its cross-validated error is not finite";
+      continue;
+    }
     report.candidates.push_back({c.label, score->score(), score->eye, score->pen});
     if (score->score() < best) best = score->score(), chosen = &c;
   }

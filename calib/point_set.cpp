@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "calib/csv.h"
+#include "calib/field_reader.h"
 #include "engine/core/format.h"
 
 namespace spatial::calib {
@@ -66,8 +67,12 @@ Status check_point_pairs(std::span<const PointPair> pairs, std::size_t min_count
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const PointPair& p = pairs[i];
     for (int c = 0; c < 3; ++c)
-      if (!std::isfinite(p.magnetic[c]) || !std::isfinite(p.optical[c]))
-        return make_error(what + ": point " + std::to_string(i) + " is not finite");
+      for (const Vec3* v : {&p.magnetic, &p.optical})
+        if (!limits::kLengthMm.contains((*v)[c]))
+          return make_error(what + ": point " + std::to_string(i) +
+                            (std::isfinite((*v)[c]) ? " is out of range (" : " is not finite (") +
+                            (v == &p.magnetic ? "magnetic" : "optical") + " coordinate " + format_number((*v)[c]) +
+                            "; expected " + describe_range(limits::kLengthMm, "mm") + ")");
   }
   const Vec3 sv = spread(pairs);
   // Repeated readings: the same magnetic position twice (relative to the spread).

@@ -27,8 +27,10 @@ Vec3 grad_phi(RbfKernel k, double c, const Vec3& d) {
       return r == 0.0 ? Vec3(0.0) : d / r;
     case RbfKernel::Cubic:
       return 3.0 * r * d;
-    case RbfKernel::Multiquadric:
-      return d / std::sqrt(r * r + c * c);
+    case RbfKernel::Multiquadric: {
+      const double s = std::sqrt(r * r + c * c);  // 0 at a node when c = 0 (phi is then r)
+      return s == 0.0 ? Vec3(0.0) : d / s;
+    }
   }
   return Vec3(0.0);
 }

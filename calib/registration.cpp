@@ -24,7 +24,7 @@ Result<Registration> Registration::load(const std::string& calibration, const st
     auto file = read_calibration(calibration);
     if (!file) return file.error();
     auto c = correction_from_json(file->correction);
-    if (!c) return make_error(calibration + ": " + c.error().message);
+    if (!c) return make_error("'" + calibration + "': " + c.error().message);
     correction = std::move(*c);
   }
   Mat4 b(1.0);
@@ -32,7 +32,7 @@ Result<Registration> Registration::load(const std::string& calibration, const st
     auto j = read_json_file(screen);
     if (!j) return j.error();
     auto s = screen_from_json(*j);
-    if (!s) return make_error(screen + ": " + s.error().message);
+    if (!s) return make_error("'" + screen + "': " + s.error().message);
     b = s->optical_to_screen;
   }
   EyeModel model;
@@ -40,7 +40,7 @@ Result<Registration> Registration::load(const std::string& calibration, const st
     auto j = read_json_file(eyes);
     if (!j) return j.error();
     auto m = eye_model_from_json(*j);
-    if (!m) return make_error(eyes + ": " + m.error().message);
+    if (!m) return make_error("'" + eyes + "': " + m.error().message);
     model = *m;
   }
   DepthCorrection c;
@@ -48,7 +48,7 @@ Result<Registration> Registration::load(const std::string& calibration, const st
     auto j = read_json_file(depth);
     if (!j) return j.error();
     auto d = depth_from_json(*j);
-    if (!d) return make_error(depth + ": " + d.error().message);
+    if (!d) return make_error("'" + depth + "': " + d.error().message);
     c = *d;
   }
   return Registration(std::move(correction), b, model, c);

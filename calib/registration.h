@@ -29,7 +29,9 @@ class Registration {
                DepthCorrection depth);
 
   // Files written by spatial-calib (fit, screen, eyes, depth); an empty path
-  // keeps that part's identity. Errors name the file.
+  // keeps that part's identity. Every number is checked against
+  // calib/calibration_limits.h; an error names the file, the field and the
+  // value, and nothing of a refused calibration is used.
   static Result<Registration> load(const std::string& calibration, const std::string& screen, const std::string& eyes,
                                    const std::string& depth);
 

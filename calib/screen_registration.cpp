@@ -6,6 +6,8 @@
 #include <numbers>
 
 #include "calib/csv.h"
+#include "calib/field_reader.h"
+#include "engine/core/format.h"
 
 namespace spatial::calib {
 
@@ -18,6 +20,9 @@ Result<std::vector<GridPoint>> read_grid_points(const std::string& path) {
   std::vector<GridPoint> out;
   for (std::size_t k = 0; k < values->size(); ++k) {
     const auto& r = (*values)[k];
+    if (!limits::kGridIndex.contains(r[0]) || !limits::kGridIndex.contains(r[1]))
+      return make_error(path + ":" + std::to_string(table->lines[k]) + ": grid index (" + format_number(r[0]) + ", " +
+                        format_number(r[1]) + ") is outside " + describe_range(limits::kGridIndex, ""));
     if (r[0] != std::round(r[0]) || r[1] != std::round(r[1]))
       return make_error(path + ":" + std::to_string(table->lines[k]) + ": grid indices i and j must be integers");
     out.push_back({static_cast<int>(r[0]), static_cast<int>(r[1]), {r[2], r[3], r[4]}});
@@ -28,11 +33,19 @@ Result<std::vector<GridPoint>> read_grid_points(const std::string& path) {
 Result<ScreenRegistration> fit_screen(std::span<const GridPoint> points, double step) {
   if (points.size() < 4)
     return make_error("screen: " + std::to_string(points.size()) + " grid points, at least 4 needed");
-  if (!(step > 0.0)) return make_error("screen: the grid step must be positive");
-  for (std::size_t k = 0; k < points.size(); ++k)
+  if (!limits::kStepMm.contains(step))
+    return make_error("screen: the grid step " + format_number(step) + " is outside " +
+                      describe_range(limits::kStepMm, "mm"));
+  for (std::size_t k = 0; k < points.size(); ++k) {
     for (int c = 0; c < 3; ++c)
-      if (!std::isfinite(points[k].optical[c]))
-        return make_error("screen: grid point " + std::to_string(k) + " is not finite");
+      if (!limits::kLengthMm.contains(points[k].optical[c]))
+        return make_error("screen: grid point " + std::to_string(k) + " has coordinate " +
+                          format_number(points[k].optical[c]) + "; expected a finite number in " +
+                          describe_range(limits::kLengthMm, "mm"));
+    if (!limits::kGridIndex.contains(points[k].i) || !limits::kGridIndex.contains(points[k].j))
+      return make_error("screen: grid point " + std::to_string(k) + " has index (" + std::to_string(points[k].i) +
+                        ", " + std::to_string(points[k].j) + "); expected " + describe_range(limits::kGridIndex, ""));
+  }
   // optical = O + i a + j b, by least squares.
   const auto n = static_cast<Eigen::Index>(points.size());
   Eigen::MatrixXd X(n, 3), Y(n, 3);
@@ -100,14 +113,45 @@ nlohmann::json to_json(const ScreenRegistration& s) {
 }
 
 Result<ScreenRegistration> screen_from_json(const nlohmann::json& j) {
+  using namespace limits;
   try {
+    const FieldReader f(j, "");
+    if (f.has("format") && f.string("format") != "spatial-sketch-screen")
+      f.fail("format", "is \"" + f.string("format") + "\"; expected \"spatial-sketch-screen\"");
+    if (f.has("version")) (void)f.integer("version", {1.0, 1.0});
     ScreenRegistration s;
-    const auto& rows = j.at("optical_to_screen");
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c)
-        s.optical_to_screen[c][r] = rows.at(static_cast<std::size_t>(r)).at(static_cast<std::size_t>(c)).get<double>();
+    s.optical_to_screen = f.matrix4("optical_to_screen", kLengthMm);
+    check_rigid(s.optical_to_screen, f.field("optical_to_screen"));
+    // The frame the matrix encodes (rows are the axes); the stored copies, when
+    // present, are informational and checked for range only.
+    const Mat3 r = glm::transpose(Mat3(s.optical_to_screen));
+    s.x_axis = r[0], s.y_axis = r[1], s.z_axis = r[2];
+    s.origin = -(r * Vec3(s.optical_to_screen[3]));
+    if (f.has("origin_mm")) (void)f.vec3("origin_mm", kLengthMm, "mm");
+    for (const char* axis : {"x_axis", "y_axis", "z_axis"})
+      if (f.has(axis)) {
+        const Vec3 a = f.vec3(axis, {-kUnitLength.hi, kUnitLength.hi}, "");
+        if (!kUnitLength.contains(glm::length(a)))
+          f.fail(axis, "has length " + format_number(glm::length(a)) + "; expected a unit vector (" +
+                           describe_range(kUnitLength, "") + ")");
+      }
+    if (f.has("measured_step_mm")) {
+      const nlohmann::json& steps = f.get("measured_step_mm");
+      if (!steps.is_array() || steps.size() != 2)
+        f.fail("measured_step_mm", "is " + describe_value(steps) + "; expected [step_y, step_z]");
+      s.step_y = checked_number(steps[0], f.field("measured_step_mm") + "[0]", kStepMm, "mm");
+      s.step_z = checked_number(steps[1], f.field("measured_step_mm") + "[1]", kStepMm, "mm");
+    }
+    if (f.has("skew_deg")) s.skew_deg = f.number("skew_deg", kSkewDeg, "degrees");
+    if (f.has("residuals_mm")) {
+      const FieldReader res = f.object("residuals_mm");
+      if (res.has("n")) s.n = static_cast<std::size_t>(res.integer("n", {0.0, 1e9}));
+      if (res.has("rms")) s.rms = res.number("rms", kResidualMm, "mm");
+      if (res.has("max")) s.max = res.number("max", kResidualMm, "mm");
+      if (res.has("plane_rms")) s.plane_rms = res.number("plane_rms", kResidualMm, "mm");
+    }
     return s;
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const FieldError& e) {
     return make_error(std::string("screen registration: ") + e.what());
   }
 }

@@ -1,6 +1,7 @@
 # engine/: the reusable engine. It knows nothing of cars or sketching.
 spatial_module(engine_core
-  SOURCES core/assert.cpp core/atomic_file.cpp)
+  SOURCES core/assert.cpp core/atomic_file.cpp core/json_text.cpp
+  DEPS nlohmann_json::nlohmann_json)
 
 spatial_module(engine_ecs
   SOURCES ecs/registry.cpp ecs/command_buffer.cpp

@@ -97,6 +97,7 @@ endif()
 
 spatial_test(calib_test
   SOURCES calib/correction_test.cpp calib/simulator_test.cpp calib/registration_test.cpp
+          calib/calibration_file_test.cpp
   DEPS calib
   TIMEOUT 300)
 
@@ -110,7 +111,7 @@ spatial_test(game_registration_test
 
 spatial_test(engine_input_test
   SOURCES engine/input/trace_test.cpp engine/input/sample_guard_test.cpp engine/input/dtrack_test.cpp
-          engine/input/nav_device_test.cpp engine/input/trace_replay_test.cpp
+          engine/input/nav_device_test.cpp engine/input/trace_replay_test.cpp engine/input/tracker_source_test.cpp
   DEPS engine_input)
 
 spatial_test(game_gesture_test
@@ -132,9 +133,15 @@ spatial_test(game_input_chain_test
 
 spatial_test(game_document_test
   SOURCES game/document/document_test.cpp game/document/journal_test.cpp game/document/gltf_export_test.cpp
+          game/document/hostile_document_test.cpp
+          game/document/builtin_commands_bounds_test.cpp game/document/export_budget_test.cpp
   DEPS TinyGLTF::TinyGLTF
   WHOLE game_document
   TIMEOUT 300)
+
+spatial_test(game_document_guide_import_test
+  SOURCES game/document/guide_import_test.cpp
+  WHOLE game_document)
 
 spatial_test(game_document_iges_test
   SOURCES game/document/iges_export_test.cpp
@@ -146,37 +153,42 @@ add_test(NAME e2e.document_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/docu
          $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document ${CMAKE_CURRENT_BINARY_DIR}/e2e_document_cli)
 set_tests_properties(e2e.document_cli PROPERTIES LABELS e2e TIMEOUT 120)
 
-# A libFuzzer target for the document loader, built with clang 14 straight
-# from the sources it needs (the rest of the project is built by g++), and run
-# by ctest from the seed corpus for a fixed 30,000 inputs (seed 1, so a run is
-# reproducible; fuzz longer by hand with -max_total_time). scripts/common.sh installs
-# clang-14 and libfuzzer-14-dev; without them the configure step stops here.
+# The libFuzzer targets (tests/fuzz/NAME/): a project of their own built with
+# clang 14 and ASan/UBSan through ExternalProject, so they have real header
+# dependencies and share their compiled modules. Each runs under ctest from
+# its seed corpus for a fixed number of inputs (seed 1, so a run is
+# reproducible; fuzz longer by hand with -max_total_time, see docs/ARCHITECTURE.md, Errors).
+# scripts/common.sh installs clang-14 and libfuzzer-14-dev; without them the
+# configure step stops here.
 find_program(SPATIAL_CLANGXX NAMES clang++-14 REQUIRED)
-set(fuzz_out ${CMAKE_BINARY_DIR}/fuzz/document_loader_fuzz)
-set(fuzz_sources
-  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/document_loader_fuzz.cpp
-  ${PROJECT_SOURCE_DIR}/game/document/document.cpp ${PROJECT_SOURCE_DIR}/game/document/history.cpp
-  ${PROJECT_SOURCE_DIR}/game/document/document_file.cpp
-  ${PROJECT_SOURCE_DIR}/engine/geom/basis.cpp ${PROJECT_SOURCE_DIR}/engine/geom/nurbs_curve.cpp
-  ${PROJECT_SOURCE_DIR}/engine/geom/nurbs_surface.cpp
-  ${PROJECT_SOURCE_DIR}/engine/ecs/registry.cpp ${PROJECT_SOURCE_DIR}/engine/ecs/command_buffer.cpp
-  ${PROJECT_SOURCE_DIR}/engine/core/assert.cpp ${PROJECT_SOURCE_DIR}/engine/core/atomic_file.cpp)
-add_custom_command(
-  OUTPUT ${fuzz_out}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/fuzz
-  COMMAND ${SPATIAL_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-          -DGLM_FORCE_DEPTH_ZERO_TO_ONE -DGLM_FORCE_RADIANS -I${PROJECT_SOURCE_DIR} -I${PROJECT_BINARY_DIR}/generated
-          ${fuzz_sources} -o ${fuzz_out}
-  DEPENDS ${fuzz_sources}
-  COMMENT "Building the document loader fuzzer with clang 14"
-  VERBATIM)
-add_custom_target(document_loader_fuzz ALL DEPENDS ${fuzz_out})
-# libFuzzer writes new inputs into its first corpus folder: a fresh one in the
-# build tree each run; the seeds in the source tree are only read.
-add_test(NAME fuzz.document_loader
-         COMMAND bash -c "rm -rf \"$1\" && mkdir -p \"$1\" && cd \"$1\" && ASAN_OPTIONS=detect_leaks=0 \"$2\" -seed=1 -runs=30000 -timeout=30 -rss_limit_mb=2048 \"$1\" \"$3\""
-                 fuzz ${CMAKE_BINARY_DIR}/fuzz/corpus_run ${fuzz_out} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/document_loader)
-set_tests_properties(fuzz.document_loader PROPERTIES LABELS unit TIMEOUT 120)
+include(ExternalProject)
+set(SPATIAL_FUZZ_BUILD ${CMAKE_BINARY_DIR}/fuzz)
+ExternalProject_Add(fuzzers
+  SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+  BINARY_DIR ${SPATIAL_FUZZ_BUILD}
+  CMAKE_GENERATOR Ninja
+  CMAKE_ARGS -DCMAKE_CXX_COMPILER=${SPATIAL_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
+             -DSPATIAL_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DSPATIAL_GENERATED_DIR=${PROJECT_BINARY_DIR}/generated
+  INSTALL_COMMAND ""
+  BUILD_ALWAYS ON)
+file(GLOB fuzz_folders LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/*)
+foreach(folder IN LISTS fuzz_folders)
+  if(NOT EXISTS ${folder}/CMakeLists.txt)
+    continue()
+  endif()
+  get_filename_component(fuzz_name ${folder} NAME)
+  set(fuzz_runs 20000)
+  if(EXISTS ${folder}/runs.txt)
+    file(STRINGS ${folder}/runs.txt fuzz_runs LIMIT_COUNT 1)
+  endif()
+  # libFuzzer writes new inputs into its first corpus folder: a fresh one in the
+  # build tree each run; the seeds in the source tree are only read.
+  add_test(NAME fuzz.${fuzz_name}
+           COMMAND bash -c "rm -rf \"$1\" && mkdir -p \"$1\" && cd \"$1\" && ASAN_OPTIONS=detect_leaks=0 \"$2\" -seed=1 -runs=$4 -timeout=30 -rss_limit_mb=2048 \"$1\" \"$3\""
+                   fuzz ${SPATIAL_FUZZ_BUILD}/corpus_run/${fuzz_name} ${SPATIAL_FUZZ_BUILD}/bin/${fuzz_name}_fuzz
+                   ${folder}/corpus ${fuzz_runs})
+  set_tests_properties(fuzz.${fuzz_name} PROPERTIES LABELS "unit;fuzz" TIMEOUT 180)
+endforeach()
 
 # Under the sanitizers, LeakSanitizer reports allocations of the Vulkan driver
 # and layers (Mesa's llvmpipe, LLVM's JIT, the validation layer), which are
@@ -248,6 +260,12 @@ spatial_test(game_view_framing_test
   SOURCES game/view/framing_test.cpp
   DEPS game_view)
 
+# The document's drawables within the tessellation budget (the commands linked whole).
+spatial_test(game_view_document_drawables_test
+  SOURCES game/view/document_drawables_test.cpp
+  DEPS game_view
+  WHOLE game_document)
+
 # The Clean Up tools: command switching, curves by clicks, select and drag gestures.
 spatial_test(game_tools_clean_up_test
   SOURCES game/tools/clean_up/clean_up_tools_test.cpp
@@ -270,6 +288,11 @@ target_compile_definitions(game_tools_golden_test PRIVATE
 add_test(NAME e2e.replay_session COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/replay_session_test.sh
          $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_replay_session)
 set_tests_properties(e2e.replay_session PROPERTIES LABELS "e2e;gpu" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
+
+# OBJ guides through `replay --guide`: refused files fail the replay naming the line; faces of 50k-200k vertices import.
+add_test(NAME e2e.guide_import COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/guide_import_test.sh
+         $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_guide_import)
+set_tests_properties(e2e.guide_import PROPERTIES LABELS "e2e;gpu" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
 
 # The demo recording replayed as scripts/demo.sh does, its IGES read back by OpenCASCADE.
 spatial_executable(iges-summary SOURCES reference/iges_summary.cpp DEPS spatial::reference_occt_iges)

@@ -12,10 +12,19 @@
 #include "calib/registration.h"
 #include "calib/screen_registration.h"
 #include "engine/cli/subcommand.h"
-#include "engine/core/atomic_file.h"
 
 namespace spatial::calib {
 namespace {
+
+// What is about to be written is read back by its loader first, so a fit
+// that came out non-finite or implausible is refused, never written.
+template <class Loader>
+std::function<Status(const nlohmann::json&)> checked_by(Loader loader) {
+  return [loader](const nlohmann::json& j) -> Status {
+    if (auto r = loader(j); !r) return r.error();
+    return {};
+  };
+}
 
 int fail(const char* command, const std::string& message) {
   std::cerr << "spatial-calib " << command << ": error: " << message << "\n";
@@ -35,7 +44,7 @@ class ScreenCommand final : public cli::Subcommand {
     if (!points) return fail("screen", points.error().message);
     auto screen = fit_screen(*points, step_);
     if (!screen) return fail("screen", screen.error().message);
-    if (Status s = core::write_file_atomically(out_, to_json(*screen).dump(2) + "\n"); !s)
+    if (Status s = write_checked_json(out_, to_json(*screen), checked_by(screen_from_json)); !s)
       return fail("screen", s.error().message);
     std::printf("screen from %zu grid points: residual rms %.3f mm, max %.3f mm, off-plane rms %.3f mm\n", screen->n,
                 screen->rms, screen->max, screen->plane_rms);
@@ -61,7 +70,7 @@ class DepthCommand final : public cli::Subcommand {
     if (!samples) return fail("depth", samples.error().message);
     auto fit = fit_depth_correction(*samples);
     if (!fit) return fail("depth", fit.error().message);
-    if (Status s = core::write_file_atomically(out_, to_json(fit->correction).dump(2) + "\n"); !s)
+    if (Status s = write_checked_json(out_, to_json(fit->correction), checked_by(depth_from_json)); !s)
       return fail("depth", s.error().message);
     const DepthCorrection& c = fit->correction;
     std::printf("depth correction from %zu samples: viewer model rms %.3f mm\n", fit->n, fit->model_rms);
@@ -130,7 +139,7 @@ class EyesCommand final : public cli::Subcommand {
     }
     auto model = fit_eye_model(*l, *r, options_);
     if (!model) return fail("eyes", model.error().message);
-    if (Status s = core::write_file_atomically(out_, to_json(*model).dump(2) + "\n"); !s)
+    if (Status s = write_checked_json(out_, to_json(*model), checked_by(eye_model_from_json)); !s)
       return fail("eyes", s.error().message);
     std::printf("eye model: ipd %.1f mm, midpoint in head frame %.2f %.2f %.2f mm\nwrote %s\n", model->ipd,
                 model->midpoint_in_head.x, model->midpoint_in_head.y, model->midpoint_in_head.z, out_.c_str());

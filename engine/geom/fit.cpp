@@ -14,6 +14,69 @@ namespace {
 std::size_t sz(int i) { return static_cast<std::size_t>(i); }
 bool finite(const Vec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
+// The fitting systems are banded: a B-spline row has its p + 1 basis
+// functions on consecutive columns (The NURBS Book A9.1), the smoothing
+// penalty couples neighbours. They are solved as band matrices, O(n p^2) time
+// and O(n p) memory instead of the O(n^3) and O(n^2) of a dense solve: 5,000
+// clicked points interpolate in milliseconds, not minutes (docs/PERFORMANCE.md).
+class BandedSystem {
+ public:
+  // n x n, entries only at column - row in [-lower, upper].
+  BandedSystem(int n, int lower, int upper)
+      : n_(n),
+        lower_(lower),
+        upper_(upper),
+        width_(2 * lower + upper + 1),
+        a_(sz(n * width_), 0.0),
+        b_(sz(n), Vec3(0.0)) {}
+  int size() const { return n_; }
+  void add(int i, int j, double v) { at(i, j) += v; }
+  Vec3& rhs(int i) { return b_[sz(i)]; }
+
+  // Gaussian elimination with partial pivoting (LAPACK's dgbsv, applied to
+  // the right-hand sides as it goes): a row swap within `lower` rows widens
+  // the upper band by `lower`, which the storage leaves room for. Empty when
+  // a pivot is zero or negligible against the matrix's largest entry.
+  std::optional<std::vector<Vec3>> solve() {
+    double largest = 0.0;
+    for (double v : a_) largest = std::max(largest, std::abs(v));
+    const double tiny = 1e-13 * largest;
+    for (int k = 0; k < n_; ++k) {
+      const int last_row = std::min(n_ - 1, k + lower_), last_col = std::min(n_ - 1, k + upper_ + lower_);
+      int pivot = k;
+      for (int i = k + 1; i <= last_row; ++i)
+        if (std::abs(at(i, k)) > std::abs(at(pivot, k))) pivot = i;
+      if (!(std::abs(at(pivot, k)) > tiny)) return std::nullopt;
+      if (pivot != k) {
+        for (int j = k; j <= last_col; ++j) std::swap(at(k, j), at(pivot, j));
+        std::swap(b_[sz(k)], b_[sz(pivot)]);
+      }
+      const double inv = 1.0 / at(k, k);
+      for (int i = k + 1; i <= last_row; ++i) {
+        const double f = at(i, k) * inv;
+        if (f == 0.0) continue;
+        at(i, k) = 0.0;
+        for (int j = k + 1; j <= last_col; ++j) at(i, j) -= f * at(k, j);
+        b_[sz(i)] -= f * b_[sz(k)];
+      }
+    }
+    std::vector<Vec3> x(sz(n_));
+    for (int k = n_ - 1; k >= 0; --k) {
+      Vec3 sum = b_[sz(k)];
+      for (int j = k + 1; j <= std::min(n_ - 1, k + upper_ + lower_); ++j) sum -= at(k, j) * x[sz(j)];
+      x[sz(k)] = sum / at(k, k);
+      if (!finite(x[sz(k)])) return std::nullopt;
+    }
+    return x;
+  }
+
+ private:
+  double& at(int i, int j) { return a_[sz(i * width_ + (j - i + lower_))]; }
+  int n_, lower_, upper_, width_;
+  std::vector<double> a_;
+  std::vector<Vec3> b_;
+};
+
 double extent(std::span<const Vec3> pts) {
   Box3 b;
   for (const Vec3& p : pts) b.add(p);
@@ -48,7 +111,9 @@ std::vector<double> parameterize(std::span<const Vec3> points, Parameterization 
 Result<NurbsCurve> interpolate(std::span<const Vec3> points, const InterpolationOptions& options) {
   if (points.size() < 2)
     return make_error("interpolate: needs at least 2 points, got " + std::to_string(points.size()));
-  if (options.degree < 1) return make_error("interpolate: degree must be at least 1");
+  if (options.degree < 1 || options.degree > kInterpolationMaxDegree)
+    return make_error("interpolate: degree must be in [1, " + std::to_string(kInterpolationMaxDegree) + "], got " +
+                      std::to_string(options.degree));
   if (Status s = check_points(points, "interpolate: point"); !s) return s.error();
   const double scale = extent(points);
   for (std::size_t i = 1; i < points.size(); ++i)
@@ -76,15 +141,22 @@ Result<NurbsCurve> interpolate(std::span<const Vec3> points, const Interpolation
   double chord = 0.0;
   for (std::size_t i = 1; i < points.size(); ++i) chord += glm::length(points[i] - points[i - 1]);
 
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(count, count);
-  Eigen::MatrixXd b(count, 3);
-  std::array<double, 32> nd{};
+  struct Entry {
+    int row, col;
+    double value;
+  };
+  std::vector<Entry> entries;
+  entries.reserve(sz(count * (p + 1)));
+  std::vector<Vec3> rhs_rows;
+  rhs_rows.reserve(sz(count));
+  std::array<double, 2 * (kInterpolationMaxDegree + 1)> nd{};
   int row = 0;
   auto add_row = [&](double u, int order, const Vec3& rhs) {
     const int span = find_span(c.knots, p, u);
     basis_derivatives(c.knots, p, span, u, order, std::span<double>(nd.data(), sz((order + 1) * (p + 1))));
-    for (int j = 0; j <= p; ++j) A(row, span - p + j) = nd[sz(order * (p + 1) + j)];
-    b(row, 0) = rhs.x, b(row, 1) = rhs.y, b(row, 2) = rhs.z;
+    for (int j = 0; j <= p; ++j)
+      if (const double v = nd[sz(order * (p + 1) + j)]; v != 0.0) entries.push_back({row, span - p + j, v});
+    rhs_rows.push_back(rhs);
     ++row;
   };
   add_row(t.front(), 0, points.front());
@@ -93,11 +165,14 @@ Result<NurbsCurve> interpolate(std::span<const Vec3> points, const Interpolation
   if (has_end) add_row(t.back(), 1, glm::normalize(*options.end_tangent) * chord);
   add_row(t.back(), 0, points.back());
 
-  const Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
-  if (!lu.isInvertible()) return make_error("interpolate: the interpolation system is singular");
-  const Eigen::MatrixXd x = lu.solve(b);
-  c.points.resize(sz(count));
-  for (int i = 0; i < count; ++i) c.points[sz(i)] = Vec3(x(i, 0), x(i, 1), x(i, 2));
+  int lower = 0, upper = 0;
+  for (const Entry& e : entries) lower = std::max(lower, e.row - e.col), upper = std::max(upper, e.col - e.row);
+  BandedSystem system(count, lower, upper);
+  for (const Entry& e : entries) system.add(e.row, e.col, e.value);
+  for (int i = 0; i < count; ++i) system.rhs(i) = rhs_rows[sz(i)];
+  auto x = system.solve();
+  if (!x) return make_error("interpolate: the interpolation system is singular");
+  c.points = std::move(*x);
   return c;
 }
 
@@ -130,8 +205,7 @@ LsqFit fit_fixed_ends(std::span<const Vec3> q, std::span<const double> t, int p,
   c.points.assign(sz(count), q.front());
   c.points.back() = q.back();
   if (unknowns > 0) {
-    Eigen::MatrixXd N = Eigen::MatrixXd::Zero(unknowns, unknowns);
-    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(unknowns, 3);
+    BandedSystem N(unknowns, std::max(p, 2), std::max(p, 2));  // B^T B has p off-diagonals, the penalty 2
     std::array<double, 16> basis{};
     for (int k = 1; k + 1 < M; ++k) {
       const int span = find_span(c.knots, p, t[sz(k)]);
@@ -145,10 +219,10 @@ LsqFit fit_fixed_ends(std::span<const Vec3> q, std::span<const double> t, int p,
       for (int a = 0; a <= p; ++a) {
         const int i = span - p + a - 1;
         if (i < 0 || i >= unknowns) continue;
-        R(i, 0) += basis[sz(a)] * rhs.x, R(i, 1) += basis[sz(a)] * rhs.y, R(i, 2) += basis[sz(a)] * rhs.z;
+        N.rhs(i) += basis[sz(a)] * rhs;
         for (int b2 = 0; b2 <= p; ++b2) {
           const int j = span - p + b2 - 1;
-          if (j >= 0 && j < unknowns) N(i, j) += basis[sz(a)] * basis[sz(b2)];
+          if (j >= 0 && j < unknowns) N.add(i, j, basis[sz(a)] * basis[sz(b2)]);
         }
       }
     }
@@ -165,16 +239,17 @@ LsqFit fit_fixed_ends(std::span<const Vec3> q, std::span<const double> t, int p,
       for (int a = 0; a < 3; ++a) {
         const int i = idx[sz(a)] - 1;
         if (i < 0 || i >= unknowns) continue;
-        R(i, 0) -= lambda * w[sz(a)] * known.x, R(i, 1) -= lambda * w[sz(a)] * known.y,
-            R(i, 2) -= lambda * w[sz(a)] * known.z;
+        N.rhs(i) -= lambda * w[sz(a)] * known;
         for (int b2 = 0; b2 < 3; ++b2) {
           const int j = idx[sz(b2)] - 1;
-          if (j >= 0 && j < unknowns) N(i, j) += lambda * w[sz(a)] * w[sz(b2)];
+          if (j >= 0 && j < unknowns) N.add(i, j, lambda * w[sz(a)] * w[sz(b2)]);
         }
       }
     }
-    const Eigen::MatrixXd x = N.ldlt().solve(R);
-    for (int i = 0; i < unknowns; ++i) c.points[sz(i + 1)] = Vec3(x(i, 0), x(i, 1), x(i, 2));
+    // Positive definite (the penalty sees to it); should a pivot still
+    // vanish, the end points stay where they are and the fit reports its error.
+    if (auto x = N.solve())
+      for (int i = 0; i < unknowns; ++i) c.points[sz(i + 1)] = (*x)[sz(i)];
   }
   LsqFit fit{std::move(c), 0.0};
   for (int k = 0; k < M; ++k)
@@ -185,8 +260,11 @@ LsqFit fit_fixed_ends(std::span<const Vec3> q, std::span<const double> t, int p,
 }  // namespace
 
 Result<Approximation> approximate(std::span<const Vec3> samples, const ApproximationOptions& options) {
-  if (options.degree < 1) return make_error("approximate: degree must be at least 1");
-  if (!(options.tolerance > 0.0)) return make_error("approximate: tolerance must be positive");
+  if (options.degree < 1 || options.degree > kInterpolationMaxDegree)
+    return make_error("approximate: degree must be in [1, " + std::to_string(kInterpolationMaxDegree) + "], got " +
+                      std::to_string(options.degree));
+  if (!(options.tolerance > 0.0) || !std::isfinite(options.tolerance))
+    return make_error("approximate: tolerance must be positive and finite, got " + std::to_string(options.tolerance));
   if (Status s = check_points(samples, "approximate: sample"); !s) return s.error();
   const double scale = extent(samples);
   std::vector<Vec3> q;

@@ -18,8 +18,10 @@ enum class Parameterization { Uniform, ChordLength, Centripetal };
 // consecutive points distinct (checked by the fitting functions).
 std::vector<double> parameterize(std::span<const Vec3> points, Parameterization method);
 
+inline constexpr int kInterpolationMaxDegree = 15;  // the kernel's highest degree
+
 struct InterpolationOptions {
-  int degree = 3;  // lowered automatically when there are too few points
+  int degree = 3;  // in [1, kInterpolationMaxDegree]; lowered automatically when there are too few points
   Parameterization parameterization = Parameterization::Centripetal;
   // End tangent directions (any length; scaled to the chord length).
   std::optional<Vec3> start_tangent{}, end_tangent{};
@@ -28,6 +30,7 @@ struct InterpolationOptions {
 // The clamped B-spline of the requested degree through every point at its
 // parameter (global interpolation, The NURBS Book 9.2.1-9.2.2), knots by
 // averaging, domain [0, 1]. Needs >= 2 points, no two consecutive equal.
+// The system is banded and solved sparse: O(n p^2) time and memory.
 Result<NurbsCurve> interpolate(std::span<const Vec3> points, const InterpolationOptions& options = {});
 
 struct ApproximationOptions {
@@ -51,6 +54,7 @@ struct Approximation {
 // whose fit is within `tolerance` (searched by doubling then bisection), knots
 // placed so every span holds data (The NURBS Book eq. 9.68). If even the
 // richest fit misses the tolerance, the best one is returned with its error.
+// Each trial is a banded sparse solve, O(samples p^2); about 2 log2(samples) trials.
 Result<Approximation> approximate(std::span<const Vec3> samples, const ApproximationOptions& options = {});
 
 struct StrokeFitterOptions {

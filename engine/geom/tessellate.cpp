@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <span>
 
+#include "engine/core/format.h"
 #include "engine/geom/curve_query.h"
 
 namespace spatial::geom {
@@ -334,12 +336,161 @@ void build_indices(SurfaceMesh& mesh) {
     }
 }
 
+// --- the budget ----------------------------------------------------------------
+//
+// Over the budget, a tessellation keeps the shape of what the tolerances asked
+// for and scales it down: every span's segments times one factor f (at least
+// one each, so the knots stay grid lines), the largest f that fits, found by
+// bisection; for a surface one f for both directions, which is raising the
+// chord tolerance alike everywhere. When even one segment per span is over
+// the budget (tens of thousands of spans), the grid lines are spread over the
+// spans by what each needs (the inverse of the cumulative need), skipping
+// knots. Either way the work is bounded by the budget, not by the geometry:
+// the plan's first estimate (from the span bounds) is checked before any
+// grid is evaluated, and the verification rounds stop at the budget.
+
+double total_segments(const std::vector<int>& n) {
+  double t = 0.0;
+  for (int k : n) t += k;
+  return t;
+}
+
+std::vector<int> scaled_segments(const std::vector<int>& n, double f) {
+  std::vector<int> out(n.size());
+  for (std::size_t k = 0; k < n.size(); ++k) out[k] = std::max(1, static_cast<int>(std::ceil(f * n[k] - 1e-9)));
+  return out;
+}
+
+// The largest f in [0, 1] for which fits(f) holds, given fits(0) and !fits(1).
+template <class Fits>
+double largest_fitting_scale(Fits fits) {
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+// `segments` intervals over the spans [ends[k], ends[k + 1]], span k taking a
+// share of them proportional to need[k] (>= 1).
+std::vector<double> spread_params(std::span<const double> ends, const std::vector<int>& need, int segments) {
+  const double total = total_segments(need);
+  std::vector<double> out{ends.front()};
+  std::size_t k = 0;
+  double before = 0.0;  // the need of spans 0..k-1
+  for (int i = 1; i < segments; ++i) {
+    const double m = total * i / segments;
+    while (k + 1 < need.size() && before + need[k] < m) before += need[k++];
+    const double f = std::clamp((m - before) / need[k], 0.0, 1.0);
+    const double t = ends[k] + (ends[k + 1] - ends[k]) * f;
+    if (t > out.back() && t < ends.back()) out.push_back(t);
+  }
+  out.push_back(ends.back());
+  return out;
+}
+
+std::vector<double> span_ends(std::span<const double> knots, const std::vector<int>& spans) {
+  std::vector<double> out;
+  for (int s : spans) out.push_back(knots[sz(s)]);
+  out.push_back(knots[sz(spans.back() + 1)]);
+  return out;
+}
+
+std::size_t saturated(double v) { return v >= 1e18 ? static_cast<std::size_t>(1e18) : static_cast<std::size_t>(v); }
+
+double grid_vertices(double segments_u, double segments_v) { return (segments_u + 1.0) * (segments_v + 1.0); }
+
+// The largest distance of the surface from the mesh on the grid (us, vs),
+// measured at every cell centre (from the cell's two triangles) and every
+// edge's middle (from the edge).
+double measured_chord(const NurbsSurface& s, const std::vector<double>& us, const std::vector<double>& vs) {
+  const std::vector<double> fine_us = with_midpoints(us), fine_vs = with_midpoints(vs);
+  std::vector<Vec3> fine(fine_us.size() * fine_vs.size());
+  evaluate_grid(s, fine_us, fine_vs, fine);
+  const int R = static_cast<int>(us.size()), C = static_cast<int>(vs.size()), FC = 2 * C - 1;
+  auto at = [&](int fa, int fb) -> const Vec3& { return fine[sz(fa * FC + fb)]; };
+  auto vertex = [&](int a, int b) -> const Vec3& { return at(2 * a, 2 * b); };
+  double worst = 0.0;
+  for (int a = 0; a < R; ++a)
+    for (int b = 0; b < C; ++b) {
+      if (a + 1 < R) worst = std::max(worst, distance_to_segment(at(2 * a + 1, 2 * b), vertex(a, b), vertex(a + 1, b)));
+      if (b + 1 < C) worst = std::max(worst, distance_to_segment(at(2 * a, 2 * b + 1), vertex(a, b), vertex(a, b + 1)));
+      if (a + 1 < R && b + 1 < C) {
+        const Vec3 &p00 = vertex(a, b), &p10 = vertex(a + 1, b), &p01 = vertex(a, b + 1), &p11 = vertex(a + 1, b + 1);
+        const Vec3& c = at(2 * a + 1, 2 * b + 1);
+        worst =
+            std::max(worst, std::min(distance_to_triangle(c, p00, p10, p11), distance_to_triangle(c, p00, p11, p01)));
+      }
+    }
+  return worst;
+}
+
+// Scales the plan's segments (what the tolerances asked for, over the
+// budget) down to the budget, and measures what it achieves.
+void coarsen(const NurbsSurface& s, const std::vector<int>& su, const std::vector<int>& sv, double budget,
+             TessellationPlan& plan) {
+  const std::vector<int> nu = plan.u_segments, nv = plan.v_segments;
+  plan.report.coarsened = true;
+  plan.report.wanted_vertices = saturated(grid_vertices(total_segments(nu), total_segments(nv)));
+  if (grid_vertices(double(su.size()), double(sv.size())) <= budget) {
+    plan.scale = largest_fitting_scale([&](double f) {
+      return grid_vertices(total_segments(scaled_segments(nu, f)), total_segments(scaled_segments(nv, f))) <= budget;
+    });
+    plan.u_segments = scaled_segments(nu, plan.scale);
+    plan.v_segments = scaled_segments(nv, plan.scale);
+    plan.us = params_from(s.knots_u, su, plan.u_segments);
+    plan.vs = params_from(s.knots_v, sv, plan.v_segments);
+  } else {
+    const double wu = total_segments(nu), wv = total_segments(nv);
+    auto count = [](double f, double w) { return std::max(1.0, std::floor(f * w)); };
+    plan.scale = largest_fitting_scale([&](double f) { return grid_vertices(count(f, wu), count(f, wv)) <= budget; });
+    plan.us = spread_params(span_ends(s.knots_u, su), nu, static_cast<int>(count(plan.scale, wu)));
+    plan.vs = spread_params(span_ends(s.knots_v, sv), nv, static_cast<int>(count(plan.scale, wv)));
+    plan.u_segments.clear();
+    plan.v_segments.clear();
+  }
+  plan.report.achieved_chord = measured_chord(s, plan.us, plan.vs);
+}
+
 }  // namespace
+
+std::string coarsening_message(const std::string& what, const TessellationReport& r) {
+  if (!r.coarsened) return {};
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3g", r.achieved_chord);
+  return what + ": tessellation coarsened to " + std::to_string(r.vertices) +
+         " vertices (the tolerance needs at least " + std::to_string(r.wanted_vertices) + "): chord about " + buf +
+         " mm instead of " + format_number(r.requested_chord) + " mm";
+}
+
+std::vector<std::size_t> share_vertex_budget(std::span<const std::size_t> wanted, std::size_t total,
+                                             std::size_t floor) {
+  std::vector<std::size_t> out(wanted.begin(), wanted.end());
+  auto used = [&](std::size_t cap) {
+    double sum = 0.0;
+    for (std::size_t w : wanted) sum += static_cast<double>(std::min(w, cap));
+    return sum;
+  };
+  std::size_t hi = 0;
+  for (std::size_t w : wanted) hi = std::max(hi, w);
+  if (used(hi) <= static_cast<double>(total)) return out;
+  std::size_t lo = 0;  // used(lo) <= total < used(hi)
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    (used(mid) <= static_cast<double>(total) ? lo : hi) = mid;
+  }
+  const std::size_t cap = std::max(lo, floor);
+  for (std::size_t& w : out) w = std::min(w, cap);
+  return out;
+}
 
 Polyline tessellate(const NurbsCurve& c, const TessellationTolerance& tol) {
   const std::vector<double> br = breakpoints(c.knots, c.degree);
-  Polyline out;
-  for (std::size_t s = 0; s + 1 < br.size(); ++s) {
+  const std::size_t spans = br.size() - 1;
+  const double budget = static_cast<double>(std::max<std::size_t>(tol.max_vertices, 2));
+  std::vector<int> n(spans);
+  for (std::size_t s = 0; s < spans; ++s) {
     const double a = br[s], b = br[s + 1];
     double m2 = 0.0, rate = 0.0;
     for (int i = 0; i <= c.degree + 1; ++i) {
@@ -348,26 +499,92 @@ Polyline tessellate(const NurbsCurve& c, const TessellationTolerance& tol) {
       const double speed2 = glm::dot(d.d1, d.d1);
       if (speed2 > 0.0) rate = std::max(rate, glm::length(glm::cross(d.d1, d.d2)) / speed2);
     }
-    int n = segments_for(b - a, m2, rate, tol);
-    // Verify the chord at each segment's middle; double where it misses.
-    for (int round = 0; round < 6 && n < tol.max_segments_per_span; ++round) {
+    n[s] = segments_for(b - a, m2, rate, tol);
+  }
+  // Verify the chord at each segment's middle; double where it misses, while
+  // the whole polyline stays within the budget.
+  bool over = total_segments(n) + 1.0 > budget;
+  std::vector<char> verified(spans, 0);
+  for (int round = 0; round < 6 && !over; ++round) {
+    std::vector<int> proposed = n;
+    bool changed = false;
+    for (std::size_t s = 0; s < spans; ++s) {
+      if (verified[s] || n[s] >= tol.max_segments_per_span) continue;
+      const double a = br[s], b = br[s + 1];
       bool ok = true;
-      for (int i = 0; i < n && ok; ++i) {
-        const double t0 = a + (b - a) * i / n, t1 = a + (b - a) * (i + 1) / n;
+      for (int i = 0; i < n[s] && ok; ++i) {
+        const double t0 = a + (b - a) * i / n[s], t1 = a + (b - a) * (i + 1) / n[s];
         const Vec3 mid = evaluate(c, 0.5 * (t0 + t1));
         ok = glm::length(mid - 0.5 * (evaluate(c, t0) + evaluate(c, t1))) <= tol.chord;
       }
-      if (ok) break;
-      n = std::min(2 * n, tol.max_segments_per_span);
+      if (ok) {
+        verified[s] = 1;
+      } else {
+        proposed[s] = std::min(2 * n[s], tol.max_segments_per_span);
+        changed = true;
+      }
     }
-    for (int i = 0; i < n; ++i) {
-      const double t = a + (b - a) * i / n;
-      out.params.push_back(t);
-      out.points.push_back(evaluate(c, t));
-    }
+    if (!changed) break;
+    over = total_segments(proposed) + 1.0 > budget;
+    n = std::move(proposed);
   }
-  out.params.push_back(br.back());
-  out.points.push_back(evaluate(c, br.back()));
+  Polyline out;
+  out.report.requested_chord = out.report.achieved_chord = tol.chord;
+  if (!over) {
+    for (std::size_t s = 0; s < spans; ++s)
+      for (int i = 0; i < n[s]; ++i) out.params.push_back(br[s] + (br[s + 1] - br[s]) * i / n[s]);
+    out.params.push_back(br.back());
+  } else if (static_cast<double>(spans) + 1.0 <= budget) {
+    const double f =
+        largest_fitting_scale([&](double f) { return total_segments(scaled_segments(n, f)) + 1.0 <= budget; });
+    const std::vector<int> m = scaled_segments(n, f);
+    for (std::size_t s = 0; s < spans; ++s)
+      for (int i = 0; i < m[s]; ++i) out.params.push_back(br[s] + (br[s + 1] - br[s]) * i / m[s]);
+    out.params.push_back(br.back());
+  } else {
+    out.params = spread_params(br, n, static_cast<int>(budget) - 1);
+  }
+  out.points.reserve(out.params.size());
+  for (double t : out.params) out.points.push_back(evaluate(c, t));
+  out.report.vertices = out.report.wanted_vertices = out.points.size();
+  if (over) {
+    out.report.coarsened = true;
+    out.report.wanted_vertices = saturated(total_segments(n) + 1.0);
+    double worst = 0.0;
+    for (std::size_t k = 0; k + 1 < out.points.size(); ++k)
+      worst = std::max(worst, distance_to_segment(evaluate(c, 0.5 * (out.params[k] + out.params[k + 1])), out.points[k],
+                                                  out.points[k + 1]));
+    out.report.achieved_chord = worst;
+  }
+  return out;
+}
+
+const TessellationReport& report_of(const Tessellated& t) {
+  return std::visit([](const auto& x) -> const TessellationReport& { return x.report; }, t);
+}
+
+std::vector<Tessellated> tessellate_all(std::span<const Shape> shapes, const TessellationTolerance& tolerance,
+                                        const TessellationBudget& budget) {
+  auto one = [&](const Shape& shape, std::size_t max_vertices) -> Tessellated {
+    TessellationTolerance tol = tolerance;
+    tol.max_vertices = max_vertices;
+    if (const auto* c = std::get_if<NurbsCurve>(&shape)) return tessellate(*c, tol);
+    return tessellate(std::get<NurbsSurface>(shape), tol);
+  };
+  std::vector<Tessellated> out;
+  std::vector<std::size_t> wanted;
+  out.reserve(shapes.size());
+  for (const Shape& shape : shapes) {
+    out.push_back(one(shape, budget.object_vertices));
+    wanted.push_back(report_of(out.back()).vertices);
+  }
+  const std::vector<std::size_t> share = share_vertex_budget(wanted, budget.document_vertices);
+  for (std::size_t k = 0; k < shapes.size(); ++k)
+    if (share[k] < wanted[k]) {
+      const std::size_t needed = report_of(out[k]).wanted_vertices;
+      out[k] = one(shapes[k], share[k]);
+      std::visit([&](auto& x) { x.report.wanted_vertices = std::max(x.report.wanted_vertices, needed); }, out[k]);
+    }
   return out;
 }
 
@@ -376,11 +593,16 @@ TessellationPlan plan_tessellation(const NurbsSurface& s, const TessellationTole
   const std::vector<int> su = nonempty_spans(s.knots_u, s.degree_u), sv = nonempty_spans(s.knots_v, s.degree_v);
   for (int span : su) plan.u_segments.push_back(span_segments(s, Direction::U, span, tol));
   for (int span : sv) plan.v_segments.push_back(span_segments(s, Direction::V, span, tol));
+  const double budget = static_cast<double>(std::max<std::size_t>(tol.max_vertices, 4));
+  auto over_budget = [&](const std::vector<int>& nu, const std::vector<int>& nv) {
+    return grid_vertices(total_segments(nu), total_segments(nv)) > budget;
+  };
+  bool over = over_budget(plan.u_segments, plan.v_segments);
   // Verify on the evaluated grid and double the spans that miss: the 3D
   // distance of the surface at every cell centre and edge midpoint from the
   // mesh (from its boundary polyline for a boundary edge's midpoint), and the
   // normal turn between neighbouring vertices.
-  for (int round = 0; round < 4; ++round) {
+  for (int round = 0; round < 4 && !over; ++round) {
     plan.us = params_from(s.knots_u, su, plan.u_segments);
     plan.vs = params_from(s.knots_v, sv, plan.v_segments);
     // The grid with its cells' mid-lines: even indices are the mesh's
@@ -452,16 +674,27 @@ TessellationPlan plan_tessellation(const NurbsSurface& s, const TessellationTole
         if (v_edges || !u_edges) bad_v[sz(col_span[sz(b)])] = 1;
       }
     bool changed = false;
+    std::vector<int> nu = plan.u_segments, nv = plan.v_segments;
     for (std::size_t k = 0; k < bad_u.size(); ++k)
-      if (bad_u[k] && plan.u_segments[k] < tol.max_segments_per_span)
-        plan.u_segments[k] = std::min(2 * plan.u_segments[k], tol.max_segments_per_span), changed = true;
+      if (bad_u[k] && nu[k] < tol.max_segments_per_span)
+        nu[k] = std::min(2 * nu[k], tol.max_segments_per_span), changed = true;
     for (std::size_t k = 0; k < bad_v.size(); ++k)
-      if (bad_v[k] && plan.v_segments[k] < tol.max_segments_per_span)
-        plan.v_segments[k] = std::min(2 * plan.v_segments[k], tol.max_segments_per_span), changed = true;
+      if (bad_v[k] && nv[k] < tol.max_segments_per_span)
+        nv[k] = std::min(2 * nv[k], tol.max_segments_per_span), changed = true;
     if (!changed) break;
+    over = over_budget(nu, nv);
+    plan.u_segments = std::move(nu);
+    plan.v_segments = std::move(nv);
   }
-  plan.us = params_from(s.knots_u, su, plan.u_segments);
-  plan.vs = params_from(s.knots_v, sv, plan.v_segments);
+  plan.report.requested_chord = plan.report.achieved_chord = tol.chord;
+  if (over) {
+    coarsen(s, su, sv, budget, plan);
+  } else {
+    plan.us = params_from(s.knots_u, su, plan.u_segments);
+    plan.vs = params_from(s.knots_v, sv, plan.v_segments);
+  }
+  plan.report.vertices = plan.us.size() * plan.vs.size();
+  if (!over) plan.report.wanted_vertices = plan.report.vertices;
   return plan;
 }
 
@@ -493,6 +726,7 @@ void SurfaceTessellator::build_mesh() {
     for (int b = 0; b < mesh_.columns; ++b) mesh_.uvs[sz(a * mesh_.columns + b)] = {plan_.us[sz(a)], plan_.vs[sz(b)]};
   copy_vertices({0, mesh_.rows, 0, mesh_.columns});
   build_indices(mesh_);
+  mesh_.report = plan_.report;
 }
 
 void SurfaceTessellator::copy_vertices(const GridRect& rect) {
@@ -510,16 +744,22 @@ SurfaceTessellator::Update SurfaceTessellator::move_control_point(int i, int j, 
   // The spans the point influences: knot spans i..i+p along u, j..j+q along v.
   const std::vector<int> su = nonempty_spans(moved.knots_u, moved.degree_u),
                          sv = nonempty_spans(moved.knots_v, moved.degree_v);
+  // A coarsened plan compares with the coarsened share of the need; one whose
+  // grid lines skip knots is at the budget whatever the need: kept.
+  const bool per_span = plan_.u_segments.size() == su.size() && plan_.v_segments.size() == sv.size();
+  auto share = [&](int need) {
+    return plan_.report.coarsened ? std::max(1, static_cast<int>(std::ceil(plan_.scale * need - 1e-9))) : need;
+  };
   bool keep = true;
-  for (std::size_t k = 0; k < su.size() && keep; ++k)
+  for (std::size_t k = 0; k < su.size() && keep && per_span; ++k)
     if (su[k] >= i && su[k] <= i + moved.degree_u) {
       const int need = span_segments(moved, Direction::U, su[k], tolerance_);
-      keep = plan_.u_segments[k] >= need;
+      keep = plan_.u_segments[k] >= share(need);
     }
-  for (std::size_t k = 0; k < sv.size() && keep; ++k)
+  for (std::size_t k = 0; k < sv.size() && keep && per_span; ++k)
     if (sv[k] >= j && sv[k] <= j + moved.degree_v) {
       const int need = span_segments(moved, Direction::V, sv[k], tolerance_);
-      keep = plan_.v_segments[k] >= need;
+      keep = plan_.v_segments[k] >= share(need);
     }
   if (!keep) {
     rebuild(std::move(moved));

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <glm/mat3x3.hpp>
@@ -59,7 +60,8 @@ Result<DTrackFrame> parse_dtrack(std::string_view text) {
     Cursor c{line, sp == std::string_view::npos ? line.size() : sp};
     if (kind == "fr") {
       double v;
-      if (!c.number(v) || v < 0) return error("bad frame counter");
+      // Bounded before the cast: a double beyond the integer's range would be undefined behaviour.
+      if (!c.number(v) || v < 0 || v > 9007199254740992.0 || v != std::floor(v)) return error("bad frame counter");
       f.frame = static_cast<std::uint64_t>(v);
       have_frame = true;
     } else if (kind == "ts") {
@@ -82,6 +84,7 @@ Result<DTrackFrame> parse_dtrack(std::string_view text) {
         for (double& x : m)
           if (!c.number(x)) return error("6d body " + std::to_string(b) + ": bad rotation matrix entry");
         if (!c.expect(']')) return error("6d body " + std::to_string(b) + ": unterminated rotation matrix");
+        if (id < 0 || id >= 1e9 || id != std::floor(id)) return error("6d body " + std::to_string(b) + ": bad body id");
         body.id = static_cast<int>(id);
         body.position_mm = {v[0], v[1], v[2]};
         // b0..b8 column by column: glm is column-major too.
@@ -125,20 +128,32 @@ DTrackReceiver::~DTrackReceiver() {
 }
 
 Result<std::optional<DTrackFrame>> DTrackReceiver::receive(int timeout_ms) {
+  DTrackBatch batch = receive_all(timeout_ms);
+  if (batch.malformed > 0 && !batch.newest) return make_error(batch.last_error);
+  return std::move(batch.newest);
+}
+
+DTrackBatch DTrackReceiver::receive_all(int timeout_ms) {
+  DTrackBatch batch;
   pollfd p{fd_, POLLIN, 0};
-  if (::poll(&p, 1, timeout_ms) <= 0) return std::optional<DTrackFrame>{};
-  std::string latest;
-  char buf[65536];
-  // Drain the queue, keeping the newest datagram.
-  for (;;) {
+  if (::poll(&p, 1, timeout_ms) <= 0) return batch;
+  static thread_local char buf[65536];
+  // Drain the queue; only the newest good pose matters, but every datagram is
+  // parsed so that each malformed one is counted. Bounded, so a flood cannot
+  // hold the frame (DTrack sends at most a few hundred a second).
+  for (int k = 0; k < 4096; ++k) {
     const ssize_t n = ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
     if (n < 0) break;
-    latest.assign(buf, static_cast<std::size_t>(n));
+    ++batch.datagrams;
+    auto f = parse_dtrack(std::string_view(buf, static_cast<std::size_t>(n)));
+    if (f) {
+      batch.newest = std::move(*f);
+    } else {
+      ++batch.malformed;
+      batch.last_error = f.error().message;
+    }
   }
-  if (latest.empty()) return std::optional<DTrackFrame>{};
-  auto f = parse_dtrack(latest);
-  if (!f) return f.error();
-  return std::optional<DTrackFrame>(std::move(*f));
+  return batch;
 }
 
 }  // namespace spatial::input

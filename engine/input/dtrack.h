@@ -35,8 +35,18 @@ struct DTrackFrame {
   std::vector<DTrackBody> bodies;
 };
 
-// Parses one datagram; errors name the line and what was wrong.
+// Parses one datagram; errors name the line and what was wrong. Any bytes
+// give a frame or an error (tests/fuzz/dtrack_datagram): numbers must be
+// finite, the frame counter an integer in [0, 2^53], body ids in [0, 1e9).
 Result<DTrackFrame> parse_dtrack(std::string_view datagram);
+
+// What one receive_all() found in the socket's queue.
+struct DTrackBatch {
+  std::optional<DTrackFrame> newest;  // the newest datagram that parsed
+  int datagrams = 0;                  // datagrams read, good or not
+  int malformed = 0;                  // of them, the ones that did not parse
+  std::string last_error;             // the newest parse error (empty: none)
+};
 
 // A UDP socket receiving DTrack datagrams (POSIX). receive() waits up to
 // `timeout_ms` and returns the newest frame that arrived (older queued ones
@@ -49,9 +59,12 @@ class DTrackReceiver {
   ~DTrackReceiver();
 
   std::uint16_t port() const { return port_; }
-  // Nothing within the timeout: an empty optional. A malformed datagram is an
-  // error (the caller logs it and goes on).
+  // Nothing within the timeout: an empty optional. A malformed newest
+  // datagram is an error (the caller logs it and goes on).
   Result<std::optional<DTrackFrame>> receive(int timeout_ms);
+  // Waits up to `timeout_ms`, then drains the queue: every datagram is parsed
+  // (so each malformed one is counted) and the newest good frame kept.
+  DTrackBatch receive_all(int timeout_ms);
 
  private:
   DTrackReceiver(int fd, std::uint16_t port) : fd_(fd), port_(port) {}

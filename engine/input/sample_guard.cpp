@@ -11,6 +11,8 @@ const char* verdict_name(SampleVerdict v) {
       return "accepted";
     case SampleVerdict::NonFinite:
       return "non-finite value";
+    case SampleVerdict::OutOfRange:
+      return "position outside the tracking volume";
     case SampleVerdict::BadQuaternion:
       return "quaternion not unit length";
     case SampleVerdict::Jump:
@@ -26,6 +28,8 @@ SampleVerdict SampleGuard::check(double t, const glm::dvec3& p, const glm::dquat
     if (!std::isfinite(p[c])) return SampleVerdict::NonFinite;
   if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(t))
     return SampleVerdict::NonFinite;
+  for (int c = 0; c < 3; ++c)
+    if (std::abs(p[c]) > options_.max_abs_position_mm) return SampleVerdict::OutOfRange;
   if (std::abs(glm::length(q) - 1.0) > options_.quaternion_tolerance) return SampleVerdict::BadQuaternion;
   auto accept = [&](SampleVerdict v) {
     has_last_ = true, last_t_ = t, last_ = p, candidates_ = 0;

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <ostream>
 #include <sstream>
@@ -116,6 +117,7 @@ Result<Trace> parse_trace(std::string_view text, const std::string& name) {
       return error("buttons is not a non-negative integer bitmask ('" + std::string(b) + "')");
     s.buttons = static_cast<std::uint32_t>(buttons);
     trace.samples.push_back(s);
+    trace.lines.push_back(line_no);
   }
   if (!header) return make_error(name + ": no header line '" + std::string(kTraceHeader) + "'");
   return trace;
@@ -127,6 +129,29 @@ Result<Trace> read_trace(const std::string& path) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   return parse_trace(buffer.str(), path);
+}
+
+Status check_record_target(const std::string& record_path, const std::vector<ProtectedInput>& inputs) {
+  namespace fs = std::filesystem;
+  for (const ProtectedInput& in : inputs) {
+    if (in.path.empty()) continue;
+    std::error_code ec1, ec2;
+    bool same = false;
+    if (fs::exists(record_path, ec1) && fs::exists(in.path, ec2)) {
+      std::error_code ec;
+      same = fs::equivalent(record_path, in.path, ec) && !ec;
+    } else {
+      // Not both there (yet): the same path, spelled differently, is still the same file.
+      std::error_code ea, eb;
+      const fs::path a = fs::weakly_canonical(fs::absolute(record_path, ea), ea);
+      const fs::path b = fs::weakly_canonical(fs::absolute(in.path, eb), eb);
+      same = !ea && !eb && a == b;
+    }
+    if (same)
+      return make_error("--record '" + record_path + "' is " + in.what + " '" + in.path +
+                        "' (the same file): recording would replace it; record to another file");
+  }
+  return {};
 }
 
 TraceWriter::TraceWriter(std::ostream& out, bool screen_frame, int flush_every) : out_(out), flush_every_(flush_every) {

@@ -11,8 +11,9 @@
 // axes and qx,qy,qz the rotation axes in [-1, 1] (qw ignored); buttons is a
 // bitmask (bit 0 pen primary, bit 1 pen secondary, bit 2 aux primary, bits 8
 // and up nav buttons). Lines starting with '#' are comments. Values are not
-// judged here (NaN is kept for the sample guard to catch); a malformed line
-// is an error naming its line number.
+// judged here (NaN and huge values are kept for the sample guard to catch); a
+// malformed line is an error naming its line number. Any bytes give a trace
+// or an error (tests/fuzz/trace).
 #include <cstdint>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
@@ -39,12 +40,24 @@ struct TraceSample {
 struct Trace {
   bool screen_frame = false;  // `# frame: screen`
   std::vector<TraceSample> samples;
+  std::vector<int> lines;  // each sample's line in its file (parse_trace; may be empty otherwise)
 };
 
 inline constexpr std::string_view kTraceHeader = "t,sensor,x,y,z,qw,qx,qy,qz,buttons";
 
 Result<Trace> parse_trace(std::string_view text, const std::string& name);
 Result<Trace> read_trace(const std::string& path);
+
+// A file a recording must not replace (the trace being replayed, the document).
+struct ProtectedInput {
+  std::string path;
+  std::string what;  // "the replayed trace", ...
+};
+// Refuses to record over an input: `record_path` is compared with each input
+// as a file on disk (std::filesystem::equivalent when both exist, so symlinks
+// and hard links count; otherwise their normalised absolute paths). The error
+// names both paths. Call it before anything is opened or run.
+Status check_record_target(const std::string& record_path, const std::vector<ProtectedInput>& inputs);
 
 // Appends samples in the same format; flushes every `flush_every` samples so a
 // crash loses little.

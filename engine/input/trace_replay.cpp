@@ -1,5 +1,7 @@
 #include "engine/input/trace_replay.h"
 
+#include <cstdio>
+
 namespace spatial::input {
 
 void TraceReplay::deliver(const TraceSample& s, RawTrackerFrame& out, NavState& nav) {
@@ -30,6 +32,48 @@ double TraceReplay::advance_one(RawTrackerFrame& out, NavState& nav) {
   const double t = trace_.samples[next_].t;
   while (next_ < trace_.samples.size() && trace_.samples[next_].t == t) deliver(trace_.samples[next_++], out, nav);
   return t;
+}
+
+std::vector<TraceGap> find_gaps(const Trace& trace, double longer_than_s) {
+  std::vector<TraceGap> gaps;
+  for (std::size_t k = 1; k < trace.samples.size(); ++k) {
+    const double gap = trace.samples[k].t - trace.samples[k - 1].t;
+    if (gap > longer_than_s)
+      gaps.push_back({k, k < trace.lines.size() ? trace.lines[k] : 0, trace.samples[k - 1].t, gap});
+  }
+  return gaps;
+}
+
+std::string describe_gap(const TraceGap& gap, double shortened_to_s) {
+  char text[240];
+  const std::string where = gap.line > 0 ? "line " + std::to_string(gap.line) : "sample " + std::to_string(gap.row + 1);
+  std::snprintf(text, sizeof text, "%s: no sample for %.6g s (t = %.12g s to %.12g s)", where.c_str(), gap.length_s,
+                gap.t_s, gap.t_s + gap.length_s);
+  std::string out = text;
+  if (shortened_to_s > 0.0) {
+    std::snprintf(text, sizeof text, "; real-time replay shortens the gap to %.3g s", shortened_to_s);
+    out += text;
+  }
+  return out;
+}
+
+GapCompressedClock::GapCompressedClock(const Trace& trace, double max_gap_s)
+    : max_gap_s_(max_gap_s), gaps_(find_gaps(trace, max_gap_s)) {
+  if (trace.samples.empty()) return;
+  start_ = trace.samples.front().t;
+  length_s_ = trace.samples.back().t - start_;
+  for (const TraceGap& g : gaps_) length_s_ -= g.length_s - max_gap_s_;
+}
+
+double GapCompressedClock::trace_time(double replay_s) const {
+  // removed: the trace time cut out of the gaps already passed.
+  double removed = 0.0;
+  for (const TraceGap& g : gaps_) {
+    const double gap_start = g.t_s - start_ - removed;  // on the replay clock
+    if (replay_s < gap_start + max_gap_s_) break;
+    removed += g.length_s - max_gap_s_;
+  }
+  return start_ + replay_s + removed;
 }
 
 void TraceRecorder::record(const RawTrackerFrame& frame, const NavState* nav, double nav_time) {

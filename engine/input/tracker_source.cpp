@@ -1,6 +1,7 @@
 #include "engine/input/tracker_source.h"
 
 #include <charconv>
+#include <cstdio>
 
 #include "engine/input/dtrack.h"
 
@@ -40,12 +41,15 @@ namespace {
 
 class ReplaySource final : public TrackerSource {
  public:
-  ReplaySource(Trace trace, bool fast) : replay_(std::move(trace)), fast_(fast) {}
+  ReplaySource(Trace trace, bool fast, double max_gap_s)
+      : clock_(trace, max_gap_s), replay_(std::move(trace)), fast_(fast) {}
   void poll(double now, RawTrackerFrame& out, NavState& nav) override {
     if (!fast_) {
+      // The trace's clock, with its long gaps shortened (GapCompressedClock).
+      const double t = clock_.trace_time(now);
       out.screen_frame = replay_.screen_frame();
-      replay_.advance_to(replay_.start_time() + now, out, nav);
-      out.time_s = replay_.start_time() + now;
+      replay_.advance_to(t, out, nav);
+      out.time_s = t;
       return;
     }
     // As fast as possible, but a gap in the trace longer than a dropout gets
@@ -67,9 +71,15 @@ class ReplaySource final : public TrackerSource {
   std::string describe() const override {
     return fast_ ? "trace replay (as fast as possible)" : "trace replay (real time)";
   }
+  std::vector<std::string> notes() const override {
+    std::vector<std::string> notes;
+    for (const TraceGap& g : clock_.gaps()) notes.push_back(describe_gap(g, fast_ ? 0.0 : clock_.max_gap_s()));
+    return notes;
+  }
 
  private:
   static constexpr double kGapFrameAfter = 0.15;  // > the guards' dropout timeout (0.1 s)
+  GapCompressedClock clock_;
   TraceReplay replay_;
   bool fast_;
   double last_t_ = 0.0;
@@ -78,29 +88,31 @@ class ReplaySource final : public TrackerSource {
 
 class DTrackSource final : public TrackerSource {
  public:
-  DTrackSource(DTrackReceiver rx, std::array<int, 3> ids) : rx_(std::move(rx)), ids_(ids) {}
+  DTrackSource(DTrackReceiver rx, std::array<int, 3> ids) : rx_(std::move(rx)), ids_(ids) { status_.streams = true; }
   void poll(double now, RawTrackerFrame& out, NavState&) override {
+    // Stamped first: with nothing (good) arriving, the guards' dropout timeout
+    // must still run on, so a silent or garbled stream goes untracked.
     out.readings.clear();
     out.screen_frame = false;
-    auto got = rx_.receive(0);
-    if (!got) {
-      ++malformed_;  // logged by the HUD; the stream goes on
-      return;
-    }
-    if (!got->has_value()) return;
-    const DTrackFrame& f = **got;
-    for (const DTrackBody& b : f.bodies)
+    out.time_s = now;
+    DTrackBatch got = rx_.receive_all(0);
+    status_.received += static_cast<std::uint64_t>(got.datagrams);
+    status_.malformed += static_cast<std::uint64_t>(got.malformed);
+    if (!got.last_error.empty()) status_.last_error = std::move(got.last_error);
+    if (!got.newest) return;
+    status_.last_good_s = now;
+    for (const DTrackBody& b : got.newest->bodies)
       for (int k = 0; k < 3; ++k)
         if (b.id == ids_[static_cast<std::size_t>(k)])
           out.readings.push_back({static_cast<Sensor>(k), now, b.position_mm, b.orientation, b.tracked()});
-    out.time_s = now;
   }
   std::string describe() const override { return "ART DTrack on UDP port " + std::to_string(rx_.port()); }
+  SourceStatus status() const override { return status_; }
 
  private:
   DTrackReceiver rx_;
   std::array<int, 3> ids_;
-  int malformed_ = 0;
+  SourceStatus status_;
 };
 
 class DesktopSource final : public TrackerSource {
@@ -123,14 +135,58 @@ class DesktopSource final : public TrackerSource {
 
 }  // namespace
 
-std::unique_ptr<TrackerSource> make_replay_source(Trace trace, bool fast) {
-  return std::make_unique<ReplaySource>(std::move(trace), fast);
+std::unique_ptr<TrackerSource> make_replay_source(Trace trace, bool fast, double max_gap_s) {
+  return std::make_unique<ReplaySource>(std::move(trace), fast, max_gap_s);
 }
 
 Result<std::unique_ptr<TrackerSource>> make_dtrack_source(std::uint16_t port, std::array<int, 3> ids) {
   auto rx = DTrackReceiver::open(port);
   if (!rx) return rx.error();
-  return std::unique_ptr<TrackerSource>(new DTrackSource(std::move(*rx), ids));
+  return make_dtrack_source(std::move(*rx), ids);
+}
+
+std::unique_ptr<TrackerSource> make_dtrack_source(DTrackReceiver receiver, std::array<int, 3> ids) {
+  return std::make_unique<DTrackSource>(std::move(receiver), ids);
+}
+
+std::vector<std::string> SourceProblemReporter::update(const SourceStatus& status, double now_s) {
+  std::vector<std::string> messages;
+  if (first_update_s_ < 0.0) first_update_s_ = now_s;
+  // Malformed datagrams: the first at once, then at most one message per interval.
+  if (status.malformed > malformed_reported_ && (!reported_once_ || now_s - last_report_s_ >= interval_s_)) {
+    const std::uint64_t fresh = status.malformed - malformed_reported_;
+    char head[160];
+    std::snprintf(head, sizeof head, "%s: %llu malformed datagram(s)", name_.c_str(),
+                  static_cast<unsigned long long>(fresh));
+    std::string text = head;
+    if (reported_once_) {
+      std::snprintf(head, sizeof head, " in the last %.0f s (%llu in all)", now_s - last_report_s_,
+                    static_cast<unsigned long long>(status.malformed));
+      text += head;
+    }
+    if (!status.last_error.empty()) text += "; the newest: " + status.last_error;
+    messages.push_back(std::move(text));
+    malformed_reported_ = status.malformed;
+    last_report_s_ = now_s;
+    reported_once_ = true;
+  }
+  // Silence: once per quiet stretch (the guards report the sensors untracked after 0.1 s).
+  if (status.streams) {
+    const double since = status.last_good_s >= 0.0 ? status.last_good_s : first_update_s_;
+    if (now_s - since > silent_after_s_) {
+      if (!silent_reported_) {
+        char text[200];
+        std::snprintf(text, sizeof text, "%s: %s for %.1f s: head and pen untracked", name_.c_str(),
+                      status.last_good_s >= 0.0 ? "no good datagram" : "no good datagram yet", now_s - since);
+        messages.emplace_back(text);
+        silent_reported_ = true;
+      }
+    } else if (silent_reported_ && status.last_good_s >= 0.0) {
+      messages.push_back(name_ + ": datagrams arrive again");
+      silent_reported_ = false;
+    }
+  }
+  return messages;
 }
 
 std::unique_ptr<TrackerSource> make_desktop_source(std::function<DesktopInput()> input, DesktopPenOptions options) {
@@ -165,6 +221,7 @@ void TrackerInputSystem::run(frame::Context<TrackerInputSystem>& ctx) {
   }
   if (!in.source) return;
   in.source->poll(now, raw, nav.state);
+  in.delivered = raw;  // before the guards, for --record
   // Guard every reading; a rejected one is dropped, a sensor silent for the
   // timeout is reported untracked once.
   std::vector<SensorReading> kept;

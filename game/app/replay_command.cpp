@@ -3,7 +3,10 @@
 // calibration files), the workbench and every tool, the drag gesture
 // classifier — applying the tools' commands to a design document after each
 // frame, and prints what happened. With --record, everything the sources
-// delivered is written back as a trace (it replays to the same result).
+// delivered, before the guards (glitches included), is written back as a
+// trace (it replays to the same result); it may not be TRACE itself. A gap of
+// more than 2 s with no sample is reported, and real-time replay shortens it
+// to 2 s (input::GapCompressedClock).
 // With --out DIR it also writes DIR/document.ssk, DIR/model.igs, the last
 // frame drawn in the chosen stereo layout (DIR/final.png; every N frames with
 // --frames-every N) and DIR/summary.json (entities by kind, commands, frames,
@@ -35,6 +38,7 @@
 #include "engine/render/render_prep.h"
 #include "engine/render/scene_renderer.h"
 #include "game/document/document_file.h"
+#include "game/document/guide_import.h"
 #include "game/document/iges_export.h"
 #include "game/workbench/workbench.h"
 
@@ -52,7 +56,8 @@ class ReplayCommand final : public cli::Subcommand {
     app.add_option("TRACE", trace_, "Trace file (t,sensor,x,y,z,qw,qx,qy,qz,buttons)")->required();
     app.add_flag("--fast", fast_, "As fast as possible (one frame per sample time) instead of real time at --rate");
     app.add_option("--rate", rate_hz_, "Frame rate for real-time replay, Hz")->check(CLI::Range(1.0, 10000.0));
-    app.add_option("--record", record_, "Write what the sources delivered as a trace");
+    app.add_option("--record", record_,
+                   "Write what the sources delivered (before the guards) as a trace; never the TRACE file itself");
     app.add_option("--out", out_, "Write the document, model.igs, final.png and summary.json into this folder");
     app.add_option("--stereo", stereo_, "Stereo layout of the PNGs (see `render --help`)");
     app.add_option("--size", size_, "PNG size WxH");
@@ -64,11 +69,21 @@ class ReplayCommand final : public cli::Subcommand {
   }
 
   int run() override {
+    // Never record over the trace being replayed (symlinks and hard links included), before anything runs.
+    if (!record_.empty())
+      if (Status s = input::check_record_target(record_, {{trace_, "the replayed trace"}}); !s)
+        return usage(s.error().message);
     auto trace = input::read_trace(trace_);
     if (!trace) return fail(trace.error().message);
     auto registration = files_.load();
     if (!registration) return fail(registration.error().message);
     const double duration = trace->samples.empty() ? 0.0 : trace->samples.back().t - trace->samples.front().t;
+    // Long gaps (no sample at all for kLongTraceGapS) are named; real-time replay shortens them.
+    const input::GapCompressedClock replay_clock(*trace);
+    const double replay_length = fast_ ? duration : replay_clock.replay_length_s();
+    for (const input::TraceGap& g : replay_clock.gaps())
+      std::fprintf(stderr, "spatial-sketch replay: warning: %s %s\n", trace_.c_str(),
+                   input::describe_gap(g, fast_ ? 0.0 : replay_clock.max_gap_s()).c_str());
     std::shared_ptr<input::TrackerSource> source = input::make_replay_source(std::move(*trace), fast_);
 
     ecs::Registry registry;
@@ -84,6 +99,9 @@ class ReplayCommand final : public cli::Subcommand {
     render::install_render_prep(builder, resources);
     workbench::Session session(registry);
     if (Status s = settings_.check(); !s) return usage(s.error().message);
+    // A --guide the import would refuse (a bad line, over a limit) fails here, with its message.
+    for (const std::string& g : settings_.guides)
+      if (auto guide = document::read_obj_triangles(g); !guide) return fail(guide.error().message);
     settings_.apply(resources.get<workbench::Workbench>());
     settings_.queue_guides(resources.get<workbench::CommandQueue>(), session.document());
     // Per-system percentiles over the whole replay (up to 65,536 frames, then the latest).
@@ -158,32 +176,40 @@ class ReplayCommand final : public cli::Subcommand {
       for (const std::string& e : applied.errors)
         if (command_errors.size() < 50) command_errors.push_back(e);
       const auto& raw = resources.get<input::RawTrackerFrame>();
+      // What the source delivered, before the guards: a recording keeps the glitches.
+      const auto& delivered = resources.get<input::TrackerInput>().delivered;
       if (record_file.is_open() && !recorder)
-        recorder = std::make_unique<input::TraceRecorder>(record_file, raw.screen_frame);
-      if (recorder) recorder->record(raw, nullptr, raw.time_s);
+        recorder = std::make_unique<input::TraceRecorder>(record_file, delivered.screen_frame);
+      if (recorder) recorder->record(delivered, nullptr, delivered.time_s);
       const bool tracked = resources.get<input::PenState>().tracked;
       // Input to frame: how old the pen sample was when the frame started (virtual clock), plus
       // the CPU time the frame took to use it (measured).
       if (tracked)
-        latency_ms.push_back(1000.0 * std::max(0.0, t - resources.get<input::PenState>().sample_time_s) + frame_ms);
+        latency_ms.push_back(
+            1000.0 * std::max(0.0, (fast_ ? t : raw.time_s) - resources.get<input::PenState>().sample_time_s) +
+            frame_ms);  // real time: raw.time_s is the frame's time on the trace's clock (gaps shortened)
       if (!out_.empty() && frames_every_ > 0 && frames % frames_every_ == 0) {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%05llu.png", static_cast<unsigned long long>(frames));
         if (auto ok = draw(out_ + "/" + name); !ok) return fail(ok.error().message);
       }
-      if (frames % 600 == 0 && frames > 0 && duration > 20.0)  // a long replay says how far it is
-        std::fprintf(stderr, "  ... %llu frames, %.1f s of %.1f s\n", static_cast<unsigned long long>(frames), t, duration);
+      if (frames % 600 == 0 && frames > 0 && replay_length > 20.0)  // a long replay says how far it is
+        std::fprintf(stderr, "  ... %llu frames, %.1f s of %.1f s\n", static_cast<unsigned long long>(frames), t,
+                     replay_length);
       if (was_tracked && !tracked) ++lost;
       was_tracked = tracked;
       ++frames;
       t = fast_ ? raw.time_s : t + dt;
-      if (!fast_ && t > duration + 1.0) break;
+      if (!fast_ && t > replay_length + 1.0) break;
     }
     if (recorder) recorder->flush();
     const auto& drag = resources.get<DragGesture>();
     std::printf("replayed %s: %llu frames (%s), %d readings rejected by the guards, pen lost %d time(s)\n",
                 trace_.c_str(), static_cast<unsigned long long>(frames), fast_ ? "as fast as possible" : "real time",
                 resources.get<input::TrackerInput>().rejected, lost);
+    if (const auto non_finite = resources.get<RegistrationReport>().non_finite; non_finite > 0)
+      std::printf("%llu reading(s) not finite after registration (reported untracked)\n",
+                  static_cast<unsigned long long>(non_finite));
     for (const auto& d : drag.history)
       std::printf("  drag %.3f-%.3f s: %s (decided after %.3f s)\n", d.started_s, d.ended_s, gesture_name(d.gesture),
                   d.decided_after_s);

@@ -27,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <unistd.h>
 
@@ -46,6 +47,7 @@
 #include "game/app/workbench_options.h"
 #include "game/core/tool_registry.h"
 #include "game/document/document_file.h"
+#include "game/document/guide_import.h"
 #include "game/document/journal.h"
 #include "game/view/framing.h"
 #include "game/workbench/menu.h"
@@ -94,7 +96,8 @@ class RunCommand final : public cli::Subcommand {
     app.add_flag("--discard-journal", discard_journal_,
                  "Do not recover unsaved work from the journal (it is kept as DOC.journal.discarded)");
     app.add_option("--record", record_,
-                   "Record what the tracker, mouse and 3D mouse delivered as a trace (replay it with `replay`)");
+                   "Record what the tracker, mouse and 3D mouse delivered (before the guards) as a trace "
+                   "(replay it with `replay`); never over the replayed trace or the document");
     app.add_flag("--recover", recover_journal_, "Recover unsaved work without asking (the default when not at a terminal)");
     files_.add_options(app);
     settings_.add_options(app);
@@ -103,6 +106,16 @@ class RunCommand final : public cli::Subcommand {
   int run() override {
     auto spec = input::parse_tracker_spec(tracker_);
     if (!spec) return usage(spec.error().message);
+    if (!record_.empty()) {  // never record over an input, before anything opens
+      const bool replay =
+          spec->kind == input::TrackerSpec::Kind::Replay || spec->kind == input::TrackerSpec::Kind::ReplayFast;
+      if (Status s = input::check_record_target(record_, {{replay ? spec->file : "", "the replayed trace"},
+                                                          {doc_, "the document"},
+                                                          {doc_ + ".journal", "the document's journal"},
+                                                          {doc_ + ".log", "the log"}});
+          !s)
+        return usage(s.error().message);
+    }
     auto nav = input::parse_nav_spec(nav_);
     if (!nav) return usage(nav.error().message);
     const bool desktop = spec->kind == input::TrackerSpec::Kind::Desktop;
@@ -130,6 +143,9 @@ class RunCommand final : public cli::Subcommand {
       sh = sw * aspect_h / aspect_w;
     }
     if (Status s = settings_.check(); !s) return usage(s.error().message);  // before any window opens
+    // A --guide the import would refuse (a bad line, over a limit) fails here, with its message.
+    for (const std::string& g : settings_.guides)
+      if (auto guide = document::read_obj_triangles(g); !guide) return fail(guide.error().message);
     if (log_.open(doc_ + ".log")) log_.line("start: tracker " + tracker_ + ", stereo " + render::to_string(*output));
     auto registration = files_.load();
     if (!registration) return fail(registration.error().message);
@@ -142,8 +158,14 @@ class RunCommand final : public cli::Subcommand {
       auto loaded = document::load_document(doc_, session.document(), history);
       if (!loaded) return fail(loaded.error().message);
       for (const std::string& p : loaded->problems) log_.line("warning: " + p, true);
+      if (!loaded->problems.empty())
+        messages_.post(std::to_string(loaded->problems.size()) + " problem(s) opening " +
+                           std::filesystem::path(doc_).filename().string() + ": " + loaded->problems.front() +
+                           (loaded->problems.size() > 1 ? " (the rest in the log)" : ""),
+                       0.0);
     }
     const std::string journal_path = doc_ + ".journal";
+    std::optional<document::Recovery> recovered;
     if (document::journal_has_records(journal_path)) {
       bool discard = discard_journal_;
       if (!discard && !recover_journal_ && isatty(STDIN_FILENO)) {
@@ -157,23 +179,27 @@ class RunCommand final : public cli::Subcommand {
       }
       if (discard) {
         // Kept aside, never deleted (nor overwritten): the work can still be recovered by hand.
-        std::string aside = journal_path + ".discarded";
-        std::error_code ec;
-        for (int n = 2; std::filesystem::exists(aside, ec); ++n) aside = journal_path + ".discarded." + std::to_string(n);
-        std::filesystem::rename(journal_path, aside, ec);
-        if (ec) return fail("cannot move " + journal_path + " aside: " + ec.message());
-        log_.line("set the unsaved work aside in " + aside + " (not recovered)", true);
-        messages_.post("unsaved work set aside in " + std::filesystem::path(aside).filename().string(), 0.0);
+        auto aside = document::set_journal_aside(journal_path);
+        if (!aside) return fail(aside.error().message);
+        log_.line("set the unsaved work aside in " + *aside + " (not recovered)", true);
+        messages_.post("unsaved work set aside in " + std::filesystem::path(*aside).filename().string(), 0.0);
       } else {
         auto r = document::recover_journal(journal_path, session.document(), history);
-        if (!r) return fail(r.error().message + " (run with --discard-journal to drop it)");
-        log_.line("recovered " + std::to_string(r->commands) + " unsaved step(s) from " + journal_path, true);
-        messages_.post("recovered " + std::to_string(r->commands) + " unsaved step(s)", 0.0);
+        if (!r) return fail(r.error().message);
+        log_.line("recovered " + std::to_string(r->steps) + " unsaved step(s) (" + std::to_string(r->commands) +
+                      " journal records) from " + journal_path + (r->torn_tail ? "; its torn last record was dropped" : ""),
+                  true);
+        messages_.post("recovered " + std::to_string(r->steps) + " unsaved step(s)", 0.0);
+        recovered = *r;
       }
     }
     session.editor().history() = std::move(history);
     session.refresh_all();
-    auto journal = document::Journal::start(journal_path, session.document(), session.editor().history());
+    // After a recovery the journal goes on from its last record (not restarted),
+    // so the recovered work stays in it until the document is saved, whatever
+    // happens before then (no window, no device, a crash).
+    auto journal = recovered ? document::Journal::resume(journal_path, *recovered)
+                             : document::Journal::start(journal_path, session.document(), session.editor().history());
     if (!journal) return fail(journal.error().message);
     journal_ = std::make_unique<document::Journal>(std::move(*journal));
     session.editor().set_observer(journal_.get());
@@ -255,7 +281,10 @@ class RunCommand final : public cli::Subcommand {
       auto s = input::make_tracker_source(spec);
       if (!s) return fail(s.error().message);
       source = std::move(*s);
+      for (const std::string& note : source->notes()) log_.line("warning: " + spec.file + " " + note, true);
     }
+    // Malformed or missing datagrams (DTrack): the log and the HUD, rate limited.
+    input::SourceProblemReporter source_problems(source->describe());
     std::shared_ptr<input::NavDevice> nav;
     if (nav_hid) {
       hid_ = input::make_hidapi_backend();
@@ -372,10 +401,14 @@ class RunCommand final : public cli::Subcommand {
       graph->run_frame(registry, resources, {frame, t, frame == 0 ? 0.0 : t - t_prev});
       t_prev = t;
       const auto applied = session.apply(resources);
-      if (record_file.is_open()) {
-        const auto& raw = resources.get<input::RawTrackerFrame>();
-        if (!recorder) recorder = std::make_unique<input::TraceRecorder>(record_file, raw.screen_frame);
-        recorder->record(raw, &resources.get<input::NavInput>().state, t);
+      if (record_file.is_open()) {  // what the devices delivered, before the guards
+        const auto& delivered = resources.get<input::TrackerInput>().delivered;
+        if (!recorder) recorder = std::make_unique<input::TraceRecorder>(record_file, delivered.screen_frame);
+        recorder->record(delivered, &resources.get<input::NavInput>().state, t);
+      }
+      for (const std::string& m : source_problems.update(source->status(), t)) {
+        log_.line(m);
+        messages_.post(m, t);
       }
       for (const std::string& e : applied.errors) {
         log_.line("refused: " + e);

@@ -1,9 +1,13 @@
 // The document's own commands. Parameters are JSON; ids are ObjectIds.
 // Each command checks its input and reports what is wrong; it changes the
 // document only through ctx.tx, so every one of them can be undone.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <glm/matrix.hpp>
+#include <limits>
 
+#include "engine/core/format.h"
 #include "engine/geom/curve_edit.h"
 #include "engine/geom/curve_query.h"
 #include "engine/geom/fit.h"
@@ -16,6 +20,77 @@ namespace {
 
 using nlohmann::json;
 
+// The bounds of the commands' numbers. Every number is checked for NaN and
+// infinity too; a refusal names the field and the value.
+constexpr double kMaxCoordinateMm = 1e6;                           // |x|, |y|, |z| of a point or offset: a kilometre
+constexpr double kMinToleranceMm = 1e-3, kMaxToleranceMm = 100.0;  // stroke.draw's tolerance_mm (fit)
+constexpr double kMaxWidthMm = 1000.0;                             // width_mm, widths_mm in (0, 1000]
+constexpr std::size_t kMaxSamples = 100'000;                       // per stroke or ribbon: 14 minutes at 120 Hz
+constexpr std::size_t kMaxCurvePoints = 10'000;                    // passage points of a curve (and a sweep's path)
+constexpr double kMinAxisScale = 1e-3, kMaxAxisScale = 1e3;        // each axis of a matrix (object.move, workspace.set)
+constexpr double kMinAxisSine = 1e-3;  // |det| / (product of the axes' lengths): not (nearly) flat
+
+std::string text(const json& v) { return v.is_number() ? format_number(v.get<double>()) : v.dump(); }
+
+// A number parameter: the default when absent, else finite and in [lo, hi].
+Result<double> number_param(const json& p, const char* key, double fallback, double lo, double hi) {
+  if (!p.contains(key)) return fallback;
+  const json& v = p[key];
+  if (!v.is_number()) return make_error(std::string(key) + " must be a number, got " + v.dump());
+  const double x = v.get<double>();
+  if (!std::isfinite(x) || x < lo || x > hi)
+    return make_error(std::string(key) + " must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " +
+                      format_number(x));
+  return x;
+}
+
+Result<int> int_param(const json& p, const char* key, int fallback, int lo, int hi) {
+  if (!p.contains(key)) return fallback;
+  const json& v = p[key];
+  if (!v.is_number_integer() || v.get<double>() < lo || v.get<double>() > hi)
+    return make_error(std::string(key) + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                      "], got " + text(v));
+  return v.get<int>();
+}
+
+// An index: a non-negative integer (a float, NaN included, is refused, not truncated).
+Result<std::size_t> index_param(const json& p, const char* key) {
+  const json& v = p.at(key);
+  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
+    return make_error(std::string(key) + " must be a non-negative integer, got " + text(v));
+  return v.get<std::size_t>();
+}
+
+// A point [x, y, z]: finite, each coordinate within kMaxCoordinateMm. `what`
+// names it in a refusal ("points[3]").
+Result<geom::Vec3> point_param(const json& v, const std::string& what) {
+  if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
+    return make_error(what + " must be [x, y, z], got " + v.dump());
+  const geom::Vec3 p{v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+  for (int k = 0; k < 3; ++k)
+    if (!std::isfinite(p[k]) || std::abs(p[k]) > kMaxCoordinateMm)
+      return make_error(what + " must have finite coordinates within +-" + format_number(kMaxCoordinateMm) +
+                        " mm, got [" + format_number(p.x) + ", " + format_number(p.y) + ", " + format_number(p.z) +
+                        "]");
+  return p;
+}
+
+Result<std::vector<geom::Vec3>> points_param(const json& p, const char* key, std::size_t max_count) {
+  const json& a = p.at(key);
+  if (!a.is_array()) return make_error(std::string(key) + " must be an array of [x, y, z], got " + text(a));
+  if (a.size() > max_count)
+    return make_error(std::string(key) + " has " + std::to_string(a.size()) + " points, more than the " +
+                      std::to_string(max_count) + " allowed");
+  std::vector<geom::Vec3> out;
+  out.reserve(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    auto q = point_param(a[i], std::string(key) + "[" + std::to_string(i) + "]");
+    if (!q) return q.error();
+    out.push_back(*q);
+  }
+  return out;
+}
+
 Result<json> object(CommandContext& ctx, ObjectId id, const char* expected_kind = nullptr) {
   auto j = ctx.doc.get(id);
   if (!j) return make_error("no object " + std::to_string(id));
@@ -25,13 +100,24 @@ Result<json> object(CommandContext& ctx, ObjectId id, const char* expected_kind 
   return *j;
 }
 
+// An object id: a non-negative integer (a float, NaN included, would be
+// truncated: refused, as a bad parameter).
+ObjectId checked_id(const json& x, const char* key) {
+  if (!x.is_number_unsigned() && !(x.is_number_integer() && x.get<std::int64_t>() >= 0))
+    throw json::type_error::create(
+        302, std::string(key) + " must be an object id (a non-negative integer), got " + x.dump(), &x);
+  return x.get<ObjectId>();
+}
+ObjectId id_param(const json& p, const char* key) { return checked_id(p.at(key), key); }
+
 std::vector<ObjectId> ids_param(const json& p, const char* key) {
   std::vector<ObjectId> out;
+  auto id = [&](const json& x) { return checked_id(x, key); };
   const json& v = p.at(key);
   if (v.is_array())
-    for (const json& x : v) out.push_back(x.get<ObjectId>());
+    for (const json& x : v) out.push_back(id(x));
   else
-    out.push_back(v.get<ObjectId>());
+    out.push_back(id(v));
   return out;
 }
 
@@ -42,7 +128,7 @@ geom::Vec3 vec3_param(const json& v) {
 
 // The layer a new object goes on: the given one, else the active one, else a new "Layer 1".
 Result<ObjectId> target_layer(CommandContext& ctx) {
-  ObjectId layer = ctx.params.value("layer", ObjectId{0});
+  ObjectId layer = ctx.params.contains("layer") ? id_param(ctx.params, "layer") : ObjectId{0};
   if (layer == 0) layer = ctx.doc.settings().active_layer;
   if (layer == 0) {
     layer = ctx.doc.allocate_id();
@@ -61,7 +147,26 @@ Result<ObjectId> target_layer(CommandContext& ctx) {
   return layer;
 }
 
-json style_from(const json& p) {
+// colour [r, g, b, a] in [0, 1] and width_mm in (0, kMaxWidthMm], where given.
+Status check_style(const json& p) {
+  if (p.contains("colour")) {
+    const json& c = p["colour"];
+    bool ok = c.is_array() && c.size() == 4;
+    for (std::size_t k = 0; ok && k < 4; ++k)
+      ok = c[k].is_number() && std::isfinite(c[k].get<double>()) && c[k].get<double>() >= 0.0 &&
+           c[k].get<double>() <= 1.0;
+    if (!ok) return make_error("colour must be [r, g, b, a], each in [0, 1], got " + c.dump());
+  }
+  if (p.contains("width_mm")) {
+    const json& w = p["width_mm"];
+    if (!w.is_number() || !std::isfinite(w.get<double>()) || !(w.get<double>() > 0.0) || w.get<double>() > kMaxWidthMm)
+      return make_error("width_mm must be in (0, " + format_number(kMaxWidthMm) + "], got " + text(w));
+  }
+  return {};
+}
+
+Result<json> style_from(const json& p) {
+  if (Status st = check_style(p); !st) return st.error();
   json s = {{"colour", {0.1, 0.1, 0.1, 1.0}}, {"width_mm", 1.0}};
   if (p.contains("colour")) s["colour"] = p["colour"];
   if (p.contains("width_mm")) s["width_mm"] = p["width_mm"];
@@ -94,7 +199,7 @@ Status layer_create(CommandContext& ctx) {
 }
 
 Status layer_set(CommandContext& ctx, const char* field) {
-  auto l = object(ctx, ctx.params.at("layer").get<ObjectId>(), kLayer);
+  auto l = object(ctx, id_param(ctx.params, "layer"), kLayer);
   if (!l) return l.error();
   json j = *l;
   if (std::string(field) == "name") {
@@ -109,7 +214,7 @@ Status layer_set_locked(CommandContext& ctx) { return layer_set(ctx, "locked"); 
 Status layer_rename(CommandContext& ctx) { return layer_set(ctx, "name"); }
 
 Status layer_set_active(CommandContext& ctx) {
-  const ObjectId id = ctx.params.at("layer").get<ObjectId>();
+  const ObjectId id = id_param(ctx.params, "layer");
   if (auto l = object(ctx, id, kLayer); !l) return l.error();
   json settings = ctx.doc.settings_json();
   settings["active_layer"] = id;
@@ -119,24 +224,39 @@ Status layer_set_active(CommandContext& ctx) {
 // --- strokes ----------------------------------------------------------------
 
 Result<std::vector<PenSample>> samples_param(const json& p) {
+  const json& all = p.at("samples");
+  if (!all.is_array()) return make_error("samples must be an array, got " + text(all));
+  if (all.size() > kMaxSamples)
+    return make_error("samples has " + std::to_string(all.size()) + " samples, more than the " +
+                      std::to_string(kMaxSamples) + " allowed");
   std::vector<PenSample> out;
-  for (const json& r : p.at("samples")) {
+  out.reserve(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const json& r = all[i];
+    const std::string what = "samples[" + std::to_string(i) + "]";
     if (!r.is_array() || (r.size() != 4 && r.size() != 8))
-      return make_error("each sample is [t, x, y, z] or [t, x, y, z, qw, qx, qy, qz]");
-    PenSample s{r[0].get<double>(), {r[1].get<double>(), r[2].get<double>(), r[3].get<double>()}, {1, 0, 0, 0}};
-    if (r.size() == 8)
+      return make_error("each sample is [t, x, y, z] or [t, x, y, z, qw, qx, qy, qz]; " + what + " is " + r.dump());
+    for (const json& x : r)
+      if (!x.is_number() || !std::isfinite(x.get<double>()))
+        return make_error(what + " must be finite numbers, got " + r.dump());
+    auto position = point_param(json::array({r[1], r[2], r[3]}), what + "'s position");
+    if (!position) return position.error();
+    PenSample s{r[0].get<double>(), *position, {1, 0, 0, 0}};
+    if (r.size() == 8) {
       s.orientation = glm::dquat(r[4].get<double>(), r[5].get<double>(), r[6].get<double>(), r[7].get<double>());
+      if (!(glm::length(s.orientation) > 0.0)) return make_error(what + "'s orientation is a zero quaternion");
+    }
     out.push_back(s);
   }
   return out;
 }
 
-
 Result<json> stroke_object(ObjectId id, ObjectId layer, const json& style, const std::vector<PenSample>& samples,
                            double tolerance) {
   std::vector<geom::Vec3> pts;
   for (const PenSample& s : samples) pts.push_back(s.position);
-  auto fit = geom::approximate(pts, {.tolerance = tolerance});
+  // Documents from before the bound may hold any tolerance: fitted within it.
+  auto fit = geom::approximate(pts, {.tolerance = std::clamp(tolerance, kMinToleranceMm, kMaxToleranceMm)});
   if (!fit) return fit.error();
   return json{{"id", id},
               {"kind", kStroke},
@@ -150,10 +270,14 @@ Result<json> stroke_object(ObjectId id, ObjectId layer, const json& style, const
 Status stroke_draw(CommandContext& ctx) {
   auto samples = samples_param(ctx.params);
   if (!samples) return samples.error();
+  auto tolerance = number_param(ctx.params, "tolerance_mm", 0.5, kMinToleranceMm, kMaxToleranceMm);
+  if (!tolerance) return tolerance.error();
+  auto style = style_from(ctx.params);
+  if (!style) return style.error();
   auto layer = target_layer(ctx);
   if (!layer) return layer.error();
   const ObjectId id = ctx.doc.allocate_id();
-  auto obj = stroke_object(id, *layer, style_from(ctx.params), *samples, ctx.params.value("tolerance_mm", 0.5));
+  auto obj = stroke_object(id, *layer, *style, *samples, *tolerance);
   if (!obj) return obj.error();
   ctx.created.push_back(id);
   return ctx.tx.put(*obj);
@@ -171,11 +295,14 @@ std::vector<std::pair<std::size_t, std::size_t>> kept_pieces(std::size_t from, s
 // Erases the samples of a stroke between two of its sample indices (the part
 // the eraser rubbed), keeping the pieces before and after as new strokes.
 Status stroke_erase_part(CommandContext& ctx) {
-  const ObjectId id = ctx.params.at("stroke").get<ObjectId>();
+  const ObjectId id = id_param(ctx.params, "stroke");
   auto obj = object(ctx, id, kStroke);
   if (!obj) return obj.error();
   if (Status s = check_unlocked(ctx, *obj); !s) return s;
-  const std::size_t from = ctx.params.at("from").get<std::size_t>(), to = ctx.params.at("to").get<std::size_t>();
+  auto from_param = index_param(ctx.params, "from"), to_param = index_param(ctx.params, "to");
+  if (!from_param) return from_param.error();
+  if (!to_param) return to_param.error();
+  const std::size_t from = *from_param, to = *to_param;
   std::vector<PenSample> all;
   for (const json& r : (*obj)["samples"])
     all.push_back({r[0].get<double>(),
@@ -205,13 +332,17 @@ Status ribbon_draw(CommandContext& ctx) {
   auto samples = samples_param(ctx.params);
   if (!samples) return samples.error();
   const std::vector<double> widths = ctx.params.at("widths_mm").get<std::vector<double>>();
-  if (samples->size() < 2) return make_error("a ribbon needs at least 2 samples, got " + std::to_string(samples->size()));
+  if (samples->size() < 2)
+    return make_error("a ribbon needs at least 2 samples, got " + std::to_string(samples->size()));
   if (widths.size() != samples->size())
     return make_error("widths_mm has " + std::to_string(widths.size()) + " values for " +
                       std::to_string(samples->size()) + " samples");
   for (std::size_t i = 0; i < widths.size(); ++i)
-    if (!std::isfinite(widths[i]) || widths[i] <= 0.0)
-      return make_error("widths_mm[" + std::to_string(i) + "] is not a positive width");
+    if (!std::isfinite(widths[i]) || widths[i] <= 0.0 || widths[i] > kMaxWidthMm)
+      return make_error("widths_mm[" + std::to_string(i) + "] must be in (0, " + format_number(kMaxWidthMm) +
+                        "], got " + format_number(widths[i]));
+  auto style = style_from(ctx.params);
+  if (!style) return style.error();
   auto layer = target_layer(ctx);
   if (!layer) return layer.error();
   const ObjectId id = ctx.doc.allocate_id();
@@ -221,7 +352,7 @@ Status ribbon_draw(CommandContext& ctx) {
   return ctx.tx.put(json{{"id", id},
                          {"kind", kRibbon},
                          {"layer", *layer},
-                         {"style", style_from(ctx.params)},
+                         {"style", *style},
                          {"samples", samples_to_json(*samples)},
                          {"widths_mm", widths},
                          {"cage", cage}});
@@ -229,14 +360,17 @@ Status ribbon_draw(CommandContext& ctx) {
 
 // Erases samples from..to of a ribbon, keeping the pieces before and after.
 Status ribbon_erase_part(CommandContext& ctx) {
-  const ObjectId id = ctx.params.at("ribbon").get<ObjectId>();
+  const ObjectId id = id_param(ctx.params, "ribbon");
   auto obj = object(ctx, id, kRibbon);
   if (!obj) return obj.error();
   if (Status s = check_unlocked(ctx, *obj); !s) return s;
   const json& samples = (*obj)["samples"];
   const json& widths = (*obj)["widths_mm"];
   const std::size_t n = samples.size();
-  const std::size_t from = ctx.params.at("from").get<std::size_t>(), to = ctx.params.at("to").get<std::size_t>();
+  auto from_param = index_param(ctx.params, "from"), to_param = index_param(ctx.params, "to");
+  if (!from_param) return from_param.error();
+  if (!to_param) return to_param.error();
+  const std::size_t from = *from_param, to = *to_param;
   if (from > to || to >= n)
     return make_error("erase range " + std::to_string(from) + ".." + std::to_string(to) + " is outside the ribbon's " +
                       std::to_string(n) + " samples");
@@ -272,12 +406,17 @@ Result<json> curve_object(ObjectId id, ObjectId layer, const json& style, const 
 }
 
 Status curve_create(CommandContext& ctx) {
-  std::vector<geom::Vec3> pts;
-  for (const json& p : ctx.params.at("points")) pts.push_back(vec3_param(p));
+  auto points = points_param(ctx.params, "points", kMaxCurvePoints);
+  if (!points) return points.error();
+  const std::vector<geom::Vec3>& pts = *points;
+  auto degree = int_param(ctx.params, "degree", 3, 1, geom::kInterpolationMaxDegree);
+  if (!degree) return degree.error();
+  auto style = style_from(ctx.params);
+  if (!style) return style.error();
   auto layer = target_layer(ctx);
   if (!layer) return layer.error();
   const ObjectId id = ctx.doc.allocate_id();
-  auto obj = curve_object(id, *layer, style_from(ctx.params), pts, ctx.params.value("degree", 3));
+  auto obj = curve_object(id, *layer, *style, pts, *degree);
   if (!obj) return obj.error();
   for (const geom::Vec3& p : pts) (*obj)["passage"].push_back({p.x, p.y, p.z});
   ctx.created.push_back(id);
@@ -285,15 +424,19 @@ Status curve_create(CommandContext& ctx) {
 }
 
 Status curve_move_point(CommandContext& ctx) {
-  const ObjectId id = ctx.params.at("curve").get<ObjectId>();
+  const ObjectId id = id_param(ctx.params, "curve");
   auto obj = object(ctx, id, kCurve);
   if (!obj) return obj.error();
   if (Status s = check_unlocked(ctx, *obj); !s) return s;
-  const std::size_t index = ctx.params.at("index").get<std::size_t>();
+  auto index_or = index_param(ctx.params, "index");
+  if (!index_or) return index_or.error();
+  const std::size_t index = *index_or;
   json& passage = (*obj)["passage"];
   if (index >= passage.size())
     return make_error("curve " + std::to_string(id) + " has no passage point " + std::to_string(index));
-  const geom::Vec3 p = vec3_param(ctx.params.at("position"));
+  auto position = point_param(ctx.params.at("position"), "position");
+  if (!position) return position.error();
+  const geom::Vec3 p = *position;
   passage[index] = {p.x, p.y, p.z};
   std::vector<geom::Vec3> pts;
   for (const json& q : passage) pts.push_back(vec3_param(q));
@@ -306,17 +449,25 @@ Status curve_move_point(CommandContext& ctx) {
 // Moves control point (i, j) of a surface. The surface becomes "edited": it
 // no longer follows the curves it was made from.
 Status surface_move_point(CommandContext& ctx) {
-  const ObjectId id = ctx.params.at("surface").get<ObjectId>();
+  const ObjectId id = id_param(ctx.params, "surface");
   auto obj = object(ctx, id, kSurface);
   if (!obj) return obj.error();
   if (Status s = check_unlocked(ctx, *obj); !s) return s;
   auto surface = surface_from_json((*obj)["surface"], "surface " + std::to_string(id));
   if (!surface) return surface.error();
-  const int i = ctx.params.at("i").get<int>(), j = ctx.params.at("j").get<int>();
+  auto i_param = index_param(ctx.params, "i"), j_param = index_param(ctx.params, "j");
+  if (!i_param) return i_param.error();
+  if (!j_param) return j_param.error();
+  if (*i_param >= static_cast<std::size_t>(surface->count_u) || *j_param >= static_cast<std::size_t>(surface->count_v))
+    return make_error("surface " + std::to_string(id) + " has no control point (" + std::to_string(*i_param) + ", " +
+                      std::to_string(*j_param) + ")");
+  const int i = static_cast<int>(*i_param), j = static_cast<int>(*j_param);
   if (i < 0 || j < 0 || i >= surface->count_u || j >= surface->count_v)
     return make_error("surface " + std::to_string(id) + " has no control point (" + std::to_string(i) + ", " +
                       std::to_string(j) + ")");
-  surface->point(i, j) = vec3_param(ctx.params.at("position"));
+  auto position = point_param(ctx.params.at("position"), "position");
+  if (!position) return position.error();
+  surface->point(i, j) = *position;
   (*obj)["surface"] = surface_to_json(*surface);
   (*obj)["construction"] = "edited";
   return ctx.tx.put(*obj);
@@ -365,16 +516,57 @@ void transform_object(json& o, const glm::dmat4& m) {
   }
 }
 
+// An affine map that keeps the geometry drawable and undoable: finite, the
+// last row [0, 0, 0, 1], each axis scaled within [kMinAxisScale,
+// kMaxAxisScale], the axes not (nearly) coplanar (so it is invertible; a
+// mirror is fine), the translation within kMaxCoordinateMm.
+Status check_matrix(const glm::dmat4& m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(m[c][r]))
+        return make_error("matrix[" + std::to_string(4 * c + r) + "] (column " + std::to_string(c) + ", row " +
+                          std::to_string(r) + ") is not finite: " + format_number(m[c][r]));
+  if (m[0][3] != 0.0 || m[1][3] != 0.0 || m[2][3] != 0.0 || m[3][3] != 1.0)
+    return make_error("matrix must be affine (its last row [0, 0, 0, 1]: matrix[3], [7], [11], [15]), got [" +
+                      format_number(m[0][3]) + ", " + format_number(m[1][3]) + ", " + format_number(m[2][3]) + ", " +
+                      format_number(m[3][3]) + "]");
+  double product = 1.0;
+  for (int c = 0; c < 3; ++c) {
+    const double len = glm::length(glm::dvec3(m[c]));
+    if (!(len >= kMinAxisScale && len <= kMaxAxisScale))
+      return make_error("matrix column " + std::to_string(c) + " (the " + "xyz"[c] + " axis) scales by " +
+                        format_number(len) + ", outside [" + format_number(kMinAxisScale) + ", " +
+                        format_number(kMaxAxisScale) + "]");
+    product *= len;
+  }
+  const double det = glm::determinant(glm::dmat3(m));
+  if (!(std::abs(det) >= kMinAxisSine * product))
+    return make_error("matrix is degenerate: its axes are (nearly) coplanar, determinant " + format_number(det) +
+                      " for axis lengths whose product is " + format_number(product));
+  for (int r = 0; r < 3; ++r)
+    if (std::abs(m[3][r]) > kMaxCoordinateMm)
+      return make_error("matrix translation (matrix[" + std::to_string(12 + r) + "]) must be within +-" +
+                        format_number(kMaxCoordinateMm) + " mm, got " + format_number(m[3][r]));
+  return {};
+}
+
 Result<glm::dmat4> matrix_param(const json& p) {
   glm::dmat4 m(1.0);
   if (p.contains("offset")) {
-    const geom::Vec3 t = vec3_param(p["offset"]);
-    m[3] = glm::dvec4(t, 1.0);
+    auto t = point_param(p["offset"], "offset");
+    if (!t) return t.error();
+    m[3] = glm::dvec4(*t, 1.0);
   } else if (p.contains("matrix")) {
     const json& a = p["matrix"];
-    if (!a.is_array() || a.size() != 16) return make_error("matrix must be 16 numbers, column-major");
+    if (!a.is_array() || a.size() != 16) return make_error("matrix must be 16 numbers, column-major, got " + a.dump());
     for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) m[c][r] = a[static_cast<std::size_t>(4 * c + r)].get<double>();
+      for (int r = 0; r < 4; ++r) {
+        const json& v = a[static_cast<std::size_t>(4 * c + r)];
+        if (!v.is_number())
+          return make_error("matrix[" + std::to_string(4 * c + r) + "] must be a number, got " + v.dump());
+        m[c][r] = v.get<double>();
+      }
+    if (Status s = check_matrix(m); !s) return s.error();
   } else {
     return make_error("needs an \"offset\" [x, y, z] or a \"matrix\" (16 numbers)");
   }
@@ -420,9 +612,15 @@ Status object_copy(CommandContext& ctx) {
 
 Result<glm::dmat4> mirror_matrix(const json& plane) {
   if (!plane.is_array() || plane.size() != 4) return make_error("plane must be [nx, ny, nz, d] (n.x = d)");
+  for (std::size_t k = 0; k < 4; ++k)
+    if (!plane[k].is_number() || !std::isfinite(plane[k].get<double>()))
+      return make_error("plane[" + std::to_string(k) + "] must be a finite number, got " + text(plane[k]));
   glm::dvec3 n(plane[0].get<double>(), plane[1].get<double>(), plane[2].get<double>());
   const double len = glm::length(n);
-  if (!(len > 0.0)) return make_error("the mirror plane's normal is zero");
+  if (!(len > 0.0) || !std::isfinite(len)) return make_error("the mirror plane's normal is zero (or overflows)");
+  if (std::abs(plane[3].get<double>() / len) > kMaxCoordinateMm)
+    return make_error("the mirror plane is farther than " + format_number(kMaxCoordinateMm) +
+                      " mm from the origin: d = " + format_number(plane[3].get<double>() / len) + " mm");
   const double d = plane[3].get<double>() / len;
   n /= len;
   glm::dmat4 m(1.0);
@@ -458,7 +656,7 @@ void weld_to_plane(json& o, const json& plane) {
 // centre plane), linked to it: editing either one later updates the other
 // (the workbench's Session queues object.mirror_update) until unlinked.
 Status object_mirror(CommandContext& ctx) {
-  const ObjectId id = ctx.params.at("object").get<ObjectId>();
+  const ObjectId id = id_param(ctx.params, "object");
   auto obj = object(ctx, id);
   if (!obj) return obj.error();
   if ((*obj)["kind"] == kLayer) return make_error("object " + std::to_string(id) + " is a layer");
@@ -482,14 +680,14 @@ Status object_mirror(CommandContext& ctx) {
 
 // Rewrites an object's linked twin as its mirror image.
 Status object_mirror_update(CommandContext& ctx) {
-  const ObjectId id = ctx.params.at("object").get<ObjectId>();
+  const ObjectId id = id_param(ctx.params, "object");
   auto obj = object(ctx, id);
   if (!obj) return obj.error();
   if (!obj->contains("mirror_twin")) return make_error("object " + std::to_string(id) + " has no mirror twin");
   const ObjectId twin_id = (*obj)["mirror_twin"].get<ObjectId>();
   auto twin_now = object(ctx, twin_id);
-  if (!twin_now) return make_error("object " + std::to_string(id) + "'s mirror twin " + std::to_string(twin_id) +
-                                   " is gone");
+  if (!twin_now)
+    return make_error("object " + std::to_string(id) + "'s mirror twin " + std::to_string(twin_id) + " is gone");
   auto m = mirror_matrix(ctx.params.at("plane"));
   if (!m) return m.error();
   json welded = *obj;
@@ -541,11 +739,12 @@ Status object_delete(CommandContext& ctx) {
 }
 
 Status object_set_style(CommandContext& ctx) {
+  if (Status st = check_style(ctx.params); !st) return st;
   for (ObjectId id : ids_param(ctx.params, "objects")) {
     auto obj = object(ctx, id);
     if (!obj) return obj.error();
     json& style = (*obj)["style"];
-    if (style.is_null()) style = style_from(json::object());
+    if (style.is_null()) style = *style_from(json::object());
     if (ctx.params.contains("colour")) style["colour"] = ctx.params["colour"];
     if (ctx.params.contains("width_mm")) style["width_mm"] = ctx.params["width_mm"];
     if (Status s = ctx.tx.put(*obj); !s) return s;
@@ -554,7 +753,7 @@ Status object_set_style(CommandContext& ctx) {
 }
 
 Status object_set_layer(CommandContext& ctx) {
-  const ObjectId layer = ctx.params.at("layer").get<ObjectId>();
+  const ObjectId layer = id_param(ctx.params, "layer");
   if (auto l = object(ctx, layer, kLayer); !l) return l.error();
   for (ObjectId id : ids_param(ctx.params, "objects")) {
     auto obj = object(ctx, id);
@@ -576,6 +775,8 @@ Result<geom::NurbsCurve> curve_of(CommandContext& ctx, ObjectId id) {
 }
 
 Status surface_create(CommandContext& ctx, const std::string& construction) {
+  auto style = style_from(ctx.params);
+  if (!style) return style.error();
   std::vector<ObjectId> ids = ids_param(ctx.params, "curves");
   std::vector<geom::NurbsCurve> curves;
   for (ObjectId id : ids) {
@@ -593,18 +794,21 @@ Status surface_create(CommandContext& ctx, const std::string& construction) {
     if (Status st = need(2); !st) return st;
     s = geom::ruled_surface(curves[0], curves[1]);
   } else if (construction == "loft") {
-    auto l = geom::loft(curves, {.degree_v = ctx.params.value("degree_v", 3)});
+    auto degree_v = int_param(ctx.params, "degree_v", 3, 1, geom::kInterpolationMaxDegree);
+    if (!degree_v) return degree_v.error();
+    auto l = geom::loft(curves, {.degree_v = *degree_v});
     if (!l) return l.error();
     s = std::move(l->surface);
   } else if (construction == "sweep" && ctx.params.contains("path")) {
     // The paper's sweep: the basis curve dragged along a path; the path becomes a curve too.
     if (Status st = need(1); !st) return st;
-    std::vector<geom::Vec3> pts;
-    for (const json& p : ctx.params.at("path")) pts.push_back(vec3_param(p));
+    auto path_points = points_param(ctx.params, "path", kMaxCurvePoints);
+    if (!path_points) return path_points.error();
+    const std::vector<geom::Vec3>& pts = *path_points;
     auto layer = target_layer(ctx);
     if (!layer) return layer.error();
     const ObjectId path_id = ctx.doc.allocate_id();
-    auto path = curve_object(path_id, *layer, style_from(ctx.params), pts, 3);
+    auto path = curve_object(path_id, *layer, *style, pts, 3);
     if (!path) return make_error("the sweep's path: " + path.error().message);
     for (const geom::Vec3& p : pts) (*path)["passage"].push_back({p.x, p.y, p.z});
     auto path_curve = curve_from_json((*path)["curve"], "the sweep's path");
@@ -619,14 +823,19 @@ Status surface_create(CommandContext& ctx, const std::string& construction) {
     s = geom::sweep(curves[0], curves[1]);
   } else if (construction == "t_type") {
     if (Status st = need(2); !st) return st;
-    s = geom::t_type_surface(curves[0], curves[1],
-                             {.crossing_tolerance = ctx.params.value("crossing_tolerance_mm", 2.0)});
+    auto tolerance = number_param(ctx.params, "crossing_tolerance_mm", 2.0, kMinToleranceMm, kMaxCoordinateMm);
+    if (!tolerance) return tolerance.error();
+    s = geom::t_type_surface(curves[0], curves[1], {.crossing_tolerance = *tolerance});
   } else if (construction == "coons") {
     if (Status st = need(4); !st) return st;
-    s = geom::coons_surface(curves, {.corner_tolerance = ctx.params.value("corner_tolerance_mm", 0.5)});
+    auto tolerance = number_param(ctx.params, "corner_tolerance_mm", 0.5, kMinToleranceMm, kMaxCoordinateMm);
+    if (!tolerance) return tolerance.error();
+    s = geom::coons_surface(curves, {.corner_tolerance = *tolerance});
   } else if (construction == "extrude") {
     if (Status st = need(1); !st) return st;
-    s = geom::extrude(curves[0], vec3_param(ctx.params.at("offset")));
+    auto offset = point_param(ctx.params.at("offset"), "offset");
+    if (!offset) return offset.error();
+    s = geom::extrude(curves[0], *offset);
   }
   if (!s) return s.error();
   auto layer = target_layer(ctx);
@@ -639,7 +848,7 @@ Status surface_create(CommandContext& ctx, const std::string& construction) {
   return ctx.tx.put({{"id", id},
                      {"kind", kSurface},
                      {"layer", *layer},
-                     {"style", style_from(ctx.params)},
+                     {"style", *style},
                      {"surface", surface_to_json(*s)},
                      {"construction", construction},
                      {"sources", ids},
@@ -672,11 +881,10 @@ Status workspace_set(CommandContext& ctx) {
 }
 
 Status guide_create(CommandContext& ctx) {
+  auto points = points_param(ctx.params, "points", std::numeric_limits<std::size_t>::max());
+  if (!points) return points.error();
   json pts = json::array();
-  for (const json& p : ctx.params.at("points")) {
-    const geom::Vec3 v = vec3_param(p);
-    pts.push_back({v.x, v.y, v.z});
-  }
+  for (const geom::Vec3& v : *points) pts.push_back({v.x, v.y, v.z});
   if (pts.empty()) return make_error("a guide needs at least one point");
   auto layer = target_layer(ctx);
   if (!layer) return layer.error();
@@ -698,7 +906,9 @@ SPATIAL_REGISTER_COMMAND("layer.set_visible", "Show or hide a layer {layer, visi
 SPATIAL_REGISTER_COMMAND("layer.set_locked", "Lock or unlock a layer {layer, locked}", layer_set_locked)
 SPATIAL_REGISTER_COMMAND("layer.rename", "Rename a layer {layer, name}", layer_rename)
 SPATIAL_REGISTER_COMMAND("layer.set_active", "Choose the active layer {layer}", layer_set_active)
-SPATIAL_REGISTER_COMMAND("stroke.draw", "A rough-sketch line {samples, colour, width_mm, layer, tolerance_mm}",
+SPATIAL_REGISTER_COMMAND("stroke.draw",
+                         "A rough-sketch line {samples (at most 100000), colour, width_mm (0, 1000], layer, "
+                         "tolerance_mm [0.001, 100]}",
                          stroke_draw)
 SPATIAL_REGISTER_COMMAND("stroke.erase_part",
                          "Rub out samples from..to of a stroke, keeping the rest {stroke, from, to}", stroke_erase_part)
@@ -706,14 +916,15 @@ SPATIAL_REGISTER_COMMAND("ribbon.draw",
                          "A surface-sketch ribbon {samples (with orientations), widths_mm, colour, layer}", ribbon_draw)
 SPATIAL_REGISTER_COMMAND("ribbon.erase_part",
                          "Rub out samples from..to of a ribbon, keeping the rest {ribbon, from, to}", ribbon_erase_part)
-SPATIAL_REGISTER_COMMAND("curve.create", "An interpolating NURBS curve {points, degree, colour, width_mm, layer}",
-                         curve_create)
+SPATIAL_REGISTER_COMMAND(
+    "curve.create", "An interpolating NURBS curve {points (at most 10000), degree [1, 15], colour, width_mm, layer}",
+    curve_create)
 SPATIAL_REGISTER_COMMAND("curve.move_point", "Move a passage point {curve, index, position}", curve_move_point)
 SPATIAL_REGISTER_COMMAND("surface.move_point", "Move a control point {surface, i, j, position}", surface_move_point)
 SPATIAL_REGISTER_COMMAND("object.move", "Move or transform objects {objects, offset | matrix}", object_transform)
 SPATIAL_REGISTER_COMMAND("object.copy", "Copy objects {objects, offset | matrix}", object_copy)
-SPATIAL_REGISTER_COMMAND("object.mirror", "The mirror image of an object, linked {object, plane: [nx, ny, nz, d], link}",
-                         object_mirror)
+SPATIAL_REGISTER_COMMAND("object.mirror",
+                         "The mirror image of an object, linked {object, plane: [nx, ny, nz, d], link}", object_mirror)
 SPATIAL_REGISTER_COMMAND("object.mirror_update", "Rewrite an object's linked twin as its mirror image {object, plane}",
                          object_mirror_update)
 SPATIAL_REGISTER_COMMAND("object.unlink_mirror", "Unlink mirror twins {objects}", object_unlink_mirror)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace spatial::document {
 
@@ -29,7 +30,10 @@ json vec3_json(const geom::Vec3& v) { return json::array({v.x, v.y, v.z}); }
 
 // An object id: a non-negative integer (JSON written by hand or by other
 // tools may store it signed).
-bool is_id(const json& j) { return j.is_number_unsigned() || (j.is_number_integer() && j.get<std::int64_t>() >= 0); }
+bool is_id(const json& j) {
+  if (j.is_number_unsigned()) return j.get<std::uint64_t>() <= kMaxObjectId;
+  return j.is_number_integer() && j.get<std::int64_t>() >= 0 && j.get<std::int64_t>() <= std::int64_t(kMaxObjectId);
+}
 
 std::vector<geom::Vec3> vec3s(const json& j, const std::string& what) {
   if (!j.is_array()) throw ReadError(what + " must be an array");
@@ -169,7 +173,7 @@ std::vector<ObjectId> Document::ids() const {
 
 Status Document::put(const json& in) {
   if (!in.is_object() || !in.contains("id") || !is_id(in["id"]) || !in.contains("kind") || !in["kind"].is_string())
-    return make_error("object: needs an unsigned \"id\" and a string \"kind\"");
+    return make_error("object: needs an \"id\" (a whole number from 1 to 2^53) and a string \"kind\"");
   const ObjectId id = in["id"].get<ObjectId>();
   if (id == 0) return make_error("object: id 0 is reserved");
   const std::string kind = in["kind"];
@@ -229,6 +233,13 @@ Status Document::put(const json& in) {
         r.samples = take<std::vector<PenSample>>(rest, "samples", what, samples);
         r.widths_mm = take<std::vector<double>>(rest, "widths_mm", what, doubles);
         r.cage = take<std::vector<geom::Vec3>>(rest, "cage", what, vec3s);
+        if (r.samples.size() < 2) throw ReadError(what + " needs at least 2 samples, has " + std::to_string(r.samples.size()));
+        if (r.widths_mm.size() != r.samples.size())
+          throw ReadError(what + ".widths_mm has " + std::to_string(r.widths_mm.size()) + " widths for " +
+                          std::to_string(r.samples.size()) + " samples");
+        if (r.cage.size() != 2 * r.samples.size())
+          throw ReadError(what + ".cage has " + std::to_string(r.cage.size()) + " points; a ribbon of " +
+                          std::to_string(r.samples.size()) + " samples has 2 x " + std::to_string(r.samples.size()));
         ribbon = std::move(r);
       } else if (kind == kCurve) {
         Curve c;
@@ -357,15 +368,44 @@ Status Document::from_json(const json& j, std::vector<std::string>* problems) {
   clear();
   if (auto it = j.find("settings"); it != j.end())
     if (Status s = set_settings(*it); !s && problems) problems->push_back(s.error().message);
-  if (auto it = j.find("objects"); it != j.end() && it->is_array()) {
-    for (std::size_t i = 0; i < it->size(); ++i) {
-      if (Status s = put((*it)[i]); !s) {
-        if (problems) problems->push_back("objects[" + std::to_string(i) + "]: " + s.error().message);
-        damaged_.push_back((*it)[i]);
+  const auto problem = [&](std::string text) {
+    if (problems) problems->push_back(std::move(text));
+  };
+  if (auto it = j.find("objects"); it != j.end()) {
+    if (!it->is_array()) problem("objects must be a list; none were loaded (the file is left as it is until saved)");
+    std::unordered_map<ObjectId, std::size_t> first_index;
+    for (std::size_t i = 0; it->is_array() && i < it->size(); ++i) {
+      const json& o = (*it)[i];
+      const std::string where = "objects[" + std::to_string(i) + "]";
+      if (o.is_object() && o.contains("id") && is_id(o["id"])) {
+        const ObjectId id = o["id"].get<ObjectId>();
+        if (auto [at, fresh] = first_index.emplace(id, i); !fresh) {
+          // Never replace the first: keep the second aside, written back as it is.
+          problem(where + ": id " + std::to_string(id) + " is also used by objects[" + std::to_string(at->second) +
+                  "]; this one is kept aside unchanged (not shown) and written back at the next save");
+          damaged_.push_back(o);
+          continue;
+        }
+        if (o.value("kind", json()) == kLayer)
+          for (const char* key : {"name", "visible", "locked"})
+            if (auto f = o.find(key); f != o.end() && (key[0] == 'n' ? !f->is_string() : !f->is_boolean()))
+              problem(where + " (layer " + std::to_string(id) + "): \"" + key + "\" must be " +
+                      (key[0] == 'n' ? "a string" : "true or false") + ", not " + f->dump() + "; " +
+                      (key[0] == 'n' ? "the layer is unnamed" : key[0] == 'v' ? "the layer is shown" : "the layer is unlocked"));
+      }
+      if (Status s = put(o); !s) {
+        problem(where + ": " + s.error().message);
+        damaged_.push_back(o);
       }
     }
   }
-  if (auto it = j.find("next_id"); it != j.end() && is_id(*it)) next_id_ = std::max(next_id_, it->get<ObjectId>());
+  if (auto it = j.find("next_id"); it != j.end()) {
+    if (is_id(*it))
+      next_id_ = std::max(next_id_, it->get<ObjectId>());
+    else
+      problem("next_id " + it->dump() + " is not an id (a whole number up to 2^53); new objects are numbered from " +
+              std::to_string(next_id_));
+  }
   return {};
 }
 

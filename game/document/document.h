@@ -28,6 +28,9 @@
 namespace spatial::document {
 
 using ObjectId = std::uint64_t;  // 0 = none
+// The largest id: 2^53, so every id is exact in a double (JSON readers in
+// other tools) and the id counter can never wrap. Larger ids are refused.
+inline constexpr ObjectId kMaxObjectId = ObjectId{1} << 53;
 
 // Kinds this version knows; others are kept opaque.
 inline constexpr const char* kLayer = "layer";

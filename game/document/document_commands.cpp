@@ -5,9 +5,12 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "engine/cli/subcommand.h"
+#include "engine/core/json_text.h"
 #include "game/document/document_file.h"
+#include "game/document/edit_script.h"
 #include "game/document/editor.h"
 #include "game/document/gltf_export.h"
 #include "game/document/iges_export.h"
@@ -31,6 +34,7 @@ class ExportCommand final : public cli::Subcommand {
     app.add_option("--chord", chord_, "Tessellation tolerance for obj and gltf, mm")->check(CLI::Range(1e-4, 100.0));
   }
   int run() override {
+    if (Status s = check_output_is_not_document(out_, doc_); !s) return fail("export", s.error().message);
     ecs::Registry reg;
     Document doc(reg);
     History history;
@@ -105,55 +109,62 @@ class EditCommand final : public cli::Subcommand {
     app.add_option("DOC", doc_, "Document file (created if it does not exist)")->required();
     app.add_option("--commands", script_, "JSON list of {\"command\", \"params\"} (or {\"undo\": n}, {\"redo\": n})")
         ->required();
+    app.add_flag("--discard-journal", discard_,
+                 "Set unsaved work from a crash aside (DOC.journal.discarded) instead of recovering it");
   }
+
   int run() override {
+    // The script first: a typo in it must not touch the document or its journal.
+    auto text = core::read_text_file(script_);
+    if (!text) return fail("edit", text.error().message);
+    auto parsed = parse_edit_script(*text, "'" + script_ + "'");
+    if (!parsed) return fail("edit", parsed.error().message);
+    const nlohmann::json& script = *parsed;
+
     ecs::Registry reg;
     Document doc(reg);
     History history;
     if (std::filesystem::exists(doc_)) {
       auto loaded = load_document(doc_, doc, history);
       if (!loaded) return fail("edit", loaded.error().message);
+      for (const std::string& p : loaded->problems) std::cerr << "spatial-sketch edit: warning: " << p << "\n";
     }
-    // Unsaved work from a crash: recover it (or drop it when asked).
+    // Unsaved work from a crash: recover it (or set it aside when asked).
     const std::string journal_path = doc_ + ".journal";
-    if (journal_has_records(journal_path) && !discard_) {
-      auto r = recover_journal(journal_path, doc, history);
-      if (!r) return fail("edit", r.error().message + " (run with --discard-journal to drop it)");
-      std::printf("recovered %d unsaved step(s) from %s%s\n", r->commands, journal_path.c_str(),
-                  r->torn_tail ? " (its last, incomplete record was ignored)" : "");
+    std::optional<Recovery> recovered;
+    if (journal_has_records(journal_path)) {
+      if (discard_) {
+        auto aside = set_journal_aside(journal_path);
+        if (!aside) return fail("edit", aside.error().message);
+        std::printf("set the unsaved work aside in %s (not recovered)\n", aside->c_str());
+      } else {
+        auto r = recover_journal(journal_path, doc, history);
+        if (!r) return fail("edit", r.error().message);
+        std::printf("recovered %d unsaved step(s) from %s%s\n", r->steps, journal_path.c_str(),
+                    r->torn_tail ? " (its last, incomplete record was dropped)" : "");
+        recovered = *r;
+      }
     }
-    std::ifstream in(script_);
-    if (!in) return fail("edit", "cannot open '" + script_ + "'");
-    nlohmann::json script;
-    try {
-      in >> script;
-    } catch (const nlohmann::json::exception& e) {
-      return fail("edit", "'" + script_ + "' is not valid JSON: " + e.what());
-    }
-    if (!script.is_array()) return fail("edit", "'" + script_ + "' must hold a JSON list of commands");
     Editor editor(doc, std::move(history));
-    auto journal = Journal::start(journal_path, doc, editor.history());
+    // After a recovery the journal goes on from its last record, so the
+    // recovered work stays in it until the document is saved.
+    auto journal = recovered ? Journal::resume(journal_path, *recovered) : Journal::start(journal_path, doc, editor.history());
     if (!journal) return fail("edit", journal.error().message);
     editor.set_observer(&*journal);
     for (std::size_t k = 0; k < script.size(); ++k) {
-      const nlohmann::json& step = script[k];
-      Status s;
-      if (step.contains("undo")) {
-        for (int i = 0; i < step["undo"].get<int>() && s; ++i) s = editor.undo();
-      } else if (step.contains("redo")) {
-        for (int i = 0; i < step["redo"].get<int>() && s; ++i) s = editor.redo();
-      } else {
-        auto r = editor.execute(step.value("command", ""), step.value("params", nlohmann::json::object()),
-                                step.value("merge", ""));
-        if (!r) s = r.error();
-      }
-      if (!s) {
-        // The steps before it are in the journal: the next run recovers them.
-        return fail("edit", "step " + std::to_string(k) + ": " + s.error().message +
-                                " (not saved; the steps before it are in " + journal_path + ")");
+      if (Status s = run_edit_step(editor, script[k]); !s) {
+        editor.set_observer(nullptr);
+        // The steps before it (and any recovered ones) are in the journal: the next run recovers them.
+        return fail("edit", "step " + std::to_string(k + 1) + ": " + s.error().message + " (not saved; " +
+                                (k > 0 || recovered ? "the steps before it are kept in " + journal_path +
+                                                          " and the next edit or run recovers them"
+                                                    : std::string("the document is unchanged")) +
+                                ")");
       }
     }
-    if (Status s = save_document(doc_, doc, editor.history()); !s) return fail("edit", s.error().message);
+    if (!journal->error().empty()) std::fprintf(stderr, "spatial-sketch edit: warning: %s\n", journal->error().c_str());
+    if (Status s = save_document(doc_, doc, editor.history()); !s)
+      return fail("edit", s.error().message + " (not saved; the journal " + journal_path + " keeps the work)");
     editor.set_observer(nullptr);
     if (auto fresh = Journal::start(journal_path, doc, editor.history()); !fresh)
       std::fprintf(stderr, "spatial-sketch edit: warning: %s\n", fresh.error().message.c_str());

@@ -1,6 +1,10 @@
 #include "game/document/document_file.h"
 
+#include "engine/core/json_text.h"
+
 #include <cstdio>
+#include <filesystem>
+#include <regex>
 #include <fstream>
 #include <sstream>
 
@@ -23,12 +27,9 @@ Result<LoadReport> load_parsed(const json& file, const std::string& name, Docume
 }  // namespace
 
 Result<LoadReport> load_document_text(std::string_view text, const std::string& name, Document& doc, History& history) {
-  json file;
-  try {
-    file = json::parse(text);
-  } catch (const json::exception& e) {
-    return make_error("'" + name + "' is not a readable document (" + std::string(e.what()) + ")");
-  }
+  auto parsed = core::parse_json_text(text, "'" + name + "'");
+  if (!parsed) return make_error(parsed.error().message + "; it is not a readable document");
+  const json& file = *parsed;
   try {
     return load_parsed(file, name, doc, history);
   } catch (const json::exception& e) {
@@ -66,12 +67,32 @@ Result<LoadReport> load_parsed(const json& file, const std::string& name, Docume
 }
 }  // namespace
 
+Status check_output_is_not_document(const std::string& out, const std::string& doc) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path out_path = fs::weakly_canonical(fs::absolute(out, ec), ec);
+  const fs::path doc_path = fs::weakly_canonical(fs::absolute(doc, ec), ec);
+  if (out_path == doc_path || (fs::exists(out, ec) && fs::exists(doc, ec) && fs::equivalent(out, doc, ec)))
+    return make_error("'" + out + "' is the document '" + doc + "' itself; choose another output file");
+  if (out_path.parent_path() != doc_path.parent_path()) return {};
+  const std::string name = out_path.filename().string(), base = doc_path.filename().string();
+  if (name.size() <= base.size() || name.compare(0, base.size(), base) != 0) return {};
+  static const std::regex companion(R"(\.(journal(\.discarded(\.[0-9]+)?)?|log|bak[0-9]+|tmp))");
+  const std::string suffix = name.substr(base.size());
+  if (std::regex_match(suffix, companion))
+    return make_error("'" + out + "' belongs to the document '" + doc + "' (its " +
+                      (suffix.rfind(".journal", 0) == 0 ? "journal"
+                       : suffix == ".log"               ? "log"
+                       : suffix == ".tmp"               ? "save in progress"
+                                                        : "backup") +
+                      "); choose another output file");
+  return {};
+}
+
 Result<LoadReport> load_document(const std::string& path, Document& doc, History& history) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return make_error("cannot open '" + path + "'");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return load_document_text(buffer.str(), path, doc, history);
+  auto text = core::read_text_file(path);
+  if (!text) return text.error();
+  return load_document_text(*text, path, doc, history);
 }
 
 }  // namespace spatial::document

@@ -33,4 +33,12 @@ struct LoadReport {
 Result<LoadReport> load_document(const std::string& path, Document& doc, History& history);
 Result<LoadReport> load_document_text(std::string_view text, const std::string& name, Document& doc, History& history);
 
+// The files that belong to document `doc`: the document itself, its journal
+// (and the journals set aside), its log, its backups and its save's temporary.
+// An error when `out` is one of them (by name, through any path or symbolic
+// link, or as a hard link of the document): exports, renders and recordings
+// refuse such an output before doing anything, so they can never replace the
+// design with an OBJ or a PNG.
+Status check_output_is_not_document(const std::string& out, const std::string& doc);
+
 }  // namespace spatial::document

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "engine/geom/tessellate.h"
+#include "game/document/obj_export.h"
 
 namespace spatial::document {
 
@@ -89,13 +90,18 @@ struct Builder {
 
 }  // namespace
 
-Status export_gltf(const Document& doc, const std::string& path, double tol) {
+Status export_gltf(const Document& doc, const std::string& path, double tol, const geom::TessellationBudget& budget,
+                   std::vector<std::string>* warnings) {
   Builder b;
   b.model.asset.version = "2.0";
   b.model.asset.generator = "Spatial Sketch";
   b.model.buffers.resize(1);
   b.model.scenes.resize(1);
   b.model.defaultScene = 0;
+  // Everything read (and refused) first, then tessellated within the budget.
+  std::vector<std::string> names;
+  std::vector<nlohmann::json> styles;
+  std::vector<geom::Shape> shapes;
   for (ObjectId id : doc.ids()) {
     const nlohmann::json o = *doc.get(id);
     const std::string kind = o["kind"];
@@ -103,29 +109,42 @@ Status export_gltf(const Document& doc, const std::string& path, double tol) {
     if (kind == kSurface) {
       auto s = surface_from_json(o["surface"], name);
       if (!s) return make_error("glTF export refused: " + s.error().message);
-      const geom::SurfaceMesh mesh = geom::tessellate(*s, {.chord = tol});
-      std::vector<std::array<float, 3>> pos, nrm;
-      for (const geom::Vec3& p : mesh.positions) pos.push_back(to_gltf(p));
-      for (const geom::Vec3& n : mesh.normals) nrm.push_back(dir_to_gltf(n));
-      tinygltf::Primitive prim;
-      prim.mode = TINYGLTF_MODE_TRIANGLES;
-      prim.attributes["POSITION"] = b.vec3_accessor(pos, true);
-      prim.attributes["NORMAL"] = b.vec3_accessor(nrm, false);
-      prim.indices = b.index_accessor(mesh.indices);
-      prim.material = b.material(o.value("style", nlohmann::json()));
-      b.add_node(name, std::move(prim));
+      shapes.emplace_back(std::move(*s));
     } else if (kind == kStroke || kind == kCurve) {
       auto c = curve_from_json(o["curve"], name);
       if (!c) return make_error("glTF export refused: " + c.error().message);
-      const geom::Polyline line = geom::tessellate(*c, {.chord = tol});
+      shapes.emplace_back(std::move(*c));
+    } else {
+      continue;
+    }
+    names.push_back(name);
+    styles.push_back(o.value("style", nlohmann::json()));
+  }
+  const std::vector<geom::Tessellated> parts = geom::tessellate_all(shapes, {.chord = tol}, budget);
+  std::vector<std::string> messages;
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    if (geom::report_of(parts[k]).coarsened)
+      messages.push_back("glTF export: " + geom::coarsening_message(names[k], geom::report_of(parts[k])));
+  report_tessellation_warnings(messages, warnings);
+
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    tinygltf::Primitive prim;
+    if (const auto* mesh = std::get_if<geom::SurfaceMesh>(&parts[k])) {
+      std::vector<std::array<float, 3>> pos, nrm;
+      for (const geom::Vec3& p : mesh->positions) pos.push_back(to_gltf(p));
+      for (const geom::Vec3& n : mesh->normals) nrm.push_back(dir_to_gltf(n));
+      prim.mode = TINYGLTF_MODE_TRIANGLES;
+      prim.attributes["POSITION"] = b.vec3_accessor(pos, true);
+      prim.attributes["NORMAL"] = b.vec3_accessor(nrm, false);
+      prim.indices = b.index_accessor(mesh->indices);
+    } else {
       std::vector<std::array<float, 3>> pos;
-      for (const geom::Vec3& p : line.points) pos.push_back(to_gltf(p));
-      tinygltf::Primitive prim;
+      for (const geom::Vec3& p : std::get<geom::Polyline>(parts[k]).points) pos.push_back(to_gltf(p));
       prim.mode = TINYGLTF_MODE_LINE_STRIP;
       prim.attributes["POSITION"] = b.vec3_accessor(pos, true);
-      prim.material = b.material(o.value("style", nlohmann::json()));
-      b.add_node(name, std::move(prim));
     }
+    prim.material = b.material(styles[k]);
+    b.add_node(names[k], std::move(prim));
   }
   tinygltf::TinyGLTF writer;
   if (!writer.WriteGltfSceneToFile(&b.model, path, true, true, true, false))

@@ -2,18 +2,21 @@
 
 #include <cstdio>
 
-#include "engine/geom/tessellate.h"
-
 namespace spatial::document {
 
-Result<std::string> export_obj(const Document& doc, double tol) {
-  std::string out = "# Spatial Sketch OBJ export; units: millimetres\n";
-  std::size_t vertex_base = 1, normal_base = 1;
-  char buf[128];
-  auto v = [&](const char* tag, const geom::Vec3& p) {
-    std::snprintf(buf, sizeof buf, "%s %.9g %.9g %.9g\n", tag, p.x, p.y, p.z);
-    out += buf;
-  };
+void report_tessellation_warnings(const std::vector<std::string>& messages, std::vector<std::string>* warnings) {
+  for (const std::string& m : messages)
+    if (warnings)
+      warnings->push_back(m);
+    else
+      std::fprintf(stderr, "warning: %s\n", m.c_str());
+}
+
+Result<std::string> export_obj(const Document& doc, double tol, const geom::TessellationBudget& budget,
+                               std::vector<std::string>* warnings) {
+  // Everything read (and refused) first, then tessellated within the budget.
+  std::vector<std::string> names, whats;
+  std::vector<geom::Shape> shapes;
   for (ObjectId id : doc.ids()) {
     const nlohmann::json o = *doc.get(id);
     const std::string kind = o["kind"];
@@ -21,28 +24,51 @@ Result<std::string> export_obj(const Document& doc, double tol) {
     if (kind == kSurface) {
       auto s = surface_from_json(o["surface"], what);
       if (!s) return make_error("OBJ export refused: " + s.error().message);
-      const geom::SurfaceMesh mesh = geom::tessellate(*s, {.chord = tol});
-      out += "o " + kind + "_" + std::to_string(id) + "\n";
-      for (const geom::Vec3& p : mesh.positions) v("v", p);
-      for (const geom::Vec3& n : mesh.normals) v("vn", n);
-      for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
-        const std::size_t a = mesh.indices[t] + vertex_base, b = mesh.indices[t + 1] + vertex_base,
-                          c = mesh.indices[t + 2] + vertex_base;
-        const std::size_t na = mesh.indices[t] + normal_base, nb = mesh.indices[t + 1] + normal_base,
-                          nc = mesh.indices[t + 2] + normal_base;
-        std::snprintf(buf, sizeof buf, "f %zu//%zu %zu//%zu %zu//%zu\n", a, na, b, nb, c, nc);
-        out += buf;
-      }
-      vertex_base += mesh.positions.size();
-      normal_base += mesh.normals.size();
+      shapes.emplace_back(std::move(*s));
     } else if (kind == kStroke || kind == kCurve) {
       auto c = curve_from_json(o["curve"], what);
       if (!c) return make_error("OBJ export refused: " + c.error().message);
-      const geom::Polyline line = geom::tessellate(*c, {.chord = tol});
-      out += "o " + kind + "_" + std::to_string(id) + "\n";
+      shapes.emplace_back(std::move(*c));
+    } else {
+      continue;
+    }
+    names.push_back(kind + "_" + std::to_string(id));
+    whats.push_back(what);
+  }
+  const std::vector<geom::Tessellated> parts = geom::tessellate_all(shapes, {.chord = tol}, budget);
+  std::vector<std::string> messages;
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    if (geom::report_of(parts[k]).coarsened)
+      messages.push_back("OBJ export: " + geom::coarsening_message(whats[k], geom::report_of(parts[k])));
+  report_tessellation_warnings(messages, warnings);
+
+  std::string out = "# Spatial Sketch OBJ export; units: millimetres\n";
+  std::size_t vertex_base = 1, normal_base = 1;
+  char buf[128];
+  auto v = [&](const char* tag, const geom::Vec3& p) {
+    std::snprintf(buf, sizeof buf, "%s %.9g %.9g %.9g\n", tag, p.x, p.y, p.z);
+    out += buf;
+  };
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    out += "o " + names[k] + "\n";
+    if (const auto* mesh = std::get_if<geom::SurfaceMesh>(&parts[k])) {
+      for (const geom::Vec3& p : mesh->positions) v("v", p);
+      for (const geom::Vec3& n : mesh->normals) v("vn", n);
+      for (std::size_t t = 0; t < mesh->indices.size(); t += 3) {
+        const std::size_t a = mesh->indices[t] + vertex_base, b = mesh->indices[t + 1] + vertex_base,
+                          c = mesh->indices[t + 2] + vertex_base;
+        const std::size_t na = mesh->indices[t] + normal_base, nb = mesh->indices[t + 1] + normal_base,
+                          nc = mesh->indices[t + 2] + normal_base;
+        std::snprintf(buf, sizeof buf, "f %zu//%zu %zu//%zu %zu//%zu\n", a, na, b, nb, c, nc);
+        out += buf;
+      }
+      vertex_base += mesh->positions.size();
+      normal_base += mesh->normals.size();
+    } else {
+      const auto& line = std::get<geom::Polyline>(parts[k]);
       for (const geom::Vec3& p : line.points) v("v", p);
       out += "l";
-      for (std::size_t k = 0; k < line.points.size(); ++k) out += " " + std::to_string(vertex_base + k);
+      for (std::size_t i = 0; i < line.points.size(); ++i) out += " " + std::to_string(vertex_base + i);
       out += "\n";
       vertex_base += line.points.size();
     }

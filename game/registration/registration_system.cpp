@@ -1,6 +1,15 @@
 #include "game/registration/registration_system.h"
 
+#include <cmath>
+
 namespace spatial::game {
+
+namespace {
+bool finite(const glm::dvec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const glm::dquat& q) {
+  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
+}  // namespace
 
 void RegistrationSystem::run(frame::Context<RegistrationSystem>& ctx) {
   const input::RawTrackerFrame& raw = ctx.resource<const input::RawTrackerFrame>();
@@ -10,34 +19,59 @@ void RegistrationSystem::run(frame::Context<RegistrationSystem>& ctx) {
       raw.screen_frame ? identity : *ctx.resource<const RegistrationSettings>().registration;
   input::PenState& pen = ctx.resource<input::PenState>();
   input::EyePoints& eyes = ctx.resource<input::EyePoints>();
+  RegistrationReport& report = ctx.resource<RegistrationReport>();
   pen.buttons = raw.pen_buttons;
   for (const input::SensorReading& r : raw.readings) {
     if (r.sensor == input::Sensor::Pen) {
       pen.tracked = r.tracked;
-      if (!r.tracked) {  // keep the last good pose; tools see tracked = false
-        pen_position_.reset();
-        pen_rotation_.reset();
-        continue;
+      if (r.tracked) {
+        const calib::Pose p = reg.to_screen({r.position_mm, r.orientation});
+        // Checked before and after the filters: a NaN would also poison the filters' state.
+        if (finite(p.position) && finite(p.orientation)) {
+          const glm::dvec3 position = pen_position_.filter(p.position, r.time_s);
+          const glm::dquat orientation = pen_rotation_.filter(p.orientation, r.time_s);
+          if (finite(position) && finite(orientation)) {
+            pen.raw_position_mm = p.position;
+            pen.position_mm = position;
+            pen.orientation = orientation;
+            pen.sample_time_s = r.time_s;
+            continue;
+          }
+        }
+        ++report.non_finite;
+        pen.tracked = false;
       }
-      const calib::Pose p = reg.to_screen({r.position_mm, r.orientation});
-      pen.raw_position_mm = p.position;
-      pen.position_mm = pen_position_.filter(p.position, r.time_s);
-      pen.orientation = pen_rotation_.filter(p.orientation, r.time_s);
-      pen.sample_time_s = r.time_s;
+      // Untracked: keep the last good pose; tools see tracked = false.
+      pen_position_.reset();
+      pen_rotation_.reset();
     } else if (r.sensor == input::Sensor::Aux) {
       pen.aux_tracked = r.tracked;
-      if (r.tracked) pen.aux_position_mm = reg.to_screen({r.position_mm, r.orientation}).position;
+      if (!r.tracked) continue;
+      const glm::dvec3 p = reg.to_screen({r.position_mm, r.orientation}).position;
+      if (finite(p)) {
+        pen.aux_position_mm = p;
+      } else {
+        ++report.non_finite;
+        pen.aux_tracked = false;
+      }
     } else if (r.sensor == input::Sensor::Head) {
       eyes.tracked = r.tracked;
-      if (!r.tracked) {
-        left_eye_.reset();
-        right_eye_.reset();
-        continue;
+      if (r.tracked) {
+        const calib::StereoEyes e = reg.eye_points({r.position_mm, r.orientation});
+        if (finite(e.left) && finite(e.right) && std::isfinite(e.screen_offset)) {
+          const glm::dvec3 left = left_eye_.filter(e.left, r.time_s), right = right_eye_.filter(e.right, r.time_s);
+          if (finite(left) && finite(right)) {
+            eyes.left_mm = left;
+            eyes.right_mm = right;
+            eyes.screen_offset_mm = e.screen_offset;
+            continue;
+          }
+        }
+        ++report.non_finite;
+        eyes.tracked = false;
       }
-      const calib::StereoEyes e = reg.eye_points({r.position_mm, r.orientation});
-      eyes.left_mm = left_eye_.filter(e.left, r.time_s);
-      eyes.right_mm = right_eye_.filter(e.right, r.time_s);
-      eyes.screen_offset_mm = e.screen_offset;
+      left_eye_.reset();
+      right_eye_.reset();
     }
   }
 }
@@ -47,6 +81,7 @@ void install_registration(frame::FrameGraphBuilder& graph, frame::Resources& res
   if (!resources.has<input::RawTrackerFrame>()) resources.emplace<input::RawTrackerFrame>();
   if (!resources.has<input::PenState>()) resources.emplace<input::PenState>();
   if (!resources.has<input::EyePoints>()) resources.emplace<input::EyePoints>();
+  if (!resources.has<RegistrationReport>()) resources.emplace<RegistrationReport>();
   graph.add(RegistrationSystem{});
 }
 

@@ -5,7 +5,12 @@
 // The pen and the eye points are then smoothed by 1€ filters in the screen
 // frame (pen: min cutoff 1 Hz, beta 0.05 per mm/s, so it is still at rest and
 // lags < 5 mm at 0.5 m/s; eyes: min cutoff 0.5 Hz, against stereo shimmer).
-// Filters restart after tracking is lost.
+// Filters restart after tracking is lost. A pose that is not finite after
+// the registration (a correction evaluated far outside its fitted volume, a
+// degenerate file) or after the filter is never passed on as tracked: that
+// sensor is reported untracked for the frame and counted in
+// RegistrationReport.
+#include <cstdint>
 #include <memory>
 #include <string_view>
 
@@ -23,11 +28,17 @@ struct RegistrationSettings {
   std::shared_ptr<const calib::Registration> registration = std::make_shared<calib::Registration>();
 };
 
+// What the registration refused; a resource.
+struct RegistrationReport {
+  static constexpr std::string_view kTypeName = "game.RegistrationReport";
+  std::uint64_t non_finite = 0;  // readings whose registered pose was not finite
+};
+
 struct RegistrationSystem {
   static constexpr std::string_view kName = "registration";
   static constexpr frame::Phase kPhase = frame::Phase::Registration;
   using Reads = frame::TypeList<input::RawTrackerFrame, RegistrationSettings>;
-  using Writes = frame::TypeList<input::PenState, input::EyePoints>;
+  using Writes = frame::TypeList<input::PenState, input::EyePoints, RegistrationReport>;
 
   void run(frame::Context<RegistrationSystem>& ctx);
 

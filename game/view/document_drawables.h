@@ -13,10 +13,12 @@
 // visible = false. Each call bumps every drawable's revision, so it suits a
 // document that changed as a whole (loading, undo); tools that change one
 // object update that object's drawables themselves.
+#include <cstddef>
 #include <cstdint>
-#include <memory>
-
 #include <glm/mat4x4.hpp>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "game/document/document.h"
 
@@ -26,6 +28,13 @@ struct ViewStyle {
   bool zebra = false;           // surfaces with reflection lines
   bool control_points = false;  // curves' and surfaces' control polygons
   double chord_mm = 0.2;        // display tessellation tolerance
+  // The most vertices one object's tessellation may have, and all of them
+  // together (geom::TessellationBudget): half the export's, as the view's
+  // chord is twice the export's. An object over its share is drawn coarser,
+  // and warnings() (and, with log_warnings, stderr) says which and how.
+  std::size_t object_vertices = std::size_t{1} << 16;
+  std::size_t document_vertices = std::size_t{1} << 18;
+  bool log_warnings = true;
   // Applied after the document's workspace (screen frame -> screen frame): a
   // picture's framing (game/view/framing.h); identity in the application.
   glm::dmat4 frame{1.0};
@@ -49,6 +58,10 @@ class DocumentView {
   std::size_t attach_all(document::Document& doc);
   // How many edits of `id`'s surface were re-tessellated incrementally.
   std::uint64_t incremental_updates(document::ObjectId id) const;
+  // One message per object now drawn coarser than the chord (the budget), in id order.
+  std::vector<std::string> warnings() const;
+  // The vertices of every object's drawables made from a tessellation.
+  std::size_t tessellated_vertices() const;
   [[nodiscard]] const ViewStyle& style() const { return style_; }
   // A new look for what is attached from now on (call attach_all to redraw everything in it).
   void set_style(const ViewStyle& style) { style_ = style; }

@@ -3,12 +3,14 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <glm/geometric.hpp>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 
 #include "engine/cli/parse_size.h"
 #include "engine/cli/subcommand.h"
+#include "engine/core/format.h"
 #include "engine/gpu/device.h"
 #include "engine/gpu/window.h"
 #include "engine/render/render_system.h"
@@ -50,7 +52,7 @@ class RenderCommand final : public cli::Subcommand {
                    "Without --head: front, side, top, three-quarter or saved (the document's orientation), framed "
                    "to fill the picture from its bounding box (default saved)");
     app.add_flag("--no-floor", no_floor_, "Without the floor grid under the model");
-    app.add_option("--ipd", ipd_, "Distance between the eyes, mm")->check(CLI::Range(20.0, 90.0));
+    app.add_option("--ipd", ipd_, "Distance between the eyes, mm (40..90)");
     app.add_option("--path", path_, "Stereo path: auto, multiview or per-eye");
     app.add_option("--aa", aa_, "Anti-aliasing: off, 2, 4 or 8 samples per pixel (default 4; the device's largest supported count not above it)");
     app.add_flag("--zebra", zebra_, "Surfaces with reflection lines");
@@ -81,10 +83,17 @@ class RenderCommand final : public cli::Subcommand {
     {
       std::istringstream in(head_);
       char c1 = 0, c2 = 0;
-      if (!(in >> head.x >> c1 >> head.y >> c2 >> head.z) || c1 != ',' || c2 != ',' || head.x <= 0)
-        return usage("--head '" + head_ + "' is not X,Y,Z in mm with X > 0 (in front of the screen)");
+      if (!(in >> head.x >> c1 >> head.y >> c2 >> head.z) || c1 != ',' || c2 != ',' || !(head.x > 0) ||
+          !(glm::length(head) < 1e5))
+        return usage("--head '" + head_ + "' is not X,Y,Z in mm with X > 0 (in front of the screen) and within 100 m");
     }
+    // The eye model's range (calib/calibration_limits.h kIpdMm); checked here,
+    // not by CLI::Range, which lets NaN through.
+    if (!(ipd_ >= 40.0 && ipd_ <= 90.0))
+      return usage("--ipd " + format_number(ipd_) + " is not a distance between the eyes in 40..90 mm");
     if (!window_ && out_.empty()) return usage("--out FILE.png is needed (or --window)");
+    if (!out_.empty())
+      if (Status s = document::check_output_is_not_document(out_, doc_); !s) return usage(s.error().message);
     auto preset = parse_view_preset(view_);
     if (!preset) return usage(preset.error().message);
     const bool framed = head_option_->count() == 0;

@@ -21,3 +21,6 @@ spatial_benchmark(bench_document SOURCES document_bench.cpp)
 spatial_link_whole(bench_document game_document)
 spatial_benchmark(bench_render SOURCES render_bench.cpp ${PROJECT_SOURCE_DIR}/tests/engine/render/test_scenes.cpp
                   DEPS engine_render)
+# A frame while one stroke is held, at stroke lengths of 1k..20k samples (the tools with the workbench).
+spatial_benchmark(bench_stroke SOURCES stroke_bench.cpp DEPS game_workbench game_core engine_render)
+spatial_link_all_tools(bench_stroke)

@@ -3,7 +3,11 @@
 //  - grid evaluation of a bicubic 6x6 surface vs OpenCASCADE Geom_BSplineSurface::D0;
 //  - re-evaluation after moving one control point vs OpenSubdiv limit stencils;
 //  - tessellation of a 16x16 bicubic surface to 0.1 mm, and re-tessellation after a drag;
-//  - fitting an 84-sample stroke (0.7 s at 120 Hz).
+//  - fitting an 84-sample stroke (0.7 s at 120 Hz);
+//  - interpolating 1,000 / 2,000 / 5,000 clicked points (the banded sparse
+//    solve vs the dense FullPivLU it replaced, kept here as the reference),
+//    and approximating 20,000 samples at 0.001 mm;
+//  - tessellating the 10 m wave surface and a 20,000-span curve within the budget.
 #include <benchmark/benchmark.h>
 #include <opensubdiv/far/stencilTableFactory.h>
 #include <opensubdiv/far/topologyDescriptor.h>
@@ -14,11 +18,13 @@
 #include <TColStd_Array1OfReal.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 #include <cmath>
+#include <eigen3/Eigen/Dense>  // engine_geom links Eigen privately: the dense reference reaches it by its path
 #include <memory>
 #include <numbers>
 #include <random>
 #include <vector>
 
+#include "engine/geom/basis.h"
 #include "engine/geom/fit.h"
 #include "engine/geom/nurbs_surface.h"
 #include "engine/geom/surface_grid.h"
@@ -298,5 +304,99 @@ void BM_FitStroke84_Incremental(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 84);  // per sample
 }
 BENCHMARK(BM_FitStroke84_Incremental)->Unit(benchmark::kMicrosecond);
+
+// --- Interpolation of many clicked points: banded vs dense -----------------------
+
+std::vector<Vec3> helix(int n) {  // 2 mm between clicks
+  std::vector<Vec3> pts;
+  for (int k = 0; k < n; ++k) {
+    const double a = 0.02 * k;
+    pts.emplace_back(100.0 * std::cos(a), 100.0 * std::sin(a), 0.5 * k);
+  }
+  return pts;
+}
+
+void BM_Interpolate_Banded(benchmark::State& state) {
+  const std::vector<Vec3> pts = helix(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    auto c = interpolate(pts);
+    benchmark::DoNotOptimize(c->points.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_Interpolate_Banded)->Arg(1000)->Arg(2000)->Arg(5000)->Unit(benchmark::kMillisecond);
+
+// What interpolate() did before issue 19: the same system, dense, by FullPivLU.
+void BM_Interpolate_DenseReference(benchmark::State& state) {
+  const std::vector<Vec3> pts = helix(static_cast<int>(state.range(0)));
+  const int n = static_cast<int>(pts.size()), p = 3;
+  for (auto _ : state) {
+    const std::vector<double> t = parameterize(pts, Parameterization::Centripetal);
+    const std::vector<double> knots = averaging_knots(t, p);
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n), b(n, 3);
+    double basis[4];
+    for (int k = 0; k < n; ++k) {
+      const int span = find_span(knots, p, t[static_cast<std::size_t>(k)]);
+      basis_functions(knots, p, span, t[static_cast<std::size_t>(k)], basis);
+      for (int j = 0; j <= p; ++j) A(k, span - p + j) = basis[j];
+      const Vec3& q = pts[static_cast<std::size_t>(k)];
+      b(k, 0) = q.x, b(k, 1) = q.y, b(k, 2) = q.z;
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+    const Eigen::MatrixXd x = lu.solve(b);
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_Interpolate_DenseReference)->Arg(1000)->Arg(2000)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_Approximate20000Samples_0p001mm(benchmark::State& state) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g(0.0, 0.2);
+  std::vector<Vec3> pts;
+  for (int k = 0; k < 20000; ++k) {
+    const double t = k / 19999.0;
+    pts.emplace_back(4000.0 * t + g(rng), 80.0 * std::sin(20.0 * t) + g(rng), g(rng));
+  }
+  int count = 0;
+  for (auto _ : state) {
+    auto fit = approximate(pts, {.tolerance = 1e-3});
+    count = fit->curve.count();
+    benchmark::DoNotOptimize(fit->curve.points.data());
+  }
+  state.counters["control_points"] = count;
+}
+BENCHMARK(BM_Approximate20000Samples_0p001mm)->Unit(benchmark::kMillisecond);
+
+// --- Tessellation within the budget (issue 19 item 11) -----------------------------
+
+void BM_Tessellate_TenMetreWaves_Budget(benchmark::State& state) {
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j) pts.emplace_back(100.0 * i, 100.0 * j, (i + j) % 2 == 0 ? 10000.0 : -10000.0);
+  const NurbsSurface s = make_clamped_surface(3, 3, 12, 12, pts);
+  std::size_t vertices = 0;
+  for (auto _ : state) {
+    const SurfaceMesh mesh = tessellate(s, {.chord = 0.1});
+    vertices = mesh.positions.size();
+    benchmark::DoNotOptimize(mesh.positions.data());
+  }
+  state.counters["vertices"] = static_cast<double>(vertices);
+}
+BENCHMARK(BM_Tessellate_TenMetreWaves_Budget)->Unit(benchmark::kMillisecond);
+
+void BM_Tessellate_Curve20000Spans_Budget(benchmark::State& state) {
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 20003; ++i) pts.emplace_back(double(i), i % 2 == 0 ? 50.0 : -50.0, 0.0);
+  const NurbsCurve c = make_clamped_curve(3, pts);
+  std::size_t vertices = 0;
+  for (auto _ : state) {
+    const Polyline line = tessellate(c, {.chord = 0.1});
+    vertices = line.points.size();
+    benchmark::DoNotOptimize(line.points.data());
+  }
+  state.counters["vertices"] = static_cast<double>(vertices);
+}
+BENCHMARK(BM_Tessellate_Curve20000Spans_Budget)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -67,5 +67,33 @@ printf 'region,mx,my,mz,ox,oy,oz\nhead,1,2,3,4,5,6\n' >"$work/badregion.csv"
 run 1 "bad region" -- "$calib" eval "$work/best.json" "$work/badregion.csv"
 grep -q "region must be 'eye' or 'pen', got 'head'" "$work/err.txt" || fail "bad region message: $(cat "$work/err.txt")"
 
+# Out-of-range measurements: refused with the file, line, column and value;
+# nothing written (issue 19: one row of 1e308 wrote a screen.json of nulls).
+{ head -5 "$d/grid.csv"; echo "3,2,1e308,0,0"; sed -n '6,$p' "$d/grid.csv"; } >"$work/huge_grid.csv"
+run 1 "screen with a 1e308 row" -- "$calib" screen "$work/huge_grid.csv" --out "$work/huge_screen.json"
+grep -q "huge_grid.csv:6: column 'ox' is 1e+308, outside -100000..100000" "$work/err.txt" ||
+  fail "1e308 grid row message: $(cat "$work/err.txt")"
+[ ! -e "$work/huge_screen.json" ] || fail "screen wrote a calibration from a 1e308 row: $(head -c 300 "$work/huge_screen.json")"
+{ head -3 "$d/eye.csv"; echo "1e308,0,0,1,2,3"; sed -n '4,$p' "$d/eye.csv"; } >"$work/huge_eye.csv"
+run 1 "fit with a 1e308 point" -- "$calib" fit --eye "$work/huge_eye.csv" --pen "$d/pen.csv" --out "$work/x.json"
+grep -q "huge_eye.csv:4: column 'mx' is 1e+308" "$work/err.txt" || fail "1e308 point message: $(cat "$work/err.txt")"
+[ ! -e "$work/x.json" ] || fail "fit wrote a calibration from a 1e308 point"
+# What spatial-calib writes never holds null (NaN/inf).
+for f in "$work"/paper.json "$work"/poly.json "$work"/rbf.json "$work"/best.json "$work"/screen.json "$work"/depth.json; do
+  ! grep -q "null" "$f" || fail "$f holds null"
+done
+
+# Broken calibration files: refused when loaded, naming the file, the field and the value.
+sed 's/"scale": [0-9.e+-]*/"scale": -1/' "$work/rbf.json" >"$work/neg_scale.json"
+run 1 "eval of an RBF with scale -1" -- "$calib" eval "$work/neg_scale.json" "$d/test.csv"
+grep -q "neg_scale.json': tracker correction: field 'correction.scale' is -1; expected 0.001..100000 mm" "$work/err.txt" ||
+  fail "scale -1 message: $(cat "$work/err.txt")"
+printf '{"optical_to_screen":[[0,0,0,0],[0,0,0,0],[0,0,0,0],[0,0,0,1]]}\n' >"$work/zero_screen.json"
+printf 'hx,hy,hz,hqw,hqx,hqy,hqz,px,py,pz\n0,0,0,1,0,0,0,20,-30,0\n' >"$work/marks.csv"
+run 1 "eyes with an all-zero screen matrix" -- "$calib" eyes "$work/marks.csv" "$work/marks.csv" --ipd 63 \
+  --screen "$work/zero_screen.json" --out "$work/x.json"
+grep -q "zero_screen.json': screen registration: field 'optical_to_screen' is not rigid" "$work/err.txt" ||
+  fail "zero screen message: $(cat "$work/err.txt")"
+
 if [ "$failures" -ne 0 ]; then echo "$failures check(s) failed"; exit 1; fi
 echo "spatial-calib: all checks passed"

@@ -41,4 +41,14 @@ grep -q "entities:" "$work/out.txt" || fail "smoke run printed no entity count"
 expect_exit 1 "smoke run with an unwritable DOT path" -- "$sketch" smoke --frames 2 --dump-frame-graph /nonexistent/dir/g.dot
 grep -q "/nonexistent/dir/g.dot" "$work/err.txt" || fail "unwritable path not named in the message"
 
+# run --record refuses to replace its inputs, before any window opens.
+printf 't,sensor,x,y,z,qw,qx,qy,qz,buttons\n0,pen,1,2,3,1,0,0,0,0\n' >"$work/t.csv"
+cp "$work/t.csv" "$work/t_copy.csv"
+expect_exit 2 "run --record over its replayed trace" -- "$sketch" run --tracker "replay:$work/t.csv" \
+  --record "$work/t.csv" --open "$work/doc.ssk"
+grep -q "is the replayed trace" "$work/err.txt" || fail "run --record over the trace: $(cat "$work/err.txt")"
+cmp -s "$work/t.csv" "$work/t_copy.csv" || fail "run --record over the trace changed it"
+expect_exit 2 "run --record over its document" -- "$sketch" run --open "$work/doc.ssk" --record "$work/doc.ssk"
+grep -q "is the document" "$work/err.txt" || fail "run --record over the document: $(cat "$work/err.txt")"
+
 if [ "$failures" -eq 0 ]; then echo "cli: all checks passed"; else echo "cli: $failures check(s) failed"; exit 1; fi

@@ -36,7 +36,7 @@ echo '{"format": "something else"}' >"$work/other.json"
 echo '[{"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/bad.json"
 cp "$doc" "$work/before.ssk"
 "$sketch" edit "$doc" --commands "$work/bad.json" >/dev/null 2>"$work/err.txt"
-[ $? -eq 1 ] && grep -q "step 0: curve.create: interpolate: needs at least 2 points" "$work/err.txt" || fail "bad command: $(cat "$work/err.txt")"
+[ $? -eq 1 ] && grep -q "step 1: curve.create: interpolate: needs at least 2 points" "$work/err.txt" || fail "bad command: $(cat "$work/err.txt")"
 cmp -s "$doc" "$work/before.ssk" || fail "a failed edit changed the document"
 # The failed run's good steps wait in the journal; the next edit recovers them.
 echo '[{"command": "layer.create", "params": {"name": "roof"}}, {"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/half.json"
@@ -48,6 +48,53 @@ grep -q "recovered 1 unsaved step" "$work/recover.txt" || fail "recovery message
 "$sketch" info "$doc" | grep -q "roof" || fail "the recovered layer is missing"
 "$sketch" export "$doc" --format stl --out "$work/x.stl" >/dev/null 2>&1
 [ $? -eq 2 ] || fail "unknown format should be a usage error"
+
+# Issue 19.1: a crash's recovered work survives an edit that fails after the
+# recovery, and the next edit gets both the crash's steps and the good ones.
+echo '[{"command": "layer.create", "params": {"name": "crash-work"}}, {"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/crash.json"
+"$sketch" edit "$doc" --commands "$work/crash.json" >/dev/null 2>&1   # the "crash": step 2 fails, step 1 is journalled
+echo '[{"command": "layer.create", "params": {"name": "after-crash"}}, {"comand": "typo"}]' >"$work/typo.json"
+"$sketch" edit "$doc" --commands "$work/typo.json" >/dev/null 2>"$work/err.txt"
+[ $? -eq 1 ] && grep -q "step 2: unknown field \"comand\"" "$work/err.txt" || fail "a typo in the script: $(cat "$work/err.txt")"
+echo '[{"command": "layer.create", "params": {"name": "after-crash"}}, {"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/fails.json"
+"$sketch" edit "$doc" --commands "$work/fails.json" >"$work/out.txt" 2>"$work/err.txt"
+[ $? -eq 1 ] && grep -q "recovered 1 unsaved step" "$work/out.txt" && grep -q "kept in" "$work/err.txt" || fail "failing edit after recovery: $(cat "$work/out.txt" "$work/err.txt")"
+"$sketch" edit "$doc" --commands "$work/nothing.json" >"$work/recover.txt" 2>&1 || fail "second recovery failed: $(cat "$work/recover.txt")"
+grep -q "recovered 2 unsaved step" "$work/recover.txt" || fail "second recovery: $(cat "$work/recover.txt")"
+"$sketch" info "$doc" >"$work/info.txt"
+grep -q "crash-work" "$work/info.txt" && grep -q "after-crash" "$work/info.txt" || fail "recovered work lost: $(cat "$work/info.txt")"
+
+# 19.2 / 17: a journal damaged in the middle stops edit with its line number,
+# and --discard-journal (which edit now has) sets it aside.
+echo '[{"command": "layer.create", "params": {"name": "a"}}, {"command": "layer.create", "params": {"name": "b"}}, {"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/crash2.json"
+"$sketch" edit "$doc" --commands "$work/crash2.json" >/dev/null 2>&1   # two good records in the journal
+sed -i '2s/"a"/"A"/' "$doc.journal"                                    # one byte changed in the first
+"$sketch" edit "$doc" --commands "$work/nothing.json" >/dev/null 2>"$work/err.txt"
+[ $? -eq 1 ] && grep -q "journal line 2 of" "$work/err.txt" && grep -q -- "--discard-journal" "$work/err.txt" || fail "damaged journal: $(cat "$work/err.txt")"
+"$sketch" edit "$doc" --commands "$work/nothing.json" --discard-journal >"$work/out.txt" 2>&1 || fail "--discard-journal: $(cat "$work/out.txt")"
+grep -q "set the unsaved work aside in $doc.journal.discarded" "$work/out.txt" && [ -f "$doc.journal.discarded" ] || fail "journal not set aside: $(cat "$work/out.txt")"
+
+# 19.3: no output may replace the document or its companions.
+cp "$doc" "$work/before.ssk"
+for out in "$doc" "$doc.journal" "$doc.bak1"; do
+  "$sketch" export "$doc" --format obj --out "$out" >/dev/null 2>"$work/err.txt"
+  [ $? -eq 1 ] && grep -q "choose another output file" "$work/err.txt" || fail "export over $out: $(cat "$work/err.txt")"
+done
+ln -sf "$doc" "$work/alias.ssk"
+"$sketch" export "$doc" --format iges --out "$work/alias.ssk" >/dev/null 2>&1 && fail "export over a link to the document"
+cmp -s "$doc" "$work/before.ssk" || fail "an export replaced the document"
+
+# 19.18: steps that are not steps.
+for bad in '[{"undo": -5}]' '[{"undo": 1.5}]' '[{"undo": 1e20}]' '[{"redo": "2"}]' '[7]' '[{"command": 3}]' '[{"command": "layer.create", "params": []}]'; do
+  echo "$bad" >"$work/bad_step.json"
+  "$sketch" edit "$doc" --commands "$work/bad_step.json" >/dev/null 2>"$work/err.txt"
+  [ $? -eq 1 ] && grep -q "step 1: .*(nothing was run)" "$work/err.txt" || fail "bad step $bad: $(cat "$work/err.txt")"
+done
+cmp -s "$doc" "$work/before.ssk" || fail "a refused script changed the document"
+# 19.8: a 100,000-level script is refused, not a stack overflow.
+python3 -c "print('[' * 100000 + ']' * 100000)" >"$work/deep.json"
+"$sketch" edit "$doc" --commands "$work/deep.json" >/dev/null 2>"$work/err.txt"
+[ $? -eq 1 ] && grep -q "deeper than 64 levels" "$work/err.txt" || fail "deep script: $(cat "$work/err.txt")"
 
 if [ "$failures" -ne 0 ]; then echo "$failures check(s) failed"; exit 1; fi
 echo "document commands: all checks passed"

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "engine/cli/subcommand.h"
+#include "engine/core/json_text.h"
 #include "engine/core/format.h"
 #include "engine/geom/nurbs_curve.h"
 #include "engine/geom/nurbs_surface.h"
@@ -215,12 +216,9 @@ class NurbsCommand final : public cli::Subcommand {
       if (!in) return report("cannot open '" + file_ + "'");
       text.assign(std::istreambuf_iterator<char>(in), {});
     }
-    json doc;
-    try {
-      doc = json::parse(text);
-    } catch (const json::exception& e) {
-      return report("'" + file_ + "' is not valid JSON: " + e.what());
-    }
+    auto parsed = core::parse_json_text(text, "'" + file_ + "'");
+    if (!parsed) return report(parsed.error().message);
+    const json& doc = *parsed;
     std::vector<CurveResult> curves;
     std::vector<SurfaceResult> surfaces;
     try {

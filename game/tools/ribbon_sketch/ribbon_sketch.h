@@ -27,14 +27,41 @@ struct Outbox : workbench::CommandOutbox {
   static constexpr std::string_view kTypeName = "ribbon_sketch.Outbox";
 };
 
-// The ribbon being drawn, in the screen frame: its samples and widths so far
-// (drawn through document::ribbon_cage, as it will be stored).
+// The ribbon being drawn, in the screen frame, drawn as it will be stored
+// (document::ribbon_cage's two-row cage, its OpenSubdiv limit surface): the
+// last faces, which the next samples still change. The faces before them are
+// final and go to LiveRibbonParts, so a frame's work does not grow with the
+// ribbon: each frame evaluates a cage of about kRibbonTailFaces +
+// kRibbonMarginFaces columns, whatever the ribbon's length.
 struct LiveRibbon {
   static constexpr std::string_view kTypeName = "ribbon_sketch.LiveRibbon";
-  std::vector<document::PenSample> samples;
-  std::vector<double> widths_mm;
+  std::vector<glm::vec3> positions_mm, normals;
+  std::vector<std::uint32_t> indices;
   glm::vec4 colour{0.9f, 0.6f, 0.2f, 1.0f};
+  std::size_t faces_evaluated = 0;  // limit-surface faces tessellated this frame (bounded)
 };
+
+// A finished piece of the ribbon being drawn: final when made; its drawable
+// is made once (the frame it appears) and left alone after.
+struct LiveRibbonPart {
+  static constexpr std::string_view kTypeName = "ribbon_sketch.LiveRibbonPart";
+  std::vector<glm::vec3> positions_mm, normals;
+  std::vector<std::uint32_t> indices;
+  glm::vec4 colour{0.9f, 0.6f, 0.2f, 1.0f};
+  bool shown = false;
+};
+
+// The live preview's tessellation: segments per cage face (each way).
+inline constexpr int kRibbonSegments = 3;
+// Faces whose cage columns may still change (the last column moves with the
+// next sample; a face's limit depends on the columns next to it and on the
+// end corner's rule): they are re-evaluated every frame.
+inline constexpr int kRibbonTailFaces = 5;
+// Columns before the first changing face that its cage window starts with, so
+// the window's own start corner does not reach the faces evaluated.
+inline constexpr int kRibbonMarginFaces = 3;
+// Final faces are handed to a LiveRibbonPart this many at a time.
+inline constexpr std::size_t kRibbonPartFaces = 64;
 
 // The width for a speed, before smoothing.
 double ribbon_width(const workbench::Workbench& bench, double speed_mm_s);
@@ -60,7 +87,7 @@ struct RibbonSketchSystem {
   static constexpr std::string_view kName = "ribbon_sketch.draw";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<input::PenState, workbench::Workbench, workbench::Workspace>;
-  using Writes = frame::TypeList<LiveRibbon, Outbox>;
+  using Writes = frame::TypeList<LiveRibbon, LiveRibbonPart, Outbox>;
   void run(frame::Context<RibbonSketchSystem>& ctx);
 
  private:
@@ -70,9 +97,22 @@ struct RibbonSketchSystem {
     glm::dquat q;
     double width;
   };
+  struct Column {
+    glm::dvec3 left, right;
+  };
   void finish(frame::Context<RibbonSketchSystem>& ctx, const workbench::Workbench& bench);
+  // The preview after a new sample: final faces to parts, the rest to `live`.
+  void update_preview(frame::Context<RibbonSketchSystem>& ctx, LiveRibbon& live);
   bool drawing_ = false;
-  std::vector<Sample> samples_;
+  std::vector<Sample> samples_;            // document coordinates (what is stored)
+  std::vector<document::PenSample> shown_;  // screen frame (what is drawn), with shown_widths_
+  std::vector<double> shown_widths_;
+  std::vector<Column> columns_;            // the cage's final columns (all but the last), screen frame
+  std::size_t final_faces_ = 0;            // faces in parts or in final_
+  LiveRibbonPart final_;                   // final faces not yet in a part
+  std::size_t final_count_ = 0;            // ... how many
+  bool parts_unshown_ = false;
+  glm::vec4 colour_{0.0f};
   RibbonWidthFilter width_;
   glm::dvec3 last_screen_{0.0};
   std::uint64_t ribbons_ = 0;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -180,6 +181,56 @@ TEST(StrokeFitter, DropsRepeatedAndInvalidSamples) {
   ASSERT_TRUE(fitter.has_curve());
   EXPECT_TRUE(validate(fitter.curve()));
   EXPECT_NEAR(glm::length(evaluate(fitter.curve(), fitter.curve().domain().lo + 2.5) - Vec3(2.5, 0, 0)), 0.0, 1e-9);
+}
+
+// A helix of n clicked points, 2 mm apart along it (issue 19 item 13: 5,000
+// points took over a minute with the dense solve).
+std::vector<Vec3> helix(int n) {
+  std::vector<Vec3> pts;
+  for (int k = 0; k < n; ++k) {
+    const double a = 0.02 * k;
+    pts.emplace_back(100.0 * std::cos(a), 100.0 * std::sin(a), 0.5 * k);
+  }
+  return pts;
+}
+
+TEST(Interpolate, ThousandsOfPointsAreSolvedBandedAndPassThroughEveryPoint) {
+  const std::vector<Vec3> pts = helix(5000);
+  for (int degree : {1, 3, 5}) {
+    auto c = interpolate(pts, {.degree = degree});
+    ASSERT_TRUE(c) << c.error().message;
+    ASSERT_TRUE(validate(*c));
+    EXPECT_EQ(c->count(), 5000);
+    const std::vector<double> t = parameterize(pts, Parameterization::Centripetal);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < pts.size(); ++k) worst = std::max(worst, glm::length(evaluate(*c, t[k]) - pts[k]));
+    EXPECT_LE(worst, 1e-9 * 2500.0) << "degree " << degree;  // relative to the helix's size
+  }
+  // With end tangents (rows off the band's diagonal): still exact.
+  auto c = interpolate(helix(2000), {.start_tangent = Vec3(0, 1, 0), .end_tangent = Vec3(0, 0, 1)});
+  ASSERT_TRUE(c) << c.error().message;
+  EXPECT_EQ(c->count(), 2002);
+  EXPECT_NEAR(glm::dot(glm::normalize(derivatives(*c, 0.0).d1), Vec3(0, 1, 0)), 1.0, 1e-9);
+  EXPECT_NEAR(glm::dot(glm::normalize(derivatives(*c, 1.0).d1), Vec3(0, 0, 1)), 1.0, 1e-9);
+}
+
+TEST(Interpolate, DegreeAboveTheKernelsIsRefusedByName) {
+  auto c = interpolate(helix(40), {.degree = 16});
+  ASSERT_FALSE(c);
+  EXPECT_NE(c.error().message.find("degree must be in [1, 15], got 16"), std::string::npos) << c.error().message;
+  EXPECT_TRUE(interpolate(helix(40), {.degree = 15}));
+}
+
+TEST(Approximate, TwentyThousandSamplesAtATightToleranceAreBandedToo) {
+  const std::vector<Vec3> pts = sample(20000, 0.05, 7, 0.5, 60.0);
+  auto fit = approximate(pts, {.tolerance = 1e-3});
+  ASSERT_TRUE(fit) << fit.error().message;
+  EXPECT_TRUE(validate(fit->curve));
+  EXPECT_GT(fit->curve.count(), 1000);
+  EXPECT_LE(fit->max_error, 0.05);  // the best it can: near interpolation of the noise
+  auto bad = approximate(pts, {.tolerance = std::numeric_limits<double>::infinity()});
+  ASSERT_FALSE(bad);
+  EXPECT_NE(bad.error().message.find("tolerance must be positive and finite"), std::string::npos);
 }
 
 }  // namespace

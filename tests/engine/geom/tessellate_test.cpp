@@ -438,5 +438,175 @@ TEST(SurfaceTessellator, DraggingABoundaryPointInThePlaneKeepsTheBoundary) {
   EXPECT_LE(worst_mesh_to_surface(edited, tess.mesh(), chord), chord * (1.0 + 1e-9));
   EXPECT_LE(worst_boundary_gap(edited, tess.mesh()), chord * (1.0 + 1e-9));
 }
+
+// --- the budget -----------------------------------------------------------------
+
+// The surface of issue 19 item 11: 12 x 12 control points over a metre with
+// waves of 10 m (a 13.7 KB document that made the OBJ export take 36 s).
+NurbsSurface ten_metre_waves() {
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j) pts.emplace_back(100.0 * i, 100.0 * j, (i + j) % 2 == 0 ? 10000.0 : -10000.0);
+  return make_clamped_surface(3, 3, 12, 12, pts);
+}
+
+// A cubic of `spans` knot spans zigzagging 50 mm every millimetre.
+NurbsCurve zigzag(int spans) {
+  std::vector<Vec3> pts;
+  for (int i = 0; i < spans + 3; ++i) pts.emplace_back(double(i), i % 2 == 0 ? 50.0 : -50.0, 0.0);
+  return make_clamped_curve(3, std::move(pts));
+}
+
+bool increasing(const std::vector<double>& t) {
+  for (std::size_t k = 0; k + 1 < t.size(); ++k)
+    if (!(t[k] < t[k + 1])) return false;
+  return true;
+}
+
+TEST(TessellationBudget, TenMetreWavesAreCoarsenedToTheBudgetAndSaySo) {
+  const NurbsSurface s = ten_metre_waves();
+  const SurfaceMesh mesh = tessellate(s, {.chord = 0.1});
+  EXPECT_LE(mesh.positions.size(), kObjectVertexBudget);
+  EXPECT_GT(mesh.positions.size(), kObjectVertexBudget / 2);  // the budget is used, not wasted
+  ASSERT_EQ(mesh.positions.size(), static_cast<std::size_t>(mesh.rows * mesh.columns));
+  ASSERT_EQ(mesh.indices.size(), static_cast<std::size_t>(6 * (mesh.rows - 1) * (mesh.columns - 1)));
+  const TessellationReport& r = mesh.report;
+  EXPECT_TRUE(r.coarsened);
+  EXPECT_EQ(r.vertices, mesh.positions.size());
+  EXPECT_GT(r.wanted_vertices, kObjectVertexBudget);
+  EXPECT_EQ(r.requested_chord, 0.1);
+  EXPECT_GT(r.achieved_chord, 0.1);
+  EXPECT_LT(r.achieved_chord, 100.0);  // coarser, not useless: the waves are 20 m high
+  // The report's chord is what the mesh achieves at its edges' middles.
+  auto to_segment = [](const Vec3& p, const Vec3& a, const Vec3& b) {
+    const double t = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
+    return glm::length(p - (a + t * (b - a)));
+  };
+  double worst = 0.0;
+  for (int a = 0; a + 1 < mesh.rows; a += 7)
+    for (int b = 0; b < mesh.columns; b += 11) {
+      const auto k0 = static_cast<std::size_t>(a * mesh.columns + b), k1 = k0 + static_cast<std::size_t>(mesh.columns);
+      const glm::dvec2 uv = 0.5 * (mesh.uvs[k0] + mesh.uvs[k1]);
+      worst = std::max(worst, to_segment(evaluate(s, uv.x, uv.y), mesh.positions[k0], mesh.positions[k1]));
+    }
+  EXPECT_LE(worst, r.achieved_chord * (1.0 + 1e-9));
+  EXPECT_GT(worst, 0.1);
+  const std::string message = coarsening_message("surface 7", r);
+  EXPECT_NE(message.find("surface 7"), std::string::npos) << message;
+  EXPECT_NE(message.find(std::to_string(r.vertices) + " vertices"), std::string::npos) << message;
+  EXPECT_NE(message.find("instead of 0.1 mm"), std::string::npos) << message;
+}
+
+TEST(TessellationBudget, ANormalSurfaceIsNotCoarsened) {
+  const SurfaceMesh mesh = tessellate(bumpy_patch(), {.chord = 0.1});
+  EXPECT_FALSE(mesh.report.coarsened);
+  EXPECT_EQ(mesh.report.achieved_chord, 0.1);
+  EXPECT_EQ(mesh.report.vertices, mesh.positions.size());
+  EXPECT_EQ(mesh.report.wanted_vertices, mesh.positions.size());
+  EXPECT_EQ(coarsening_message("surface 1", mesh.report), "");
+}
+
+TEST(TessellationBudget, ASmallBudgetKeepsTheKnotsAndTheShapeOfTheRefinement) {
+  const NurbsSurface s = bumpy_patch();
+  const TessellationPlan full = plan_tessellation(s, {.chord = 0.1});
+  const TessellationPlan small = plan_tessellation(s, {.chord = 0.1, .max_vertices = 1000});
+  EXPECT_LE(small.us.size() * small.vs.size(), 1000u);
+  EXPECT_GT(small.us.size() * small.vs.size(), 500u);
+  EXPECT_TRUE(small.report.coarsened);
+  EXPECT_LT(small.scale, 1.0);
+  ASSERT_EQ(small.u_segments.size(), full.u_segments.size());  // one entry per span: knots are grid lines
+  for (std::size_t k = 0; k < small.u_segments.size(); ++k) {
+    EXPECT_GE(small.u_segments[k], 1);
+    EXPECT_LE(small.u_segments[k], full.u_segments[k]);
+  }
+  EXPECT_TRUE(increasing(small.us) && increasing(small.vs));
+  EXPECT_EQ(small.us.front(), full.us.front());
+  EXPECT_EQ(small.us.back(), full.us.back());
+}
+
+TEST(TessellationBudget, BelowOneSegmentPerSpanTheGridLinesSkipKnots) {
+  const NurbsSurface s = bumpy_patch(40);  // 37 x 37 spans: 1444 vertices at one segment per span
+  const SurfaceMesh mesh = tessellate(s, {.chord = 0.1, .max_vertices = 400});
+  EXPECT_LE(mesh.positions.size(), 400u);
+  EXPECT_GE(mesh.positions.size(), 4u);
+  EXPECT_TRUE(mesh.report.coarsened);
+  EXPECT_GT(mesh.report.achieved_chord, 0.1);
+  EXPECT_EQ(mesh.positions.front(), evaluate(s, 0.0, 0.0));
+  EXPECT_EQ(mesh.positions.back(), evaluate(s, 1.0, 1.0));
+  // Even a budget below the smallest grid gives the 2 x 2 corners.
+  EXPECT_EQ(tessellate(s, {.chord = 0.1, .max_vertices = 1}).positions.size(), 4u);
+}
+
+TEST(TessellationBudget, DraggingOnACoarsenedSurfaceStaysWithinTheBudget) {
+  SurfaceTessellator tess(ten_metre_waves(), {.chord = 0.1, .max_vertices = 20000});
+  ASSERT_TRUE(tess.mesh().report.coarsened);
+  for (int step = 0; step < 3; ++step) {
+    tess.move_control_point(5, 6, tess.surface().point(5, 6) + Vec3(0, 0, 3000.0 * (step + 1)));
+    EXPECT_LE(tess.mesh().positions.size(), 20000u);
+    EXPECT_EQ(tess.mesh().positions.size(), static_cast<std::size_t>(tess.mesh().rows * tess.mesh().columns));
+  }
+}
+
+TEST(TessellationBudget, ACurveOf20000SpansIsCoarsenedToTheBudget) {
+  const NurbsCurve c = zigzag(20000);
+  const Polyline line = tessellate(c, {.chord = 0.1});
+  EXPECT_LE(line.points.size(), kObjectVertexBudget);
+  EXPECT_GT(line.points.size(), 20000u);  // still every knot
+  EXPECT_TRUE(line.report.coarsened);
+  EXPECT_GT(line.report.wanted_vertices, kObjectVertexBudget);
+  EXPECT_GT(line.report.achieved_chord, 0.1);
+  EXPECT_LT(line.report.achieved_chord, 50.0);
+  EXPECT_TRUE(increasing(line.params));
+  EXPECT_EQ(line.points.front(), evaluate(c, 0.0));
+  EXPECT_EQ(line.points.back(), evaluate(c, 1.0));
+  // Fewer vertices than spans: spread over them.
+  const Polyline few = tessellate(c, {.chord = 0.1, .max_vertices = 1000});
+  EXPECT_LE(few.points.size(), 1000u);
+  EXPECT_GT(few.points.size(), 900u);
+  EXPECT_TRUE(few.report.coarsened);
+  EXPECT_TRUE(increasing(few.params));
+  EXPECT_EQ(few.points.back(), evaluate(c, 1.0));
+}
+
+TEST(TessellationBudget, ANormalCurveIsNotCoarsened) {
+  const Polyline line = tessellate(testing::circle(100.0), {.chord = 0.01});
+  EXPECT_FALSE(line.report.coarsened);
+  EXPECT_EQ(line.report.vertices, line.points.size());
+  EXPECT_EQ(line.report.achieved_chord, 0.01);
+}
+
+TEST(TessellationBudget, ShareCapsTheLargestAlike) {
+  const std::vector<std::size_t> wanted = {10, 1000, 5000};
+  EXPECT_EQ(share_vertex_budget(wanted, 10000), wanted);
+  const std::vector<std::size_t> share = share_vertex_budget(wanted, 3000);
+  EXPECT_EQ(share[0], 10u);
+  EXPECT_EQ(share[1], 1000u);
+  EXPECT_EQ(share[2], 1990u);
+  const std::vector<std::size_t> tight = share_vertex_budget(wanted, 1000);
+  EXPECT_EQ(tight[0], 10u);
+  EXPECT_EQ(tight[1], tight[2]);
+  EXPECT_LE(tight[0] + tight[1] + tight[2], 1000u);
+  EXPECT_EQ(share_vertex_budget(wanted, 10, 64), (std::vector<std::size_t>{10, 64, 64}));  // the floor
+}
+
+TEST(TessellationBudget, ADocumentsObjectsShareItsBudget) {
+  const std::vector<Shape> shapes = {ten_metre_waves(), testing::circle(100.0), ten_metre_waves(), zigzag(20000)};
+  const TessellationBudget budget{.object_vertices = 100000, .document_vertices = 150000};
+  const std::vector<Tessellated> parts = tessellate_all(shapes, {.chord = 0.1}, budget);
+  ASSERT_EQ(parts.size(), 4u);
+  std::size_t total = 0;
+  for (const Tessellated& t : parts) total += report_of(t).vertices;
+  EXPECT_LE(total, budget.document_vertices);
+  EXPECT_FALSE(report_of(parts[1]).coarsened);  // the small circle keeps its tolerance
+  EXPECT_EQ(std::get<Polyline>(parts[1]).points.size(),
+            tessellate(testing::circle(100.0), {.chord = 0.1}).points.size());
+  for (std::size_t k : {0u, 2u, 3u}) {
+    EXPECT_TRUE(report_of(parts[k]).coarsened) << k;
+    EXPECT_GT(report_of(parts[k]).wanted_vertices, budget.object_vertices) << k;
+  }
+  EXPECT_TRUE(std::holds_alternative<SurfaceMesh>(parts[0]));
+  EXPECT_TRUE(std::holds_alternative<Polyline>(parts[3]));
+}
+
 }  // namespace
 }  // namespace spatial::geom

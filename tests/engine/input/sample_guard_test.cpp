@@ -27,6 +27,21 @@ TEST(SampleGuard, RejectsEachKindOfFault) {
   EXPECT_EQ(g.check(0.3, {400, 0, 0}, kId), SampleVerdict::Reacquired);  // after a dropout anything goes
 }
 
+TEST(SampleGuard, PositionsOutsideThePlausibleVolumeNeverPass) {
+  SampleGuard g;
+  EXPECT_EQ(g.check(0.00, {0, 0, 0}, kId), SampleVerdict::Accepted);
+  // 1e308 mm is finite, but no tracker is 1e305 km away; three of them agree with each other,
+  // which used to re-acquire on them.
+  for (int k = 1; k <= 5; ++k) EXPECT_EQ(g.check(0.01 * k, {1e308, 0, 0}, kId), SampleVerdict::OutOfRange);
+  EXPECT_EQ(g.check(0.06, {0, -1e308, 0}, kId), SampleVerdict::OutOfRange);
+  EXPECT_EQ(g.check(0.07, {0, 0, 100000.001}, kId), SampleVerdict::OutOfRange);  // just over 100 m
+  EXPECT_STREQ(verdict_name(SampleVerdict::OutOfRange), "position outside the tracking volume");
+  // 99 m away (a far tracker origin) is still a pose: after a dropout it is re-acquired.
+  EXPECT_EQ(g.check(1.0, {99000, 0, 0}, kId), SampleVerdict::Reacquired);
+  SampleGuard small({.max_abs_position_mm = 5000.0});
+  EXPECT_EQ(small.check(0.0, {5001, 0, 0}, kId), SampleVerdict::OutOfRange);
+}
+
 TEST(SampleGuard, ReacquiresWhenTheReferenceWasTheOutlier) {
   SampleGuard g;
   g.check(0.0, {0, 0, 0}, kId);

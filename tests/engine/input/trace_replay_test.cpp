@@ -64,6 +64,84 @@ TEST(TraceRecorder, RecordingReplaysExactly) {
   }
 }
 
+const char* kGappy =
+    "t,sensor,x,y,z,qw,qx,qy,qz,buttons\n"
+    "0.0,pen,1,0,0,1,0,0,0,0\n0.5,pen,2,0,0,1,0,0,0,0\n"
+    "10000000.0,pen,3,0,0,1,0,0,0,0\n10000000.25,pen,4,0,0,1,0,0,0,0\n"
+    "10000003.25,head,0,0,800,1,0,0,0,0\n";
+
+TEST(TraceGaps, LongGapsAreFoundWithTheirTimeAndLine) {
+  auto trace = parse_trace(kGappy, "gappy.csv");
+  ASSERT_TRUE(trace) << trace.error().message;
+  const auto gaps = find_gaps(*trace);
+  ASSERT_EQ(gaps.size(), 2u);  // 1e7 s and 3 s; 0.5 s and 0.25 s are no gaps
+  EXPECT_EQ(gaps[0].row, 2u);
+  EXPECT_EQ(gaps[0].line, 4);
+  EXPECT_EQ(gaps[0].t_s, 0.5);
+  EXPECT_DOUBLE_EQ(gaps[0].length_s, 1e7 - 0.5);
+  EXPECT_EQ(gaps[1].line, 6);
+  EXPECT_EQ(describe_gap(gaps[0], 2.0),
+            "line 4: no sample for 1e+07 s (t = 0.5 s to 10000000 s); real-time replay shortens the gap to 2 s");
+  EXPECT_EQ(describe_gap(gaps[1]), "line 6: no sample for 3 s (t = 10000000.25 s to 10000003.25 s)");
+  Trace unnumbered = *trace;
+  unnumbered.lines.clear();
+  EXPECT_EQ(describe_gap(find_gaps(unnumbered)[0]).substr(0, 9), "sample 3:");
+  EXPECT_TRUE(find_gaps(*trace, 1e8).empty());
+}
+
+TEST(TraceGaps, TheClockShortensLongGapsAndKeepsTheTimingAround) {
+  auto trace = parse_trace(kGappy, "gappy.csv");
+  ASSERT_TRUE(trace);
+  const GapCompressedClock clock(*trace, 2.0);
+  EXPECT_DOUBLE_EQ(clock.replay_length_s(), 0.5 + 2.0 + 0.25 + 2.0);
+  EXPECT_DOUBLE_EQ(clock.trace_time(0.0), 0.0);
+  EXPECT_DOUBLE_EQ(clock.trace_time(0.5), 0.5);
+  EXPECT_DOUBLE_EQ(clock.trace_time(2.4), 2.4);           // into the gap: the time runs on for 2 s ...
+  EXPECT_DOUBLE_EQ(clock.trace_time(2.5), 1e7);           // ... then jumps to the next sample
+  EXPECT_NEAR(clock.trace_time(2.75), 1e7 + 0.25, 1e-8);  // relative timing kept after the gap
+  EXPECT_NEAR(clock.trace_time(4.74), 1e7 + 2.24, 1e-8);  // the second gap, 3 s, shortened too
+  EXPECT_NEAR(clock.trace_time(4.75), 1e7 + 3.25, 1e-8);
+  // Without long gaps the clock is the trace's, shifted to start at 0.
+  auto plain = parse_trace(kTrace, "t.csv");
+  const GapCompressedClock same(*plain);
+  EXPECT_EQ(same.trace_time(0.015), 0.015);
+  EXPECT_TRUE(same.gaps().empty());
+}
+
+TEST(TraceGaps, RealTimeReplaySkipsALongGapAndFastReplayKeepsIt) {
+  auto trace = parse_trace("t,sensor,x,y,z,qw,qx,qy,qz,buttons\n0,pen,1,0,0,1,0,0,0,0\n10000000,pen,2,0,0,1,0,0,0,0\n",
+                           "two.csv");
+  ASSERT_TRUE(trace);
+  auto real_time = make_replay_source(*trace, false);
+  ASSERT_EQ(real_time->notes().size(), 1u);
+  EXPECT_NE(real_time->notes()[0].find("line 3: no sample for 1e+07 s"), std::string::npos) << real_time->notes()[0];
+  EXPECT_NE(real_time->notes()[0].find("shortens the gap to 2 s"), std::string::npos);
+  RawTrackerFrame frame;
+  NavState nav;
+  int frames = 0, lost_frames = 0;
+  for (double now = 0.0; !real_time->finished() && frames < 1000; now += 0.01, ++frames) {
+    real_time->poll(now, frame, nav);
+    if (frame.readings.empty()) {
+      ++lost_frames;
+    } else {
+      EXPECT_EQ(frame.readings[0].time_s, frame.time_s);
+    }
+  }
+  EXPECT_TRUE(real_time->finished());
+  EXPECT_NEAR(frames, 201, 2);   // 2 s at 100 Hz, not 1e7 s
+  EXPECT_GT(lost_frames, 10);    // the dropout is still seen (> the guards' 0.1 s)
+  EXPECT_EQ(frame.time_s, 1e7);  // the readings keep the trace's own times (for --record)
+
+  auto fast = make_replay_source(*trace, true);
+  EXPECT_EQ(fast->notes()[0].find("shortens"), std::string::npos);  // reported, kept
+  std::vector<double> times;
+  for (int k = 0; k < 10 && !fast->finished(); ++k) {
+    fast->poll(0.0, frame, nav);
+    times.push_back(frame.time_s);
+  }
+  EXPECT_EQ(times, (std::vector<double>{0.0, 0.15, 1e7}));  // the one empty frame inside the gap
+}
+
 TEST(DesktopPen, MouseOnAPlaneWheelForDepthKeysForButtons) {
   DesktopPen pen;
   RawTrackerFrame f;
@@ -88,8 +166,8 @@ TEST(DesktopPen, MouseOnAPlaneWheelForDepthKeysForButtons) {
   EXPECT_NEAR(glm::length(e.right_mm - e.left_mm), 63.0, 1e-12);
   EXPECT_TRUE(e.tracked);
   // The nib turned 90 degrees about the pen's axis: its +Y (a ribbon's across) from screen Y to screen Z.
-  pen.update({.cursor_x = 960, .cursor_y = 540, .window_width = 1920, .window_height = 1080, .nib_roll_deg = 90.0},
-             0.2, f);
+  pen.update({.cursor_x = 960, .cursor_y = 540, .window_width = 1920, .window_height = 1080, .nib_roll_deg = 90.0}, 0.2,
+             f);
   const glm::dvec3 across = f.readings[0].orientation * glm::dvec3(0, 1, 0);
   EXPECT_NEAR(std::abs(across.z), 1.0, 1e-12);
 }

@@ -1,7 +1,12 @@
 #include "engine/input/trace.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace spatial::input {
@@ -53,6 +58,70 @@ TEST(Trace, WriterRoundTripsExactly) {
   EXPECT_EQ(back->samples[0].position, a.position);
   EXPECT_EQ(back->samples[0].orientation, a.orientation);
   EXPECT_EQ(back->samples[0].buttons, 5u);
+}
+
+TEST(Trace, RemembersEachSamplesLine) {
+  auto t = parse_trace("# c\nt,sensor,x,y,z,qw,qx,qy,qz,buttons\n0,pen,1,2,3,1,0,0,0,1\n\n# c\n5,pen,1,2,3,1,0,0,0,1\n",
+                       "l.csv");
+  ASSERT_TRUE(t) << t.error().message;
+  EXPECT_EQ(t->lines, (std::vector<int>{3, 6}));
+}
+
+TEST(Trace, GlitchesRoundTripThroughTheWriter) {
+  // A raw recording keeps what the guards would drop: NaN, infinities, 1e308.
+  std::ostringstream out;
+  TraceWriter w(out);
+  w.write({0.0, TraceSensor::Pen, {std::nan(""), std::numeric_limits<double>::infinity(), 1e308}, {1, 0, 0, 0}, 0});
+  w.write({0.01, TraceSensor::Pen, {-std::numeric_limits<double>::infinity(), 0, 0}, {1.4, 0, 0, 0}, 1});
+  w.flush();
+  auto back = parse_trace(out.str(), "raw.csv");
+  ASSERT_TRUE(back) << back.error().message << "\n" << out.str();
+  ASSERT_EQ(back->samples.size(), 2u);
+  EXPECT_TRUE(std::isnan(back->samples[0].position.x));
+  EXPECT_EQ(back->samples[0].position.y, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(back->samples[0].position.z, 1e308);
+  EXPECT_EQ(back->samples[1].position.x, -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(back->samples[1].orientation.w, 1.4);
+}
+
+class RecordTarget : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("record_target_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_ / "sub");
+    std::ofstream(dir_ / "in.csv") << "t,sensor,x,y,z,qw,qx,qy,qz,buttons\n";
+    std::ofstream(dir_ / "other.csv") << "t,sensor,x,y,z,qw,qx,qy,qz,buttons\n";
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string at(const std::string& name) const { return (dir_ / name).string(); }
+  Status check(const std::string& record) const {
+    return check_record_target(record, {{at("in.csv"), "the replayed trace"}});
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(RecordTarget, RefusesTheInputUnderAnyName) {
+  const Status same = check(at("in.csv"));
+  ASSERT_FALSE(same);
+  EXPECT_EQ(same.error().message, "--record '" + at("in.csv") + "' is the replayed trace '" + at("in.csv") +
+                                      "' (the same file): recording would replace it; record to another file");
+  EXPECT_FALSE(check(at("sub/../in.csv")));  // spelled differently
+  std::filesystem::create_symlink(at("in.csv"), at("link.csv"));
+  EXPECT_FALSE(check(at("link.csv")));  // a symlink to it
+  std::filesystem::create_hard_link(at("in.csv"), at("hard.csv"));
+  const Status hard = check(at("hard.csv"));  // a hard link: the same file under another path
+  ASSERT_FALSE(hard);
+  EXPECT_NE(hard.error().message.find("hard.csv"), std::string::npos);
+}
+
+TEST_F(RecordTarget, AcceptsOtherFiles) {
+  EXPECT_TRUE(check(at("other.csv")));
+  EXPECT_TRUE(check(at("new.csv")));     // not there yet
+  EXPECT_TRUE(check(at("sub/in.csv")));  // the same name elsewhere
+  EXPECT_TRUE(check_record_target(at("in.csv"), {{"", "no trace"}}));
+  // Neither there yet, but the same path: still refused (run --open DOC --record DOC).
+  EXPECT_FALSE(check_record_target(at("doc.ssk"), {{at("sub/../doc.ssk"), "the document"}}));
 }
 
 }  // namespace

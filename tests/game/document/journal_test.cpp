@@ -113,3 +113,182 @@ TEST(Journal, RefusesTheWrongBase) {
 
 }  // namespace
 }  // namespace spatial::document
+
+namespace spatial::document {
+namespace {
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+void write_all(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+std::vector<std::string> split_lines(const std::string& bytes) {
+  std::vector<std::string> out;
+  std::size_t pos = 0;
+  while (pos < bytes.size()) {
+    const std::size_t end = bytes.find('\n', pos);
+    out.push_back(bytes.substr(pos, end - pos));
+    if (end == std::string::npos) break;
+    pos = end + 1;
+  }
+  return out;
+}
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const std::string& l : lines) out += l + "\n";
+  return out;
+}
+
+// Damage in the middle, whatever its form, is not a torn end: nothing is
+// replayed, the message names the line and the journal is left as it was.
+TEST(Journal, DamageBeforeIntactRecordsStopsWithTheLineAndKeepsTheJournal) {
+  const std::string path = temp("journal_damage");
+  run_session(path);
+  const std::vector<std::string> lines = split_lines(read_all(path));
+  ASSERT_GT(lines.size(), 6u);
+  const std::vector<std::string> damages = {"", "{\"op\": \"exec\", \"node\": {", "[1, 2, 3]", "42", "{\"op\": 7}",
+                                            std::string(200, '[') + std::string(200, ']'),
+                                            lines[2].substr(0, lines[2].size() / 2) + "#" + lines[2].substr(lines[2].size() / 2 + 1)};
+  // Still valid JSON, a different value: only the checksum sees it.
+  std::string digit_changed = lines[2];
+  const std::size_t d = digit_changed.find_first_of("123456789", digit_changed.find("\"node\""));
+  ASSERT_NE(d, std::string::npos);
+  digit_changed[d] = digit_changed[d] == '9' ? '8' : static_cast<char>(digit_changed[d] + 1);
+  std::vector<std::string> all_damages = damages;
+  all_damages.push_back(digit_changed);
+  for (const std::string& damage : all_damages) {
+    std::vector<std::string> broken = lines;
+    broken[2] = damage;  // line 3 of the file
+    write_all(path, join_lines(broken));
+    const std::string before = read_all(path);
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    auto r = recover_journal(path, doc, history);
+    ASSERT_FALSE(r) << "accepted damage: " << damage.substr(0, 40);
+    EXPECT_NE(r.error().message.find("journal line 3"), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find("intact record"), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find("--discard-journal"), std::string::npos) << r.error().message;
+    EXPECT_EQ(read_all(path), before);
+    EXPECT_EQ(doc.size(), 0u) << "nothing is replayed before the whole journal is checked";
+  }
+  std::filesystem::remove(path);
+}
+
+// The attack that found the fault: flip one byte anywhere before the last
+// record. Every flip must stop the recovery; none may quietly drop the rest.
+TEST(Journal, EverySingleByteFlipBeforeTheLastRecordIsRefused) {
+  const std::string path = temp("journal_flips");
+  run_session(path);
+  const std::string bytes = read_all(path);
+  const std::size_t last_line_start = bytes.rfind('\n', bytes.size() - 2) + 1;
+  const std::string flipped_path = temp("journal_flipped");
+  int refused = 0, total = 0;
+  for (std::size_t at = 0; at + 1 < last_line_start; at += 3) {
+    std::string flipped = bytes;
+    flipped[at] = static_cast<char>(flipped[at] ^ 0x04);
+    write_all(flipped_path, flipped);
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    auto r = recover_journal(flipped_path, doc, history);
+    ++total;
+    if (!r) {
+      ++refused;
+    } else {
+      ADD_FAILURE() << "a flip at byte " << at << " was accepted (" << r->commands << " records)";
+    }
+  }
+  EXPECT_EQ(refused, total);
+  std::filesystem::remove(path);
+  std::filesystem::remove(flipped_path);
+}
+
+TEST(Journal, AnUnreadableLastLineIsATornEndDroppedAndSaid) {
+  const std::string path = temp("journal_torn_line");
+  const auto hashes = run_session(path);
+  std::vector<std::string> lines = split_lines(read_all(path));
+  for (const std::string& damage : {std::string("{\"op\": \"exe"), std::string("[1]"), std::string("")}) {
+    std::vector<std::string> broken = lines;
+    broken.back() = damage;
+    write_all(path, join_lines(broken));
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    auto r = recover_journal(path, doc, history);
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_TRUE(r->torn_tail);
+    EXPECT_EQ(static_cast<std::size_t>(r->commands), lines.size() - 2);
+    EXPECT_EQ(doc.hash(), hashes[hashes.size() - 2]);
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Journal, CountsTheDesignersStepsNotTheRecordsOfADrag) {
+  const std::string path = temp("journal_steps");
+  run_session(path);
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  auto r = recover_journal(path, doc, history);
+  ASSERT_TRUE(r) << r.error().message;
+  // 11 records: 6 commands, a drag of 3 records (one step), 3 undo/redo moves.
+  EXPECT_EQ(r->commands, 11);
+  EXPECT_EQ(r->steps, 9);
+  std::filesystem::remove(path);
+}
+
+// A crash, a recovery, then more work that fails to save (or a second crash):
+// the resumed journal holds the recovered work and the new, in order.
+TEST(Journal, ResumedAfterRecoveryKeepsTheRecoveredWorkAndWhatFollows) {
+  const std::string path = temp("journal_resume");
+  run_session(path);
+  {
+    std::ofstream(path, std::ios::binary | std::ios::app) << "{\"op\": \"exec\", \"no";  // torn by the crash
+  }
+  std::uint64_t expected = 0;
+  {
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    auto r = recover_journal(path, doc, history);
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_TRUE(r->torn_tail);
+    Editor editor(doc, std::move(history));
+    auto journal = Journal::resume(path, *r);
+    ASSERT_TRUE(journal) << journal.error().message;
+    editor.set_observer(&*journal);
+    ASSERT_TRUE(editor.execute("layer.create", {{"name", "after the crash"}}));
+    ASSERT_TRUE(editor.undo());
+    ASSERT_TRUE(editor.redo());
+    expected = doc.hash();
+    editor.set_observer(nullptr);
+  }  // a second crash: nothing saved
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  auto r = recover_journal(path, doc, history);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_FALSE(r->torn_tail) << "the torn end was cut before appending";
+  EXPECT_EQ(r->steps, 9 + 3);
+  EXPECT_EQ(doc.hash(), expected);
+  std::filesystem::remove(path);
+}
+
+TEST(Journal, SetAsideNeverOverwritesAnOlderOne) {
+  const std::string path = temp("journal_aside");
+  for (int k = 0; k < 3; ++k) {
+    write_all(path, "journal " + std::to_string(k) + "\n");
+    auto aside = set_journal_aside(path);
+    ASSERT_TRUE(aside) << aside.error().message;
+    EXPECT_EQ(read_all(*aside), "journal " + std::to_string(k) + "\n");
+    EXPECT_FALSE(std::filesystem::exists(path));
+  }
+  EXPECT_TRUE(std::filesystem::exists(path + ".discarded.3"));
+  for (const char* s : {".discarded", ".discarded.2", ".discarded.3"}) std::filesystem::remove(path + s);
+}
+
+}  // namespace
+}  // namespace spatial::document

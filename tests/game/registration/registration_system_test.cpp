@@ -62,6 +62,56 @@ TEST(RegistrationSystem, TurnsRawReadingsIntoScreenFramePenAndEyes) {
   EXPECT_LE(glm::length(pen.position_mm - expect), 1e-9);
 }
 
+TEST(RegistrationSystem, ANonFinitePoseIsNeverTracked) {
+  // A correction that scales by 10: a finite 1e308 mm reading becomes infinite once registered.
+  calib::Mat4 a(10.0);
+  a[3][3] = 1.0;
+  auto reg = std::make_shared<calib::Registration>(std::make_shared<calib::AffineCorrection>(a), calib::Mat4(1.0),
+                                                   calib::EyeModel{}, calib::DepthCorrection{});
+  frame::Resources resources;
+  resources.emplace<RegistrationSettings>(RegistrationSettings{reg});
+  frame::FrameGraphBuilder builder;
+  install_registration(builder, resources);
+  auto graph = builder.compile();
+  ASSERT_TRUE(graph) << graph.error().message;
+  ecs::Registry registry;
+  auto& raw = resources.get<input::RawTrackerFrame>();
+  const auto& pen = resources.get<input::PenState>();
+  const auto& eyes = resources.get<input::EyePoints>();
+  const auto& report = resources.get<RegistrationReport>();
+
+  raw.readings = {{input::Sensor::Pen, 1.0, {1, 2, 3}, {1, 0, 0, 0}, true},
+                  {input::Sensor::Head, 1.0, {0, 0, 80}, {1, 0, 0, 0}, true},
+                  {input::Sensor::Aux, 1.0, {5, 0, 0}, {1, 0, 0, 0}, true}};
+  graph->run_frame(registry, resources, {0, 1.0, 0.0});
+  ASSERT_TRUE(pen.tracked && eyes.tracked && pen.aux_tracked);
+  const glm::dvec3 good = pen.position_mm, left = eyes.left_mm;
+
+  raw.readings = {{input::Sensor::Pen, 1.01, {1e308, 2, 3}, {1, 0, 0, 0}, true},
+                  {input::Sensor::Head, 1.01, {0, -1e308, 80}, {1, 0, 0, 0}, true},
+                  {input::Sensor::Aux, 1.01, {0, 0, 1e308}, {1, 0, 0, 0}, true}};
+  graph->run_frame(registry, resources, {1, 1.01, 0.01});
+  EXPECT_FALSE(pen.tracked);
+  EXPECT_FALSE(eyes.tracked);
+  EXPECT_FALSE(pen.aux_tracked);
+  EXPECT_EQ(report.non_finite, 3u);
+  EXPECT_EQ(pen.position_mm, good);  // the last good pose is kept, never the infinite one
+  EXPECT_EQ(eyes.left_mm, left);
+
+  // NaN straight in (a source without guards): the same; then a good reading tracks again
+  // without the NaN having reached the filters.
+  raw.readings = {{input::Sensor::Pen, 1.02, {NAN, 2, 3}, {1, 0, 0, 0}, true},
+                  {input::Sensor::Head, 1.02, {0, 0, 80}, {NAN, 0, 0, 0}, true}};
+  graph->run_frame(registry, resources, {2, 1.02, 0.01});
+  EXPECT_FALSE(pen.tracked);
+  EXPECT_FALSE(eyes.tracked);
+  EXPECT_EQ(report.non_finite, 5u);
+  raw.readings = {{input::Sensor::Pen, 1.03, {1, 2, 4}, {1, 0, 0, 0}, true}};
+  graph->run_frame(registry, resources, {3, 1.03, 0.01});
+  EXPECT_TRUE(pen.tracked);
+  EXPECT_EQ(pen.position_mm, glm::dvec3(10, 20, 40));  // filters restarted at the good reading
+}
+
 TEST(Registration, LoadNamesTheMissingFile) {
   auto r = calib::Registration::load("/nonexistent/calib.json", "", "", "");
   ASSERT_FALSE(r);

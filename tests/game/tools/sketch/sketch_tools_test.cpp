@@ -8,6 +8,9 @@
 #include <sstream>
 
 #include "engine/geom/curve_query.h"
+#include "engine/geom/fit.h"
+#include "engine/geom/subdivision_surface.h"
+#include "engine/geom/tessellate.h"
 #include "engine/input/trace.h"
 #include "engine/input/tracker_source.h"
 #include "game/core/tool_registry.h"
@@ -102,6 +105,58 @@ TEST(LineSketch, FastSparseStrokesAreShownSmooth) {
   std::size_t shown = 0;
   w.registry.view<const line_sketch::LiveStroke>().each([&](const line_sketch::LiveStroke& l) { shown = l.shown_mm.size(); });
   EXPECT_GT(shown, 40u);  // the B-spline, tessellated, not the 12 corners
+}
+
+// Issue 19, item 12: a frame's work must not grow with the stroke being drawn.
+// Counted, not timed: the spans tessellated and the points re-made per frame
+// stay within the fitter's window, the finished parts' drawables are made
+// once, and together they are the fitted curve.
+TEST(LineSketch, ALongStrokeCostsTheSameEveryFrameAndShowsTheFittedCurve) {
+  World w;
+  auto at = [](int i) {
+    const double a = 0.015 * i;  // 1.5 mm a sample: 4.5 m in all, 375 knot spans
+    return glm::dvec3(100.0 + 10.0 * std::sin(7.0 * a), 100.0 * std::cos(a), 100.0 * std::sin(a));
+  };
+  constexpr int kSamples = 3000;
+  geom::StrokeFitter reference;  // fed what the tool's fitter is fed
+  std::size_t most_spans = 0, most_shown = 0;
+  for (int i = 0; i < kSamples; ++i) {
+    w.pen(i / 120.0, at(i), true);
+    reference.add_sample(at(i));
+    w.registry.view<const line_sketch::LiveStroke>().each([&](const line_sketch::LiveStroke& l) {
+      most_spans = std::max(most_spans, l.spans_tessellated);
+      most_shown = std::max(most_shown, l.shown_mm.size());
+    });
+  }
+  const geom::StrokeFitterOptions fitter;
+  EXPECT_LE(most_spans, static_cast<std::size_t>(fitter.window_spans + fitter.degree + 2));
+  EXPECT_LT(most_shown, line_sketch::kPartPoints + 200);
+  // The parts, in the order they were made, then the changing end: the fitted curve's tessellation.
+  std::vector<glm::vec3> drawn;
+  std::size_t parts = 0;
+  w.registry.view<const line_sketch::LiveStrokePart, const render::LineDrawable>().each(
+      [&](const line_sketch::LiveStrokePart& part, const render::LineDrawable& d) {
+        EXPECT_EQ(d.revision, 1u) << "part " << parts << ": its drawable was made more than once";
+        EXPECT_EQ(d.points_mm, part.points_mm) << "part " << parts;
+        drawn.insert(drawn.end(), part.points_mm.begin() + (parts > 0 ? 1 : 0), part.points_mm.end());
+        ++parts;
+      });
+  EXPECT_GE(parts, 4u);
+  w.registry.view<const line_sketch::LiveStroke>().each([&](const line_sketch::LiveStroke& l) {
+    drawn.insert(drawn.end(), l.shown_mm.begin() + (parts > 0 ? 1 : 0), l.shown_mm.end());
+  });
+  const std::vector<geom::Vec3> full = geom::tessellate(reference.curve(), {.chord = 0.2}).points;
+  ASSERT_EQ(drawn.size(), full.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < full.size(); ++k) worst = std::max(worst, glm::distance(glm::dvec3(drawn[k]), full[k]));
+  EXPECT_LT(worst, 1e-3) << "mm between the preview and the fitted curve's tessellation";
+  // On release: one stroke of every sample, fitted once; the preview's entities are gone.
+  w.pen(kSamples / 120.0, at(kSamples - 1), false);
+  ASSERT_EQ(w.strokes().size(), 1u);
+  EXPECT_EQ(w.strokes()[0]->samples.size(), static_cast<std::size_t>(kSamples));
+  EXPECT_LE(max_distance_to_curve(w.strokes()[0]->curve, w.strokes()[0]->samples), w.bench().fit_tolerance_mm + 1e-6);
+  EXPECT_EQ(w.count<line_sketch::LiveStroke>() + w.count<line_sketch::LiveStrokePart>(), 0u);
+  EXPECT_TRUE(w.errors.empty());
 }
 
 TEST(LineSketch, UndoAndRedoTheStroke) {
@@ -258,6 +313,57 @@ TEST(RibbonSketch, WidthFollowsSpeedAndDirectionFollowsThePen) {
   std::size_t left = 0;
   w.registry.view<const document::Ribbon>().each([&](const document::Ribbon&) { ++left; });
   EXPECT_EQ(left, 0u);
+}
+
+// Issue 19, item 12, for ribbons: each frame evaluates a bounded number of the
+// limit surface's faces; the finished parts' drawables are made once; parts
+// and live end together are the limit surface of the cage that is stored.
+TEST(RibbonSketch, ALongRibbonCostsTheSameEveryFrameAndIsTheStoredSurface) {
+  World w;
+  w.bench().tool = Tool::Ribbon;
+  auto at = [](int i) {
+    const double a = 0.015 * i;
+    return glm::dvec3(100.0 + 10.0 * std::sin(7.0 * a), 100.0 * std::cos(a), 100.0 * std::sin(a));
+  };
+  constexpr int kSamples = 1500;
+  constexpr std::size_t kPerFace = std::size_t(ribbon_sketch::kRibbonSegments + 1) * (ribbon_sketch::kRibbonSegments + 1);
+  std::size_t most_faces = 0, most_shown = 0;
+  for (int i = 0; i < kSamples; ++i) {
+    w.pen(i / 120.0, at(i), true);
+    w.registry.view<const ribbon_sketch::LiveRibbon>().each([&](const ribbon_sketch::LiveRibbon& r) {
+      most_faces = std::max(most_faces, r.faces_evaluated);
+      most_shown = std::max(most_shown, r.positions_mm.size() / kPerFace);
+    });
+  }
+  EXPECT_LE(most_faces, static_cast<std::size_t>(ribbon_sketch::kRibbonTailFaces + 1));
+  EXPECT_LE(most_shown, ribbon_sketch::kRibbonPartFaces + ribbon_sketch::kRibbonTailFaces + 1);
+  std::vector<glm::vec3> drawn;
+  std::size_t parts = 0;
+  w.registry.view<const ribbon_sketch::LiveRibbonPart, const render::MeshDrawable>().each(
+      [&](const ribbon_sketch::LiveRibbonPart& part, const render::MeshDrawable& m) {
+        EXPECT_EQ(m.revision, 1u) << "part " << parts << ": its drawable was made more than once";
+        EXPECT_EQ(m.positions_mm, part.positions_mm) << "part " << parts;
+        drawn.insert(drawn.end(), part.positions_mm.begin(), part.positions_mm.end());
+        ++parts;
+      });
+  EXPECT_GE(parts, 10u);
+  w.registry.view<const ribbon_sketch::LiveRibbon>().each([&](const ribbon_sketch::LiveRibbon& r) {
+    drawn.insert(drawn.end(), r.positions_mm.begin(), r.positions_mm.end());
+  });
+  w.pen(kSamples / 120.0, at(kSamples - 1), false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const auto ribbons = w.all<document::Ribbon>();
+  ASSERT_EQ(ribbons.size(), 1u);
+  const int columns = static_cast<int>(ribbons[0]->cage.size() / 2);
+  EXPECT_EQ(columns, kSamples);
+  auto whole = geom::SubdivisionSurface::create(geom::grid_cage(2, columns, ribbons[0]->cage));
+  ASSERT_TRUE(whole) << whole.error().message;
+  const geom::SurfaceMesh mesh = whole->tessellate(ribbon_sketch::kRibbonSegments);
+  ASSERT_EQ(drawn.size(), mesh.positions.size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < drawn.size(); ++k) worst = std::max(worst, glm::distance(glm::dvec3(drawn[k]), mesh.positions[k]));
+  EXPECT_LT(worst, 1e-3) << "mm between the preview and the stored ribbon's limit surface";
+  EXPECT_EQ(w.count<ribbon_sketch::LiveRibbon>() + w.count<ribbon_sketch::LiveRibbonPart>(), 0u);
 }
 
 TEST(RibbonSketch, TurningThePenTurnsTheRibbon) {

@@ -1,0 +1,1 @@
+spatial_fuzzer(document_loader LIBS fuzz_document)

@@ -1,0 +1,1 @@
+spatial_fuzzer(edit_script LIBS fuzz_document)

@@ -1,0 +1,1 @@
+spatial_fuzzer(journal LIBS fuzz_document)

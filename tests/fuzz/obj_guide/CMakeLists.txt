@@ -1,0 +1,1 @@
+spatial_fuzzer(obj_guide SOURCES game/document/guide_import.cpp LIBS fuzz_document)

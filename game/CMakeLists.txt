@@ -29,7 +29,7 @@ spatial_module(game_document
           document/document_file.cpp document/journal.cpp document/edit_script.cpp document/iges_export.cpp document/obj_export.cpp
           document/gltf_export.cpp document/guide_import.cpp
   DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json
-  PRIVATE_DEPS TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)
+  PRIVATE_DEPS TinyGLTF::TinyGLTF)
 spatial_module(game_document_cli
   SOURCES document/document_commands.cpp
   DEPS engine_cli

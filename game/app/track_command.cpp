@@ -13,6 +13,7 @@
 #include "game/app/calibration_files.h"
 #include "engine/ecs/registry.h"
 #include "engine/frame/frame_graph.h"
+#include "engine/input/trace.h"
 #include "engine/input/tracker_source.h"
 #include "game/registration/registration_system.h"
 
@@ -33,6 +34,10 @@ class TrackCommand final : public cli::Subcommand {
   int run() override {
     auto spec = input::parse_tracker_spec(tracker_);
     if (!spec) return fail(spec.error().message);
+    // Never record over the trace being replayed (symlinks and hard links included), before anything runs.
+    if (!record_.empty() && !spec->file.empty())
+      if (Status s = input::check_record_target(record_, {{spec->file, "the replayed trace"}}); !s)
+        return fail(s.error().message);
     auto use_hid = input::parse_nav_spec(nav_);
     if (!use_hid) return fail(use_hid.error().message);
     auto source = input::make_tracker_source(*spec);
@@ -72,7 +77,8 @@ class TrackCommand final : public cli::Subcommand {
       const double t = std::chrono::duration<double>(clock::now() - start).count();
       if (t > seconds_ || (src->finished() && frame > 0)) break;
       graph->run_frame(registry, resources, {frame, t, 1.0 / rate_hz_});
-      const auto& raw = resources.get<input::RawTrackerFrame>();
+      // What the source delivered, before the guards: a recording keeps the glitches.
+      const auto& raw = resources.get<input::TrackerInput>().delivered;
       if (record_file.is_open() && !recorder)
         recorder = std::make_unique<input::TraceRecorder>(record_file, raw.screen_frame);
       if (recorder) recorder->record(raw, nav ? &resources.get<input::NavInput>().state : nullptr, t);

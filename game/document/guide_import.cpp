@@ -91,7 +91,8 @@ bool in_triangle(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, 
 }
 
 void fan(std::size_t first, const std::vector<std::uint32_t>& order, std::vector<std::uint32_t>& out) {
-  for (std::size_t k = first + 1; k + 1 < order.size(); ++k) out.insert(out.end(), {order[first], order[k], order[k + 1]});
+  for (std::size_t k = first + 1; k + 1 < order.size(); ++k)
+    out.insert(out.end(), {order[first], order[k], order[k + 1]});
 }
 
 // The reflex corners of a polygon in a 2D tree (median splits, leaves of up to
@@ -301,7 +302,8 @@ class EarClipper {
 
 }  // namespace
 
-Result<std::vector<std::uint32_t>> triangulate_polygon(std::span<const geom::Vec3> polygon, std::size_t work_per_vertex) {
+Result<std::vector<std::uint32_t>> triangulate_polygon(std::span<const geom::Vec3> polygon,
+                                                       std::size_t work_per_vertex) {
   const std::size_t n = polygon.size();
   std::vector<std::uint32_t> out;
   if (n < 3) return out;
@@ -358,7 +360,7 @@ Result<std::vector<geom::Vec3>> parse_obj_triangles(std::string_view text, const
   std::vector<geom::Vec3> vertices;
   std::vector<std::uint64_t> refs;  // 0-based; positive references are checked once every vertex is known
   std::vector<Face> faces;
-  std::uint64_t highest_ref = 0;    // the largest positive reference (1-based) and its line
+  std::uint64_t highest_ref = 0;  // the largest positive reference (1-based) and its line
   std::size_t highest_line = 0, triangles = 0;
   std::vector<std::string_view> tokens;
   std::size_t line_no = 0, pos = 0;
@@ -386,7 +388,8 @@ Result<std::vector<geom::Vec3>> parse_obj_triangles(std::string_view text, const
         }
       }
       if (vertices.size() >= limits.max_vertices)
-        return bad(line_no, "more than " + std::to_string(limits.max_vertices) + " vertices, the most a guide may have");
+        return bad(line_no,
+                   "more than " + std::to_string(limits.max_vertices) + " vertices, the most a guide may have");
       vertices.emplace_back(c[0], c[1], c[2]);
     } else if (tokens[0] == "f") {
       const std::size_t count = tokens.size() - 1;
@@ -412,9 +415,11 @@ Result<std::vector<geom::Vec3>> parse_obj_triangles(std::string_view text, const
           refs.push_back(static_cast<std::uint64_t>(defined + r));
         } else {
           if (static_cast<std::uint64_t>(r) > limits.max_vertices)
-            return bad(line_no, "vertex reference " + std::string(tokens[k]) + " is out of range (a guide has at most " +
-                                    std::to_string(limits.max_vertices) + " vertices)");
-          if (static_cast<std::uint64_t>(r) > highest_ref) highest_ref = static_cast<std::uint64_t>(r), highest_line = line_no;
+            return bad(line_no, "vertex reference " + std::string(tokens[k]) +
+                                    " is out of range (a guide has at most " + std::to_string(limits.max_vertices) +
+                                    " vertices)");
+          if (static_cast<std::uint64_t>(r) > highest_ref)
+            highest_ref = static_cast<std::uint64_t>(r), highest_line = line_no;
           refs.push_back(static_cast<std::uint64_t>(r - 1));
         }
       }
@@ -476,7 +481,8 @@ Status guide_import_obj(CommandContext& ctx) {
   if (ctx.params.contains("layer")) layer = ctx.params["layer"].get<ObjectId>();
   const ObjectId id = ctx.doc.allocate_id();
   ctx.created.push_back(id);
-  nlohmann::json obj = {{"id", id}, {"kind", kGuide}, {"layer", layer}, {"shape", "mesh"}, {"points", std::move(points)}};
+  nlohmann::json obj = {
+      {"id", id}, {"kind", kGuide}, {"layer", layer}, {"shape", "mesh"}, {"points", std::move(points)}};
   if (ctx.params.contains("name")) obj["name"] = ctx.params["name"];
   return ctx.tx.put(obj);
 }

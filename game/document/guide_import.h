@@ -64,7 +64,7 @@ Result<std::vector<geom::Vec3>> parse_obj_triangles(std::string_view text, const
 // indices into `polygon`, three per triangle, counter-clockwise about the
 // polygon's Newell normal. Refused only when the ear clipping's work passes
 // work_per_vertex x n (see above); a polygon of fewer than 3 corners gives none.
-Result<std::vector<std::uint32_t>> triangulate_polygon(std::span<const geom::Vec3> polygon,
-                                                       std::size_t work_per_vertex = ObjLimits{}.ear_clipping_work_per_vertex);
+Result<std::vector<std::uint32_t>> triangulate_polygon(
+    std::span<const geom::Vec3> polygon, std::size_t work_per_vertex = ObjLimits{}.ear_clipping_work_per_vertex);
 
 }  // namespace spatial::document

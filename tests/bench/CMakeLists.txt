@@ -14,7 +14,7 @@ spatial_benchmark(bench_ecs SOURCES ecs_bench.cpp DEPS engine_ecs)
 spatial_benchmark(bench_frame_graph SOURCES frame_graph_bench.cpp DEPS engine_frame)
 
 include(${PROJECT_SOURCE_DIR}/tests/reference/occt.cmake)
-spatial_benchmark(bench_geom SOURCES geom_bench.cpp DEPS engine_geom spatial::reference_occt third_party::opensubdiv)
+spatial_benchmark(bench_geom SOURCES geom_bench.cpp DEPS engine_geom spatial::reference_occt third_party::opensubdiv Eigen3::Eigen)
 spatial_benchmark(bench_calib SOURCES calib_bench.cpp DEPS calib)
 spatial_benchmark(bench_input SOURCES input_bench.cpp DEPS engine_input game_gesture)
 spatial_benchmark(bench_document SOURCES document_bench.cpp)

@@ -18,7 +18,7 @@
 #include <TColStd_Array1OfReal.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 #include <cmath>
-#include <eigen3/Eigen/Dense>  // engine_geom links Eigen privately: the dense reference reaches it by its path
+#include <Eigen/Dense>  // the dense reference solve (bench_geom links Eigen itself)
 #include <memory>
 #include <numbers>
 #include <random>

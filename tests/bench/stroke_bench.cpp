@@ -85,7 +85,8 @@ void BM_ToolFrameWhileDrawing(benchmark::State& state) {
   draw(state, world, kTool);
 }
 
-#define SPATIAL_STROKE_LENGTHS ->Arg(1000)->Arg(2000)->Arg(5000)->Arg(10000)->Arg(20000)->Iterations(300)->Unit(benchmark::kMicrosecond)
+#define SPATIAL_STROKE_LENGTHS \
+  ->Arg(1000)->Arg(2000)->Arg(5000)->Arg(10000)->Arg(20000)->Iterations(300)->Unit(benchmark::kMicrosecond)
 BENCHMARK_TEMPLATE(BM_ToolFrameWhileDrawing, workbench::Tool::Line) SPATIAL_STROKE_LENGTHS;
 BENCHMARK_TEMPLATE(BM_FrameWhileDrawing, workbench::Tool::Line) SPATIAL_STROKE_LENGTHS;
 BENCHMARK_TEMPLATE(BM_ToolFrameWhileDrawing, workbench::Tool::Ribbon) SPATIAL_STROKE_LENGTHS;

@@ -26,6 +26,12 @@ shrink = (700.0 - 150.0) / 700.0
 def pixel(y, z):
     return round((y / shrink / sw + 0.5) * W), round((0.5 - z / shrink / sh) * H)
 args = sys.argv[1:]
+if args[0] == "path":  # y0 z0 y1 z1 steps: the drag's pixels, start included
+    import math
+    y0, z0, y1, z1, n = map(float, args[1:6])
+    for i in range(int(n) + 1):
+        print(*pixel(y0 + (y1 - y0) * i / n, z0 + (z1 - z0) * i / n + 8 * math.sin(3.0 * i / n)))
+    sys.exit(0)
 if args[0] == "icon":
     r, c = int(args[1]), int(args[2])
     half_w, half_h = 0.5 * sw * shrink, 0.5 * sh * shrink
@@ -38,12 +44,13 @@ PY
 }
 move() { xdotool mousemove --window "$win" $1 $2; }
 click_at() { move $1 $2; sleep 0.15; xdotool mousedown 1; sleep 0.12; xdotool mouseup 1; sleep 0.5; }
-drag_mm() {  # y0 z0 y1 z1 steps
-  read -r x y <<<"$(px "$1" "$2")"; move $x $y; sleep 0.3; xdotool mousedown 1
-  for i in $(seq 1 "$5"); do
-    read -r x y <<<"$(px "$(python3 -c "print($1 + ($3 - $1) * $i / $5)")" "$(python3 -c "import math; print($2 + ($4 - $2) * $i / $5 + 8 * math.sin(3.0 * $i / $5))")")"
-    move $x $y; sleep 0.03
-  done
+drag_mm() {  # y0 z0 y1 z1 steps (every step's pixel from one python, so the drag is not paced by start-ups)
+  local points first=1
+  points=$(px path "$@")
+  while read -r x y; do
+    move $x $y
+    if [ "$first" -eq 1 ]; then sleep 0.3; xdotool mousedown 1; first=0; else sleep 0.03; fi
+  done <<<"$points"
   sleep 0.1; xdotool mouseup 1; sleep 0.5
 }
 

@@ -52,6 +52,17 @@ fi
 [ "$code" -eq 2 ] && grep -q "size 'huge'" "$work/bad.txt" || fail "bad --size: $code $(cat "$work/bad.txt")"
 "$sketch" render "$doc" --out "$work/x.png" --head -5,0,0 >"$work/bad.txt" 2>&1; code=$?
 [ "$code" -eq 2 ] && grep -q "in front of the screen" "$work/bad.txt" || fail "bad --head: $code $(cat "$work/bad.txt")"
+"$sketch" render "$doc" --out "$work/x.png" --head nan,0,0 >"$work/bad.txt" 2>&1; code=$?
+[ "$code" -eq 2 ] && grep -q "in front of the screen" "$work/bad.txt" || fail "--head nan: $code $(cat "$work/bad.txt")"
+"$sketch" render "$doc" --out "$work/x.png" --ipd nan >"$work/bad.txt" 2>&1; code=$?
+[ "$code" -eq 2 ] && grep -q "40..90 mm" "$work/bad.txt" || fail "--ipd nan: $code $(cat "$work/bad.txt")"
+# Issue 19.3: a PNG may not replace the document or its journal.
+cp "$doc" "$work/before.ssk"
+for out in "$doc" "$doc.journal"; do
+  "$sketch" render "$doc" --out "$out" --size 64x48 >"$work/bad.txt" 2>&1; code=$?
+  [ "$code" -eq 2 ] && grep -q "choose another output file" "$work/bad.txt" || fail "render over $out: $code $(cat "$work/bad.txt")"
+done
+cmp -s "$doc" "$work/before.ssk" || fail "render replaced the document"
 "$sketch" render "$work/missing.ssk" --out "$work/x.png" >"$work/bad.txt" 2>&1; code=$?
 [ "$code" -eq 1 ] && grep -q "missing.ssk" "$work/bad.txt" || fail "missing document: $code $(cat "$work/bad.txt")"
 "$sketch" render "$doc" >"$work/bad.txt" 2>&1; code=$?

@@ -44,6 +44,11 @@ crash() {
 }
 crash
 [ "$(wc -l <crash.ssk.journal 2>/dev/null || echo 0)" -ge 3 ] || fail "no journal after the crash: $(cat crash.txt)"
+# Issue 19.1: a run that recovers and then fails (here: no display for its window)
+# leaves the recovered work in the journal, for the next run.
+env -u DISPLAY -u WAYLAND_DISPLAY "$sketch" run --frames 5 --open crash.ssk --size 320x180 </dev/null >nowindow.txt 2>&1 \
+  && fail "a run without a display should fail: $(cat nowindow.txt)"
+grep -q "recovered [1-9][0-9]* unsaved step(s)" nowindow.txt || fail "no recovery before the failure: $(cat nowindow.txt)"
 xrun "$sketch" run --frames 5 --open crash.ssk --size 320x180 </dev/null >recover.txt 2>&1 || fail "recovery run: $(cat recover.txt)"
 grep -q "recovered [1-9][0-9]* unsaved step(s)" recover.txt || fail "no recovery: $(cat recover.txt)"
 "$sketch" info crash.ssk | grep -q "stroke 1" || fail "the recovered work was not saved: $("$sketch" info crash.ssk)"

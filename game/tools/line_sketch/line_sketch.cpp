@@ -13,7 +13,7 @@ namespace spatial::tools::line_sketch {
 geom::NurbsCurve span_curve(const geom::NurbsCurve& c, int k) {
   const int p = c.degree;
   SPATIAL_ASSERT(k >= 0 && k < span_count(c), "span_curve: span " + std::to_string(k) + " of a curve of " +
-                                                   std::to_string(span_count(c)) + " spans");
+                                                  std::to_string(span_count(c)) + " spans");
   geom::NurbsCurve out;
   out.degree = p;
   const auto first = static_cast<std::size_t>(k);
@@ -164,8 +164,10 @@ void install_line_sketch(frame::FrameGraphBuilder& graph, frame::Resources& reso
 
 }  // namespace spatial::tools::line_sketch
 
-SPATIAL_REGISTER_TOOL("line_sketch", "Rough Sketch: draw 3D lines with the pen", spatial::tools::line_sketch::install_line_sketch)
+SPATIAL_REGISTER_TOOL("line_sketch", "Rough Sketch: draw 3D lines with the pen",
+                      spatial::tools::line_sketch::install_line_sketch)
 SPATIAL_REGISTER_OUTBOX("line_sketch", spatial::tools::line_sketch::Outbox)
-SPATIAL_REGISTER_PREVIEW("line_sketch", spatial::tools::line_sketch::LiveStroke, spatial::tools::line_sketch::show_live_stroke)
+SPATIAL_REGISTER_PREVIEW("line_sketch", spatial::tools::line_sketch::LiveStroke,
+                         spatial::tools::line_sketch::show_live_stroke)
 SPATIAL_REGISTER_PREVIEW("line_sketch.parts", spatial::tools::line_sketch::LiveStrokePart,
                          spatial::tools::line_sketch::show_live_stroke_parts)

@@ -78,12 +78,12 @@ struct LineSketchSystem {
   bool drawing_ = false;
   std::vector<Sample> samples_;
   geom::StrokeFitter fitter_;
-  std::size_t final_spans_ = 0;       // knot spans whose points are in final_ or in parts
-  std::vector<glm::vec3> final_;      // final points not yet in a part
-  std::vector<glm::vec3> tail_;       // the last frame's changing points
+  std::size_t final_spans_ = 0;   // knot spans whose points are in final_ or in parts
+  std::vector<glm::vec3> final_;  // final points not yet in a part
+  std::vector<glm::vec3> tail_;   // the last frame's changing points
   glm::vec4 colour_{0.0f};
   float width_mm_ = 0.0f;
-  bool parts_unshown_ = false;         // a part was made last frame
+  bool parts_unshown_ = false;  // a part was made last frame
   std::uint64_t strokes_ = 0;
 };
 

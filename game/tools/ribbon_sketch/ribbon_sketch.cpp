@@ -5,8 +5,8 @@
 #include <glm/geometric.hpp>
 
 #include "engine/geom/subdivision_surface.h"
-#include "game/document/ribbon_cage.h"
 #include "game/core/tool_registry.h"
+#include "game/document/ribbon_cage.h"
 
 namespace spatial::tools::ribbon_sketch {
 
@@ -51,7 +51,8 @@ void append_face(const geom::SubdivisionSurface& surface, int face, Mesh& out) {
   const auto base = static_cast<std::uint32_t>(out.positions_mm.size());
   for (int a = 0; a < per; ++a)
     for (int b = 0; b < per; ++b) {
-      const auto p = surface.evaluate(face, static_cast<double>(a) / kRibbonSegments, static_cast<double>(b) / kRibbonSegments);
+      const auto p =
+          surface.evaluate(face, static_cast<double>(a) / kRibbonSegments, static_cast<double>(b) / kRibbonSegments);
       const glm::dvec3 n = glm::cross(p.du, p.dv);
       out.positions_mm.emplace_back(p.point);
       out.normals.emplace_back(glm::length(n) > 0.0 ? glm::normalize(n) : glm::dvec3(0.0));
@@ -78,7 +79,8 @@ void RibbonSketchSystem::update_preview(frame::Context<RibbonSketchSystem>& ctx,
   // still, so the window's columns have the same tangents as the whole cage's;
   // its start keeps no memory of the columns before, so its across
   // directions are flipped to agree with the final columns where they differ.
-  const std::size_t lo = final_faces_ > static_cast<std::size_t>(kRibbonMarginFaces) ? final_faces_ - kRibbonMarginFaces : 0;
+  const std::size_t lo =
+      final_faces_ > static_cast<std::size_t>(kRibbonMarginFaces) ? final_faces_ - kRibbonMarginFaces : 0;
   const std::size_t from = lo > 0 ? lo - 1 : 0;
   const std::vector<document::PenSample> window(shown_.begin() + static_cast<std::ptrdiff_t>(from), shown_.end());
   const std::vector<double> widths(shown_widths_.begin() + static_cast<std::ptrdiff_t>(from), shown_widths_.end());
@@ -86,8 +88,7 @@ void RibbonSketchSystem::update_preview(frame::Context<RibbonSketchSystem>& ctx,
   const std::size_t m = window.size();
   auto left = [&](std::size_t column) -> geom::Vec3& { return cage[column - from]; };
   auto right = [&](std::size_t column) -> geom::Vec3& { return cage[m + column - from]; };
-  if (lo < columns_.size() &&
-      glm::dot(right(lo) - left(lo), columns_[lo].right - columns_[lo].left) < 0.0)
+  if (lo < columns_.size() && glm::dot(right(lo) - left(lo), columns_[lo].right - columns_[lo].left) < 0.0)
     for (std::size_t k = 0; k < m; ++k) std::swap(cage[k], cage[m + k]);
   // Every column but the last is final: keep each once, and use the kept ones.
   for (std::size_t c = columns_.size(); c + 1 < n; ++c) columns_.push_back({left(c), right(c)});
@@ -116,7 +117,8 @@ void RibbonSketchSystem::update_preview(frame::Context<RibbonSketchSystem>& ctx,
   live.positions_mm = final_.positions_mm;
   live.normals = final_.normals;
   live.indices = final_.indices;
-  for (std::size_t f = final_faces_; f < faces; ++f, ++live.faces_evaluated) append_face(*surface, static_cast<int>(f - lo), live);
+  for (std::size_t f = final_faces_; f < faces; ++f, ++live.faces_evaluated)
+    append_face(*surface, static_cast<int>(f - lo), live);
 }
 
 void RibbonSketchSystem::run(frame::Context<RibbonSketchSystem>& ctx) {

@@ -8,9 +8,9 @@
 // over the last kSpeedWindowS of travel (not sample to sample, where tracker
 // noise dominates) and the width follows it through two cascaded first-order
 // lags of kWidthLagS each (a critically damped response, about 0.15 s), so a
-// steady hand gives a clean edge and a change of pace a smooth taper. Shown live; on release a `ribbon.draw` command stores the samples,
-// the widths and the two-row subdivision cage (drawn as its OpenSubdiv limit
-// surface). Mirror works as for lines.
+// steady hand gives a clean edge and a change of pace a smooth taper. Shown live; on release a `ribbon.draw` command
+// stores the samples, the widths and the two-row subdivision cage (drawn as its OpenSubdiv limit surface). Mirror works
+// as for lines.
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 #include <string_view>
@@ -79,7 +79,7 @@ class RibbonWidthFilter {
 
  private:
   std::vector<std::pair<double, glm::dvec3>> recent_;  // samples inside the speed window (and one before)
-  double travel_ = 0.0;  // path length over recent_
+  double travel_ = 0.0;                                // path length over recent_
   double stage_ = 0.0, out_ = 0.0;
 };
 
@@ -104,13 +104,13 @@ struct RibbonSketchSystem {
   // The preview after a new sample: final faces to parts, the rest to `live`.
   void update_preview(frame::Context<RibbonSketchSystem>& ctx, LiveRibbon& live);
   bool drawing_ = false;
-  std::vector<Sample> samples_;            // document coordinates (what is stored)
+  std::vector<Sample> samples_;             // document coordinates (what is stored)
   std::vector<document::PenSample> shown_;  // screen frame (what is drawn), with shown_widths_
   std::vector<double> shown_widths_;
-  std::vector<Column> columns_;            // the cage's final columns (all but the last), screen frame
-  std::size_t final_faces_ = 0;            // faces in parts or in final_
-  LiveRibbonPart final_;                   // final faces not yet in a part
-  std::size_t final_count_ = 0;            // ... how many
+  std::vector<Column> columns_;  // the cage's final columns (all but the last), screen frame
+  std::size_t final_faces_ = 0;  // faces in parts or in final_
+  LiveRibbonPart final_;         // final faces not yet in a part
+  std::size_t final_count_ = 0;  // ... how many
   bool parts_unshown_ = false;
   glm::vec4 colour_{0.0f};
   RibbonWidthFilter width_;

@@ -20,8 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   limits.max_vertices = 100000;
   limits.max_face_vertices = 20000;
   limits.max_triangles = 50000;
-  auto r = spatial::document::parse_obj_triangles(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.obj",
-                                                  limits);
+  auto r = spatial::document::parse_obj_triangles(std::string_view(reinterpret_cast<const char*>(data), size),
+                                                  "fuzz.obj", limits);
   if (r) {
     if (r->empty() || r->size() % 3 != 0 || r->size() / 3 > limits.max_triangles) std::abort();
     for (const auto& p : *r)

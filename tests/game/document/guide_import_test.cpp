@@ -1,16 +1,17 @@
 // OBJ guides (game/document/guide_import.cpp): what is read, what is refused
 // (naming the line and the value), big polygons triangulated correctly and
 // without quadratic work, the limits, and the guide.import_obj command.
+#include "game/document/guide_import.h"
+
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "game/document/editor.h"
-#include "game/document/guide_import.h"
 
 namespace spatial::document {
 namespace {
@@ -36,9 +37,10 @@ TEST(ObjGuide, ReadsVerticesAndFacesInEveryReferenceForm) {
   EXPECT_EQ((*r)[6], Vec3(0, 0, 0));
   EXPECT_EQ((*r)[8], Vec3(1, 1, 0));
   // Comments, other statements, w and vertex colours, CRLF and lone CR line ends are fine.
-  auto s = parse_obj_triangles("# c\r\no box\r\nv 0 0 0 1\rv 1 0 0 0.5 0.5 0.5\nv 0 1 0 # corner\nvt 0 0\nvn 0 0 1\n"
-                               "s off\nusemtl x\nl 1 2\nf 1 2 3\n",
-                               "test.obj");
+  auto s = parse_obj_triangles(
+      "# c\r\no box\r\nv 0 0 0 1\rv 1 0 0 0.5 0.5 0.5\nv 0 1 0 # corner\nvt 0 0\nvn 0 0 1\n"
+      "s off\nusemtl x\nl 1 2\nf 1 2 3\n",
+      "test.obj");
   ASSERT_TRUE(s) << s.error().message;
   EXPECT_EQ(s->size(), 3u);
   EXPECT_EQ((*s)[1], Vec3(1, 0, 0));
@@ -196,7 +198,8 @@ std::string face_file(const std::vector<Vec3>& polygon) {
 // Items 14: one face of 50k vertices took 44 s (quadratic triangulation), 200k past 60 s.
 TEST(ObjGuide, FacesOfHundredsOfThousandsOfVerticesImport) {
   std::vector<Vec3> circle;
-  for (int i = 0; i < 200000; ++i) circle.emplace_back(std::cos(2 * M_PI * i / 200000), std::sin(2 * M_PI * i / 200000), 0);
+  for (int i = 0; i < 200000; ++i)
+    circle.emplace_back(std::cos(2 * M_PI * i / 200000), std::sin(2 * M_PI * i / 200000), 0);
   auto r = parse_obj_triangles(face_file(circle), "circle.obj");
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r->size(), 3u * 199998u);
@@ -218,7 +221,8 @@ TEST(ObjGuide, TheCommandStoresTheTrianglesOrRefusesNamingTheFile) {
   ecs::Registry registry;
   Document doc(registry);
   Editor editor(doc);
-  auto ok = editor.execute("guide.import_obj", {{"file", good}, {"scale", 2.0}, {"offset", {10, 0, 0}}, {"name", "quad"}});
+  auto ok =
+      editor.execute("guide.import_obj", {{"file", good}, {"scale", 2.0}, {"offset", {10, 0, 0}}, {"name", "quad"}});
   ASSERT_TRUE(ok) << ok.error().message;
   ASSERT_EQ(ok->created.size(), 1u);
   const auto obj = *doc.get(ok->created[0]);

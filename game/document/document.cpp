@@ -21,9 +21,20 @@ double num(const json& j, const std::string& what) {
   return v;
 }
 
+// Coordinates (mm), knots, weights and widths from a file: finite and within
+// 1e9 (1000 km), so no later sum, difference or product of them overflows to
+// inf or NaN (the commands themselves stay within 1e6 mm).
+constexpr double kMaxFileValue = 1e9;
+double bounded(const json& j, const std::string& what) {
+  const double v = num(j, what);
+  if (!(std::abs(v) <= kMaxFileValue))
+    throw ReadError(what + " is " + j.dump() + ", beyond the +-1e9 a document may hold");
+  return v;
+}
+
 geom::Vec3 vec3(const json& j, const std::string& what) {
   if (!j.is_array() || j.size() != 3) throw ReadError(what + " must be [x, y, z]");
-  return {num(j[0], what), num(j[1], what), num(j[2], what)};
+  return {bounded(j[0], what), bounded(j[1], what), bounded(j[2], what)};
 }
 
 json vec3_json(const geom::Vec3& v) { return json::array({v.x, v.y, v.z}); }
@@ -59,7 +70,7 @@ std::vector<PenSample> samples(const json& j, const std::string& what) {
     const std::string w = what + "[" + std::to_string(i) + "]";
     if (!r.is_array() || r.size() != 8) throw ReadError(w + " must be [t, x, y, z, qw, qx, qy, qz]");
     out.push_back({num(r[0], w),
-                   {num(r[1], w), num(r[2], w), num(r[3], w)},
+                   {bounded(r[1], w), bounded(r[2], w), bounded(r[3], w)},
                    glm::dquat(num(r[4], w), num(r[5], w), num(r[6], w), num(r[7], w))});
   }
   return out;
@@ -68,7 +79,7 @@ std::vector<PenSample> samples(const json& j, const std::string& what) {
 std::vector<double> doubles(const json& j, const std::string& what) {
   if (!j.is_array()) throw ReadError(what + " must be an array");
   std::vector<double> out;
-  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(num(j[i], what + "[" + std::to_string(i) + "]"));
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(bounded(j[i], what + "[" + std::to_string(i) + "]"));
   return out;
 }
 

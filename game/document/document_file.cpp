@@ -70,22 +70,43 @@ Result<LoadReport> load_parsed(const json& file, const std::string& name, Docume
 Status check_output_is_not_document(const std::string& out, const std::string& doc) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  const fs::path out_path = fs::weakly_canonical(fs::absolute(out, ec), ec);
-  const fs::path doc_path = fs::weakly_canonical(fs::absolute(doc, ec), ec);
-  if (out_path == doc_path || (fs::exists(out, ec) && fs::exists(doc, ec) && fs::equivalent(out, doc, ec)))
+  const auto same_file = [&](const fs::path& a, const fs::path& b) {
+    const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec), ec), cb = fs::weakly_canonical(fs::absolute(b, ec), ec);
+    return ca == cb || (fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec));
+  };
+  if (same_file(out, doc))
     return make_error("'" + out + "' is the document '" + doc + "' itself; choose another output file");
-  if (out_path.parent_path() != doc_path.parent_path()) return {};
-  const std::string name = out_path.filename().string(), base = doc_path.filename().string();
-  if (name.size() <= base.size() || name.compare(0, base.size(), base) != 0) return {};
-  static const std::regex companion(R"(\.(journal(\.discarded(\.[0-9]+)?)?|log|bak[0-9]+|tmp))");
-  const std::string suffix = name.substr(base.size());
-  if (std::regex_match(suffix, companion))
-    return make_error("'" + out + "' belongs to the document '" + doc + "' (its " +
-                      (suffix.rfind(".journal", 0) == 0 ? "journal"
-                       : suffix == ".log"               ? "log"
-                       : suffix == ".tmp"               ? "save in progress"
-                                                        : "backup") +
-                      "); choose another output file");
+  // A companion's name: DOC.journal, DOC.journal.discarded[.N], DOC.log, DOC.bakN, DOC.tmp. It belongs to
+  // the document DOC whatever name the document was opened by (a hard link's own name gives other
+  // companion names), and to any other document of that name: never written over.
+  static const std::regex companion(R"((.+)\.(journal(\.discarded(\.[0-9]+)?)?|log|bak[0-9]+|tmp))");
+  const fs::path out_path = fs::absolute(out, ec);
+  std::smatch m;
+  const std::string name = out_path.filename().string();
+  if (std::regex_match(name, m, companion)) {
+    const fs::path base = out_path.parent_path() / m[1].str();
+    const std::string kind = m[2].str().rfind("journal", 0) == 0 ? "journal"
+                             : m[2].str() == "log"              ? "log"
+                             : m[2].str() == "tmp"              ? "save in progress"
+                                                                : "backup";
+    if (same_file(base, doc))
+      return make_error("'" + out + "' belongs to the document '" + doc + "' (its " + kind +
+                        "); choose another output file");
+    if (fs::exists(base, ec))
+      return make_error("'" + out + "' belongs to the document '" + base.string() + "' (its " + kind +
+                        "); choose another output file");
+  }
+  // Any other document (.ssk) or journal: an export is never wanted over one.
+  if (fs::is_regular_file(out, ec)) {
+    if (out_path.extension() == ".ssk")
+      return make_error("'" + out + "' is a Spatial Sketch document; choose another output file");
+    std::ifstream in(out, std::ios::binary);
+    std::string head(128, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    if (head.find("\"journal\":\"spatial-sketch\"") != std::string::npos)
+      return make_error("'" + out + "' is a Spatial Sketch journal; choose another output file");
+  }
   return {};
 }
 

@@ -204,15 +204,14 @@ Result<Recovery> recover_journal(const std::string& path, Document& doc, History
     for (std::size_t m = k + 1; m < lines.size(); ++m)
       if (auto later = read_line(lines[m].text, line_name(path, m), checked); later && record_problem(*later).empty())
         ++intact_after;
-    if (intact_after > 0) {
-      if (rec) problem = line_name(path, k) + " " + problem;
-      return make_error(problem + ", but " + std::to_string(intact_after) +
-                        " intact record(s) follow it: this is damage, not a torn end. Nothing was recovered "
-                        "and the journal is left as it is: repair or delete line " +
-                        std::to_string(k + 1) + " by hand, or start with --discard-journal to set it aside");
-    }
-    r.torn_tail = true;  // only damage after it: the crash's torn end, dropped
-    break;
+    // A crash can only tear the last write, and a torn write has no newline
+    // (lines_of() drops it as torn_tail). A complete line that does not read
+    // is damage wherever it is.
+    if (rec) problem = line_name(path, k) + " " + problem;
+    const std::string after = intact_after > 0 ? ", and " + std::to_string(intact_after) + " intact record(s) follow it" : "";
+    return make_error(problem + after + ": this is damage, not a torn end. Nothing was recovered "
+                      "and the journal is left as it is: repair or delete line " +
+                      std::to_string(k + 1) + " by hand, or start with --discard-journal to set it aside");
   }
 
   if (history.current() != *base_current)

@@ -130,6 +130,13 @@ TEST(HostileDocument, NoOutputMayReplaceTheDocumentOrItsCompanions) {
   for (const std::string& out : {doc + ".obj", (dir / "car.obj").string(), (dir / "sub" / "car.ssk").string(),
                                  doc + ".journal.png", (dir / "car.ssk.bak").string()})
     EXPECT_TRUE(check_output_is_not_document(out, doc)) << out;
+  // Opened through a hard link, the document's journal is still its own; and another document's
+  // companions, another document and a journal are never written over either.
+  std::ofstream(dir / "other.ssk") << "{}";
+  std::ofstream(dir / "j.txt") << "{\"base_current\":0,\"base_hash\":1,\"base_nodes\":0,\"journal\":\"spatial-sketch\"}\n";
+  for (const std::string& out : {doc + ".journal", doc + ".bak2", (dir / "other.ssk.journal").string(),
+                                 (dir / "other.ssk").string(), (dir / "j.txt").string()})
+    EXPECT_FALSE(check_output_is_not_document(out, (dir / "hard.ssk").string())) << out;
   fs::remove_all(dir);
 }
 

@@ -169,7 +169,7 @@ TEST(Journal, DamageBeforeIntactRecordsStopsWithTheLineAndKeepsTheJournal) {
     auto r = recover_journal(path, doc, history);
     ASSERT_FALSE(r) << "accepted damage: " << damage.substr(0, 40);
     EXPECT_NE(r.error().message.find("journal line 3"), std::string::npos) << r.error().message;
-    EXPECT_NE(r.error().message.find("intact record"), std::string::npos) << r.error().message;
+    EXPECT_NE(r.error().message.find("intact record(s) follow it"), std::string::npos) << r.error().message;
     EXPECT_NE(r.error().message.find("--discard-journal"), std::string::npos) << r.error().message;
     EXPECT_EQ(read_all(path), before);
     EXPECT_EQ(doc.size(), 0u) << "nothing is replayed before the whole journal is checked";
@@ -206,14 +206,16 @@ TEST(Journal, EverySingleByteFlipBeforeTheLastRecordIsRefused) {
   std::filesystem::remove(flipped_path);
 }
 
-TEST(Journal, AnUnreadableLastLineIsATornEndDroppedAndSaid) {
+// Only a line without its newline is torn (a crash cuts the last write short);
+// a complete last line that does not read is damage, refused like any other.
+TEST(Journal, OnlyALastLineWithoutItsNewlineIsATornEnd) {
   const std::string path = temp("journal_torn_line");
   const auto hashes = run_session(path);
   std::vector<std::string> lines = split_lines(read_all(path));
-  for (const std::string& damage : {std::string("{\"op\": \"exe"), std::string("[1]"), std::string("")}) {
-    std::vector<std::string> broken = lines;
-    broken.back() = damage;
-    write_all(path, join_lines(broken));
+  if (lines.back().empty()) lines.pop_back();
+  const std::string head = join_lines(std::vector<std::string>(lines.begin(), lines.end() - 1));
+  for (const std::string& torn : {lines.back().substr(0, 7), lines.back().substr(0, lines.back().size() - 3)}) {
+    write_all(path, head + torn);  // no newline
     ecs::Registry reg;
     Document doc(reg);
     History history;
@@ -222,6 +224,19 @@ TEST(Journal, AnUnreadableLastLineIsATornEndDroppedAndSaid) {
     EXPECT_TRUE(r->torn_tail);
     EXPECT_EQ(static_cast<std::size_t>(r->commands), lines.size() - 2);
     EXPECT_EQ(doc.hash(), hashes[hashes.size() - 2]);
+  }
+  std::string digit_changed = lines.back();
+  const std::size_t d = digit_changed.find_first_of("123456789");
+  digit_changed[d] = digit_changed[d] == '9' ? '8' : static_cast<char>(digit_changed[d] + 1);
+  for (const std::string& damaged : {std::string("{\"op\": \"exe"), std::string("[1]"), std::string(""), digit_changed}) {
+    write_all(path, head + damaged + "\n");
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    auto r = recover_journal(path, doc, history);
+    ASSERT_FALSE(r) << "a complete, damaged last line was dropped: " << damaged.substr(0, 30);
+    EXPECT_NE(r.error().message.find("journal line " + std::to_string(lines.size())), std::string::npos)
+        << r.error().message;
   }
   std::filesystem::remove(path);
 }

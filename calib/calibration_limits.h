@@ -11,6 +11,8 @@
 //
 // All lengths are millimetres; "normalised" coordinates are the poly/RBF
 // inputs (magnetic - centre) / scale, about [-1, 1] for the fitting points.
+#include <cstddef>
+
 namespace spatial::calib::limits {
 
 struct Range {
@@ -44,6 +46,11 @@ inline constexpr Range kCoefficientMm{-kMaxCoefficientMm, kMaxCoefficientMm};
 // rbf: nodes are normalised fitting points (|x| <= 1 when fitted); weights and
 // the affine tail's coefficients use kCoefficientMm.
 inline constexpr Range kRbfNode{-10.0, 10.0};
+// Point pairs one fit takes per set (eye, pen): the RBF candidates solve a dense
+// system of one row per point, O(n^3) time and O(n^2) memory (5,000 points:
+// seconds and 200 MB; 20,000 ran past a minute at 5 GB). A calibration
+// session measures a few hundred.
+inline constexpr std::size_t kMaxFitPoints = 5000;
 inline constexpr double kMaxRbfNodes = 20000;  // apply() is O(nodes) per reading, 120 Hz per sensor
 inline constexpr Range kRbfShape{0.0, 1e3};    // multiquadric c, normalised units
 inline constexpr Range kRbfLambda{0.0, 1e6};   // smoothing on the kernel matrix's diagonal

@@ -4,6 +4,7 @@
 #include <functional>
 #include <limits>
 
+#include "calib/calibration_limits.h"
 #include "calib/mixed_correction.h"
 #include "calib/paper_correction.h"
 #include "calib/point_set.h"
@@ -203,6 +204,10 @@ std::string method_name(Method m) {
 
 Result<FitReport> fit_correction(std::span<const PointPair> eye, std::span<const PointPair> pen, Method method,
                                  const FitOptions& options) {
+  for (const auto& [set, name] : {std::pair{eye, "eye"}, std::pair{pen, "pen"}})
+    if (set.size() > limits::kMaxFitPoints)
+      return make_error(std::string("a fit takes at most ") + std::to_string(limits::kMaxFitPoints) + " " + name +
+                        " points, got " + std::to_string(set.size()) + " (subsample the measurements)");
   if (Status s = check_point_pairs(eye, 4, "eye points"); !s) return s.error();
   if (Status s = check_point_pairs(pen, 4, "pen points"); !s) return s.error();
   if (options.folds < 2) return make_error("cross-validation needs at least 2 folds");

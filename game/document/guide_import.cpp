@@ -460,25 +460,51 @@ Result<std::vector<geom::Vec3>> read_obj_triangles(const std::string& path, cons
 
 namespace {
 
+// Where a guide may be put: within 1 km of the origin (the commands' bound),
+// scaled by 1e-6 .. 1e6.
+constexpr double kMaxGuideMm = 1e6;
+
 Status guide_import_obj(CommandContext& ctx) {
-  const std::string file = ctx.params.at("file").get<std::string>();
-  auto triangles = read_obj_triangles(file);
-  if (!triangles) return triangles.error();
+  const nlohmann::json& p = ctx.params;
+  const auto shown = [](const nlohmann::json& v) { return v.dump().substr(0, 60); };
+  if (!p.contains("file") || !p["file"].is_string()) return make_error("\"file\" must be a path");
   geom::Vec3 offset(0.0);
-  if (ctx.params.contains("offset")) {
-    const auto& o = ctx.params["offset"];
-    offset = {o.at(0).get<double>(), o.at(1).get<double>(), o.at(2).get<double>()};
+  if (auto it = p.find("offset"); it != p.end()) {
+    const bool ok = it->is_array() && it->size() == 3 &&
+                    std::all_of(it->begin(), it->end(), [](const nlohmann::json& v) {
+                      return v.is_number() && std::isfinite(v.get<double>()) && std::abs(v.get<double>()) <= kMaxGuideMm;
+                    });
+    if (!ok) return make_error("offset must be [x, y, z] in mm within +-1e6, got " + shown(*it));
+    offset = {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>()};
   }
-  const double scale = ctx.params.value("scale", 1.0);
-  if (!(scale > 0.0)) return make_error("guide.import_obj: scale must be positive");
+  double scale = 1.0;
+  if (auto it = p.find("scale"); it != p.end()) {
+    if (!it->is_number() || !(it->get<double>() >= 1e-6 && it->get<double>() <= 1e6))
+      return make_error("scale must be in [1e-6, 1e6], got " + shown(*it));
+    scale = it->get<double>();
+  }
+  if (auto it = p.find("name"); it != p.end() && !it->is_string())
+    return make_error("name must be a string, got " + shown(*it));
+  ObjectId layer = ctx.doc.settings().active_layer;
+  if (auto it = p.find("layer"); it != p.end()) {
+    if (!it->is_number_integer() || it->get<std::int64_t>() < 0)
+      return make_error("layer must be a layer's id, got " + shown(*it));
+    layer = it->get<ObjectId>();
+    const auto obj = ctx.doc.get(layer);
+    if (!obj || (*obj)["kind"] != kLayer)
+      return make_error("layer " + std::to_string(layer) + " is not a layer of this document");
+  }
+  auto triangles = read_obj_triangles(p["file"].get<std::string>());
+  if (!triangles) return triangles.error();
   nlohmann::json points = nlohmann::json::array();
   points.get_ref<nlohmann::json::array_t&>().reserve(triangles->size());
-  for (const geom::Vec3& p : *triangles) {
-    const geom::Vec3 q = offset + scale * p;
+  for (const geom::Vec3& v : *triangles) {
+    const geom::Vec3 q = offset + scale * v;
+    if (!(std::abs(q.x) <= kMaxGuideMm && std::abs(q.y) <= kMaxGuideMm && std::abs(q.z) <= kMaxGuideMm))
+      return make_error("placed and scaled, the guide reaches (" + std::to_string(q.x) + ", " +
+                        std::to_string(q.y) + ", " + std::to_string(q.z) + ") mm, beyond +-1e6 mm");
     points.push_back({q.x, q.y, q.z});
   }
-  ObjectId layer = ctx.doc.settings().active_layer;
-  if (ctx.params.contains("layer")) layer = ctx.params["layer"].get<ObjectId>();
   const ObjectId id = ctx.doc.allocate_id();
   ctx.created.push_back(id);
   nlohmann::json obj = {

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "calib/calibration_limits.h"
 #include "calib/csv.h"
 #include "calib/depth_correction.h"
 #include "calib/eye_model.h"
@@ -372,6 +373,23 @@ TEST(CalibrationUse, AcceptedCorrectionsGiveFiniteOrientationsEverywhere) {
   const Pose far = (*cubic)->correct({Vec3(5e4, -5e4, 5e4), glm::normalize(Quat(0.9, 0.1, 0.2, 0.3))});
   for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(far.position[k]));
   for (int k = 0; k < 4; ++k) EXPECT_TRUE(std::isfinite(far.orientation[k]));
+}
+
+// A fit's cost is bounded: the dense RBF solve would take minutes and
+// gigabytes for 20,000 points, so a fit refuses more than kMaxFitPoints.
+TEST(CalibrationLimits, AFitRefusesMoreThanItsPointLimit) {
+  std::vector<PointPair> eye, pen;
+  for (int k = 0; k < 50; ++k) {
+    const Vec3 p(10.0 * (k % 5), 10.0 * ((k / 5) % 5), 10.0 * (k / 25));
+    eye.push_back({p, p});
+  }
+  for (std::size_t k = 0; k < limits::kMaxFitPoints + 1; ++k) {
+    const double x = static_cast<double>(k % 20), y = static_cast<double>((k / 20) % 20), z = static_cast<double>(k / 400);
+    pen.push_back({Vec3(x, y, z), Vec3(x, y, z)});
+  }
+  auto fit = fit_correction(eye, pen, Method::Best);
+  ASSERT_FALSE(fit);
+  EXPECT_THAT(fit.error().message, ::testing::HasSubstr("at most 5000 pen points, got 5001"));
 }
 
 }  // namespace

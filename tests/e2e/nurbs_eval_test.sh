@@ -51,6 +51,8 @@ bad "ragged surface" "surfaces[0].points[1] must have 2 entries, got 1" \
 bad "surface weight" "surfaces[0].weights[1][0] = 0 is not positive" \
   '{"surfaces":[{"degree_u":1,"degree_v":1,"knots_u":[0,0,1,1],"knots_v":[0,0,1,1],"points":[[[0,0,0],[0,1,0]],[[1,0,0],[1,1,1]]],"weights":[[1,1],[0,1]],"params":[[0.5,0.5]]}]}'
 bad "second curve named" "curves[1]: knots decrease" "{\"curves\":[{$C,\"knots\":[0,0,0,1,1,1],\"params\":[0]},{$C,\"knots\":[0,0,0.5,0.2,1,1],\"params\":[0]}]}"
+bad "overflowing weights" "curves[0] evaluates to values beyond the double range" \
+  '{"curves":[{"degree":2,"points":[[1e300,0,0],[1,1,0],[0,1,0]],"weights":[1e300,1,1],"knots":[0,0,0,1,1,1],"params":[0.5]}]}'
 "$sketch" nurbs eval "$work/does_not_exist.json" >/dev/null 2>"$work/err.txt"; [ $? -eq 1 ] || fail "missing file: exit code"
 
 "$sketch" nurbs eval >/dev/null 2>&1; [ $? -eq 2 ] || fail "nurbs eval without FILE: expected usage exit 2"

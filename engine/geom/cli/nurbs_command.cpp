@@ -8,6 +8,7 @@
 // Every number is printed with %.17g (round trip). Bad input names the item
 // (e.g. "curves[1].knots decrease at index 4") and exits with 1.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -233,6 +234,17 @@ class NurbsCommand final : public cli::Subcommand {
       return report(e.what());
     }
     std::ostringstream buffer;
+    // Results that overflowed (weights or coordinates near the double range) are refused, never printed as
+    // inf or nan, which are not JSON.
+    const auto finite = [](const std::vector<Vec3>& v) {
+      return std::all_of(v.begin(), v.end(), [](const Vec3& p) { return std::isfinite(p.x + p.y + p.z); });
+    };
+    for (std::size_t i = 0; i < curves.size(); ++i)
+      if (!finite(curves[i].points) || !finite(curves[i].d1) || !finite(curves[i].d2))
+        return report("curves[" + std::to_string(i) + "] evaluates to values beyond the double range (inf or nan)");
+    for (std::size_t i = 0; i < surfaces.size(); ++i)
+      if (!finite(surfaces[i].points) || !finite(surfaces[i].du) || !finite(surfaces[i].dv))
+        return report("surfaces[" + std::to_string(i) + "] evaluates to values beyond the double range (inf or nan)");
     JsonWriter w(buffer);
     buffer << "{\"curves\":[";
     for (std::size_t i = 0; i < curves.size(); ++i) {

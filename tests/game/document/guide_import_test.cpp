@@ -237,5 +237,39 @@ TEST(ObjGuide, TheCommandStoresTheTrianglesOrRefusesNamingTheFile) {
   std::filesystem::remove_all(dir);
 }
 
+// The command checks where the guide goes as the other commands check theirs.
+TEST(ObjGuide, TheImportCommandRefusesPlacementsBeyondTheBounds) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("placement_" + std::to_string(::getpid()) + ".obj")).string();
+  std::ofstream(path) << kQuad << "f 1 2 3 4\n";
+  ecs::Registry reg;
+  Document doc(reg);
+  Editor editor(doc);
+  auto curve = editor.execute("curve.create", {{"points", {{0, 0, 0}, {10, 5, 0}, {20, 0, 3}}}});
+  ASSERT_TRUE(curve) << curve.error().message;
+  const nlohmann::json base = {{"file", path}};
+  const std::vector<std::pair<nlohmann::json, std::string>> cases = {
+      {{{"layer", 999}}, "layer 999 is not a layer"},
+      {{{"layer", curve->created[0]}}, "is not a layer"},
+      {{{"offset", {1e300, 0, 0}}}, "offset must be [x, y, z] in mm within +-1e6"},
+      {{{"offset", {0, 0}}}, "offset must be"},
+      {{{"scale", 1e300}}, "scale must be in [1e-6, 1e6]"},
+      {{{"scale", -1}}, "scale must be in"},
+      {{{"scale", 1e6}, {"offset", {9e5, 0, 0}}}, "beyond +-1e6 mm"},
+      {{{"name", {{"a", 1}}}}, "name must be a string"},
+  };
+  const std::size_t before = doc.size();
+  for (const auto& [extra, expected] : cases) {
+    nlohmann::json params = base;
+    params.update(extra);
+    auto r = editor.execute("guide.import_obj", params);
+    ASSERT_FALSE(r) << params.dump();
+    EXPECT_NE(r.error().message.find(expected), std::string::npos) << r.error().message;
+  }
+  EXPECT_EQ(doc.size(), before);
+  EXPECT_TRUE(editor.execute("guide.import_obj", {{"file", path}, {"scale", 2.0}, {"offset", {10, 0, 0}}}));
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace spatial::document

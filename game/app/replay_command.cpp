@@ -153,6 +153,7 @@ class ReplayCommand final : public cli::Subcommand {
     };
     std::vector<double> latency_ms;
     std::vector<std::string> command_errors;
+    std::vector<std::string> notices;  // what the HUD would have said (a gesture taken as a move, ...)
     std::size_t executed = 0;
 
     std::ofstream record_file;
@@ -175,6 +176,8 @@ class ReplayCommand final : public cli::Subcommand {
       executed += applied.executed;
       for (const std::string& e : applied.errors)
         if (command_errors.size() < 50) command_errors.push_back(e);
+      for (const std::string& n : applied.notices)
+        if (notices.size() < 50) notices.push_back(n);
       const auto& raw = resources.get<input::RawTrackerFrame>();
       // What the source delivered, before the guards: a recording keeps the glitches.
       const auto& delivered = resources.get<input::TrackerInput>().delivered;
@@ -216,6 +219,7 @@ class ReplayCommand final : public cli::Subcommand {
     std::printf("entities: %zu\n", registry.alive_count());
     std::printf("commands: %zu executed, %zu refused\n", executed, command_errors.size());
     for (const std::string& e : command_errors) std::printf("  refused: %s\n", e.c_str());
+    for (const std::string& n : notices) std::printf("  notice: %s\n", n.c_str());
     if (out_.empty()) return cli::kExitOk;
     return write_outputs(session, *graph, frames, duration, executed, command_errors, latency_ms, draw);
   }

@@ -414,6 +414,15 @@ class RunCommand final : public cli::Subcommand {
         log_.line("refused: " + e);
         messages_.post("refused: " + e, t);
       }
+      for (const std::string& n : applied.notices) {
+        log_.line(n);
+        messages_.post(n, t);
+      }
+      if (bench.view_request != workbench::Workbench::ViewRequest::None) {
+        const auto request = std::exchange(bench.view_request, workbench::Workbench::ViewRequest::None);
+        if (request == workbench::Workbench::ViewRequest::FrameAll && !frame_all(/*only_if_lost=*/false))
+          messages_.post("nothing to frame", t);
+      }
       if (const auto& r = resources.get<render::RenderedFrame>(); !r.error.empty()) log_.line("frame: " + r.error, true);
       last_frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
       // Input to frame: the sources are read at the frame's start (the pen sample's age then,

@@ -3,6 +3,7 @@
 // classifies each drag with a GestureClassifier, publishing the running
 // decision in the DragGesture resource for the Clean Up tools (they decide
 // what a drag on a selected object does). A lost pen ends the drag.
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -17,6 +18,10 @@ struct DragGesture {
   bool dragging = false;
   double started_s = 0.0;
   Gesture decision = Gesture::Undecided;  // during the drag; the final one after release
+  // After release, when the final decision is Move but the drag came close to
+  // a copy loop or a delete shake: what the designer is told ("a loop not
+  // closed: moved"); empty otherwise. Filled by the classifier (issue 15, item 9).
+  std::string fallback;
   struct Finished {
     double started_s, ended_s;
     Gesture gesture;

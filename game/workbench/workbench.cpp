@@ -55,7 +55,11 @@ Session::Applied Session::apply(frame::Resources& resources) {
   Applied all;
   for (const OutboxInfo* info : boxes) {
     CommandOutbox* box = info->find(resources);
-    if (!box || box->requests.empty()) continue;
+    if (!box) continue;
+    all.notices.insert(all.notices.end(), std::make_move_iterator(box->notices.begin()),
+                       std::make_move_iterator(box->notices.end()));
+    box->notices.clear();
+    if (box->requests.empty()) continue;
     Applied one = apply(*box);
     all.executed += one.executed;
     all.errors.insert(all.errors.end(), one.errors.begin(), one.errors.end());

@@ -85,6 +85,11 @@ struct Workbench {
     double zebra_stripes = 14.0;  // stripes over the half circle of reflected elevations
     friend bool operator==(const ViewCues&, const ViewCues&) = default;
   } view;
+  // A view change only the application can make (it knows the screen and the
+  // head): set by the menu's icons and the 3D mouse's buttons, done and reset
+  // to None by the application after the frame.
+  enum class ViewRequest : std::uint8_t { None, FrameAll, ResetView };
+  ViewRequest view_request = ViewRequest::None;
 };
 
 // The workspace transform (document -> screen frame), mirrored from the
@@ -153,10 +158,15 @@ struct CommandRequest {
 
 struct CommandOutbox {
   std::vector<CommandRequest> requests;
+  // What the designer should be told (on the HUD for a few seconds, and in the
+  // log): a refusal the tool made itself, a gesture that fell back to a move.
+  // Session::apply() collects them into Applied::notices.
+  std::vector<std::string> notices;
   void push(std::string command, nlohmann::json params, std::string merge_key = {}, double time_s = 0.0,
             bool mirror = false) {
     requests.push_back({std::move(command), std::move(params), std::move(merge_key), time_s, mirror});
   }
+  void notify(std::string text) { notices.push_back(std::move(text)); }
 };
 
 struct CommandQueue : CommandOutbox {
@@ -194,6 +204,7 @@ class Session {
     std::size_t executed = 0;
     std::vector<std::string> errors;       // "stroke.draw: <why>": the command was skipped, nothing changed
     std::vector<document::ObjectId> created;
+    std::vector<std::string> notices;      // the outboxes' notices, in outbox order
   };
   // Executes and empties every registered outbox present in `resources`, then
   // mirrors the document's workspace into the Workspace resource. Call between

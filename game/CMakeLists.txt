@@ -31,7 +31,7 @@ spatial_module(game_document
   DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json
   PRIVATE_DEPS TinyGLTF::TinyGLTF)
 spatial_module(game_document_cli
-  SOURCES document/document_commands.cpp
+  SOURCES document/document_commands.cpp document/history_command.cpp
   DEPS engine_cli
   PRIVATE_DEPS CLI11::CLI11)
 # Whole-archive, so the self-registering commands come along.
@@ -49,7 +49,8 @@ spatial_module(game_view_cli
 
 # What the tools share: the workbench (choices), the command queue, the session, previews.
 spatial_module(game_workbench
-  SOURCES workbench/workbench.cpp workbench/picking.cpp workbench/menu.cpp workbench/guides.cpp
+  SOURCES workbench/workbench.cpp workbench/workbench_state.cpp workbench/picking.cpp workbench/menu.cpp
+          workbench/guides.cpp
   DEPS game_view game_switching engine_frame engine_render)
 
 # Every folder under tools/ with a CMakeLists.txt is a tool: adding one needs

@@ -105,12 +105,13 @@ click(icon(5, 4))                      # COONS: the four edges by their middles
 for m in ([110, 0, -65], [110, 105, -110], [110, 0, -165], [110, -105, -110]):
     click(m)
 
-# Handles: a straight curve (its ring: centre (100, 0, -350), radius 1.15 * 60 + 10).
-curve([[100, -60, -350], [100, 60, -350]])
-click([100.0, 0.0, -350.0])            # select it
-ring = 1.15 * 60.0 + 10.0
-drag(lambda u: [100.0, ring * math.cos(math.radians(30 * u)), -350.0 + ring * math.sin(math.radians(30 * u))], 0.6)
-drag(lambda u: [100.0, 0.0, -350.0 + ring * (1.0 + 0.5 * u)], 0.6)  # the scale knob, out to 1.5x
+# Handles: a straight curve, in view of the eyes (its ring: centre (100, 0, -250), radius 1.05 * 60
+# plus two knob radii, a knob being 0.011 rad as seen from the eyes at (700, 0, 0)).
+curve([[100, -60, -250], [100, 60, -250]])
+click([100.0, 0.0, -250.0])            # select it
+ring = 1.05 * 60.0 + 2 * 0.011 * math.dist([700, 0, 0], [100, 0, -250])
+drag(lambda u: [100.0, ring * math.cos(math.radians(30 * u)), -250.0 + ring * math.sin(math.radians(30 * u))], 0.6)
+drag(lambda u: [100.0, 0.0, -250.0 + ring * (1.0 + 0.5 * u)], 0.6)  # the scale knob, out to 1.5x
 click(icon(1, 3))                      # GREEN: the selected curve
 
 # Back to Rough Sketch (which drops the selection); the menu called to the pen (secondary

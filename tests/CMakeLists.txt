@@ -77,7 +77,7 @@ set_tests_properties(engine.frame.compile_check.ok engine.frame.compile_check.wr
 
 spatial_test(engine_geom_test
   SOURCES engine/geom/basis_test.cpp engine/geom/nurbs_curve_test.cpp engine/geom/nurbs_surface_test.cpp
-          engine/geom/fit_test.cpp engine/geom/surface_construct_test.cpp
+          engine/geom/fit_test.cpp engine/geom/surface_construct_test.cpp engine/geom/surface_orientation_test.cpp
           engine/geom/tessellate_test.cpp engine/geom/subdivision_surface_test.cpp
   DEPS engine_geom)
 
@@ -135,6 +135,7 @@ spatial_test(game_document_test
   SOURCES game/document/document_test.cpp game/document/journal_test.cpp game/document/gltf_export_test.cpp
           game/document/hostile_document_test.cpp
           game/document/builtin_commands_bounds_test.cpp game/document/export_budget_test.cpp
+          game/document/history_alternatives_test.cpp
   DEPS TinyGLTF::TinyGLTF
   WHOLE game_document
   TIMEOUT 300)
@@ -152,6 +153,9 @@ spatial_test(game_document_iges_test
 add_test(NAME e2e.document_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document_cli_test.sh
          $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document ${CMAKE_CURRENT_BINARY_DIR}/e2e_document_cli)
 set_tests_properties(e2e.document_cli PROPERTIES LABELS e2e TIMEOUT 120)
+add_test(NAME e2e.history_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/history_cli_test.sh
+         $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_BINARY_DIR}/e2e_history_cli)
+set_tests_properties(e2e.history_cli PROPERTIES LABELS e2e TIMEOUT 120)
 
 # The libFuzzer targets (tests/fuzz/NAME/): a project of their own built with
 # clang 14 and ASan/UBSan through ExternalProject, so they have real header
@@ -244,11 +248,17 @@ spatial_test(game_tools_sketch_test
   DEPS game_workbench game_core game_registration engine_input game_gesture)
 spatial_link_all_tools(game_tools_sketch_test)
 
-# The floating menu: glyphs, labels, the view icons, highlights (plain functions and the tools' world).
+# The floating menu: glyphs, labels, the view icons, highlights, the palette and the custom colour;
+# picking along the view ray at the desktop (plain functions and the tools' world).
 spatial_test(game_tools_menu_test
-  SOURCES game/tools/menu/menu_test.cpp
+  SOURCES game/tools/menu/menu_test.cpp game/tools/menu/view_ray_picking_test.cpp
   DEPS game_workbench game_core game_registration engine_input)
 spatial_link_all_tools(game_tools_menu_test)
+
+# The designer's choices saved with the document (plain functions).
+spatial_test(game_workbench_state_test
+  SOURCES game/workbench/workbench_state_test.cpp
+  DEPS game_workbench)
 
 # The application's HUD (plain functions).
 spatial_test(game_app_hud_test
@@ -268,7 +278,7 @@ spatial_test(game_view_document_drawables_test
 
 # The Clean Up tools: command switching, curves by clicks, select and drag gestures.
 spatial_test(game_tools_clean_up_test
-  SOURCES game/tools/clean_up/clean_up_tools_test.cpp
+  SOURCES game/tools/clean_up/clean_up_tools_test.cpp game/tools/history_session_test.cpp
   DEPS game_workbench game_core game_gesture game_registration engine_input)
 spatial_link_all_tools(game_tools_clean_up_test)
 target_compile_definitions(game_tools_clean_up_test PRIVATE SPATIAL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
@@ -312,6 +322,13 @@ add_test(NAME e2e.desktop COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" bash
          ${CMAKE_CURRENT_SOURCE_DIR}/e2e/desktop_test.sh $<TARGET_FILE:spatial-sketch>
          ${CMAKE_CURRENT_BINARY_DIR}/e2e_desktop)
 set_tests_properties(e2e.desktop PROPERTIES LABELS "e2e;gpu;window" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
+# What a designer trips over at the desktop (issue 15): alternatives, clicks inside one frame,
+# Esc cancelling, frame all and reset view, Ctrl+Q.
+add_test(NAME e2e.desktop_interaction COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" bash
+         ${CMAKE_CURRENT_SOURCE_DIR}/e2e/desktop_interaction_test.sh $<TARGET_FILE:spatial-sketch>
+         ${CMAKE_CURRENT_BINARY_DIR}/e2e_desktop_interaction)
+set_tests_properties(e2e.desktop_interaction PROPERTIES LABELS "e2e;gpu;window" TIMEOUT 300
+                     ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
 
 add_test(NAME e2e.run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_test.sh
          $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_run)

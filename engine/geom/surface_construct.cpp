@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "engine/geom/curve_edit.h"
@@ -75,6 +76,44 @@ NurbsSurface surface_from_rows(const HomogeneousCurve& u_curve, std::vector<doub
 Vec3 start_point(const NurbsCurve& c) { return evaluate(c, c.domain().lo); }
 Vec3 end_point(const NurbsCurve& c) { return evaluate(c, c.domain().hi); }
 
+// 1/2 the loop integral of x dx over a closed curve (the loop's normal times
+// its area, for a planar loop): a polygon through 8 points per knot span, at
+// least 64, taken relative to the start so far-off loops lose no digits.
+Vec3 vector_area(const NurbsCurve& c) {
+  const std::vector<double> br = breakpoints(c.knots, c.degree);
+  const int per_span = std::max(8, 64 / std::max(1, static_cast<int>(br.size()) - 1));
+  const Vec3 origin = start_point(c);
+  Vec3 area(0.0), prev(0.0);
+  for (std::size_t s = 0; s + 1 < br.size(); ++s)
+    for (int i = 1; i <= per_span; ++i) {
+      const Vec3 p = evaluate(c, br[s] + (br[s + 1] - br[s]) * i / per_span) - origin;
+      area += glm::cross(prev, p);
+      prev = p;
+    }
+  return 0.5 * area;  // the closing edge (back to the start) adds nothing: prev x 0
+}
+
+// Sum of distances between a and b matched at 33 evenly spread parameters,
+// b run backwards if asked.
+double match_cost(const NurbsCurve& a, const NurbsCurve& b, bool backwards) {
+  constexpr int kSamples = 32;
+  const Domain da = a.domain(), db = b.domain();
+  double sum = 0.0;
+  for (int i = 0; i <= kSamples; ++i) {
+    const double t = static_cast<double>(i) / kSamples, tb = backwards ? 1.0 - t : t;
+    sum += glm::length(evaluate(a, da.lo + (da.hi - da.lo) * t) - evaluate(b, db.lo + (db.hi - db.lo) * tb));
+  }
+  return sum;
+}
+
+// The ruled surface of two curves as given (the Coons patch's parts, whose
+// directions the chaining fixed).
+NurbsSurface ruled_as_given(const NurbsCurve& a, const NurbsCurve& b) {
+  const NurbsCurve pair[] = {a, b};
+  std::vector<HomogeneousCurve> h = make_compatible(pair);
+  return surface_from_rows(h[0], {0.0, 0.0, 1.0, 1.0}, 1, {h[0].points, h[1].points});
+}
+
 // Brings surfaces to common degrees and knots in both directions (all domains [0, 1]).
 void make_surfaces_compatible(std::vector<NurbsSurface>& surfaces) {
   for (Direction dir : {Direction::U, Direction::V}) {
@@ -94,18 +133,87 @@ void make_surfaces_compatible(std::vector<NurbsSurface>& surfaces) {
 
 }  // namespace
 
+bool is_closed(const NurbsCurve& curve) {
+  const double size = control_box(curve).diagonal();
+  return size > 0.0 && glm::length(end_point(curve) - start_point(curve)) <= 1e-6 * size;
+}
+
+Result<NurbsCurve> move_seam(const NurbsCurve& curve, double u) {
+  if (!is_closed(curve))
+    return make_error("move_seam: the curve is not closed (its ends are " +
+                      mm(glm::length(end_point(curve) - start_point(curve))) + " apart)");
+  const Domain d = curve.domain();
+  if (u == d.lo || u == d.hi) return curve;
+  auto pieces = split(curve, u);  // [lo, u] and [u, hi], clamped
+  if (!pieces) return make_error("move_seam: " + pieces.error().message);
+  HomogeneousCurve head = to_homogeneous_curve(pieces->second), tail = to_homogeneous_curve(pieces->first);
+  const std::size_t p = sz(curve.degree);
+  // Same weight on both sides of the joint (scaling a rational curve's
+  // homogeneous points leaves it alone), then one point there: the ends agree
+  // to rounding (is_closed), their mean is the joint.
+  const double scale = head.points.back().w / tail.points.front().w;
+  for (Vec4& q : tail.points) q *= scale;
+  HomogeneousCurve joined{curve.degree, {}, std::move(head.points)};
+  joined.points.back() = 0.5 * (joined.points.back() + tail.points.front());
+  joined.points.insert(joined.points.end(), tail.points.begin() + 1, tail.points.end());
+  // Knots: the head's without its end, the old seam (hi) `degree` times, the
+  // tail's interior and end shifted on by the domain's length.
+  joined.knots.assign(head.knots.begin(), head.knots.end() - static_cast<std::ptrdiff_t>(p + 1));
+  joined.knots.insert(joined.knots.end(), p, d.hi);
+  for (std::size_t i = p + 1; i < tail.knots.size(); ++i) joined.knots.push_back(d.hi + (tail.knots[i] - d.lo));
+  return reparameterize(to_nurbs_curve(std::move(joined)), d.lo, d.hi);
+}
+
+std::vector<NurbsCurve> orient_sections(std::span<const NurbsCurve> sections) {
+  std::vector<NurbsCurve> out;
+  if (sections.empty()) return out;
+  out.push_back(sections[0]);
+  for (std::size_t k = 1; k < sections.size(); ++k) {
+    const NurbsCurve& prev = out.back();
+    NurbsCurve s = sections[k];
+    const bool closed = is_closed(s);
+    if (closed) {
+      // 1. The seam at the point nearest the predecessor's start; a parameter
+      // within rounding of a knot (or an end) is taken as that knot, so no
+      // sliver span appears.
+      const Domain d = s.domain();
+      double u = closest_point(s, start_point(prev)).u;
+      const double snap = 1e-9 * (d.hi - d.lo);
+      for (double knot : s.knots)
+        if (std::abs(knot - u) <= snap) u = knot;
+      if (u - d.lo > snap && d.hi - u > snap)
+        if (auto moved = move_seam(s, u)) s = std::move(*moved);
+    }
+    // 2. Winding, for closed sections in roughly parallel planes.
+    bool reversed = false, decided = false;
+    if (closed && is_closed(prev)) {
+      const Vec3 a = vector_area(prev), b = vector_area(s);
+      const double la = glm::length(a), lb = glm::length(b);
+      if (la > 0.0 && lb > 0.0) {
+        const double cos = glm::dot(a, b) / (la * lb);
+        if (std::abs(cos) >= 0.5) reversed = cos < 0.0, decided = true;
+      }
+    }
+    // 3. Otherwise the direction that matches the predecessor point by point.
+    if (!decided) reversed = match_cost(prev, s, true) < match_cost(prev, s, false);
+    out.push_back(reversed ? reverse(s) : std::move(s));
+  }
+  return out;
+}
+
 Result<NurbsSurface> ruled_surface(const NurbsCurve& a, const NurbsCurve& b) {
   const NurbsCurve pair[] = {a, b};
   if (Status s = check_curves(pair, "ruled surface: curve"); !s) return s.error();
-  std::vector<HomogeneousCurve> h = make_compatible(pair);
-  return surface_from_rows(h[0], {0.0, 0.0, 1.0, 1.0}, 1, {h[0].points, h[1].points});
+  const std::vector<NurbsCurve> oriented = orient_sections(pair);
+  return ruled_as_given(oriented[0], oriented[1]);
 }
 
 Result<Loft> loft(std::span<const NurbsCurve> sections, const LoftOptions& options) {
   if (sections.size() < 2) return make_error("loft: needs at least 2 sections, got " + std::to_string(sections.size()));
   if (options.degree_v < 1) return make_error("loft: degree_v must be at least 1");
   if (Status s = check_curves(sections, "loft: section"); !s) return s.error();
-  std::vector<HomogeneousCurve> h = make_compatible(sections);
+  const std::vector<NurbsCurve> oriented = orient_sections(sections);
+  std::vector<HomogeneousCurve> h = make_compatible(oriented);
   const int K = static_cast<int>(h.size());
   const int L = static_cast<int>(h.front().points.size());
   // v parameters: the average over control-point columns of the chord
@@ -167,9 +275,13 @@ std::vector<Frame> rotation_minimizing_frames(const NurbsCurve& path, std::span<
   return frames;
 }
 
-Result<NurbsSurface> sweep(const NurbsCurve& profile, const NurbsCurve& path, const SweepOptions& options) {
-  const NurbsCurve both[] = {profile, path};
+Result<NurbsSurface> sweep(const NurbsCurve& profile, const NurbsCurve& drawn_path, const SweepOptions& options) {
+  const NurbsCurve both[] = {profile, drawn_path};
   if (Status s = check_curves(both, "sweep: curve (0 profile, 1 path)"); !s) return s.error();
+  // The path starts at its end nearer the profile (a closed path as drawn).
+  const bool turn = !is_closed(drawn_path) && closest_point(profile, end_point(drawn_path)).distance <
+                                                  closest_point(profile, start_point(drawn_path)).distance;
+  const NurbsCurve path = turn ? reverse(drawn_path) : drawn_path;
   const std::vector<double> br = breakpoints(path.knots, path.degree);
   const int spans = static_cast<int>(br.size()) - 1;
   const int K = options.sections > 0 ? std::max(options.sections, 2) : std::clamp(4 * spans * path.degree, 8, 256);
@@ -264,44 +376,55 @@ Result<NurbsSurface> coons_surface(std::span<const NurbsCurve> boundaries, const
     if (boundaries[i].rational())
       return make_error("Coons surface: boundary " + std::to_string(i) +
                         " is rational (only non-rational boundaries are supported)");
-  // Chain the curves end to end: loop[0] from A to B, loop[1] B to C, loop[2] C to D, loop[3] D to A.
-  std::vector<NurbsCurve> loop{boundaries[0]};
-  std::vector<int> used{0};
-  for (int step = 1; step < 4; ++step) {
-    const Vec3 tail = end_point(loop.back());
-    int pick = -1;
-    bool flip = false;
-    double gap = 1e300;
-    for (int c = 0; c < 4; ++c) {
-      if (std::find(used.begin(), used.end(), c) != used.end()) continue;
-      const double ds = glm::length(start_point(boundaries[sz(c)]) - tail);
-      const double de = glm::length(end_point(boundaries[sz(c)]) - tail);
-      if (std::min(ds, de) < gap) gap = std::min(ds, de), pick = c, flip = de < ds;
+  // Chain the curves into a loop: loop[0] from A to B, loop[1] B to C,
+  // loop[2] C to D, loop[3] D to A. Boundary 0 keeps its direction; of every
+  // order and direction of the other three, the one whose worst corner gap is
+  // smallest (then the smallest total), the first found on a tie.
+  std::array<Vec3, 4> starts, ends;
+  for (std::size_t c = 0; c < 4; ++c) starts[c] = start_point(boundaries[c]), ends[c] = end_point(boundaries[c]);
+  std::array<int, 4> order{}, best_order{0, 1, 2, 3};
+  std::array<bool, 4> flip{}, best_flip{};
+  double best_worst = std::numeric_limits<double>::infinity(), best_total = best_worst;
+  int worst_corner = 0;  // the corner after loop[worst_corner]
+  std::array<int, 3> rest{1, 2, 3};
+  do {
+    for (int mask = 0; mask < 8; ++mask) {
+      order = {0, rest[0], rest[1], rest[2]};
+      flip = {false, (mask & 1) != 0, (mask & 2) != 0, (mask & 4) != 0};
+      double worst = 0.0, total = 0.0;
+      int at = 0;
+      for (std::size_t i = 0; i < 4; ++i) {
+        const std::size_t a = sz(order[i]), b = sz(order[(i + 1) % 4]);
+        const Vec3 tail = flip[i] ? starts[a] : ends[a];
+        const Vec3 head = flip[(i + 1) % 4] ? ends[b] : starts[b];
+        const double gap = glm::length(head - tail);
+        total += gap;
+        if (gap > worst) worst = gap, at = static_cast<int>(i);
+      }
+      if (worst < best_worst || (worst == best_worst && total < best_total))
+        best_worst = worst, best_total = total, best_order = order, best_flip = flip, worst_corner = at;
     }
-    if (gap > options.corner_tolerance)
-      return make_error("Coons surface: corners do not meet: the end of boundary " + std::to_string(used.back()) +
-                        " is " + mm(gap) + " from the nearest free end (tolerance " + mm(options.corner_tolerance) +
-                        ")");
-    used.push_back(pick);
-    loop.push_back(flip ? reverse(boundaries[sz(pick)]) : boundaries[sz(pick)]);
+  } while (std::next_permutation(rest.begin(), rest.end()));
+  if (!(best_worst <= options.corner_tolerance))
+    return make_error(
+        "Coons surface: corners do not meet: boundaries " + std::to_string(best_order[sz(worst_corner)]) + " and " +
+        std::to_string(best_order[sz((worst_corner + 1) % 4)]) + " miss their common corner by " + mm(best_worst) +
+        " (the four chained into the closest loop they make; tolerance " + mm(options.corner_tolerance) + ")");
+  std::vector<NurbsCurve> loop;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const NurbsCurve& c = boundaries[sz(best_order[i])];
+    loop.push_back(best_flip[i] ? reverse(c) : c);
   }
-  const double closing = glm::length(end_point(loop[3]) - start_point(loop[0]));
-  if (closing > options.corner_tolerance)
-    return make_error("Coons surface: corners do not meet: boundary " + std::to_string(used[3]) + " ends " +
-                      mm(closing) + " from the start of boundary " + std::to_string(used[0]) + " (tolerance " +
-                      mm(options.corner_tolerance) + ")");
   const NurbsCurve& c0 = loop[0];          // v = 0, u from 0 to 1
   const NurbsCurve c1 = reverse(loop[2]);  // v = 1
   const NurbsCurve d0 = reverse(loop[3]);  // u = 0, v from 0 to 1
   const NurbsCurve& d1 = loop[1];          // u = 1
-  auto rc = ruled_surface(c0, c1);
-  auto rd = ruled_surface(d0, d1);
-  if (!rc || !rd) return make_error("Coons surface: " + (!rc ? rc.error().message : rd.error().message));
+  const NurbsSurface rc = ruled_as_given(c0, c1), rd = ruled_as_given(d0, d1);
   // Corners: averages of the two boundary ends that meet there.
   const Vec3 p00 = 0.5 * (start_point(c0) + start_point(d0)), p10 = 0.5 * (end_point(c0) + start_point(d1));
   const Vec3 p01 = 0.5 * (start_point(c1) + end_point(d0)), p11 = 0.5 * (end_point(c1) + end_point(d1));
   NurbsSurface bilinear = make_clamped_surface(1, 1, 2, 2, {p00, p01, p10, p11});
-  std::vector<NurbsSurface> parts{*rc, swap_uv(*rd), bilinear};
+  std::vector<NurbsSurface> parts{rc, swap_uv(rd), bilinear};
   make_surfaces_compatible(parts);
   NurbsSurface out = parts[0];
   for (std::size_t k = 0; k < out.points.size(); ++k)

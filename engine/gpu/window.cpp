@@ -53,7 +53,8 @@ Result<std::unique_ptr<Window>> Window::create(const WindowOptions& options) {
   w->window_ = glfwCreateWindow(width, height, options.title.c_str(), monitor, nullptr);
   if (!w->window_) {
     release_glfw();
-    return make_error("cannot create a " + std::to_string(width) + "x" + std::to_string(height) + " window: " + g_glfw_error);
+    return make_error("cannot create a " + std::to_string(width) + "x" + std::to_string(height) +
+                      " window: " + g_glfw_error);
   }
   glfwSetWindowUserPointer(w->window_, w.get());
   glfwSetFramebufferSizeCallback(w->window_, [](GLFWwindow* handle, int, int) {
@@ -61,6 +62,13 @@ Result<std::unique_ptr<Window>> Window::create(const WindowOptions& options) {
   });
   glfwSetScrollCallback(w->window_, [](GLFWwindow* handle, double, double dy) {
     static_cast<Window*>(glfwGetWindowUserPointer(handle))->wheel_ += dy;
+  });
+  glfwSetMouseButtonCallback(w->window_, [](GLFWwindow* handle, int button, int action, int) {
+    if (button != GLFW_MOUSE_BUTTON_LEFT && button != GLFW_MOUSE_BUTTON_RIGHT) return;
+    auto* self = static_cast<Window*>(glfwGetWindowUserPointer(handle));
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(handle, &x, &y);
+    if (self->button_events_.size() < 256) self->button_events_.push_back({button, action == GLFW_PRESS, x, y});
   });
   glfwSetKeyCallback(w->window_, [](GLFWwindow* handle, int key, int, int action, int mods) {
     if (action == GLFW_PRESS || action == GLFW_REPEAT)
@@ -120,9 +128,20 @@ PointerState Window::take_pointer() {
   PointerState p;
   glfwGetCursorPos(window_, &p.x, &p.y);
   glfwGetWindowSize(window_, &p.width, &p.height);
-  p.left = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
-  p.right = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
-  p.shift = glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  if (!button_events_.empty()) {  // one transition per call, where it happened
+    const ButtonEvent e = button_events_.front();
+    button_events_.pop_front();
+    (e.button == GLFW_MOUSE_BUTTON_LEFT ? left_ : right_) = e.pressed;
+    p.x = e.x;
+    p.y = e.y;
+  } else {
+    left_ = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    right_ = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+  }
+  p.left = left_;
+  p.right = right_;
+  p.shift =
+      glfwGetKey(window_, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window_, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
   p.space = glfwGetKey(window_, GLFW_KEY_SPACE) == GLFW_PRESS;
   p.wheel = std::exchange(wheel_, 0.0);
   return p;
@@ -162,9 +181,11 @@ Result<void> Swapchain::build(std::uint32_t width, std::uint32_t height) {
   VkSurfaceCapabilitiesKHR caps;
   SPATIAL_VK_CHECK(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(physical, surface_, &caps));
   if (options_.quad_buffer && caps.maxImageArrayLayers < 2)
-    return make_error("quad-buffer stereo needs a window surface with 2 image layers, and this display's surface "
-                      "offers " + std::to_string(caps.maxImageArrayLayers) +
-                      " (use --stereo side-by-side, top-bottom or anaglyph, or a driver and display with stereo)");
+    return make_error(
+        "quad-buffer stereo needs a window surface with 2 image layers, and this display's surface "
+        "offers " +
+        std::to_string(caps.maxImageArrayLayers) +
+        " (use --stereo side-by-side, top-bottom or anaglyph, or a driver and display with stereo)");
   std::uint32_t n = 0;
   vkGetPhysicalDeviceSurfaceFormatsKHR(physical, surface_, &n, nullptr);
   std::vector<VkSurfaceFormatKHR> formats(n);

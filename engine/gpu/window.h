@@ -14,6 +14,7 @@
 // Expected failures (no display, no surface support, quad-buffer not offered
 // by the surface, out-of-date swapchain) come back as values.
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -68,7 +69,10 @@ class Window {
   void poll_events();
   // True once after the framebuffer was resized.
   bool take_resized();
-  // The pointer now (the wheel since the last call).
+  // The pointer now (the wheel since the last call). Button presses and
+  // releases come one per call, in order, each with the cursor where it
+  // happened: a click made between two calls (a loaded frame rate) is
+  // reported pressed, then released, so it still counts; none is lost.
   PointerState take_pointer();
   // The keys pressed since the last call.
   std::vector<KeyPress> take_keys();
@@ -78,6 +82,13 @@ class Window {
  private:
   Window() = default;
   GLFWwindow* window_ = nullptr;
+  struct ButtonEvent {
+    int button;  // GLFW_MOUSE_BUTTON_LEFT or _RIGHT
+    bool pressed;
+    double x, y;
+  };
+  std::deque<ButtonEvent> button_events_;  // since the last take_pointer(), oldest first
+  bool left_ = false, right_ = false;      // the buttons as last reported
   VkInstance instance_ = VK_NULL_HANDLE;
   VkSurfaceKHR surface_ = VK_NULL_HANDLE;
   bool resized_ = false;
@@ -93,10 +104,10 @@ struct SwapchainOptions {
 struct AcquiredImage {
   std::uint32_t index = 0;
   VkImage image = VK_NULL_HANDLE;
-  VkImageView view = VK_NULL_HANDLE;              // every layer
-  std::vector<VkImageView> layer_views;           // one per layer
-  VkSemaphore acquired = VK_NULL_HANDLE;          // the submit waits on it
-  VkSemaphore rendered = VK_NULL_HANDLE;          // the submit signals it, present waits on it
+  VkImageView view = VK_NULL_HANDLE;      // every layer
+  std::vector<VkImageView> layer_views;   // one per layer
+  VkSemaphore acquired = VK_NULL_HANDLE;  // the submit waits on it
+  VkSemaphore rendered = VK_NULL_HANDLE;  // the submit signals it, present waits on it
 };
 
 enum class SwapchainStatus : std::uint8_t { Ok, OutOfDate };
@@ -122,7 +133,7 @@ class Swapchain {
   [[nodiscard]] std::uint32_t height() const { return height_; }
   [[nodiscard]] std::uint32_t layers() const { return options_.quad_buffer ? 2 : 1; }
   [[nodiscard]] std::size_t image_count() const { return images_.size(); }
-  [[nodiscard]] bool can_capture() const { return capture_; }          // images allow TRANSFER_SRC
+  [[nodiscard]] bool can_capture() const { return capture_; }             // images allow TRANSFER_SRC
   [[nodiscard]] bool accepts_transfers() const { return transfer_dst_; }  // images allow TRANSFER_DST
 
  private:

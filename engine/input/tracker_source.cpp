@@ -121,16 +121,25 @@ class DesktopSource final : public TrackerSource {
   void poll(double now, RawTrackerFrame& out, NavState& nav) override {
     const DesktopInput in = input_();
     pen_.update(in, now, out);  // stamps now
+    // The keys are added to the 3D mouse's state, not to what they added last
+    // frame: without a device nobody rewrites `nav`, and adding to it again
+    // would keep the workspace moving after the key is released.
+    const bool rewritten = !(nav.translation == written_.translation && nav.rotation == written_.rotation &&
+                             nav.buttons == written_.buttons);
+    if (rewritten) device_ = nav;
+    nav = device_;
     auto add = [](glm::dvec3& a, const glm::dvec3& b) { a = glm::clamp(a + b, glm::dvec3(-1.0), glm::dvec3(1.0)); };
     add(nav.translation, in.nav.translation);
     add(nav.rotation, in.nav.rotation);
     nav.buttons |= in.nav.buttons;
+    written_ = nav;
   }
   std::string describe() const override { return "desktop mouse (pen on a plane in front of the screen)"; }
 
  private:
   std::function<DesktopInput()> input_;
   DesktopPen pen_;
+  NavState device_{}, written_{};  // the device's part of the state, and what this source made of it
 };
 
 }  // namespace

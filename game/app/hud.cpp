@@ -22,6 +22,9 @@ std::string number(double v) {  // 2, 2.5, 0.25: no trailing zeros
 }
 }  // namespace
 
+// The menu's palette by name (game/tools/menu/menu.cpp's colour icons, the
+// same values); any other colour (the menu's HUE / LIGHT / SAT strips make
+// them) as #RRGGBB.
 std::string colour_name(const glm::vec4& c) {
   struct Named {
     const char* name;
@@ -32,6 +35,7 @@ std::string colour_name(const glm::vec4& c) {
       {"GREEN", {0.1f, 0.6f, 0.2f}},    {"WHITE", {0.95f, 0.95f, 0.95f}},  {"GREY", {0.5f, 0.5f, 0.5f}},
       {"ORANGE", {0.95f, 0.55f, 0.1f}}, {"YELLOW", {0.95f, 0.85f, 0.15f}}, {"PURPLE", {0.55f, 0.2f, 0.75f}},
       {"CYAN", {0.1f, 0.75f, 0.85f}},   {"BROWN", {0.5f, 0.3f, 0.15f}},    {"PINK", {0.95f, 0.5f, 0.7f}},
+      {"DK GREY", {0.3f, 0.3f, 0.3f}},  {"SILVER", {0.75f, 0.75f, 0.75f}},
   };
   for (const Named& n : kPalette)
     if (std::abs(n.rgb.r - c.r) < 0.03f && std::abs(n.rgb.g - c.g) < 0.03f && std::abs(n.rgb.b - c.b) < 0.03f)
@@ -89,6 +93,9 @@ std::vector<std::string> hud_lines(const HudInputs& in, std::vector<std::string>
     status = depth + status;
   }
   std::vector<std::string> lines = {mode, style, status};
+  if (in.history)
+    if (std::string alternative = in.history->describe_alternative(); !alternative.empty())
+      lines.push_back(upper(std::move(alternative)));
   for (std::string& m : messages) lines.push_back(std::move(m));
   return lines;
 }

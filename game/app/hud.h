@@ -6,12 +6,14 @@
 //   ROUGH SKETCH  LINE  MIRROR  SNAP  LOFT: PICK CURVES
 //   LAYER 2 (LOCKED)  COLOUR RED  WIDTH 2 MM  SCALE 1:2  ZEBRA
 //   PEN 150 MM OUT  TRACKER OK  16.7 MS
+//   ALTERNATIVE 2 OF 3: VERSION B           <- only when the history has branches
 //   SAVED SKETCH.SSK                        <- transient messages, newest last
 #include <deque>
 #include <glm/vec4.hpp>
 #include <string>
 #include <vector>
 
+#include "game/document/history.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::app {
@@ -43,6 +45,9 @@ struct HudInputs {
   bool desktop = false;       // the mouse pen: show its depth
   double pen_depth_mm = 0.0;  // the pen plane's distance in front of the screen
   double frame_ms = 0.0;
+  // The undo tree: its alternative line (History::describe_alternative) is
+  // shown when it has more than one alternative. Null: no line.
+  const document::History* history = nullptr;
 };
 std::vector<std::string> hud_lines(const HudInputs& in, std::vector<std::string> messages);
 

@@ -10,14 +10,20 @@
 // terminal it asks; otherwise, or with --recover, it recovers and says so;
 // --discard-journal sets it aside as DOC.journal.discarded). The
 // document is saved every --autosave-s seconds and on quit. Keys: Ctrl+Z
-// undo, Ctrl+Y redo, Ctrl+S save, Tab Rough Sketch / Clean Up, 1-4 line /
-// ribbon / eraser / select, M mirror, R turn the desktop pen's nib 45 degrees, Z zebra on/off,
-// Shift+Z zebra stripe density, G the floor grid, F frame all (also when a document opens out of view),
-// arrows / Shift+arrows / PgUp PgDn move / turn / scale the workspace (the
-// 3D mouse's axes), Esc quit. A log goes to DOC.log.
-#include <CLI/CLI.hpp>
+// undo, Ctrl+Y redo, [ / ] the previous / next alternative of the undo tree,
+// Ctrl+S save, Tab Rough Sketch / Clean Up, 1-4 line / ribbon / eraser /
+// select, M mirror, R turn the desktop pen's nib 45 degrees, Z zebra on/off,
+// Shift+Z zebra stripe density, G the floor grid, F frame all (also when a
+// document opens out of view), Home reset view (the home view: 1:1 at the
+// wall, 1:2 with the car package in view at the desktop), arrows /
+// Shift+arrows / PgUp PgDn move / turn / scale the workspace (the 3D mouse's
+// axes, eased and bounded), Esc cancel what is in progress (a curve being
+// clicked, an armed surface function, the selection; quits when nothing is),
+// Ctrl+Q quit. A log goes to DOC.log; every HUD message is logged too.
 #include <GLFW/glfw3.h>
+#include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -26,11 +32,10 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
 #include <iostream>
 #include <optional>
 #include <sstream>
-#include <unistd.h>
-
 #include <tuple>
 
 #include "engine/cli/parse_size.h"
@@ -49,16 +54,50 @@
 #include "game/document/document_file.h"
 #include "game/document/guide_import.h"
 #include "game/document/journal.h"
-#include "game/view/framing.h"
-#include "game/workbench/menu.h"
 #include "game/gesture/drag_gesture_system.h"
 #include "game/registration/registration_system.h"
+#include "game/tools/clean_up_curve/clean_up_curve.h"
 #include "game/tools/menu/menu.h"
+#include "game/tools/select/select.h"
+#include "game/tools/surface_build/surface_build.h"
+#include "game/tools/workspace/workspace.h"
+#include "game/view/framing.h"
+#include "game/workbench/car_package.h"
 #include "game/workbench/click.h"
+#include "game/workbench/menu.h"
 #include "game/workbench/workbench.h"
+#include "game/workbench/workbench_state.h"
 
 namespace spatial::game {
 namespace {
+
+// The desktop's fixed head and pen plane (screen frame, mm).
+constexpr double kDeskHeadMm = 700.0, kDeskPlaneMm = 150.0;
+
+// The view a new document opens with and Home (reset view) returns to. At the
+// wall: the identity workspace, 1:1 and upright (the car package where the
+// wall shows it). At the desktop's smaller screen: 1:2, upright, with the
+// package's near side on the pen plane, its ground line a fifth of the way
+// up from the bottom of what the head sees there and its middle a tenth of
+// the width left of the centre (clear of the menu at the top right), so the
+// package guides (a 1:5 car) are in view at the default scale.
+glm::dmat4 home_workspace(bool desktop, double screen_width_mm, double screen_height_mm) {
+  if (!desktop) return glm::dmat4(1.0);
+  const workbench::CarPackage car;
+  const double scale = 0.5;
+  const double seen = (kDeskHeadMm - kDeskPlaneMm) / kDeskHeadMm;  // screen -> pen plane
+  const double half_w = 0.5 * screen_width_mm * seen, half_h = 0.5 * screen_height_mm * seen;
+  const glm::dvec3 from(car.x_mm, car.centre_y_mm, car.ground_z_mm), to(kDeskPlaneMm, -0.2 * half_w, -0.6 * half_h);
+  return glm::translate(glm::dmat4(1.0), to) * glm::scale(glm::dmat4(1.0), glm::dvec3(scale)) *
+         glm::translate(glm::dmat4(1.0), -from);
+}
+
+nlohmann::json matrix_json(const glm::dmat4& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) a.push_back(m[c][r]);
+  return a;
+}
 
 class Log {
  public:
@@ -83,13 +122,17 @@ class RunCommand final : public cli::Subcommand {
   void configure(CLI::App& app) override {
     app.add_option("--tracker", tracker_, "desktop (the mouse), replay:FILE, replay-fast:FILE or dtrack:PORT");
     app.add_option("--nav", nav_, "The 3D mouse: hid or none");
-    app.add_option("--stereo", stereo_, "quad-buffer, side-by-side, side-by-side-half, top-bottom, top-bottom-half, "
-                                        "anaglyph or mono (default: mono at the desktop, side-by-side with a tracker)");
+    app.add_option("--stereo", stereo_,
+                   "quad-buffer, side-by-side, side-by-side-half, top-bottom, top-bottom-half, "
+                   "anaglyph or mono (default: mono at the desktop, side-by-side with a tracker)");
     app.add_option("--open", doc_, "The document to open (made if missing), saved on quit");
     app.add_option("--size", size_, "Window size WxH");
-    app.add_option("--aa", aa_, "Anti-aliasing: off, 2, 4 or 8 samples per pixel (default 4; the device's largest supported count not above it)");
+    app.add_option("--aa", aa_,
+                   "Anti-aliasing: off, 2, 4 or 8 samples per pixel (default 4; the device's largest supported count "
+                   "not above it)");
     app.add_flag("--fullscreen", fullscreen_, "Fullscreen on the primary monitor (the wall)");
-    app.add_option("--screen-mm", screen_, "The screen's size WxH in mm (desktop: the virtual screen the window shows)");
+    app.add_option("--screen-mm", screen_,
+                   "The screen's size WxH in mm (desktop: the virtual screen the window shows)");
     app.add_option("--frames", frames_, "Quit after this many frames (0: when the window closes)");
     app.add_option("--autosave-s", autosave_s_, "Save every this many seconds (0: only on quit)");
     app.add_flag("--validation", validation_, "Run under the Vulkan validation layer; fail on any message");
@@ -98,7 +141,8 @@ class RunCommand final : public cli::Subcommand {
     app.add_option("--record", record_,
                    "Record what the tracker, mouse and 3D mouse delivered (before the guards) as a trace "
                    "(replay it with `replay`); never over the replayed trace or the document");
-    app.add_flag("--recover", recover_journal_, "Recover unsaved work without asking (the default when not at a terminal)");
+    app.add_flag("--recover", recover_journal_,
+                 "Recover unsaved work without asking (the default when not at a terminal)");
     files_.add_options(app);
     settings_.add_options(app);
   }
@@ -157,6 +201,7 @@ class RunCommand final : public cli::Subcommand {
     if (std::filesystem::exists(doc_)) {
       auto loaded = document::load_document(doc_, session.document(), history);
       if (!loaded) return fail(loaded.error().message);
+      unknown_fields_ = std::move(loaded->unknown_fields);
       for (const std::string& p : loaded->problems) log_.line("warning: " + p, true);
       if (!loaded->problems.empty())
         messages_.post(std::to_string(loaded->problems.size()) + " problem(s) opening " +
@@ -187,13 +232,20 @@ class RunCommand final : public cli::Subcommand {
         auto r = document::recover_journal(journal_path, session.document(), history);
         if (!r) return fail(r.error().message);
         log_.line("recovered " + std::to_string(r->steps) + " unsaved step(s) (" + std::to_string(r->commands) +
-                      " journal records) from " + journal_path + (r->torn_tail ? "; its torn last record was dropped" : ""),
+                      " journal records) from " + journal_path +
+                      (r->torn_tail ? "; its torn last record was dropped" : ""),
                   true);
         messages_.post("recovered " + std::to_string(r->steps) + " unsaved step(s)", 0.0);
         recovered = *r;
       }
     }
     session.editor().history() = std::move(history);
+    home_ = home_workspace(desktop, sw, sh);
+    if (!std::filesystem::exists(doc_) && !recovered) {  // a new document opens at the home view
+      nlohmann::json settings = session.document().settings_json();
+      settings["workspace"] = matrix_json(home_);
+      if (Status s = session.document().set_settings(settings); !s) return fail(s.error().message);
+    }
     session.refresh_all();
     // After a recovery the journal goes on from its last record (not restarted),
     // so the recovered work stays in it until the document is saved, whatever
@@ -205,8 +257,11 @@ class RunCommand final : public cli::Subcommand {
     session.editor().set_observer(journal_.get());
 
     // Window, device, renderer.
-    auto window = gpu::Window::create({.title = "Spatial Sketch - " + doc_, .width = std::uint32_t(w),
-                                       .height = std::uint32_t(h), .fullscreen = fullscreen_, .visible = true});
+    auto window = gpu::Window::create({.title = "Spatial Sketch - " + doc_,
+                                       .width = std::uint32_t(w),
+                                       .height = std::uint32_t(h),
+                                       .fullscreen = fullscreen_,
+                                       .visible = true});
     if (!window) return fail(window.error().message);
     gpu::DeviceOptions options;
     options.validation = validation_;
@@ -216,7 +271,8 @@ class RunCommand final : public cli::Subcommand {
     auto device = gpu::Device::create(options);
     if (!device) return fail(device.error().message);
     log_.line("device: " + (*device)->info().summary());
-    int code = loop(**device, **window, registry, session, *spec, *nav, *output, {sw, sh, 0.0}, std::move(*registration));
+    int code =
+        loop(**device, **window, registry, session, *spec, *nav, *output, {sw, sh, 0.0}, std::move(*registration));
     session.editor().set_observer(nullptr);
     window.value().reset();  // the surface goes before the device
     if (validation_ && (*device)->validation().count() > 0) {
@@ -246,8 +302,8 @@ class RunCommand final : public cli::Subcommand {
     input::DesktopPenOptions desk;
     desk.screen_width_mm = screen.width_mm;
     desk.screen_height_mm = screen.height_mm;
-    desk.head_mm = {700.0, 0.0, 0.0};
-    desk.plane_depth_mm = 150.0;
+    desk.head_mm = {kDeskHeadMm, 0.0, 0.0};
+    desk.plane_depth_mm = kDeskPlaneMm;
     if (desktop) {
       source = input::make_desktop_source(
           [this, &window] {
@@ -316,7 +372,11 @@ class RunCommand final : public cli::Subcommand {
     }
     auto& bench = resources.get<workbench::Workbench>();
     auto& queue = resources.get<workbench::CommandQueue>();
+    // The tool, colour, width, mode and view cues as the document was last saved with.
+    if (auto it = unknown_fields_.find(workbench::kWorkbenchField); it != unknown_fields_.end())
+      for (const std::string& p : workbench::restore_workbench_state(*it, bench)) log_.line("warning: " + p, true);
     settings_.apply(bench);
+    bench_ = &bench;
     settings_.queue_guides(queue, session.document());
     // Frame all (F, and at the desktop on opening a document whose model is
     // out of view or lost in it): one workspace.set, undoable like a 3D-mouse move.
@@ -334,10 +394,34 @@ class RunCommand final : public cli::Subcommand {
       for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r) matrix.push_back(m[c][r]);
       queue.push("workspace.set", {{"matrix", matrix}}, "frame-all");
-      messages_.post("framed the model", now_s_);
+      say("framed the model", now_s_);
       return true;
     };
     if (desktop && frame_all(/*only_if_lost=*/true)) log_.line("the model was out of view: framed it");
+    // Reset view (Home, the menu, the 3D mouse's fourth button): the home view (home_workspace:
+    // upright, 1:1 at the wall, 1:2 with the car package in view at the desktop), one undoable step.
+    auto reset_view = [&] {
+      queue.push("workspace.set", {{"matrix", matrix_json(home_)}}, "reset-view");
+      say(desktop ? "view reset: 1:2, upright, the package in view" : "view reset: 1:1, upright", now_s_);
+    };
+    // Esc: cancels what is in progress, the innermost first, and says what it cancelled.
+    auto cancel_in_progress = [&]() -> bool {
+      if (tools::clean_up_curve::cancel_curve_in_progress(resources)) {
+        say("curve cancelled", now_s_);
+      } else if (tools::surface_build::disarm(resources)) {
+        say("surface function cancelled", now_s_);
+      } else if (tools::select::deselect(resources)) {
+        say("deselected", now_s_);
+      } else {
+        return false;
+      }
+      return true;
+    };
+    auto view_request = [&](workbench::Workbench::ViewRequest r) {
+      if (r == workbench::Workbench::ViewRequest::FrameAll && !frame_all(/*only_if_lost=*/false))
+        say("nothing to frame", now_s_);
+      if (r == workbench::Workbench::ViewRequest::ResetView) reset_view();
+    };
     const auto start = std::chrono::steady_clock::now();
     double last_save = 0.0, last_frame_ms = 0.0;
     std::vector<double> latency_ms;
@@ -347,12 +431,19 @@ class RunCommand final : public cli::Subcommand {
       window.poll_events();
       for (const gpu::KeyPress& k : window.take_keys()) {
         const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
-        if (k.key == GLFW_KEY_ESCAPE) window.request_close();
-        else if (ctrl && k.key == GLFW_KEY_Z) queue.push("history.undo", {});
-        else if (ctrl && k.key == GLFW_KEY_Y) queue.push("history.redo", {});
-        else if (ctrl && k.key == GLFW_KEY_S) save(session);
+        if (ctrl && k.key == GLFW_KEY_Q)
+          window.request_close();
+        else if (k.key == GLFW_KEY_ESCAPE) {
+          if (!cancel_in_progress()) window.request_close();  // quits only when nothing was in progress
+        } else if (ctrl && k.key == GLFW_KEY_Z)
+          queue.push("history.undo", {});
+        else if (ctrl && k.key == GLFW_KEY_Y)
+          queue.push("history.redo", {});
+        else if (ctrl && k.key == GLFW_KEY_S)
+          save(session);
         else if (k.key == GLFW_KEY_TAB) {
-          bench.mode = bench.mode == workbench::Mode::RoughSketch ? workbench::Mode::CleanUp : workbench::Mode::RoughSketch;
+          bench.mode =
+              bench.mode == workbench::Mode::RoughSketch ? workbench::Mode::CleanUp : workbench::Mode::RoughSketch;
           bench.tool = bench.mode == workbench::Mode::CleanUp ? workbench::Tool::Select : workbench::Tool::Line;
         } else if (k.key >= GLFW_KEY_1 && k.key <= GLFW_KEY_4) {
           const workbench::Tool tools[] = {workbench::Tool::Line, workbench::Tool::Ribbon, workbench::Tool::Eraser,
@@ -369,15 +460,19 @@ class RunCommand final : public cli::Subcommand {
         } else if (k.key == GLFW_KEY_Z && (k.mods & GLFW_MOD_SHIFT) != 0) {
           bench.view.zebra_stripes = workbench::next_zebra_stripes(bench.view.zebra_stripes);
           bench.view.zebra = true;
-          messages_.post("zebra: " + std::to_string(int(bench.view.zebra_stripes)) + " stripes", now_s_);
+          say("zebra: " + std::to_string(int(bench.view.zebra_stripes)) + " stripes", now_s_);
         } else if (k.key == GLFW_KEY_Z) {
           bench.view.zebra = !bench.view.zebra;
-          messages_.post(bench.view.zebra ? "zebra on" : "zebra off", now_s_);
+          say(bench.view.zebra ? "zebra on" : "zebra off", now_s_);
         } else if (k.key == GLFW_KEY_F) {
-          if (!frame_all(/*only_if_lost=*/false)) messages_.post("nothing to frame", now_s_);
+          view_request(workbench::Workbench::ViewRequest::FrameAll);
+        } else if (k.key == GLFW_KEY_HOME) {
+          view_request(workbench::Workbench::ViewRequest::ResetView);
+        } else if (k.key == GLFW_KEY_LEFT_BRACKET || k.key == GLFW_KEY_RIGHT_BRACKET) {
+          queue.push("history.alternative", {{"step", k.key == GLFW_KEY_LEFT_BRACKET ? -1 : 1}});
         } else if (k.key == GLFW_KEY_G) {
           bench.view.floor_grid = !bench.view.floor_grid;
-          messages_.post(bench.view.floor_grid ? "floor grid on" : "floor grid off", now_s_);
+          say(bench.view.floor_grid ? "floor grid on" : "floor grid off", now_s_);
         }
       }
       const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -394,9 +489,16 @@ class RunCommand final : public cli::Subcommand {
         in.desktop = desktop;
         in.pen_depth_mm = resources.get<input::PenState>().position_mm.x;
         in.frame_ms = last_frame_ms;
+        in.history = &session.editor().history();
         resources.get<render::HudText>().lines = app::hud_lines(in, messages_.shown(t));
       }
       resources.get<render::RenderSettings>().zebra_stripes = static_cast<float>(bench.view.zebra_stripes);
+      if (desktop) {  // picking what is under the cursor: a few pixels about the eye's ray (workbench.h)
+        std::uint32_t fw = 0, fh = 0;
+        window.framebuffer_size(fw, fh);
+        bench.picking.mode = workbench::Workbench::Picking::Mode::ViewRay;
+        if (fw > 0) bench.picking.screen_mm_per_pixel = screen.width_mm / double(fw);
+      }
       const auto frame_start = std::chrono::steady_clock::now();
       graph->run_frame(registry, resources, {frame, t, frame == 0 ? 0.0 : t - t_prev});
       t_prev = t;
@@ -418,17 +520,15 @@ class RunCommand final : public cli::Subcommand {
         log_.line(n);
         messages_.post(n, t);
       }
-      if (bench.view_request != workbench::Workbench::ViewRequest::None) {
-        const auto request = std::exchange(bench.view_request, workbench::Workbench::ViewRequest::None);
-        if (request == workbench::Workbench::ViewRequest::FrameAll && !frame_all(/*only_if_lost=*/false))
-          messages_.post("nothing to frame", t);
-      }
-      if (const auto& r = resources.get<render::RenderedFrame>(); !r.error.empty()) log_.line("frame: " + r.error, true);
+      // View changes asked for by the menu (Workbench) or the 3D mouse's buttons (the workspace tool).
+      for (auto* request : {&bench.view_request, &resources.get<tools::workspace::ViewCommands>().request})
+        view_request(std::exchange(*request, workbench::Workbench::ViewRequest::None));
+      if (const auto& r = resources.get<render::RenderedFrame>(); !r.error.empty())
+        log_.line("frame: " + r.error, true);
       last_frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
       // Input to frame: the sources are read at the frame's start (the pen sample's age then,
       // nonzero for replays), and the frame is presented when render.frame returns.
-      latency_ms.push_back(last_frame_ms +
-                           1000.0 * std::max(0.0, t - resources.get<input::PenState>().sample_time_s));
+      latency_ms.push_back(last_frame_ms + 1000.0 * std::max(0.0, t - resources.get<input::PenState>().sample_time_s));
       if (autosave_s_ > 0 && t - last_save >= autosave_s_) {
         save(session);
         last_save = t;
@@ -436,12 +536,15 @@ class RunCommand final : public cli::Subcommand {
       ++frame;
     }
     save(session);
+    bench_ = nullptr;  // the workbench goes with the loop's resources
     if (recorder) {
       recorder->flush();
       log_.line("recorded the session's input in " + record_, true);
     }
     std::sort(latency_ms.begin(), latency_ms.end());
-    auto pct = [&](double q) { return latency_ms.empty() ? 0.0 : latency_ms[std::size_t(q * double(latency_ms.size() - 1))]; };
+    auto pct = [&](double q) {
+      return latency_ms.empty() ? 0.0 : latency_ms[std::size_t(q * double(latency_ms.size() - 1))];
+    };
     char latency[160];
     std::snprintf(latency, sizeof latency, "input-to-frame latency p50 %.1f ms, p95 %.1f ms, max %.1f ms", pct(0.5),
                   pct(0.95), latency_ms.empty() ? 0.0 : latency_ms.back());
@@ -460,15 +563,17 @@ class RunCommand final : public cli::Subcommand {
     // width), its glyphs still legible.
     menu.icon_mm = std::clamp(half_w / 16.0, 8.0, 30.0);
     menu.spacing_mm = 1.2 * menu.icon_mm;
-    const double columns = 6.0, rows = 7.0;
-    menu.anchor_mm = {desk.plane_depth_mm, half_w - (columns - 0.5) * menu.spacing_mm,
-                      half_h - 0.5 * menu.spacing_mm};
+    const double columns = tools::menu::kMenuColumns, rows = double(tools::menu::default_icons().size());
+    menu.anchor_mm = {desk.plane_depth_mm, half_w - (columns - 0.5) * menu.spacing_mm, half_h - 0.5 * menu.spacing_mm};
     if (rows * menu.spacing_mm > 2.0 * half_h) menu.anchor_mm.z = (rows - 0.5) * menu.spacing_mm - half_h;
     ++menu.revision;
   }
 
   void save(workbench::Session& session) {
-    if (Status s = document::save_document(doc_, session.document(), session.editor().history()); !s) {
+    // The file's other top-level fields (a newer version's) go back as they came, with the designer's choices.
+    if (bench_) unknown_fields_[workbench::kWorkbenchField] = workbench::workbench_state_json(*bench_);
+    if (Status s = document::save_document(doc_, session.document(), session.editor().history(), {}, unknown_fields_);
+        !s) {
       log_.line("could not save: " + s.error().message, true);  // the journal still holds the work
       messages_.post("could not save: " + s.error().message + " (the journal keeps the work)", now_s_);
       return;
@@ -484,6 +589,11 @@ class RunCommand final : public cli::Subcommand {
     log_.line("saved " + doc_);
     messages_.post("saved " + std::filesystem::path(doc_).filename().string(), now_s_);
   }
+  // A message for the designer: on the HUD for a few seconds, and in the log.
+  void say(const std::string& text, double now_s) {
+    log_.line(text);
+    messages_.post(text, now_s);
+  }
   int usage(const std::string& message) {
     std::cerr << "spatial-sketch run: " << message << "\n";
     return cli::kExitUsage;
@@ -495,6 +605,9 @@ class RunCommand final : public cli::Subcommand {
   }
 
   std::string record_;
+  glm::dmat4 home_{1.0};                                      // home_workspace() for this display
+  nlohmann::json unknown_fields_ = nlohmann::json::object();  // the document file's fields this version does not read
+  const workbench::Workbench* bench_ = nullptr;               // the loop's, for saving the designer's choices
   app::HudMessages messages_;
   double now_s_ = 0.0;
   std::string aa_ = "4";

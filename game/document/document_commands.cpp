@@ -124,10 +124,13 @@ class EditCommand final : public cli::Subcommand {
     ecs::Registry reg;
     Document doc(reg);
     History history;
+    nlohmann::json unknown_fields =
+        nlohmann::json::object();  // written back as they were (newer versions, `run`'s workbench)
     if (std::filesystem::exists(doc_)) {
       auto loaded = load_document(doc_, doc, history);
       if (!loaded) return fail("edit", loaded.error().message);
       for (const std::string& p : loaded->problems) std::cerr << "spatial-sketch edit: warning: " << p << "\n";
+      unknown_fields = std::move(loaded->unknown_fields);
     }
     // Unsaved work from a crash: recover it (or set it aside when asked).
     const std::string journal_path = doc_ + ".journal";
@@ -148,7 +151,8 @@ class EditCommand final : public cli::Subcommand {
     Editor editor(doc, std::move(history));
     // After a recovery the journal goes on from its last record, so the
     // recovered work stays in it until the document is saved.
-    auto journal = recovered ? Journal::resume(journal_path, *recovered) : Journal::start(journal_path, doc, editor.history());
+    auto journal =
+        recovered ? Journal::resume(journal_path, *recovered) : Journal::start(journal_path, doc, editor.history());
     if (!journal) return fail("edit", journal.error().message);
     editor.set_observer(&*journal);
     for (std::size_t k = 0; k < script.size(); ++k) {
@@ -163,7 +167,7 @@ class EditCommand final : public cli::Subcommand {
       }
     }
     if (!journal->error().empty()) std::fprintf(stderr, "spatial-sketch edit: warning: %s\n", journal->error().c_str());
-    if (Status s = save_document(doc_, doc, editor.history()); !s)
+    if (Status s = save_document(doc_, doc, editor.history(), {}, unknown_fields); !s)
       return fail("edit", s.error().message + " (not saved; the journal " + journal_path + " keeps the work)");
     editor.set_observer(nullptr);
     if (auto fresh = Journal::start(journal_path, doc, editor.history()); !fresh)

@@ -60,4 +60,11 @@ Status Editor::checkout(NodeId node) {
   return {};
 }
 
+Status Editor::name(NodeId node, std::string name) {
+  if (Status s = history_.name(node, name); !s) return s;
+  modified_ = true;
+  if (observer_) observer_->named(node, name);
+  return {};
+}
+
 }  // namespace spatial::document

@@ -42,6 +42,7 @@ class CommandObserver {
   virtual ~CommandObserver() = default;
   virtual void executed(const HistoryNode& node, bool merged) = 0;
   virtual void moved(NodeId current) = 0;  // undo, redo, checkout
+  virtual void named(NodeId node, const std::string& name) = 0;
 };
 
 class Editor {
@@ -62,6 +63,8 @@ class Editor {
   Status undo();
   Status redo(std::optional<NodeId> child = std::nullopt);
   Status checkout(NodeId node);
+  // Names a history node (History::name's rules), journaled like a command.
+  Status name(NodeId node, std::string name);
 
   Document& document() { return doc_; }
   History& history() { return history_; }

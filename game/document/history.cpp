@@ -146,10 +146,26 @@ Status History::checkout(Document& doc, NodeId target) {
   return {};
 }
 
+std::string history_name_problem(std::string_view name) {
+  if (name.find_first_not_of(' ') == std::string_view::npos) return "a name cannot be empty";
+  if (name.find_first_not_of("0123456789") == std::string_view::npos)
+    return "a name cannot be only digits ('" + std::string(name) + "' would read as a step number)";
+  if (name.size() > 64)
+    return "a name can have at most 64 characters (this one has " + std::to_string(name.size()) + ")";
+  for (char c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      return "a name cannot hold control characters (tabs, new lines)";
+  return "";
+}
+
 Status History::name(NodeId node, std::string name) {
   if (node >= nodes_.size()) return make_error("no history node " + std::to_string(node));
-  if (!name.empty())
-    if (auto other = find(name); other && *other != node) return make_error("the name '" + name + "' is already used");
+  if (node == 0) return make_error("step 0 (the empty document) cannot be named; name a step after it");
+  if (!name.empty()) {
+    if (std::string problem = history_name_problem(name); !problem.empty()) return make_error(problem);
+    if (auto other = find(name); other && *other != node)
+      return make_error("the name '" + name + "' is already used (by step " + std::to_string(*other) + ")");
+  }
   nodes_[node].name = std::move(name);
   return {};
 }
@@ -158,6 +174,79 @@ std::optional<NodeId> History::find(const std::string& name) const {
   for (const HistoryNode& n : nodes_)
     if (!n.name.empty() && n.name == name) return n.id;
   return std::nullopt;
+}
+
+Result<NodeId> History::resolve(std::string_view text) const {
+  if (text.empty()) return make_error("no step given (a step number or a name)");
+  if (text.find_first_not_of("0123456789") == std::string_view::npos) {
+    NodeId id = 0;
+    for (char c : text) id = id * 10 + static_cast<NodeId>(c - '0');
+    if (text.size() > 18 || id >= nodes_.size())
+      return make_error("there is no step " + std::string(text) + " in the history (it has steps 0 to " +
+                        std::to_string(nodes_.size() - 1) + ")");
+    return id;
+  }
+  if (auto id = find(std::string(text))) return *id;
+  return make_error("no step is named '" + std::string(text) + "'");
+}
+
+std::vector<Alternative> History::alternatives() const {
+  std::vector<Alternative> out;
+  for (const HistoryNode& n : nodes_) {
+    if (n.id == 0 || !n.children.empty()) continue;
+    Alternative a;
+    a.tip = n.id;
+    // Up its own line: while the node is its parent's first child (the root has no line).
+    NodeId k = n.id;
+    for (;;) {
+      if (a.name.empty() && !nodes_[k].name.empty()) a.name = nodes_[k].name;
+      const HistoryNode& parent = nodes_[nodes_[k].parent];
+      if (parent.id == 0 || parent.children.front() != k) break;
+      k = parent.id;
+    }
+    a.start = k;
+    out.push_back(std::move(a));
+  }
+  std::sort(out.begin(), out.end(), [](const Alternative& a, const Alternative& b) { return a.start < b.start; });
+  return out;
+}
+
+AlternativePosition History::alternative_position() const {
+  AlternativePosition p;
+  NodeId tip = current_;
+  for (; !nodes_[tip].children.empty(); ++p.steps_back) tip = nodes_[tip].children.back();
+  const std::vector<Alternative> all = alternatives();
+  p.count = all.size();
+  for (std::size_t k = 0; k < all.size(); ++k)
+    if (all[k].tip == tip) p.index = k;
+  if (p.count == 0) p.steps_back = 0;
+  return p;
+}
+
+Result<NodeId> History::alternative_step_target(int step) const {
+  const std::vector<Alternative> all = alternatives();
+  if (all.size() < 2)
+    return make_error(all.empty() ? "the history is empty: there are no alternatives yet"
+                                  : "there is only one alternative (undo, then draw something else, to start another)");
+  const auto n = static_cast<long long>(all.size());
+  const long long at = static_cast<long long>(alternative_position().index);
+  return all[static_cast<std::size_t>(((at + step) % n + n) % n)].tip;
+}
+
+std::string History::display_name(const std::vector<Alternative>& all, std::size_t index) {
+  if (index < all.size() && !all[index].name.empty()) return all[index].name;
+  return "alternative " + std::to_string(index + 1);
+}
+
+std::string History::describe_alternative() const {
+  const AlternativePosition p = alternative_position();
+  if (p.count < 2) return "";
+  const std::vector<Alternative> all = alternatives();
+  std::string text = "alternative " + std::to_string(p.index + 1) + " of " + std::to_string(p.count);
+  if (!all[p.index].name.empty()) text += ": " + all[p.index].name;
+  if (p.steps_back > 0)
+    text += ", " + std::to_string(p.steps_back) + (p.steps_back == 1 ? " step back" : " steps back");
+  return text;
 }
 
 std::vector<NodeId> History::branch_tips() const {

@@ -4,10 +4,28 @@
 // so undo and redo never re-run a command and cannot drift. A new command
 // after an undo starts a branch; old branches stay reachable (checkout) and
 // can be named as design alternatives ("version B").
+//
+// Alternatives (what the designer steps between with [ and ], the menu, the
+// HUD and `spatial-sketch history`): the alternatives are the branch tips,
+// each a complete version of the design. Every node belongs to exactly one
+// alternative's own line: the one reached by following first children
+// (children[0], the oldest) down to a tip. So
+//   - alternatives are numbered in the order they were started (by the id of
+//     the first node of their own line): drawing on one never renumbers it,
+//     and a new branch is always the last;
+//   - an alternative's name is the newest name on its own line, so naming a
+//     step and drawing on keeps the name; its display name is that name, or
+//     "alternative K" (1-based in that order);
+//   - the alternative the designer is on is the one redo leads to from the
+//     current node (redo follows the most recent child), `steps_back` redos
+//     short of its tip;
+//   - stepping to the next / previous alternative checks out its tip, and
+//     wraps around at either end.
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/result.h"
@@ -47,6 +65,23 @@ Status apply_delta(Document& doc, const Delta& delta, bool forward);
 
 using NodeId = std::uint64_t;  // 0 = the root (the empty document)
 
+struct Alternative {
+  NodeId tip = 0;
+  NodeId start = 0;  // the first node of its own line (orders the alternatives)
+  std::string name;  // the newest given name on its own line, or empty
+};
+
+struct AlternativePosition {
+  std::size_t index = 0;       // into alternatives()
+  std::size_t count = 0;       // how many there are (0: an empty history)
+  std::size_t steps_back = 0;  // redos from the current node to that alternative's tip
+};
+
+// What is wrong with a name for a history node, or "" when it is fine: not
+// empty or only spaces, not only digits (it would read as a node number), at
+// most 64 characters, no control characters.
+std::string history_name_problem(std::string_view name);
+
 struct HistoryNode {
   NodeId id = 0, parent = 0;
   std::string command;  // stable command id, e.g. "stroke.draw"
@@ -79,11 +114,28 @@ class History {
   // Moves the document to any node (undoing to the common ancestor, then redoing).
   Status checkout(Document& doc, NodeId target);
 
+  // Names a node (an empty name removes it). Refused: a node that does not
+  // exist or the root (0), a name another node has, a name history_name_problem() rejects.
   Status name(NodeId node, std::string name);
   std::optional<NodeId> find(const std::string& name) const;
+  // A node as the designer gives it: its number ("12") or its name.
+  Result<NodeId> resolve(std::string_view node_or_name) const;
   // Leaves: the tips of all branches.
   std::vector<NodeId> branch_tips() const;
   std::vector<NodeId> path_to(NodeId node) const;  // from the root (excluded) to node
+
+  // The alternatives (see the top of this file), in the order they were started.
+  std::vector<Alternative> alternatives() const;
+  AlternativePosition alternative_position() const;
+  // The node that stepping `step` alternatives on (1) or back (-1) from the
+  // current one checks out: the tip of that alternative, wrapping around.
+  // Refused when there is only one alternative.
+  Result<NodeId> alternative_step_target(int step) const;
+  // "version B", or "alternative 2" when it has no name.
+  static std::string display_name(const std::vector<Alternative>& alternatives, std::size_t index);
+  // For the designer, after a switch and on the HUD: "alternative 2 of 3: version B"
+  // (", 2 steps back" when short of the tip); "" when there is only one alternative.
+  std::string describe_alternative() const;
 
   // Replays a node recorded elsewhere (the journal): a new child of the
   // current node, or the current node itself updated by a merged edit.

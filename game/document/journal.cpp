@@ -84,6 +84,12 @@ void Journal::executed(const HistoryNode& node, bool merged) {
 
 void Journal::moved(NodeId current) { append(json{{"op", "move"}, {"current", current}}.dump()); }
 
+// Journals written before names were journaled have no "name" records; a
+// version that does not know them skips them (Recovery::skipped).
+void Journal::named(NodeId node, const std::string& name) {
+  append(json{{"op", "name"}, {"node", node}, {"name", name}}.dump());
+}
+
 Result<Journal> Journal::resume(const std::string& path, const Recovery& recovery) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) return make_error("cannot reopen the journal '" + path + "': " + std::strerror(errno));
@@ -145,6 +151,9 @@ std::string record_problem(const json& rec) {
     if (!rec.contains("node") || !rec["node"].is_object()) return "has no \"node\" object";
   } else if (*op == "move") {
     if (!rec.contains("current") || !rec["current"].is_number_unsigned()) return "has no \"current\" node number";
+  } else if (*op == "name") {
+    if (!rec.contains("node") || !rec["node"].is_number_unsigned()) return "has no \"node\" number";
+    if (!rec.contains("name") || !rec["name"].is_string()) return "has no \"name\" text";
   }
   return "";
 }
@@ -170,7 +179,8 @@ Result<Recovery> recover_journal(const std::string& path, Document& doc, History
     checked = false;
     header = read_line(lines[0].text, line_name(path, 0), false);
     if (header && header->is_object() && header->value("version", json()) != 1)
-      return make_error("the journal '" + path + "' has a damaged header (its checksum does not match); nothing was recovered");
+      return make_error("the journal '" + path +
+                        "' has a damaged header (its checksum does not match); nothing was recovered");
   }
   if (!header || !header->is_object())
     return make_error("the journal '" + path + "' has a damaged header; nothing was recovered");
@@ -208,8 +218,10 @@ Result<Recovery> recover_journal(const std::string& path, Document& doc, History
     // (lines_of() drops it as torn_tail). A complete line that does not read
     // is damage wherever it is.
     if (rec) problem = line_name(path, k) + " " + problem;
-    const std::string after = intact_after > 0 ? ", and " + std::to_string(intact_after) + " intact record(s) follow it" : "";
-    return make_error(problem + after + ": this is damage, not a torn end. Nothing was recovered "
+    const std::string after =
+        intact_after > 0 ? ", and " + std::to_string(intact_after) + " intact record(s) follow it" : "";
+    return make_error(problem + after +
+                      ": this is damage, not a torn end. Nothing was recovered "
                       "and the journal is left as it is: repair or delete line " +
                       std::to_string(k + 1) + " by hand, or start with --discard-journal to set it aside");
   }
@@ -230,6 +242,10 @@ Result<Recovery> recover_journal(const std::string& path, Document& doc, History
         if (op == "exec") ++r.steps;
       } else if (op == "move") {
         if (Status s = history.checkout(doc, rec["current"].get<NodeId>()); !s)
+          return make_error(where + ": " + s.error().message);
+        ++r.steps;
+      } else if (op == "name") {
+        if (Status s = history.name(rec["node"].get<NodeId>(), rec["name"].get<std::string>()); !s)
           return make_error(where + ": " + s.error().message);
         ++r.steps;
       } else {

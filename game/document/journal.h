@@ -1,6 +1,7 @@
 #pragma once
 // The journal: every executed command (its history node, with the delta) and
-// every undo/redo/checkout is appended to FILE.journal and flushed to disk
+// every undo/redo/checkout (a "move" record) and every name given to a
+// history node (a "name" record) is appended to FILE.journal and flushed to disk
 // (fdatasync) before the editor goes on, so after a crash or a kill -9 the
 // application recovers everything up to the last completed command: load
 // FILE, then replay the journal. The first line names the document state it
@@ -26,8 +27,8 @@
 namespace spatial::document {
 
 struct Recovery {
-  int commands = 0;              // records replayed
-  int steps = 0;                 // the designer's steps among them (a merged drag is one step; undo/redo count)
+  int commands = 0;  // records replayed
+  int steps = 0;     // the designer's steps among them (a merged drag is one step; undo/redo/checkout and names count)
   bool torn_tail = false;        // the last line was incomplete or unreadable (dropped)
   int skipped = 0;               // records of a kind this version does not know (from a newer one)
   std::size_t intact_bytes = 0;  // the journal's length up to the end of its last intact record
@@ -47,6 +48,7 @@ class Journal final : public CommandObserver {
 
   void executed(const HistoryNode& node, bool merged) override;
   void moved(NodeId current) override;
+  void named(NodeId node, const std::string& name) override;
   // The first write error since the journal started (the HUD shows it; the
   // document itself is unaffected).
   const std::string& error() const { return error_; }
@@ -59,7 +61,6 @@ class Journal final : public CommandObserver {
   std::string path_;
   std::string error_;
 };
-
 
 // True when `path` holds records beyond its header (there is work to recover).
 bool journal_has_records(const std::string& path);

@@ -10,6 +10,7 @@ void DragGestureSystem::run(frame::Context<DragGestureSystem>& ctx) {
     drag.dragging = true;
     drag.started_s = pen.sample_time_s;
     drag.decision = Gesture::Undecided;
+    drag.fallback.clear();
     classifier_.reset();
   }
   if (drag.dragging && down && pen.sample_time_s != last_sample_t_) {
@@ -19,6 +20,7 @@ void DragGestureSystem::run(frame::Context<DragGestureSystem>& ctx) {
   if (drag.dragging && !down) {
     drag.dragging = false;
     drag.decision = classifier_.finish();
+    drag.fallback = classifier_.fallback();
     drag.history.push_back({drag.started_s, last_sample_t_, drag.decision, classifier_.decided_after_s()});
   }
 }

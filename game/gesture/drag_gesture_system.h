@@ -19,8 +19,9 @@ struct DragGesture {
   double started_s = 0.0;
   Gesture decision = Gesture::Undecided;  // during the drag; the final one after release
   // After release, when the final decision is Move but the drag came close to
-  // a copy loop or a delete shake: what the designer is told ("a loop not
-  // closed: moved"); empty otherwise. Filled by the classifier (issue 15, item 9).
+  // a copy loop or a delete shake: what the designer is told ("loop not
+  // closed: moved", "shake too small: moved", ...; GestureClassifier::fallback,
+  // docs/GESTURES.md); empty otherwise, and cleared at the next press.
   std::string fallback;
   struct Finished {
     double started_s, ended_s;

@@ -65,27 +65,70 @@ class GestureCommand final : public cli::Subcommand {
   std::vector<std::string> files_;
 };
 
+// --generator and --split, shared by gesture-eval and gesture-generate.
+struct DataOptions {
+  std::string generator = "wide", split = "held-out";
+  std::uint32_t seed = 1;
+  int users = 100, per_family = 3;
+  void add(CLI::App& app) {
+    app.add_option("--generator", generator, "classic, wide or independent (docs/GESTURES.md)")
+        ->check(CLI::IsMember({"classic", "wide", "independent"}));
+    app.add_option("--split", split,
+                   "held-out (users 1000000 and up) or tuning (users 1 to 999999, the only ones the thresholds "
+                   "were tuned on)")
+        ->check(CLI::IsMember({"held-out", "tuning"}));
+    app.add_option("--seed", seed, "With --generator classic only: the classic data set's seed (overrides --split)");
+    app.add_option("--users", users, "Simulated users")->check(CLI::Range(1, 100000));
+    app.add_option("--per-family,--per-class", per_family, "Drags of each family per user")
+        ->check(CLI::Range(1, 10000));
+  }
+  std::vector<LabelledDrag> generate(const CLI::App& app) const {
+    const DragSet set = *parse_drag_set(generator);
+    if (set == DragSet::Classic && app.count("--seed") > 0) return generate_dataset(seed, users, per_family);
+    return generate_users(set, *parse_user_split(split), users, per_family);
+  }
+  std::string describe(const CLI::App& app) const {
+    char text[160];
+    if (*parse_drag_set(generator) == DragSet::Classic && app.count("--seed") > 0)
+      std::snprintf(text, sizeof text, "classic generator, seed %u", seed);
+    else
+      std::snprintf(text, sizeof text, "%s generator, %s users", generator.c_str(), split.c_str());
+    return text;
+  }
+};
+
+int index_of(Gesture g) { return g == Gesture::Move ? 0 : g == Gesture::Copy ? 1 : 2; }
+
 class GestureEvalCommand final : public cli::Subcommand {
  public:
   void configure(CLI::App& app) override {
-    app.add_option("--seed", seed_, "Data set seed");
-    app.add_option("--users", users_, "Simulated users (all held out: the classifier has no trained part)")
-        ->check(CLI::Range(1, 100000));
-    app.add_option("--per-class", per_class_, "Drags of each kind per user")->check(CLI::Range(1, 10000));
+    app_ = &app;
+    data_.add(app);
   }
   int run() override {
-    const auto data = generate_dataset(seed_, users_, per_class_);
+    const auto data = data_.generate(*app_);
     const ConfusionMatrix m = evaluate(data);
     const char* names[] = {"move", "copy", "delete"};
-    std::printf("%d users x %d drags per class (seed %u): %d drags\n\n", users_, per_class_, seed_, m.total());
-    std::printf("| true \\ decided | move | copy | delete | decided after (mean / max, s) |\n|---|---|---|---|---|\n");
+    std::printf("%s: %d users x %d drags per family: %d drags\n\n", data_.describe(*app_).c_str(), data_.users,
+                data_.per_family, m.total());
+    std::printf(
+        "| true \\ decided | move | copy | delete | moves with a note | decided after (mean / max, s) |\n"
+        "|---|---|---|---|---|---|\n");
     for (int i = 0; i < 3; ++i) {
       const auto& times = m.decision_times[i];
       const double mean =
           times.empty() ? 0.0 : std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
       const double max = times.empty() ? 0.0 : *std::max_element(times.begin(), times.end());
-      std::printf("| %s | %d | %d | %d | %.3f / %.3f |\n", names[i], m.counts[i][0], m.counts[i][1], m.counts[i][2],
-                  mean, max);
+      std::printf("| %s | %d | %d | %d | %d | %.3f / %.3f |\n", names[i], m.counts[i][0], m.counts[i][1],
+                  m.counts[i][2], m.notes[i], mean, max);
+    }
+    std::printf(
+        "\n| family | true | drags | right | move | copy | delete | moves with a note |\n"
+        "|---|---|---|---|---|---|---|---|\n");
+    for (const ConfusionMatrix::Family& f : m.families) {
+      const int n = f.counts[0] + f.counts[1] + f.counts[2];
+      std::printf("| %s | %s | %d | %.2f%% | %d | %d | %d | %d |\n", f.name.c_str(), gesture_name(f.label), n,
+                  n ? 100.0 * f.counts[index_of(f.label)] / n : 0.0, f.counts[0], f.counts[1], f.counts[2], f.notes);
     }
     std::printf("\naccuracy %.2f%%, plain drags taken for a delete %.2f%%\n", 100.0 * m.accuracy(),
                 100.0 * m.moves_taken_for_delete());
@@ -93,17 +136,18 @@ class GestureEvalCommand final : public cli::Subcommand {
   }
 
  private:
-  std::uint32_t seed_ = 1;
-  int users_ = 100, per_class_ = 10;
+  CLI::App* app_ = nullptr;
+  DataOptions data_;
 };
 
 class GestureGenerateCommand final : public cli::Subcommand {
  public:
   void configure(CLI::App& app) override {
+    app_ = &app;
     app.add_option("--out", out_, "Folder for <label>_<user>_<n>.csv trace files")->required();
-    app.add_option("--seed", seed_, "Data set seed");
-    app.add_option("--users", users_, "Simulated users")->check(CLI::Range(1, 100000));
-    app.add_option("--per-class", per_class_, "Drags of each kind per user")->check(CLI::Range(1, 10000));
+    data_.users = 5;
+    data_.per_family = 1;
+    data_.add(app);
   }
   int run() override {
     std::error_code ec;
@@ -112,12 +156,12 @@ class GestureGenerateCommand final : public cli::Subcommand {
       std::cerr << "spatial-sketch gesture-generate: error: cannot create '" << out_ << "': " << ec.message() << "\n";
       return cli::kExitFailure;
     }
-    const auto data = generate_dataset(seed_, users_, per_class_);
-    int k = 0;
+    const auto data = data_.generate(*app_);
+    const std::size_t per_user = data.size() / static_cast<std::size_t>(data_.users);
+    std::size_t k = 0;
     for (const LabelledDrag& d : data) {
       char name[96];
-      std::snprintf(name, sizeof name, "%s_%04d_%03d.csv", gesture_name(d.label), k / (3 * per_class_),
-                    k % (3 * per_class_));
+      std::snprintf(name, sizeof name, "%s_%04zu_%03zu.csv", gesture_name(d.label), k / per_user, k % per_user);
       ++k;
       std::ofstream out(out_ + "/" + name);
       input::TraceWriter writer(out, true);
@@ -128,14 +172,14 @@ class GestureGenerateCommand final : public cli::Subcommand {
         return cli::kExitFailure;
       }
     }
-    std::printf("wrote %zu trace files to %s\n", data.size(), out_.c_str());
+    std::printf("wrote %zu trace files to %s (%s)\n", data.size(), out_.c_str(), data_.describe(*app_).c_str());
     return cli::kExitOk;
   }
 
  private:
+  CLI::App* app_ = nullptr;
   std::string out_;
-  std::uint32_t seed_ = 1;
-  int users_ = 5, per_class_ = 4;
+  DataOptions data_;
 };
 
 }  // namespace

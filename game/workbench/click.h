@@ -2,6 +2,7 @@
 // PenClick: what this frame's press of the pen meant, as decided by the
 // command_switch tool (game::CommandSwitcher), for the Clean Up tools; a
 // resource, action None when there was no press this frame.
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -44,9 +45,31 @@ struct HandleKnob {
 // The surface function (menu: RULED, T-TYPE, SWEEP, LOFT, COONS) that is
 // picking curves, if any: written by the surface_build tool, read by select,
 // which then only marks what is clicked (a drag may be the sweep's path).
+// In the frame whose click completes the surface it still names the function
+// (that click was a pick too); empty from the next frame on.
 struct ArmedSurfaceFunction {
   static constexpr std::string_view kTypeName = "workbench.ArmedSurfaceFunction";
   std::string function;  // empty: none
+};
+
+// How select and clean_up_curve share a Clean Up click on empty space.
+// command_switch's switcher (game::CommandSwitcher) counts a curve as begun
+// after any click on empty space, but with an object selected that click only
+// drops the selection (or grabs the selected object's point), and Esc may
+// cancel a curve being clicked. select writes this (interaction phase), and
+// clean_up_curve, which runs after it, reads it.
+struct CleanUpClick {
+  static constexpr std::string_view kTypeName = "workbench.CleanUpClick";
+  // This frame's click, for clean_up_curve: AsSwitched: PenClick::action
+  // stands; NoPoint: select took it (no curve point); Point: a curve point
+  // there, whatever the action (a click select judged afresh, below).
+  enum class Curve : std::uint8_t { AsSwitched, NoPoint, Point };
+  Curve curve = Curve::AsSwitched;
+  // Across frames: the switcher counts a curve that is not there, so select
+  // judges the next AddedCurvePoint / FinishedCurve click afresh, as the
+  // switcher would with no curve begun (an object there is selected; empty
+  // space drops a selection, or else is a curve's first point).
+  bool switcher_counts_a_curve = false;
 };
 
 }  // namespace spatial::workbench

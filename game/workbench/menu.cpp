@@ -13,13 +13,79 @@ bool on_icon(const MenuIcon& icon, const glm::dvec3& p) {
   return std::abs(d.x) <= h && std::abs(d.y) <= h && std::abs(d.z) <= h;
 }
 
+bool ray_on_icon(const MenuIcon& icon, const glm::dvec3& eye, const glm::dvec3& tip) {
+  const double dx = tip.x - eye.x;
+  if (std::abs(dx) < 1e-9) return false;  // along the icon's plane
+  const double t = (icon.centre_mm.x - eye.x) / dx;
+  if (!(t > 0.0)) return false;  // behind the eye
+  const glm::dvec2 at = place_on_icon(icon, eye, tip);
+  return std::abs(at.x) <= 1.0 && std::abs(at.y) <= 1.0;
+}
+
+glm::dvec2 place_on_icon(const MenuIcon& icon, const glm::dvec3& p) {
+  const double h = 0.5 * icon.size_mm;
+  return {(p.y - icon.centre_mm.y) / h, (p.z - icon.centre_mm.z) / h};
+}
+
+glm::dvec2 place_on_icon(const MenuIcon& icon, const glm::dvec3& eye, const glm::dvec3& tip) {
+  const double dx = tip.x - eye.x;
+  if (std::abs(dx) < 1e-9) return place_on_icon(icon, tip);
+  const double t = (icon.centre_mm.x - eye.x) / dx;
+  return place_on_icon(icon, eye + t * (tip - eye));
+}
+
+double strip_value(double across) { return std::clamp(0.5 + 0.5 * across / kStripSpan, 0.0, 1.0); }
+
+glm::vec3 hsl_to_rgb(const glm::vec3& hsl) {
+  const float h = hsl.x - std::floor(hsl.x), s = std::clamp(hsl.y, 0.0f, 1.0f), l = std::clamp(hsl.z, 0.0f, 1.0f);
+  const float c = (1.0f - std::abs(2.0f * l - 1.0f)) * s;
+  auto channel = [&](float n) {  // the standard formulation: k = (n + 12 h) mod 12
+    const float k = std::fmod(n + 12.0f * h, 12.0f);
+    return l - 0.5f * c * std::clamp(std::min(k - 3.0f, 9.0f - k), -1.0f, 1.0f);
+  };
+  return {channel(0.0f), channel(8.0f), channel(4.0f)};
+}
+
+glm::vec3 rgb_to_hsl(const glm::vec3& rgb) {
+  const float r = std::clamp(rgb.r, 0.0f, 1.0f), g = std::clamp(rgb.g, 0.0f, 1.0f), b = std::clamp(rgb.b, 0.0f, 1.0f);
+  const float hi = std::max({r, g, b}), lo = std::min({r, g, b}), c = hi - lo, l = 0.5f * (hi + lo);
+  if (c < 1e-6f) return {0.0f, 0.0f, l};
+  const float s = c / (1.0f - std::abs(2.0f * l - 1.0f));
+  float h = hi == r ? std::fmod((g - b) / c + 6.0f, 6.0f) : hi == g ? (b - r) / c + 2.0f : (r - g) / c + 4.0f;
+  return {h / 6.0f, std::clamp(s, 0.0f, 1.0f), l};
+}
+
 namespace {
+// The pencil colour with one HSL part set from a strip's value (menu.h: "colour.hue", ...).
+bool custom_colour(const std::string& action, double value, Workbench& bench) {
+  glm::vec3 hsl = rgb_to_hsl(glm::vec3(bench.colour));
+  const float v = static_cast<float>(value);
+  if (action == "colour.hue") {
+    hsl.x = std::min(v, 0.999f);
+    if (hsl.y < 0.15f) hsl.y = 0.8f;
+    if (hsl.z < 0.2f || hsl.z > 0.8f) hsl.z = 0.5f;
+  } else if (action == "colour.lightness") {
+    hsl.z = v;
+  } else if (action == "colour.saturation") {
+    hsl.y = v;
+  } else {
+    return false;
+  }
+  bench.colour = glm::vec4(hsl_to_rgb(hsl), bench.colour.a);
+  return true;
+}
+
 bool tool_from(const std::string& name, Workbench& bench) {
-  if (name == "line") bench.tool = Tool::Line;
-  else if (name == "ribbon") bench.tool = Tool::Ribbon;
-  else if (name == "eraser") bench.tool = Tool::Eraser;
-  else if (name == "select") bench.tool = Tool::Select;
-  else return false;
+  if (name == "line")
+    bench.tool = Tool::Line;
+  else if (name == "ribbon")
+    bench.tool = Tool::Ribbon;
+  else if (name == "eraser")
+    bench.tool = Tool::Eraser;
+  else if (name == "select")
+    bench.tool = Tool::Select;
+  else
+    return false;
   bench.mode = bench.tool == Tool::Select ? Mode::CleanUp : Mode::RoughSketch;
   return true;
 }
@@ -50,9 +116,19 @@ glm::dmat4 rescaled_workspace(const Workspace& ws, double scale, const glm::dvec
 }
 
 bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox, const LayerState& layers,
-                       const Workspace& workspace) {
+                       const Workspace& workspace, const glm::dvec2& place) {
   const auto& v = icon.value;
   if (icon.action == "tool") return v.is_string() && tool_from(v.get<std::string>(), bench);
+  if (icon.action.starts_with("colour.")) return custom_colour(icon.action, strip_value(place.x), bench);
+  if (icon.action == "history.previous" || icon.action == "history.next") {
+    outbox.push("history.alternative", {{"step", icon.action == "history.next" ? 1 : -1}});
+    return true;
+  }
+  if (icon.action == "view.frame_all" || icon.action == "view.reset") {
+    bench.view_request =
+        icon.action == "view.frame_all" ? Workbench::ViewRequest::FrameAll : Workbench::ViewRequest::ResetView;
+    return true;
+  }
   if (icon.action == "colour") {
     if (!v.is_array() || v.size() != 4) return false;
     bench.colour = {v[0].get<float>(), v[1].get<float>(), v[2].get<float>(), v[3].get<float>()};
@@ -95,7 +171,8 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
     return true;
   }
   if (icon.action == "guides.car") {
-    for (nlohmann::json params : car_package_guides(CarPackage{})) outbox.push("guide.create", std::move(params), "guides.car");
+    for (nlohmann::json params : car_package_guides(CarPackage{}))
+      outbox.push("guide.create", std::move(params), "guides.car");
     return true;
   }
   if (icon.action == "mirror.unlink" || icon.action == "object.to_layer") return true;  // select acts on its selection
@@ -148,8 +225,8 @@ bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerSt
            (t == "eraser" && bench.tool == Tool::Eraser) || (t == "select" && bench.tool == Tool::Select);
   }
   if (icon.action == "colour" && v.is_array() && v.size() == 4)
-    return std::abs(v[0].get<float>() - bench.colour.r) < 1e-3f && std::abs(v[1].get<float>() - bench.colour.g) < 1e-3f &&
-           std::abs(v[2].get<float>() - bench.colour.b) < 1e-3f;
+    return std::abs(v[0].get<float>() - bench.colour.r) < 1e-3f &&
+           std::abs(v[1].get<float>() - bench.colour.g) < 1e-3f && std::abs(v[2].get<float>() - bench.colour.b) < 1e-3f;
   if (icon.action == "width" && v.is_number()) return std::abs(v.get<double>() - bench.width_mm) < 1e-6;
   if (icon.action == "mirror") return bench.mirror;
   if (icon.action == "workspace.scale" && v.is_number()) return std::abs(v.get<double>() - workspace.scale) < 1e-6;

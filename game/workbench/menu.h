@@ -7,6 +7,16 @@
 // Actions (MenuIcon::action, MenuIcon::value):
 //   "tool"      "line" | "ribbon" | "eraser" | "select"  (also sets the mode)
 //   "colour"    [r, g, b, a]
+//   "colour.hue" | "colour.lightness" | "colour.saturation"  -
+//               the custom colour, with the pen only: each is a strip across its
+//               icon (hue round the wheel; dark to light; grey to vivid) and the
+//               click's place along it (left to right, over the middle
+//               kStripSpan of the icon's width: strip_value) sets that part of
+//               the pencil colour (HSL), keeping the other two. A hue clicked
+//               while the colour is a grey (saturation < 0.15) comes vivid
+//               (saturation 0.8), and on a colour too dark or too light to show
+//               a hue (lightness outside [0.2, 0.8]) at lightness 0.5. The
+//               result is the pencil colour, named on the HUD (#RRGGBB).
 //   "width"     mm
 //   "layer.new" name    -> `layer.create` (it becomes the active layer)
 //   "layer.next" -      makes the next layer active (`layer.set_active`)
@@ -20,7 +30,11 @@
 //                       evaluate) about the middle of the pen's working space (`workspace.set`)
 //   "surface"   "ruled" | "loft" | "sweep" | "t_type" | "coons" | "extrude"
 //                       arms the surface function (the surface_build tool)
+//   "history.previous" | "history.next"  -  the previous / next alternative of the undo
+//                       tree (`history.alternative` {"step": -1 | +1}, done by the Session)
 // View settings (Workbench::view; no document command, nothing to undo):
+//   "view.frame_all" -  frames the whole model (Workbench::view_request = FrameAll)
+//   "view.reset" -      the workspace and view as they start (view_request = ResetView)
 //   "view.grid" -       shows or hides the floor grid (ViewCues::floor_grid)
 //   "view.shadow" -     shows or hides the pen's drop line and shadow (ViewCues::pen_shadow)
 //   "view.mirror_plane" - shows or hides the mirror plane while mirroring (ViewCues::mirror_plane)
@@ -31,7 +45,14 @@
 // tool, colour, width or workspace scale, the armed surface function, or a
 // toggle that is on: mirror, snap, the view toggles, and the active layer
 // hidden or locked. Commands (layer.new, layer.next, mirror.unlink,
-// object.to_layer, guides.car) and view.zebra_density never are.
+// object.to_layer, guides.car, history.*, view.frame_all, view.reset), the
+// custom colour's strips and view.zebra_density never are.
+//
+// Clicking: at the wall the pen tip must be on the icon (on_icon: within its
+// square and half its size in depth); at the desktop (Workbench::Picking::
+// ViewRay) the ray from the eye through the pen tip must pass through the
+// square, at any pen depth (ray_on_icon).
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
@@ -56,11 +77,29 @@ struct MenuIcon {
 
 // Whether a pen tip at `p` is on the icon (within the square, +-size/2 in depth).
 bool on_icon(const MenuIcon& icon, const glm::dvec3& p);
+// Whether the ray from `eye` through `tip` passes through the icon's square (in front of the eye).
+bool ray_on_icon(const MenuIcon& icon, const glm::dvec3& eye, const glm::dvec3& tip);
 
-// Applies an icon's action; document commands go to `outbox`. Returns false
-// (and changes nothing) for an unknown action or a malformed value.
+// Where on the icon a click is, across and up its square: (Y, Z) offsets from
+// its centre over half its size, each in [-1, 1] on the icon. For the pen tip
+// (the wall) and for the ray from `eye` through `tip` (the desktop: where it
+// meets the icon's plane).
+glm::dvec2 place_on_icon(const MenuIcon& icon, const glm::dvec3& p);
+glm::dvec2 place_on_icon(const MenuIcon& icon, const glm::dvec3& eye, const glm::dvec3& tip);
+
+// The custom colour's strips run across the middle kStripSpan of an icon's
+// width; the value (0 at the left end, 1 at the right) at `across` (place_on_icon().x).
+inline constexpr double kStripSpan = 0.8;
+double strip_value(double across);
+// HSL (each in [0, 1]) to RGB and back.
+glm::vec3 hsl_to_rgb(const glm::vec3& hsl);
+glm::vec3 rgb_to_hsl(const glm::vec3& rgb);
+
+// Applies an icon's action; document commands go to `outbox`. `place` is
+// where on the icon the click was (place_on_icon; the colour strips read it).
+// Returns false (and changes nothing) for an unknown action or a malformed value.
 bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox, const LayerState& layers = {},
-                       const Workspace& workspace = {});
+                       const Workspace& workspace = {}, const glm::dvec2& place = {0.0, 0.0});
 
 // The workspace scaled to `scale` about `pivot` (screen frame), keeping its rotation and the pivot's image.
 glm::dmat4 rescaled_workspace(const Workspace& workspace, double scale, const glm::dvec3& pivot);

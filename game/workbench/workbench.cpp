@@ -11,10 +11,14 @@ namespace spatial::workbench {
 const char* to_string(Mode mode) { return mode == Mode::RoughSketch ? "ROUGH SKETCH" : "CLEAN UP"; }
 const char* to_string(Tool tool) {
   switch (tool) {
-    case Tool::Line: return "LINE";
-    case Tool::Ribbon: return "RIBBON";
-    case Tool::Eraser: return "ERASER";
-    case Tool::Select: return "SELECT";
+    case Tool::Line:
+      return "LINE";
+    case Tool::Ribbon:
+      return "RIBBON";
+    case Tool::Eraser:
+      return "ERASER";
+    case Tool::Select:
+      return "SELECT";
   }
   return "?";
 }
@@ -35,6 +39,15 @@ nlohmann::json style_params(const Workbench& bench, double workspace_scale) {
                       {"width_mm", bench.width_mm / scale}};
   if (bench.layer != 0) p["layer"] = bench.layer;
   return p;
+}
+
+std::string drawing_refusal(const Workbench& bench, const LayerState& layers) {
+  const document::ObjectId id = bench.layer != 0 ? bench.layer : layers.active;
+  const LayerState::Entry* e = layers.find(id);
+  if (!e) return {};
+  if (e->locked) return "layer '" + e->name + "' is locked: unlock it to draw";
+  if (!e->visible) return "layer '" + e->name + "' is hidden: show it to draw";
+  return {};
 }
 
 Session::Session(ecs::Registry& registry, view::ViewStyle style)
@@ -64,6 +77,7 @@ Session::Applied Session::apply(frame::Resources& resources) {
     all.executed += one.executed;
     all.errors.insert(all.errors.end(), one.errors.begin(), one.errors.end());
     all.created.insert(all.created.end(), one.created.begin(), one.created.end());
+    all.notices.insert(all.notices.end(), one.notices.begin(), one.notices.end());
   }
   if (Workspace* w = resources.try_get<Workspace>(); w && w->to_screen != doc_.settings().workspace)
     w->set(doc_.settings().workspace);
@@ -89,12 +103,7 @@ Session::Applied Session::apply(CommandOutbox& queue) {
   std::vector<CommandRequest> requests = std::move(queue.requests);
   queue.requests.clear();
   for (const CommandRequest& r : requests) {
-    if (r.command == "history.undo" || r.command == "history.redo") {
-      const Status s = r.command == "history.undo" ? undo() : redo();
-      if (!s) out.errors.push_back(r.command + ": " + s.error().message);
-      else ++out.executed;
-      continue;
-    }
+    if (apply_history(r, out)) continue;
     // Every request gets a merge key, so what follows from it (twins) joins its undo step.
     const std::string key = r.merge_key.empty() ? "session-" + std::to_string(++auto_keys_) : r.merge_key;
     // The twins of what the command may delete (a deleted object cannot say who its twin was).
@@ -152,6 +161,107 @@ Status Session::redo() {
   return {};
 }
 
+namespace {
+
+// A history node named in a pseudo-command's parameters: a number or a name.
+Result<document::NodeId> node_param(const document::History& history, const nlohmann::json& params) {
+  const auto it = params.find("node");
+  if (it == params.end()) return make_error("needs a \"node\" (a step number or a name)");
+  if (it->is_number_unsigned() || (it->is_number_integer() && it->get<std::int64_t>() >= 0))
+    return history.resolve(std::to_string(it->get<document::NodeId>()));
+  if (it->is_string()) return history.resolve(it->get<std::string>());
+  return make_error("\"node\" must be a step number or a name, got " + it->dump());
+}
+
+std::string where_now(const document::History& history) {
+  std::string text = history.describe_alternative();
+  return text.empty() ? "at step " + std::to_string(history.current()) : text;
+}
+
+}  // namespace
+
+bool Session::apply_history(const CommandRequest& r, Applied& out) {
+  if (r.command.rfind("history.", 0) != 0) return false;
+  const document::History& history = editor_.history();
+  Status s;
+  if (r.command == "history.undo") {
+    s = undo();
+  } else if (r.command == "history.redo") {
+    s = redo();
+  } else if (r.command == "history.alternative") {
+    const auto step = r.params.find("step");
+    if (step == r.params.end() || !step->is_number_integer() || (*step != 1 && *step != -1))
+      s = make_error("\"step\" must be 1 (the next alternative) or -1 (the previous one), got " +
+                     (step == r.params.end() ? std::string("nothing") : step->dump()));
+    else if (s = step_alternative(step->get<int>()); s)
+      out.notices.push_back(where_now(history));
+  } else if (r.command == "history.checkout") {
+    auto node = node_param(history, r.params);
+    if (!node)
+      s = node.error();
+    else if (s = checkout(*node); s)
+      out.notices.push_back(where_now(history));
+  } else if (r.command == "history.name") {
+    auto node = r.params.contains("node") ? node_param(history, r.params) : Result<document::NodeId>(history.current());
+    const auto name = r.params.find("name");
+    if (!node)
+      s = node.error();
+    else if (name == r.params.end() || !name->is_string())
+      s = make_error("needs a \"name\" (text such as \"version B\")");
+    else if (const std::string problem = document::history_name_problem(name->get<std::string>()); !problem.empty())
+      s = make_error(problem);
+    else if (s = this->name(*node, name->get<std::string>()); s)
+      out.notices.push_back("named step " + std::to_string(*node) + ": " + name->get<std::string>());
+  } else {
+    s = make_error(
+        "there is no such history command (history.undo, history.redo, history.alternative, "
+        "history.checkout, history.name)");
+  }
+  if (!s)
+    out.errors.push_back(r.command + ": " + s.error().message);
+  else
+    ++out.executed;
+  return true;
+}
+
+Status Session::checkout(document::NodeId node) {
+  const document::History& history = editor_.history();
+  if (node > history.size()) return make_error("there is no step " + std::to_string(node) + " in the history");
+  // What changes on the way: every node undone or redone between here and there.
+  const std::vector<document::NodeId> here = history.path_to(history.current()), there = history.path_to(node);
+  std::size_t common = 0;
+  while (common < here.size() && common < there.size() && here[common] == there[common]) ++common;
+  bool everything = false;
+  std::vector<document::ObjectId> touched;
+  auto is_layer = [](const nlohmann::json& o) { return o.is_object() && o.value("kind", "") == document::kLayer; };
+  for (const auto* path : {&here, &there})
+    for (std::size_t k = common; k < path->size(); ++k) {
+      const document::Delta& d = history.node((*path)[k]).delta;
+      everything = everything || !d.settings_before.is_null();
+      for (const document::ObjectChange& c : d.objects) {
+        everything = everything || is_layer(c.before) || is_layer(c.after);
+        touched.push_back(c.id);
+      }
+    }
+  if (Status s = editor_.checkout(node); !s) return s;
+  if (everything) {
+    refresh_all();
+    return {};
+  }
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  for (const document::ObjectId id : touched) view_.attach(doc_, id);
+  return {};
+}
+
+Status Session::step_alternative(int step) {
+  auto target = editor_.history().alternative_step_target(step);
+  if (!target) return target.error();
+  return checkout(*target);
+}
+
+Status Session::name(document::NodeId node, std::string name) { return editor_.name(node, std::move(name)); }
+
 void Session::refresh_all() { view_.attach_all(doc_); }
 
 void Session::refresh(const document::Delta& delta) {
@@ -164,8 +274,7 @@ void Session::refresh(const document::Delta& delta) {
     return;
   }
   // Removed objects took their entity (and drawables) with them.
-  for (const document::ObjectChange& c : delta.objects)
-    view_.attach(doc_, c.id);
+  for (const document::ObjectChange& c : delta.objects) view_.attach(doc_, c.id);
 }
 
 template <class D>

@@ -27,14 +27,13 @@
 //     p.view<LiveStroke>().each([&](ecs::Entity e, const LiveStroke& s) { p.line(e, ...); });
 //   }
 #include <cstdint>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <glm/gtc/quaternion.hpp>
-#include <glm/mat4x4.hpp>
-#include <glm/vec4.hpp>
 
 #include "engine/core/static_registry.h"
 #include "engine/frame/frame_graph.h"
@@ -66,6 +65,18 @@ struct Workbench {
   double eraser_radius_mm = 8.0;
   double pick_radius_mm = 12.0;  // Clean Up: how near the pen must be to click an object
   double point_grab_mm = 6.0;    // ... and to grab a passage or control point
+  // How a press finds what it points at (workbench/picking.h, menu.h). At the
+  // wall the pen tip's 3D distance (Proximity, as the paper has it); at the
+  // desktop the ray from the eye through the pen tip (ViewRay: what is under
+  // the cursor, at any pen depth), an object hit within `pixels` of the cursor
+  // on a screen of `screen_mm_per_pixel` (view_ray_tolerance), menu icons where
+  // the ray passes through their square.
+  struct Picking {
+    enum class Mode : std::uint8_t { Proximity, ViewRay };
+    Mode mode = Mode::Proximity;
+    double pixels = 5.0;
+    double screen_mm_per_pixel = 0.5;
+  } picking;
   // The current press was taken by command switching (a shoulder click, a
   // Clean Up click): drawing tools ignore it until the button is released.
   bool pen_consumed = false;
@@ -78,10 +89,10 @@ struct Workbench {
   double ribbon_max_width_mm = 80.0;
   // What the view shows besides the design (the menu's view icons, keys).
   struct ViewCues {
-    bool floor_grid = true;    // a grid on the car's ground plane
-    bool pen_shadow = true;    // a drop line and a shadow on the floor under the pen tip
-    bool mirror_plane = true;  // the mirror plane, faintly, while mirror drawing is on
-    bool zebra = false;        // surfaces with reflection lines instead of the studio
+    bool floor_grid = true;       // a grid on the car's ground plane
+    bool pen_shadow = true;       // a drop line and a shadow on the floor under the pen tip
+    bool mirror_plane = true;     // the mirror plane, faintly, while mirror drawing is on
+    bool zebra = false;           // surfaces with reflection lines instead of the studio
     double zebra_stripes = 14.0;  // stripes over the half circle of reflected elevations
     friend bool operator==(const ViewCues&, const ViewCues&) = default;
   } view;
@@ -107,7 +118,9 @@ struct Workspace {
   [[nodiscard]] glm::dvec3 document_vector(const glm::dvec3& screen) const {
     return glm::dvec3(to_document * glm::dvec4(screen, 0.0));
   }
-  [[nodiscard]] glm::dvec3 screen_point(const glm::dvec3& doc) const { return glm::dvec3(to_screen * glm::dvec4(doc, 1.0)); }
+  [[nodiscard]] glm::dvec3 screen_point(const glm::dvec3& doc) const {
+    return glm::dvec3(to_screen * glm::dvec4(doc, 1.0));
+  }
   // The rotation part of to_document (for pen orientations).
   [[nodiscard]] glm::dquat document_rotation() const;
   void set(const glm::dmat4& m);
@@ -138,6 +151,14 @@ struct LayerState {
     return !e || (e->visible && !e->locked);
   }
 };
+
+// Why the pen may not draw on the layer new objects go to (the workbench's
+// layer, or the document's active one), or empty: a locked layer refuses
+// changes, and a hidden one would make objects the designer cannot see. The
+// drawing tools refuse to start a stroke there and say this on the HUD; the
+// document's commands refuse only locked layers (a script may fill a hidden
+// layer). docs/ARCHITECTURE.md, "Layers".
+std::string drawing_refusal(const Workbench& bench, const LayerState& layers);
 
 // The pen draws with `tool`: Rough Sketch with that tool chosen, the primary
 // button held on a tracked pen, and the press not taken by a command.
@@ -202,23 +223,36 @@ class Session {
 
   struct Applied {
     std::size_t executed = 0;
-    std::vector<std::string> errors;       // "stroke.draw: <why>": the command was skipped, nothing changed
+    std::vector<std::string> errors;  // "stroke.draw: <why>": the command was skipped, nothing changed
     std::vector<document::ObjectId> created;
-    std::vector<std::string> notices;      // the outboxes' notices, in outbox order
+    std::vector<std::string> notices;  // the outboxes' notices, in outbox order
   };
   // Executes and empties every registered outbox present in `resources`, then
   // mirrors the document's workspace into the Workspace resource. Call between
-  // frames. The pseudo-commands "history.undo" and "history.redo" step the history.
+  // frames. The pseudo-commands "history.undo" and "history.redo" step the
+  // history; the alternatives (game/document/history.h) are reached with
+  //   "history.alternative" {"step": 1 | -1}   the next / previous one's tip, wrapping
+  //   "history.checkout"    {"node": N | "name"}
+  //   "history.name"        {"node": N | "name" (optional: the current node), "name": "version B"}
+  // each journaled like a command; a switch posts a notice naming the
+  // alternative ("alternative 2 of 3: version B"), a refusal an error.
   Applied apply(frame::Resources& resources);
   // Executes and empties one outbox.
   Applied apply(CommandOutbox& outbox);
   Status undo();
   Status redo();
+  // Moves the document to any history node, refreshing what changed on the way.
+  Status checkout(document::NodeId node);
+  // Checks out the tip of the alternative `step` on (1) or back (-1), wrapping.
+  Status step_alternative(int step);
+  Status name(document::NodeId node, std::string name);
   // Re-attaches every object's drawables (after loading).
   void refresh_all();
 
  private:
   void refresh(const document::Delta& delta);
+  // One history pseudo-command ("history.*"); false when `r` is not one.
+  bool apply_history(const CommandRequest& r, Applied& out);
   Result<document::Editor::Executed> run(const std::string& command, const nlohmann::json& params,
                                          const std::string& key, double time_s);
   ecs::Registry& registry_;
@@ -265,20 +299,19 @@ void install_workbench(frame::FrameGraphBuilder& graph, frame::Resources& resour
 
 }  // namespace spatial::workbench
 
-#define SPATIAL_REGISTER_OUTBOX(name, Type)                                                               \
-  namespace {                                                                                             \
-  [[maybe_unused]] const bool SPATIAL_PREVIEW_CONCAT(spatial_outbox_registered_, __LINE__) =              \
-      ::spatial::workbench::OutboxRegistry::add(                                                          \
-          {name, [](::spatial::frame::Resources& r) -> ::spatial::workbench::CommandOutbox* {             \
-             return r.try_get<Type>();                                                                    \
-           }});                                                                                           \
+#define SPATIAL_REGISTER_OUTBOX(name, Type)                                                                            \
+  namespace {                                                                                                          \
+  [[maybe_unused]] const bool SPATIAL_PREVIEW_CONCAT(spatial_outbox_registered_, __LINE__) =                           \
+      ::spatial::workbench::OutboxRegistry::add(                                                                       \
+          {name,                                                                                                       \
+           [](::spatial::frame::Resources& r) -> ::spatial::workbench::CommandOutbox* { return r.try_get<Type>(); }}); \
   }
 
 #define SPATIAL_PREVIEW_CONCAT_INNER(a, b) a##b
 #define SPATIAL_PREVIEW_CONCAT(a, b) SPATIAL_PREVIEW_CONCAT_INNER(a, b)
-#define SPATIAL_REGISTER_PREVIEW(name, Type, show_fn)                                                        \
-  namespace {                                                                                              \
-  [[maybe_unused]] const bool SPATIAL_PREVIEW_CONCAT(spatial_preview_registered_, __LINE__) =              \
-      ::spatial::workbench::PreviewRegistry::add(                                                          \
-          {name, [] { return ::spatial::frame::access_entry<const Type>(); }, show_fn});                    \
+#define SPATIAL_REGISTER_PREVIEW(name, Type, show_fn)                                                                \
+  namespace {                                                                                                        \
+  [[maybe_unused]] const bool SPATIAL_PREVIEW_CONCAT(spatial_preview_registered_, __LINE__) =                        \
+      ::spatial::workbench::PreviewRegistry::add({name, [] { return ::spatial::frame::access_entry<const Type>(); }, \
+                                                  show_fn});                                                         \
   }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# End-to-end checks of `spatial-sketch gesture`: generated traces classified
-# as their label, malformed files and traces without a drag reported per
+# End-to-end checks of `spatial-sketch gesture`: generated traces (classic and
+# widened generators) classified as their label, gesture-eval's tables, malformed files and traces without a drag reported per
 # file, exit code 1 after all files.
 # Usage: gesture_cli_test.sh SPATIAL_SKETCH WORK_DIR
 set -u
@@ -9,7 +9,8 @@ rm -rf "$work"; mkdir -p "$work"
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-"$sketch" gesture-generate --out "$work/traces" --users 4 --per-class 3 --seed 99 >/dev/null || fail "gesture-generate failed"
+"$sketch" gesture-generate --generator classic --out "$work/traces" --users 4 --per-class 3 --seed 99 >/dev/null ||
+  fail "gesture-generate failed"
 "$sketch" gesture "$work"/traces/*.csv >"$work/out.txt" 2>"$work/err.txt"
 rc=$?
 [ "$rc" -eq 0 ] || fail "classifying good traces: exit $rc: $(cat "$work/err.txt")"
@@ -20,6 +21,26 @@ while IFS=$'\t' read -r file label; do
   [ "$label" = "$want" ] || wrong=$((wrong + 1))
 done <"$work/out.txt"
 [ "$wrong" -le 1 ] || fail "$wrong of 36 generated drags misclassified"
+
+# The widened generator's held-out users: 14 families each.
+"$sketch" gesture-generate --generator wide --split held-out --out "$work/wide" --users 3 --per-family 1 >/dev/null ||
+  fail "gesture-generate --generator wide failed"
+"$sketch" gesture "$work"/wide/*.csv >"$work/wide.txt" 2>&1 || fail "classifying wide traces: $(cat "$work/wide.txt")"
+[ "$(wc -l <"$work/wide.txt")" -eq 42 ] || fail "expected 42 wide traces, got $(wc -l <"$work/wide.txt")"
+wrong=0
+while IFS=$'\t' read -r file label; do
+  want="$(basename "$file" | cut -d_ -f1)"
+  [ "$label" = "$want" ] || wrong=$((wrong + 1))
+done <"$work/wide.txt"
+[ "$wrong" -le 1 ] || fail "$wrong of 42 wide generated drags misclassified"
+
+# gesture-eval: every generator and split, a table per family.
+"$sketch" gesture-eval --generator independent --split held-out --users 3 --per-family 1 >"$work/eval.txt" 2>&1 ||
+  fail "gesture-eval failed: $(cat "$work/eval.txt")"
+grep -q "^independent generator, held-out users" "$work/eval.txt" || fail "gesture-eval header: $(head -2 "$work/eval.txt")"
+grep -q "^| spline drifting shake | delete | 3 |" "$work/eval.txt" || fail "gesture-eval family table: $(cat "$work/eval.txt")"
+grep -q "^accuracy " "$work/eval.txt" || fail "gesture-eval summary"
+"$sketch" gesture-eval --generator wide --split nowhere >/dev/null 2>&1 && fail "gesture-eval accepted --split nowhere"
 
 printf 't,sensor,x,y,z,qw,qx,qy,qz,buttons\n0,pen,1,2,3,1,0,0,0,0\n0.01,pen,1,2,3,1,0,0,0,0\n' >"$work/nodrag.csv"
 printf 't,sensor,x,y,z,qw,qx,qy,qz,buttons\n0,pen,1,2,3,1,0,0,0,1\n0.01,pen,1,two,3,1,0,0,0,1\n' >"$work/bad.csv"

@@ -1,12 +1,24 @@
 #include "game/tools/command_switch/command_switch.h"
 
 #include <glm/geometric.hpp>
+#include <span>
 
 #include "game/core/tool_registry.h"
 #include "game/workbench/guides.h"
 #include "game/workbench/picking.h"
 
 namespace spatial::tools::command_switch {
+
+namespace {
+// The desktop's ray from the eye through the pen tip (screen frame), and the same in document coordinates.
+workbench::PickRay screen_ray(const workbench::Workbench& bench, const input::EyePoints& eyes, const glm::dvec3& tip) {
+  return workbench::view_ray(eyes, tip, bench.picking.pixels, bench.picking.screen_mm_per_pixel);
+}
+workbench::PickRay document_ray(const workbench::Workbench& bench, const input::EyePoints& eyes,
+                                const workbench::Workspace& ws, const glm::dvec3& tip) {
+  return workbench::view_ray(eyes, tip, bench.picking.pixels, bench.picking.screen_mm_per_pixel, ws.to_document);
+}
+}  // namespace
 
 void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   const input::PenState& pen = ctx.resource<const input::PenState>();
@@ -26,14 +38,21 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   }
   if (was_down_) return;  // only the press edge is a click
   was_down_ = true;
+  // At the desktop a press means what is under the cursor: along the ray from the eye through the tip.
+  const bool along_ray = bench.picking.mode == workbench::Workbench::Picking::Mode::ViewRay;
+  const input::EyePoints& eyes = ctx.resource<const input::EyePoints>();
+  const glm::dvec3 eye = workbench::cyclopean_eye(eyes);
   // The floating menu first.
   bool on_menu = false;
   ctx.view<const workbench::MenuIcon>().each([&](const workbench::MenuIcon& icon) {
-    if (on_menu || !workbench::on_icon(icon, pen.position_mm)) return;
+    if (on_menu) return;
+    if (along_ray ? !workbench::ray_on_icon(icon, eye, pen.position_mm) : !workbench::on_icon(icon, pen.position_mm))
+      return;
     on_menu = true;
-    if (workbench::apply_menu_action(icon, bench, ctx.resource<Outbox>(),
-                                     ctx.resource<const workbench::LayerState>(),
-                                     ctx.resource<const workbench::Workspace>())) {
+    const glm::dvec2 place = along_ray ? workbench::place_on_icon(icon, eye, pen.position_mm)
+                                       : workbench::place_on_icon(icon, pen.position_mm);
+    if (workbench::apply_menu_action(icon, bench, ctx.resource<Outbox>(), ctx.resource<const workbench::LayerState>(),
+                                     ctx.resource<const workbench::Workspace>(), place)) {
       click.menu_action = icon.action;
       click.menu_value = icon.value;
     }
@@ -47,7 +66,11 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   // Then the selection's handle.
   ctx.view<const workbench::HandleKnob>().each([&](const workbench::HandleKnob& knob) {
     if (!click.handle.empty() || !knob.visible) return;
-    if (glm::distance(knob.position_mm, pen.position_mm) <= knob.knob_radius_mm) click.handle = knob.kind;
+    const bool on_knob =
+        along_ray ? workbench::nearest_point_on_ray(std::span(&knob.position_mm, 1),
+                                                    screen_ray(bench, eyes, pen.position_mm), knob.knob_radius_mm) == 0
+                  : glm::distance(knob.position_mm, pen.position_mm) <= knob.knob_radius_mm;
+    if (on_knob) click.handle = knob.kind;
   });
   if (!click.handle.empty()) {
     click.position_mm = ctx.resource<const workbench::Workspace>().document_point(pen.position_mm);
@@ -65,10 +88,13 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
     // The rough sketch (strokes, ribbons) is what Clean Up refers to, not what it selects:
     // a click on it places a feature point there.
     const auto& layers = ctx.resource<const workbench::LayerState>();
-    picked = workbench::pick_object(
-        ws.document_point(p), bench.pick_radius_mm / ws.scale,
-        workbench::on_visible_layers(ctx.view<const document::Curve, const document::DocObject, const document::LayerRef>(), layers),
-        workbench::on_visible_layers(ctx.view<const document::Surface, const document::DocObject, const document::LayerRef>(), layers));
+    auto curves = workbench::on_visible_layers(
+        ctx.view<const document::Curve, const document::DocObject, const document::LayerRef>(), layers);
+    auto surfaces = workbench::on_visible_layers(
+        ctx.view<const document::Surface, const document::DocObject, const document::LayerRef>(), layers);
+    const double radius = bench.pick_radius_mm / ws.scale;
+    picked = along_ray ? workbench::pick_along_ray(document_ray(bench, eyes, ws, p), 0.25 * radius, curves, surfaces)
+                       : workbench::pick_object(ws.document_point(p), radius, curves, surfaces);
     return picked.object != 0;
   };
   const game::SwitchAction action =
@@ -116,6 +142,17 @@ void CommandSwitchSystem::aux_click(frame::Context<CommandSwitchSystem>& ctx, co
       ctx.view<const document::Stroke, const document::DocObject, const document::LayerRef>(), layers);
   auto ribbons = workbench::on_visible_layers(
       ctx.view<const document::Ribbon, const document::DocObject, const document::LayerRef>(), layers);
+  // At the desktop (the aux hand is the pen there: shift+left) along the ray under the cursor.
+  if (bench.picking.mode == workbench::Workbench::Picking::Mode::ViewRay && !pen.aux_tracked) {
+    const workbench::PickRay ray = document_ray(bench, ctx.resource<const input::EyePoints>(), ws, at);
+    const double margin = 0.25 * radius;
+    const workbench::Pick picked = bench.mode == workbench::Mode::RoughSketch
+                                       ? workbench::pick_along_ray(ray, margin, strokes, ribbons, curves, surfaces)
+                                       : workbench::pick_along_ray(ray, margin, curves, surfaces, strokes, ribbons);
+    click.object = picked.object;
+    click.action = picked.object != 0 ? game::SwitchAction::Selected : game::SwitchAction::None;
+    return;
+  }
   const workbench::Pick picked = bench.mode == workbench::Mode::RoughSketch
                                      ? workbench::pick_object(p, radius, strokes, ribbons, curves, surfaces)
                                      : workbench::pick_object(p, radius, curves, surfaces, strokes, ribbons);
@@ -124,7 +161,8 @@ void CommandSwitchSystem::aux_click(frame::Context<CommandSwitchSystem>& ctx, co
 }
 
 void install_command_switch(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  workbench::ensure_resources<workbench::Workbench, workbench::PenClick, Outbox, input::PenState, input::EyePoints, workbench::Workspace, workbench::LayerState>(resources);
+  workbench::ensure_resources<workbench::Workbench, workbench::PenClick, Outbox, input::PenState, input::EyePoints,
+                              workbench::Workspace, workbench::LayerState>(resources);
   graph.add(CommandSwitchSystem{});
 }
 

@@ -13,6 +13,13 @@
 // Before all that, a press on a floating-menu icon (workbench::MenuIcon)
 // applies the icon's action (workbench/menu.h) and is reported as a menu click.
 //
+// Where the press points (Workbench::picking): at the wall by the pen tip's 3D
+// distance (Proximity); at the desktop (ViewRay) along the ray from the eye
+// through the tip, so what is under the cursor is clicked at any pen depth:
+// icons the ray passes through, knobs it passes within their radius of (or
+// the pixel tolerance), objects by workbench::pick_along_ray. Snapping onto a
+// curve's end stays by 3D distance in both.
+//
 // The non-dominant hand's click (kAuxPrimary, at the aux sensor; at the
 // desktop shift+left at the pen): near its own shoulder it switches the
 // Rough Sketch tool between sketching and the eraser, or leaves Clean Up (the
@@ -41,10 +48,9 @@ struct Outbox : workbench::CommandOutbox {
 struct CommandSwitchSystem {
   static constexpr std::string_view kName = "command_switch.click";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<input::PenState, input::EyePoints, document::Curve,
-                                document::Surface, document::DocObject, workbench::MenuIcon, workbench::Workspace,
-                                workbench::HandleKnob, workbench::LayerState, document::Stroke, document::Ribbon,
-                                document::LayerRef>;
+  using Reads = frame::TypeList<input::PenState, input::EyePoints, document::Curve, document::Surface,
+                                document::DocObject, workbench::MenuIcon, workbench::Workspace, workbench::HandleKnob,
+                                workbench::LayerState, document::Stroke, document::Ribbon, document::LayerRef>;
   using Writes = frame::TypeList<workbench::Workbench, workbench::PenClick, Outbox>;
   void run(frame::Context<CommandSwitchSystem>& ctx);
 

@@ -70,9 +70,18 @@ void LineSketchSystem::run(frame::Context<LineSketchSystem>& ctx) {
   const bool down = workbench::drawing_with(bench, workbench::Tool::Line, pen);
   if (!down) {
     if (drawing_) finish(ctx, bench);
+    refused_press_ = false;
     return;
   }
+  if (refused_press_) return;
   if (!drawing_) {
+    // Nothing drawn on a layer the designer cannot see or may not change: say why, once per press.
+    if (const std::string why = workbench::drawing_refusal(bench, ctx.resource<const workbench::LayerState>());
+        !why.empty()) {
+      refused_press_ = true;
+      ctx.resource<Outbox>().notify(why);
+      return;
+    }
     drawing_ = true;
     samples_.clear();
     fitter_.reset();
@@ -158,7 +167,8 @@ void show_live_stroke_parts(workbench::PreviewContext& p) {
 }  // namespace
 
 void install_line_sketch(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  workbench::ensure_resources<workbench::Workbench, Outbox, input::PenState, workbench::Workspace>(resources);
+  workbench::ensure_resources<workbench::Workbench, Outbox, input::PenState, workbench::Workspace,
+                              workbench::LayerState>(resources);
   graph.add(LineSketchSystem{});
 }
 

@@ -61,7 +61,7 @@ inline constexpr std::size_t kPartPoints = 256;
 struct LineSketchSystem {
   static constexpr std::string_view kName = "line_sketch.draw";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<input::PenState, workbench::Workbench, workbench::Workspace, document::Guide>;
+  using Reads = frame::TypeList<input::PenState, workbench::Workbench, workbench::Workspace, workbench::LayerState, document::Guide>;
   using Writes = frame::TypeList<LiveStroke, LiveStrokePart, Outbox>;
   void run(frame::Context<LineSketchSystem>& ctx);
 
@@ -76,6 +76,7 @@ struct LineSketchSystem {
   // final_ into parts once it is long enough; returns the points still changing.
   std::vector<glm::vec3> update_preview(frame::Context<LineSketchSystem>& ctx, std::size_t& spans_tessellated);
   bool drawing_ = false;
+  bool refused_press_ = false;  // this press began on a hidden or locked layer: ignored until released
   std::vector<Sample> samples_;
   geom::StrokeFitter fitter_;
   std::size_t final_spans_ = 0;   // knot spans whose points are in final_ or in parts

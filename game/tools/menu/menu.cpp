@@ -22,7 +22,8 @@ std::vector<std::vector<workbench::MenuIcon>> default_icons() {
       {icon("tool", "line", "LINE"), icon("tool", "ribbon", "RIBBON"), icon("tool", "eraser", "ERASE"),
        icon("tool", "select", "CLEAN")},
       {icon("colour", {0.1, 0.1, 0.1, 1.0}, "BLACK"), icon("colour", {0.85, 0.15, 0.1, 1.0}, "RED"),
-       icon("colour", {0.1, 0.35, 0.85, 1.0}, "BLUE"), icon("colour", {0.1, 0.6, 0.2, 1.0}, "GREEN")},
+       icon("colour", {0.1, 0.35, 0.85, 1.0}, "BLUE"), icon("colour", {0.1, 0.6, 0.2, 1.0}, "GREEN"),
+       icon("colour", {0.5, 0.5, 0.5, 1.0}, "GREY"), icon("colour", {0.95, 0.95, 0.95, 1.0}, "WHITE")},
       {icon("width", 1.0, "1 MM"), icon("width", 2.0, "2 MM"), icon("width", 4.0, "4 MM"), icon("width", 8.0, "8 MM")},
       {icon("layer.new", "layer", "LAYER+"), icon("layer.next", nullptr, "LAYER>"), icon("layer.hide", nullptr, "HIDE"),
        icon("layer.lock", nullptr, "LOCK"), icon("object.to_layer", nullptr, "TO LAYER")},
@@ -33,6 +34,14 @@ std::vector<std::vector<workbench::MenuIcon>> default_icons() {
       {icon("view.grid", nullptr, "GRID"), icon("view.shadow", nullptr, "SHADOW"),
        icon("view.mirror_plane", nullptr, "PLANE"), icon("view.zebra", nullptr, "ZEBRA"),
        icon("view.zebra_density", nullptr, "STRIPES")},
+      {icon("view.frame_all", nullptr, "FRAME"), icon("view.reset", nullptr, "RESET"),
+       icon("history.previous", nullptr, "< ALT"), icon("history.next", nullptr, "ALT >")},
+      {icon("colour", {0.95, 0.55, 0.1, 1.0}, "ORANGE"), icon("colour", {0.95, 0.85, 0.15, 1.0}, "YELLOW"),
+       icon("colour", {0.55, 0.2, 0.75, 1.0}, "PURPLE"), icon("colour", {0.1, 0.75, 0.85, 1.0}, "CYAN"),
+       icon("colour", {0.5, 0.3, 0.15, 1.0}, "BROWN"), icon("colour", {0.95, 0.5, 0.7, 1.0}, "PINK")},
+      {icon("colour", {0.3, 0.3, 0.3, 1.0}, "DK GREY"), icon("colour", {0.75, 0.75, 0.75, 1.0}, "SILVER"),
+       icon("colour.hue", nullptr, "HUE"), icon("colour.lightness", nullptr, "LIGHT"),
+       icon("colour.saturation", nullptr, "SAT")},
   };
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // menu: the 3D floating menu (paper 3.2). Icons float in space as ECS
-// entities (workbench::MenuIcon): tools, pencil colours, line widths, layers,
-// mirror, snapping, the surface functions and what the view shows, each a
+// entities (workbench::MenuIcon): tools, pencil colours (14 and a custom
+// one), line widths, layers, mirror, snapping, the surface functions, what the
+// view shows, framing, and the undo tree's alternatives, each a
 // square facing the viewer with a glyph and a label (icon_drawables.h,
 // menu_glyphs.h), drawn in the Overlay layer so the model never hides it.
 // The current settings and the toggles that are on are lit and framed
@@ -50,8 +51,12 @@ struct MenuIconPart {
 };
 
 // The default icons, row by row: tools, colours, widths, layers, mirror / snap /
-// guides / scale, surfaces, view. Rows and columns are where traces click
-// (scripts/story.py's icon(row, column)): add icons at the ends.
+// guides / scale, surfaces, view, then frame all / reset view / the undo tree's
+// previous and next alternative, more colours, and the greys and the custom
+// colour's strips (HUE, LIGHT, SAT: workbench/menu.h). Rows and columns are
+// where traces click (scripts/story.py's icon(row, column)): add icons at the
+// ends, at most kMenuColumns to a row (the desktop places the menu by that).
+inline constexpr int kMenuColumns = 6;
 std::vector<std::vector<workbench::MenuIcon>> default_icons();
 
 // Makes the icons (first frame) and their parts (the next), places them, and

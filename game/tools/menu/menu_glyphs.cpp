@@ -529,6 +529,70 @@ Glyph zebra(const workbench::MenuIcon&, const GlyphBox& box) { return striped_ba
 
 Glyph zebra_density(const workbench::MenuIcon&, const GlyphBox& box) { return striped_ball(box, 5, 0.05f); }
 
+// Framing and the undo tree.
+
+Glyph frame_all(const workbench::MenuIcon&, const GlyphBox& box) {  // a car's profile in the corners of a frame
+  Sketch s(box);
+  s.line(bezier({-0.7f, -0.35f}, {-0.45f, 0.55f}, {0.35f, 0.6f}, {0.7f, -0.2f})).line({{0.7f, -0.2f}, {-0.7f, -0.35f}});
+  const float a = 1.05f, b = 0.6f;  // the corners' reach and the brackets' length
+  for (const vec2 c : {vec2(-a, a), vec2(a, a), vec2(a, -a), vec2(-a, -a)}) {
+    const vec2 along_u(c.x > 0.0f ? -b : b, 0.0f), along_v(0.0f, c.y > 0.0f ? -b : b);
+    s.dotted({c + along_u, c, c + along_v}, 0.06f, kSolid, kPalette.accent);
+  }
+  return s.done(kLine);
+}
+
+Glyph reset_view(const workbench::MenuIcon&, const GlyphBox& box) {  // a turning arrow round the viewer's eye
+  Sketch s(box);
+  const float r = 0.8f;
+  s.line(arc({0.0f, 0.0f}, r, 100.0f, 400.0f, 24));
+  const float end = 40.0f * kPi / 180.0f;  // where the arc ends (400 degrees)
+  const vec2 tip = r * vec2(std::cos(end), std::sin(end)), back = vec2(std::sin(end), -std::cos(end)) * 0.35f;
+  const vec2 side = vec2(std::cos(end), std::sin(end)) * 0.25f;
+  s.dotted({tip + back + side, tip, tip + back - side}, 0.07f, kSolid, kPalette.accent);  // its head
+  s.dots({{0.0f, 0.0f}}, 0.16f, kPalette.accent);
+  return s.done(kLine);
+}
+
+// The undo tree forks; the dot marks the alternative the icon steps to (left: previous, right: next).
+Glyph history_alternative(const workbench::MenuIcon& icon, const GlyphBox& box) {
+  const float side = icon.action == "history.next" ? 1.0f : -1.0f;
+  Sketch s(box);
+  const vec2 root(0.0f, -0.9f), fork(0.0f, -0.15f), left(-0.75f, 0.55f), right(0.75f, 0.55f);
+  s.line({root, fork}).line({fork, left}).line({fork, right});
+  s.dots({root, fork}, 0.1f, kPalette.ink);
+  s.dots({vec2(-side * 0.75f, 0.55f)}, 0.1f, kPalette.muted);
+  s.dots({vec2(side * 0.75f, 0.55f)}, 0.15f, kPalette.accent);
+  arrow(s, {-side * 0.3f, 0.9f}, {side * 0.35f, 0.9f}, 0.22f, kPalette.accent);
+  return s.done(kLine);
+}
+
+// The custom colour's strips: a band of colours over the part of the icon's
+// width that workbench::strip_value reads, in a thin frame.
+Glyph colour_strip(const GlyphBox& box, int steps, glm::vec3 (*hsl_at)(float value)) {
+  Sketch s(box);
+  const float half = static_cast<float>(workbench::kStripSpan) * 0.5f * box.icon_mm / box.half_mm;  // glyph units
+  const float pad = 0.12f, tall = 0.52f;
+  s.line(closed({{-half - pad, -tall}, {half + pad, -tall}, {half + pad, tall}, {-half - pad, tall}}));
+  for (int i = 0; i < steps; ++i) {
+    const float value = (static_cast<float>(i) + 0.5f) / static_cast<float>(steps);
+    const float u = (2.0f * value - 1.0f) * half;
+    s.dots({{u, -0.3f}, {u, -0.15f}, {u, 0.0f}, {u, 0.15f}, {u, 0.3f}}, 0.1f,
+           glm::vec4(workbench::hsl_to_rgb(hsl_at(value)), 1.0f));
+  }
+  return s.done(kThinLine, kPalette.muted);
+}
+
+Glyph hue_strip(const workbench::MenuIcon&, const GlyphBox& box) {
+  return colour_strip(box, 16, [](float v) { return glm::vec3(v, 0.8f, 0.5f); });
+}
+Glyph lightness_strip(const workbench::MenuIcon&, const GlyphBox& box) {
+  return colour_strip(box, 10, [](float v) { return glm::vec3(0.0f, 0.0f, v); });
+}
+Glyph saturation_strip(const workbench::MenuIcon&, const GlyphBox& box) {
+  return colour_strip(box, 10, [](float v) { return glm::vec3(0.58f, v, 0.5f); });
+}
+
 // --- the table: action (and value) -> glyph ---------------------------------------
 
 struct GlyphEntry {
@@ -564,6 +628,13 @@ constexpr GlyphEntry kGlyphs[] = {
     {"view.mirror_plane", "", mirror_plane},
     {"view.zebra", "", zebra},
     {"view.zebra_density", "", zebra_density},
+    {"view.frame_all", "", frame_all},
+    {"view.reset", "", reset_view},
+    {"history.previous", "", history_alternative},
+    {"history.next", "", history_alternative},
+    {"colour.hue", "", hue_strip},
+    {"colour.lightness", "", lightness_strip},
+    {"colour.saturation", "", saturation_strip},
 };
 
 }  // namespace

@@ -86,7 +86,7 @@ class RibbonWidthFilter {
 struct RibbonSketchSystem {
   static constexpr std::string_view kName = "ribbon_sketch.draw";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<input::PenState, workbench::Workbench, workbench::Workspace>;
+  using Reads = frame::TypeList<input::PenState, workbench::Workbench, workbench::Workspace, workbench::LayerState>;
   using Writes = frame::TypeList<LiveRibbon, LiveRibbonPart, Outbox>;
   void run(frame::Context<RibbonSketchSystem>& ctx);
 
@@ -104,6 +104,7 @@ struct RibbonSketchSystem {
   // The preview after a new sample: final faces to parts, the rest to `live`.
   void update_preview(frame::Context<RibbonSketchSystem>& ctx, LiveRibbon& live);
   bool drawing_ = false;
+  bool refused_press_ = false;  // this press began on a hidden or locked layer: ignored until released
   std::vector<Sample> samples_;             // document coordinates (what is stored)
   std::vector<document::PenSample> shown_;  // screen frame (what is drawn), with shown_widths_
   std::vector<double> shown_widths_;

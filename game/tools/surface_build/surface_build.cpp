@@ -31,10 +31,44 @@ std::vector<glm::dvec3> resample_path(const std::vector<glm::dvec3>& path, doubl
 }
 
 void SurfaceBuildSystem::run(frame::Context<SurfaceBuildSystem>& ctx) {
+  if (!marks_made) {
+    ctx.emplace(ctx.create(), PickMarks{});
+    marks_made = true;
+  }
+  const std::string before = ctx.resource<const SurfaceBuild>().function;
   pick(ctx);
-  // What select needs to know (it stays out of the way while a function picks curves).
-  ctx.resource<workbench::ArmedSurfaceFunction>().function = ctx.resource<const SurfaceBuild>().function;
+  const SurfaceBuild& state = ctx.resource<const SurfaceBuild>();
+  // What select needs to know (it stays out of the way while a function picks curves): the
+  // function this frame's click was for, also in the frame that completes it.
+  ctx.resource<workbench::ArmedSurfaceFunction>().function = state.function.empty() ? before : state.function;
+  const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
+  ctx.view<PickMarks>().each([&](PickMarks& marks) {
+    marks.points_mm.clear();
+    for (const glm::dvec3& p : state.marks_mm) marks.points_mm.emplace_back(ws.screen_point(p));
+  });
 }
+
+bool disarm(frame::Resources& resources) {
+  auto* state = resources.try_get<SurfaceBuild>();
+  if (!state || state->function.empty()) return false;
+  *state = SurfaceBuild{};
+  if (auto* armed = resources.try_get<workbench::ArmedSurfaceFunction>()) armed->function.clear();
+  return true;
+}
+
+namespace {
+void show_marks(workbench::PreviewContext& p) {
+  p.view<PickMarks>().each([&](ecs::Entity e, const PickMarks& m) {
+    render::PointsDrawable d;
+    d.points_mm = m.points_mm;
+    d.color = {0.2f, 0.8f, 0.3f, 0.9f};
+    d.diameter_mm = 9.0f;
+    d.layer = render::DrawLayer::Overlay;
+    d.visible = !m.points_mm.empty();
+    p.points(e, d);
+  });
+}
+}  // namespace
 
 void SurfaceBuildSystem::pick(frame::Context<SurfaceBuildSystem>& ctx) {
   const workbench::PenClick& click = ctx.resource<const workbench::PenClick>();
@@ -57,7 +91,8 @@ void SurfaceBuildSystem::pick(frame::Context<SurfaceBuildSystem>& ctx) {
     }
     state.dragging_path = false;
     double length = 0.0;
-    for (std::size_t k = 1; k < state.path_mm.size(); ++k) length += glm::distance(state.path_mm[k - 1], state.path_mm[k]);
+    for (std::size_t k = 1; k < state.path_mm.size(); ++k)
+      length += glm::distance(state.path_mm[k - 1], state.path_mm[k]);
     if (length >= min_path_mm) {
       nlohmann::json path = nlohmann::json::array();
       for (const glm::dvec3& p : resample_path(state.path_mm, path_spacing_mm)) path.push_back({p.x, p.y, p.z});
@@ -76,7 +111,7 @@ void SurfaceBuildSystem::pick(frame::Context<SurfaceBuildSystem>& ctx) {
   auto build = [&] {
     nlohmann::json ids = state.curves;
     ctx.resource<Outbox>().push("surface.create_" + state.function, {{"curves", ids}}, "", click.time_s,
-                                 ctx.resource<const workbench::Workbench>().mirror);
+                                ctx.resource<const workbench::Workbench>().mirror);
     state = SurfaceBuild{};
   };
   const bool again = std::find(state.curves.begin(), state.curves.end(), click.object) != state.curves.end();
@@ -105,3 +140,5 @@ void install_surface_build(frame::FrameGraphBuilder& graph, frame::Resources& re
 SPATIAL_REGISTER_TOOL("surface_build", "Clean Up: surfaces from picked curves (ruled, T-type, sweep, loft, Coons)",
                       spatial::tools::surface_build::install_surface_build)
 SPATIAL_REGISTER_OUTBOX("surface_build", spatial::tools::surface_build::Outbox)
+SPATIAL_REGISTER_PREVIEW("surface_build", spatial::tools::surface_build::PickMarks,
+                         spatial::tools::surface_build::show_marks)

@@ -10,7 +10,9 @@
 // drag; the drag's path (from the press, resampled every path_spacing_mm)
 // becomes the path curve and the surface in one undo step.
 // Clicking something that is not a curve is ignored; leaving Clean Up or
-// choosing another function starts over.
+// choosing another function starts over; Esc (the application calls disarm
+// between frames) drops the armed function and its picks. The picked curves
+// are marked where they were clicked.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,11 +31,11 @@ struct Outbox : workbench::CommandOutbox {
 
 struct SurfaceBuild {
   static constexpr std::string_view kTypeName = "surface_build.State";
-  std::string function;                 // empty: nothing armed
+  std::string function;  // empty: nothing armed
   std::vector<document::ObjectId> curves;
-  std::vector<glm::dvec3> marks_mm;     // where each was clicked
-  bool dragging_path = false;           // sweep: the press on the basis is still held
-  std::vector<glm::dvec3> path_mm;      // ... and where the pen went (document)
+  std::vector<glm::dvec3> marks_mm;  // where each was clicked
+  bool dragging_path = false;        // sweep: the press on the basis is still held
+  std::vector<glm::dvec3> path_mm;   // ... and where the pen went (document)
 };
 
 // A dragged path as passage points: the first and last sample and points
@@ -43,17 +45,28 @@ std::vector<glm::dvec3> resample_path(const std::vector<glm::dvec3>& path, doubl
 // How many curves a function takes (0: open-ended, the loft).
 int curves_needed(std::string_view function);
 
+// The marks of the picked curves (one tool entity), in the screen frame.
+struct PickMarks {
+  static constexpr std::string_view kTypeName = "surface_build.PickMarks";
+  std::vector<glm::vec3> points_mm;
+};
+
 struct SurfaceBuildSystem {
   static constexpr std::string_view kName = "surface_build.pick";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
   using Reads = frame::TypeList<workbench::PenClick, workbench::Workbench, document::Curve, document::DocObject,
                                 input::PenState, workbench::Workspace>;
-  using Writes = frame::TypeList<SurfaceBuild, Outbox, workbench::ArmedSurfaceFunction>;
+  using Writes = frame::TypeList<SurfaceBuild, Outbox, workbench::ArmedSurfaceFunction, PickMarks>;
   void run(frame::Context<SurfaceBuildSystem>& ctx);
   void pick(frame::Context<SurfaceBuildSystem>& ctx);
-  double min_path_mm = 20.0;     // shorter drags are clicks
+  bool marks_made = false;
+  double min_path_mm = 20.0;  // shorter drags are clicks
   double path_spacing_mm = 25.0;
 };
+
+// Esc: drops the armed function and the curves it picked (between frames).
+// Returns whether one was armed.
+bool disarm(frame::Resources& resources);
 
 void install_surface_build(frame::FrameGraphBuilder& graph, frame::Resources& resources);
 

@@ -8,18 +8,41 @@
 
 namespace spatial::tools::workspace {
 
-glm::dmat4 navigation_step(const input::NavState& nav, const NavigationSettings& s, double dt, double scale) {
+glm::dmat4 navigation_step(const input::NavState& nav, const NavigationSettings& s, double dt, double scale,
+                           const glm::dvec3& pivot_mm) {
   const double move = s.move_mm_per_s * dt, turn = glm::radians(s.turn_deg_per_s) * dt;
   const glm::dvec3 t(0.0, nav.translation.x * move, nav.translation.y * move);
   double factor = std::exp(-nav.translation.z * s.zoom_per_s * dt);
   factor = std::clamp(scale * factor, s.min_scale, s.max_scale) / scale;
-  glm::dmat4 m = glm::translate(glm::dmat4(1.0), s.pivot_mm + t);
+  glm::dmat4 m = glm::translate(glm::dmat4(1.0), pivot_mm + t);
   m = glm::rotate(m, nav.rotation.x * turn, glm::dvec3(0, 1, 0));
   m = glm::rotate(m, nav.rotation.y * turn, glm::dvec3(0, 0, 1));
   m = glm::rotate(m, nav.rotation.z * turn, glm::dvec3(1, 0, 0));
   m = glm::scale(m, glm::dvec3(factor));
-  return glm::translate(m, -s.pivot_mm);
+  return glm::translate(m, -pivot_mm);
 }
+
+input::NavState eased_rates(const input::NavState& rates, const input::NavState& target, const NavigationSettings& s,
+                            double dt) {
+  auto follow = [&](const glm::dvec3& from, const glm::dvec3& to) {
+    glm::dvec3 v;
+    for (int i = 0; i < 3; ++i) {
+      const double tau = std::abs(to[i]) >= std::abs(from[i]) ? s.ease_in_s : s.ease_out_s;
+      const double k = tau > 0.0 ? 1.0 - std::exp(-dt / tau) : 1.0;
+      v[i] = from[i] + (to[i] - from[i]) * k;
+      if (std::abs(v[i] - to[i]) < 0.02) v[i] = to[i];  // settled: a released cap stops exactly
+    }
+    return v;
+  };
+  input::NavState out = target;
+  out.translation = follow(rates.translation, target.translation);
+  out.rotation = follow(rates.rotation, target.rotation);
+  return out;
+}
+
+namespace {
+bool still(const input::NavState& n) { return glm::length(n.translation) == 0.0 && glm::length(n.rotation) == 0.0; }
+}  // namespace
 
 void WorkspaceSystem::run(frame::Context<WorkspaceSystem>& ctx) {
   const input::NavState& nav = ctx.resource<const input::NavInput>().state;
@@ -28,19 +51,55 @@ void WorkspaceSystem::run(frame::Context<WorkspaceSystem>& ctx) {
   auto& out = ctx.resource<Outbox>();
   const std::uint32_t pressed = nav.buttons & ~buttons_was_;
   buttons_was_ = nav.buttons;
-  if (pressed & settings.undo_button) out.push("history.undo", {});
-  if (pressed & settings.redo_button) out.push("history.redo", {});
-  const bool deflected = glm::length(nav.translation) > 0.0 || glm::length(nav.rotation) > 0.0;
-  if (!deflected) {
+  if (pressed & (settings.undo_button | settings.redo_button)) {
+    out.push(pressed & settings.undo_button ? "history.undo" : "history.redo", {});
+    rates_ = {};  // the movement stops: what follows the undo is not merged into what it undid
+    moving_ = false;
+    return;
+  }
+  auto& view = ctx.resource<ViewCommands>();
+  if (pressed & settings.frame_all_button) view.request = workbench::Workbench::ViewRequest::FrameAll;
+  if (pressed & settings.reset_view_button) view.request = workbench::Workbench::ViewRequest::ResetView;
+
+  const double dt = std::clamp(ctx.frame().delta_s, 0.0, 0.1);
+  rates_ = eased_rates(rates_, nav, settings, dt);
+  if (still(rates_)) {
     moving_ = false;
     return;
   }
   if (!moving_) {
     moving_ = true;
     ++moves_;
+    // The pivot: the design's centre, fixed for the whole movement.
+    glm::dvec3 lo(1e300), hi(-1e300);
+    const auto& layers = ctx.resource<const workbench::LayerState>();
+    auto add = [&](const geom::Vec3& p) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    };
+    ctx.view<const document::Stroke, const document::LayerRef>().each(
+        [&](const document::Stroke& s, const document::LayerRef& l) {
+          if (layers.shows(l.layer))
+            for (const auto& p : s.curve.points) add(p);
+        });
+    ctx.view<const document::Ribbon, const document::LayerRef>().each(
+        [&](const document::Ribbon& r, const document::LayerRef& l) {
+          if (layers.shows(l.layer))
+            for (const auto& p : r.cage) add(p);
+        });
+    ctx.view<const document::Curve, const document::LayerRef>().each(
+        [&](const document::Curve& c, const document::LayerRef& l) {
+          if (layers.shows(l.layer))
+            for (const auto& p : c.curve.points) add(p);
+        });
+    ctx.view<const document::Surface, const document::LayerRef>().each(
+        [&](const document::Surface& s, const document::LayerRef& l) {
+          if (layers.shows(l.layer))
+            for (const auto& p : s.surface.points) add(p);
+        });
+    pivot_doc_ = lo.x <= hi.x ? 0.5 * (lo + hi) : ws.document_point(settings.pivot_mm);
   }
-  const double dt = std::clamp(ctx.frame().delta_s, 0.0, 0.1);
-  ws.set(navigation_step(nav, settings, dt, ws.scale) * ws.to_screen);
+  ws.set(navigation_step(rates_, settings, dt, ws.scale, ws.screen_point(pivot_doc_)) * ws.to_screen);
   nlohmann::json m = nlohmann::json::array();
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) m.push_back(ws.to_screen[c][r]);
@@ -48,12 +107,15 @@ void WorkspaceSystem::run(frame::Context<WorkspaceSystem>& ctx) {
 }
 
 void install_workspace(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  workbench::ensure_resources<workbench::Workspace, NavigationSettings, input::NavInput, Outbox>(resources);
+  workbench::ensure_resources<workbench::Workspace, workbench::LayerState, NavigationSettings, input::NavInput, Outbox,
+                              ViewCommands>(resources);
   graph.add(WorkspaceSystem{});
 }
 
 }  // namespace spatial::tools::workspace
 
-SPATIAL_REGISTER_TOOL("workspace", "The 3D mouse moves, turns and scales the workspace; its buttons undo and redo",
+SPATIAL_REGISTER_TOOL("workspace",
+                      "The 3D mouse moves, turns and scales the workspace about the model; its buttons undo, redo, "
+                      "frame all and reset the view",
                       spatial::tools::workspace::install_workspace)
 SPATIAL_REGISTER_OUTBOX("workspace", spatial::tools::workspace::Outbox)

@@ -185,6 +185,32 @@ TEST(DesktopPen, KeysStandInForThe3DMouse) {
   EXPECT_DOUBLE_EQ(nav.rotation.y, 0.2);
 }
 
+// Without a 3D mouse nobody rewrites the state between frames: a held key
+// gives the same deflection every frame (it did add up, frame after frame), and
+// a released key gives none (the workspace kept moving).
+TEST(DesktopPen, HeldKeysDoNotAddUpAndReleasedKeysStop) {
+  DesktopInput keys{.cursor_x = 10, .cursor_y = 10, .window_width = 100, .window_height = 100};
+  keys.nav.rotation = {0.0, 0.3, 0.0};
+  auto source = make_desktop_source([&] { return keys; });
+  RawTrackerFrame f;
+  NavState nav;
+  for (int frame = 0; frame < 5; ++frame) {
+    source->poll(frame / 60.0, f, nav);
+    EXPECT_DOUBLE_EQ(nav.rotation.y, 0.3) << "frame " << frame;
+  }
+  keys.nav.rotation = {0.0, 0.0, 0.0};
+  source->poll(5 / 60.0, f, nav);
+  EXPECT_DOUBLE_EQ(nav.rotation.y, 0.0);
+  // A device that rewrites the state each frame still gets the keys on top.
+  keys.nav.translation = {0.5, 0.0, 0.0};
+  nav.translation = {0.25, 0.0, 0.0};
+  source->poll(6 / 60.0, f, nav);
+  EXPECT_DOUBLE_EQ(nav.translation.x, 0.75);
+  nav.translation = {0.25, 0.0, 0.0};
+  source->poll(7 / 60.0, f, nav);
+  EXPECT_DOUBLE_EQ(nav.translation.x, 0.75);
+}
+
 }  // namespace
 }  // namespace spatial::input
 

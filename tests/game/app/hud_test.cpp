@@ -41,6 +41,34 @@ TEST(Hud, SaysColoursScalesAndLayerStateInWords) {
   EXPECT_EQ(hud_lines(in, {})[2].find("PEN"), std::string::npos);
 }
 
+TEST(Hud, SaysWhichAlternativeTheDesignIsAtWhenTheHistoryHasBranches) {
+  workbench::Workbench bench;
+  ecs::Registry registry;
+  document::Document doc(registry);
+  document::History history;
+  HudInputs in;
+  in.bench = &bench;
+  in.history = &history;
+  EXPECT_EQ(hud_lines(in, {}).size(), 3u) << "an empty history: no line";
+  history.record("layer.create", nlohmann::json::object(), {});
+  const document::NodeId a = history.record("curve.create", nlohmann::json::object(), {});
+  EXPECT_EQ(hud_lines(in, {"SAVED"}).size(), 4u) << "one alternative: no line";
+  ASSERT_TRUE(history.undo(doc));
+  const document::NodeId b = history.record("curve.create", nlohmann::json::object(), {});
+  ASSERT_TRUE(history.name(b, "version b"));
+  std::vector<std::string> lines = hud_lines(in, {"SAVED"});
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[3], "ALTERNATIVE 2 OF 2: VERSION B");
+  EXPECT_EQ(lines[4], "SAVED") << "messages stay last";
+  ASSERT_TRUE(history.checkout(doc, a));
+  EXPECT_EQ(hud_lines(in, {})[3], "ALTERNATIVE 1 OF 2");
+  // At the empty document redo leads along the newest branch: version B, two steps on.
+  ASSERT_TRUE(history.checkout(doc, 0));
+  EXPECT_EQ(hud_lines(in, {})[3], "ALTERNATIVE 2 OF 2: VERSION B, 2 STEPS BACK");
+  in.history = nullptr;
+  EXPECT_EQ(hud_lines(in, {}).size(), 3u);
+}
+
 TEST(Hud, MessagesShowForAFewSecondsNewestLast) {
   HudMessages m;
   m.post("refused: points 2 and 3 coincide", 10.0);

@@ -23,6 +23,7 @@ struct ToolWorld {
   std::uint64_t frame_index = 0;
   double t = 0.0;  // the clock of the next frame
   std::vector<std::string> errors;
+  std::vector<std::string> notices;  // what the HUD would say (Session::Applied::notices)
 
   explicit ToolWorld(std::shared_ptr<input::TrackerSource> source = nullptr) : graph(make_graph(std::move(source))) {}
 
@@ -49,6 +50,7 @@ struct ToolWorld {
     graph.run_frame(registry, resources, {frame_index++, at, 1.0 / 120});
     auto applied = session.apply(resources);
     errors.insert(errors.end(), applied.errors.begin(), applied.errors.end());
+    notices.insert(notices.end(), applied.notices.begin(), applied.notices.end());
     t = at + 1.0 / 120;
   }
   // The pen at p (pressed or not) for one frame at time `at`, or at the next frame's time.

@@ -10,6 +10,7 @@
 
 #include "game/core/tool_registry.h"
 #include "game/gesture/gesture_generator.h"
+#include "game/tools/clean_up_curve/clean_up_curve.h"
 #include "game/tools/command_switch/command_switch.h"
 #include "game/tools/menu/menu.h"
 #include "game/tools/depth_cues/depth_cues.h"
@@ -25,6 +26,35 @@ namespace {
 using workbench::Mode;
 
 struct World : test::ToolWorld {
+  std::vector<std::string> notices;  // what the HUD was told, in order
+  // One frame and the queued commands, keeping the notices (hides ToolWorld::run and pen).
+  void run(double at) {
+    graph.run_frame(registry, resources, {frame_index++, at, 1.0 / 120});
+    auto applied = session.apply(resources);
+    errors.insert(errors.end(), applied.errors.begin(), applied.errors.end());
+    notices.insert(notices.end(), applied.notices.begin(), applied.notices.end());
+    t = at + 1.0 / 120;
+  }
+  void pen(double at, glm::dvec3 p, bool pressed) {
+    auto& s = resources.get<input::PenState>();
+    s.position_mm = s.raw_position_mm = p;
+    s.buttons = pressed ? input::kPenPrimary : 0u;
+    s.tracked = true;
+    s.sample_time_s = at;
+    run(at);
+  }
+  void pen(glm::dvec3 p, bool pressed) { pen(t, p, pressed); }
+  bool told(const std::string& part) const {
+    for (const std::string& n : notices)
+      if (n.find(part) != std::string::npos) return true;
+    return false;
+  }
+  // Tab at the keyboard: the application switches the mode between frames.
+  void tab() {
+    bench().mode = bench().mode == Mode::RoughSketch ? Mode::CleanUp : Mode::RoughSketch;
+    bench().tool = bench().mode == Mode::CleanUp ? workbench::Tool::Select : workbench::Tool::Line;
+    pen(resources.get<input::PenState>().position_mm, false);
+  }
   void click(glm::dvec3 p) {
     pen(p, true);
     pen(p, true);
@@ -143,7 +173,7 @@ TEST(CleanUpCurve, ClicksOnTheRoughSketchPlaceFeaturePointsThere) {
   EXPECT_EQ(w.all<document::Stroke>().size(), 1u);
 }
 
-TEST(CleanUpCurve, LeavingCleanUpDropsAnUnfinishedCurve) {
+TEST(CleanUpCurve, LeavingCleanUpKeepsTheCurveInProgressShownAndSaysSo) {
   World w;
   w.to_clean_up();
   w.click({100, -100, 0});
@@ -151,6 +181,81 @@ TEST(CleanUpCurve, LeavingCleanUpDropsAnUnfinishedCurve) {
   w.click(w.shoulder());  // back to Rough Sketch
   EXPECT_EQ(w.bench().mode, Mode::RoughSketch);
   EXPECT_TRUE(w.all<document::Curve>().empty());
+  EXPECT_TRUE(w.told("curve in progress kept: 2 points"));
+  // Still shown while sketching.
+  std::size_t shown = 0;
+  w.registry.view<const clean_up_curve::DraftPreview, const render::PointsDrawable>().each(
+      [&](const clean_up_curve::DraftPreview&, const render::PointsDrawable& p) {
+        if (p.visible) shown = p.points_mm.size();
+      });
+  EXPECT_EQ(shown, 2u);
+  // Back in Clean Up (by Tab this time) the next clicks continue it.
+  w.tab();
+  EXPECT_TRUE(w.told("curve in progress: 2 points"));
+  w.click({110, 60, 10});
+  w.double_click({100, 100, 0});
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const auto curves = w.all<document::Curve>();
+  ASSERT_EQ(curves.size(), 1u);
+  ASSERT_EQ(curves[0]->passage.size(), 4u);
+  EXPECT_NEAR(glm::distance(curves[0]->passage[0], glm::dvec3(100, -100, 0)), 0.0, 1e-9);
+  EXPECT_NEAR(glm::distance(curves[0]->passage[3], glm::dvec3(100, 100, 0)), 0.0, 1e-9);
+}
+
+TEST(CleanUpCurve, TabKeepsTheCurveAndSelectingMeanwhileDoesNotDropIt) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.click({100, -100, 200});
+  w.click({120, 0, 200});
+  w.click({110, 60, 200});
+  w.tab();
+  EXPECT_TRUE(w.told("curve in progress kept: 3 points"));
+  w.tab();
+  w.click(w.on_curve_between_points());  // selects the first curve; the draft waits
+  EXPECT_NE(w.resources.get<select::Selection>().object, 0u);
+  EXPECT_EQ(w.resources.get<clean_up_curve::CurveDraft>().points_mm.size(), 3u);
+  w.click({400, 400, 300});  // empty space: only drops the selection
+  EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+  EXPECT_EQ(w.resources.get<clean_up_curve::CurveDraft>().points_mm.size(), 3u);
+  w.double_click({100, 100, 200});  // continues the kept curve and finishes it
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  ASSERT_EQ(w.all<document::Curve>().size(), 2u);
+  std::size_t longest = 0;
+  for (const document::Curve* c : w.all<document::Curve>()) longest = std::max(longest, c->passage.size());
+  EXPECT_EQ(longest, 4u);
+}
+
+TEST(CleanUpCurve, EscCancelsTheCurveBeingClickedAndTheNextClickIsJudgedAfresh) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  EXPECT_FALSE(clean_up_curve::cancel_curve_in_progress(w.resources));  // nothing in progress
+  w.click({100, -100, 200});
+  w.click({120, 0, 200});
+  EXPECT_TRUE(clean_up_curve::cancel_curve_in_progress(w.resources));
+  EXPECT_FALSE(clean_up_curve::cancel_curve_in_progress(w.resources));
+  w.pen({0, 0, 0}, false);
+  bool shown = false;
+  w.registry.view<const clean_up_curve::DraftPreview, const render::PointsDrawable>().each(
+      [&](const clean_up_curve::DraftPreview&, const render::PointsDrawable& p) { shown = shown || p.visible; });
+  EXPECT_FALSE(shown);
+  // The switcher still counts the cancelled curve, but a click on a curve selects it, not a point on it.
+  w.click(w.on_curve_between_points());
+  EXPECT_NE(w.resources.get<select::Selection>().object, 0u);
+  EXPECT_TRUE(w.resources.get<clean_up_curve::CurveDraft>().points_mm.empty());
+  w.click({400, 400, 300});  // drops the selection
+  EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+  // And a new curve from empty space, all of it.
+  w.click({100, -100, 300});
+  w.click({120, 0, 300});
+  w.double_click({100, 100, 300});
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  ASSERT_EQ(w.all<document::Curve>().size(), 2u);
+  std::size_t new_points = 0;
+  for (const document::Curve* c : w.all<document::Curve>())
+    if (c->passage[0].z == 300.0) new_points = c->passage.size();
+  EXPECT_EQ(new_points, 3u);
 }
 
 TEST(Select, APlainDragMovesTheObject) {
@@ -191,12 +296,103 @@ TEST(Select, AShakeDeletesTheObject) {
   EXPECT_EQ(w.all<document::Curve>().size(), 1u);
 }
 
-TEST(Select, AClickOnEmptySpaceStartsACurveInsteadOfSelecting) {
+TEST(Select, AClickOnEmptySpaceStartsACurveWhenNothingIsSelected) {
   World w;
   w.to_clean_up();
   w.make_curve();
   w.click({400, 400, 300});  // far from the curve
   EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+  EXPECT_EQ(w.resources.get<clean_up_curve::CurveDraft>().points_mm.size(), 1u);
+}
+
+TEST(Select, AClickOnEmptySpaceWithASelectionOnlyDeselects) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.make_curve({0, 0, 200});
+  w.click(w.on_curve_between_points());
+  const document::ObjectId first = w.resources.get<select::Selection>().object;
+  ASSERT_NE(first, 0u);
+  w.click({400, 400, 300});  // empty space
+  EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+  EXPECT_TRUE(w.resources.get<clean_up_curve::CurveDraft>().points_mm.empty());  // no curve begun
+  // The next click on an object selects it (it is not a point of a curve the deselecting click began).
+  w.click(glm::dvec3(120, -30, 240));
+  const document::ObjectId second = w.resources.get<select::Selection>().object;
+  EXPECT_NE(second, 0u);
+  EXPECT_NE(second, first);
+  EXPECT_TRUE(w.resources.get<clean_up_curve::CurveDraft>().points_mm.empty());
+  w.click({400, 400, 300});  // deselects again
+  EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+  // With nothing selected, clicks on empty space make a curve as ever.
+  w.click({300, -100, 0});
+  w.click({320, 0, 40});
+  w.double_click({300, 100, 0});
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  ASSERT_EQ(w.all<document::Curve>().size(), 3u);
+  std::size_t points = 0;
+  for (const document::Curve* c : w.all<document::Curve>())
+    if (c->passage[0].x == 300.0) points = c->passage.size();
+  EXPECT_EQ(points, 3u);
+}
+
+TEST(Select, EscDeselects) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  EXPECT_FALSE(select::deselect(w.resources));
+  w.click(w.on_curve_between_points());
+  ASSERT_NE(w.resources.get<select::Selection>().object, 0u);
+  EXPECT_TRUE(select::deselect(w.resources));
+  EXPECT_FALSE(select::deselect(w.resources));
+  w.pen({0, 0, 0}, false);
+  EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+  const workbench::HandleKnob* rotate = nullptr;
+  w.registry.view<const workbench::HandleKnob>().each([&](const workbench::HandleKnob& k) {
+    if (k.kind == "rotate") rotate = &k;
+  });
+  ASSERT_NE(rotate, nullptr);
+  EXPECT_FALSE(rotate->visible);
+}
+
+TEST(SurfaceBuild, EscDisarmsTheSurfaceFunction) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.make_curve({0, 0, 120});
+  EXPECT_FALSE(surface_build::disarm(w.resources));
+  w.click(w.icon("RULED"));
+  w.click(glm::dvec3(120, -30, 40));  // the first curve picked
+  ASSERT_EQ(w.resources.get<surface_build::SurfaceBuild>().curves.size(), 1u);
+  auto marks_shown = [&] {
+    std::size_t n = 0;
+    w.registry.view<const surface_build::PickMarks, const render::PointsDrawable>().each(
+        [&](const surface_build::PickMarks&, const render::PointsDrawable& p) {
+          if (p.visible) n = p.points_mm.size();
+        });
+    return n;
+  };
+  EXPECT_EQ(marks_shown(), 1u);  // the pick is marked where it was clicked
+  EXPECT_TRUE(surface_build::disarm(w.resources));
+  EXPECT_FALSE(surface_build::disarm(w.resources));
+  EXPECT_TRUE(w.resources.get<workbench::ArmedSurfaceFunction>().function.empty());
+  EXPECT_TRUE(w.resources.get<surface_build::SurfaceBuild>().curves.empty());
+  w.pen({0, 0, 0}, false);
+  EXPECT_EQ(marks_shown(), 0u);
+  EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);  // the mark went with the function
+  // Now an ordinary selection (no surface), and a drag moves the curve again (select no longer only marks).
+  const document::Curve* upper = nullptr;
+  for (const document::Curve* c : w.all<document::Curve>())
+    if (c->passage[0].z == 120.0) upper = c;
+  ASSERT_NE(upper, nullptr);
+  const glm::dvec3 on_upper = geom::closest_point(upper->curve, 0.5 * (upper->passage[1] + upper->passage[2])).point;
+  w.gesture_drag(game::Gesture::Move, on_upper);
+  EXPECT_TRUE(w.all<document::Surface>().empty());
+  EXPECT_EQ(w.resources.get<select::Selection>().last_gesture, game::Gesture::Move);
+  int unmoved = 0;
+  for (const document::Curve* c : w.all<document::Curve>())
+    if (glm::distance(c->passage[0], glm::dvec3(100, -100, 120)) < 1e-9) ++unmoved;
+  EXPECT_EQ(unmoved, 0);
 }
 
 TEST(Select, DraggingAPassagePointReshapesTheCurveInRealTime) {
@@ -326,6 +522,266 @@ TEST(Handles, TheScaleKnobResizesTheSelectedCurve) {
   w.pen(c + 1.5 * (start - c), false);
   const glm::dvec3 after = w.all<document::Curve>()[0]->passage[3];
   EXPECT_NEAR(glm::distance(after, c + 1.5 * (before - c)), 0.0, 1e-6);
+}
+
+TEST(Handles, ADraggedKnobStaysUnderThePen) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.click(w.on_curve_between_points());
+  const glm::dvec3 c = knob(w, "rotate")->centre_mm;
+  const double r = knob(w, "rotate")->ring_radius_mm;
+  for (int i = 0; i <= 10; ++i) {
+    const double a = 0.1 * i;
+    const glm::dvec3 at =
+        c + r * glm::dvec3(0, std::cos(a), std::sin(a)) + glm::dvec3(0, 3.0 * i, 0);  // off the ring too
+    w.pen(at, true);
+    if (i > 0) {
+      EXPECT_NEAR(glm::distance(knob(w, "rotate")->position_mm, at), 0.0, 1e-9) << i;
+      EXPECT_NEAR(knob(w, "rotate")->ring_radius_mm, r, 1e-9);  // a turn keeps the ring
+    }
+  }
+  w.pen(c + r * glm::dvec3(0, 0, 1), false);
+  // The scale knob: under the pen, the ring through it.
+  w.pen(c + r * glm::dvec3(0, 0, 1), false);
+  const glm::dvec3 s0 = knob(w, "scale")->position_mm, sc = knob(w, "scale")->centre_mm;
+  for (int i = 0; i <= 10; ++i) {
+    const glm::dvec3 at = sc + (1.0 + 0.05 * i) * (s0 - sc);
+    w.pen(at, true);
+    if (i > 0) {
+      EXPECT_NEAR(glm::distance(knob(w, "scale")->position_mm, at), 0.0, 1e-9) << i;
+      EXPECT_NEAR(knob(w, "scale")->ring_radius_mm, glm::length((at - sc) * glm::dvec3(0, 1, 1)), 1e-9);
+    }
+  }
+  w.pen(sc + 1.5 * (s0 - sc), false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+}
+
+// Where the eyes (midway) see p on the screen plane X = 0.
+glm::dvec3 seen_on_screen(const glm::dvec3& p, const glm::dvec3& eye) {
+  return eye + (eye.x / (eye.x - p.x)) * (p - eye);
+}
+
+TEST(Handles, AreSizedToTheViewAndKeptOnTheScreen) {
+  const render::ScreenRect screen{1600.0, 1200.0, 0.0};
+  const glm::dvec3 eye(700, 0, 0);
+  // A small object: knobs of a constant angle at the eye, the ring just around it.
+  const select::HandleLayout small = select::handle_layout({0, 0, 0}, 50.0, eye, screen);
+  EXPECT_NEAR(small.knob_radius_mm, select::kKnobAngle * 700.0, 1e-9);
+  EXPECT_GT(small.ring_radius_mm, 50.0);
+  EXPECT_LT(small.ring_radius_mm, 50.0 + 4.0 * small.knob_radius_mm);
+  // Twice as far from the eyes: twice as big, the same as seen.
+  const select::HandleLayout far = select::handle_layout({-700, 0, 0}, 50.0, eye, screen);
+  EXPECT_NEAR(far.knob_radius_mm, 2.0 * small.knob_radius_mm, 1e-9);
+  // A large object: the ring spans at most 40% of the screen's height as seen.
+  const select::HandleLayout large = select::handle_layout({300, 0, 0}, 900.0, eye, screen);
+  const double seen_ring = glm::distance(seen_on_screen(large.rotate_mm, eye), seen_on_screen({300, 0, 0}, eye));
+  EXPECT_NEAR(seen_ring, 0.5 * select::kMaxRingFraction * 1200.0, 1e-6);
+  // An object at the screen's top right: both knobs stay inside the screen (as seen), at their depth.
+  const select::HandleLayout corner = select::handle_layout({100, 680, 480}, 120.0, eye, screen);
+  for (const glm::dvec3& k : {corner.rotate_mm, corner.scale_mm}) {
+    const glm::dvec3 q = seen_on_screen(k, eye);
+    EXPECT_LE(std::abs(q.y), 800.0 - corner.knob_radius_mm);
+    EXPECT_LE(std::abs(q.z), 600.0 - corner.knob_radius_mm);
+    EXPECT_NEAR(k.x, 100.0, 1e-9);
+  }
+}
+
+TEST(Handles, AHugeCurvesRingStaysAFractionOfTheScreen) {
+  World w;
+  w.to_clean_up();
+  w.click({100, -700, -500});
+  w.click({100, 0, 500});
+  w.double_click({100, 700, -500});
+  w.click({100, 0, 500});  // on the curve's middle passage point: selects it
+  const workbench::HandleKnob* k = knob(w, "rotate");
+  ASSERT_NE(k, nullptr);
+  ASSERT_TRUE(k->visible);
+  const glm::dvec3 eye(700, 0, 0);  // the test world's eyes
+  const double seen = glm::distance(seen_on_screen(k->position_mm, eye), seen_on_screen(k->centre_mm, eye));
+  EXPECT_LE(seen, 0.5 * select::kMaxRingFraction * 1200.0 + 1e-6);  // was 1.15 x 860 + 10 mm: the whole screen
+  for (const char* kind : {"rotate", "scale"}) {
+    const glm::dvec3 q = seen_on_screen(knob(w, kind)->position_mm, eye);
+    EXPECT_LE(std::abs(q.y), 800.0);
+    EXPECT_LE(std::abs(q.z), 600.0);
+  }
+}
+
+const select::SelectionHighlight* highlight(World& w) {
+  const select::SelectionHighlight* found = nullptr;
+  w.registry.view<const select::SelectionHighlight>().each([&](const select::SelectionHighlight& h) { found = &h; });
+  return found;
+}
+
+TEST(Select, TheSelectedCurveIsHighlightedAndTheMarkerOnlyShowsWhileDragging) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  ASSERT_NE(highlight(w), nullptr);
+  EXPECT_FALSE(highlight(w)->visible);
+  const glm::dvec3 on = w.on_curve_between_points();
+  w.pen(on, true);
+  w.pen(on, true);
+  // While the press holds it, the marker is at the pen.
+  const select::SelectionMarker* marker = nullptr;
+  w.registry.view<const select::SelectionMarker>().each([&](const select::SelectionMarker& m) { marker = &m; });
+  ASSERT_NE(marker, nullptr);
+  EXPECT_TRUE(marker->visible);
+  w.pen(on, false);
+  w.pen(on, false);
+  EXPECT_FALSE(marker->visible);  // no grab marker after the release
+  const select::SelectionHighlight* h = highlight(w);
+  ASSERT_TRUE(h->visible);
+  // The halo runs along the curve, wider than it, just behind it as the eyes see it.
+  const document::Curve& c = *w.all<document::Curve>()[0];
+  const glm::dvec3 eye(700, 0, 0);
+  ASSERT_GE(h->outline_mm.size(), 10u);
+  for (const glm::vec3& p : h->outline_mm) {
+    const glm::dvec3 q(p), on = geom::closest_point(c.curve, q).point;
+    EXPECT_NEAR(glm::distance(on, q), 0.5 * h->width_mm, 0.5);
+    EXPECT_GT(glm::distance(q, eye), glm::distance(on, eye));
+  }
+  EXPECT_TRUE(h->control_points_mm.empty());  // a curve shows its passage points already
+  float curve_width = 0.0f, halo_width = 0.0f;
+  w.registry.view<const document::Curve, const render::LineDrawable>().each(
+      [&](const document::Curve&, const render::LineDrawable& l) { curve_width = l.width_mm; });
+  w.registry.view<const select::SelectionHighlight, const render::LineDrawable>().each(
+      [&](const select::SelectionHighlight&, const render::LineDrawable& l) {
+        if (l.visible) halo_width = l.width_mm;
+      });
+  EXPECT_GT(halo_width, curve_width + 2.0f);
+  w.click({400, 400, 300});  // deselected: no highlight
+  EXPECT_FALSE(highlight(w)->visible);
+}
+
+TEST(Select, AnUndoneObjectLeavesNoSelectionHandleOrHighlight) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.click(w.on_curve_between_points());
+  ASSERT_NE(w.resources.get<select::Selection>().object, 0u);
+  ASSERT_TRUE(w.session.undo().ok());  // the curve is gone
+  w.pen({400, 400, 300}, false);
+  w.pen({400, 400, 300}, false);
+  EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
+  EXPECT_FALSE(highlight(w)->visible);
+  EXPECT_FALSE(knob(w, "rotate")->visible);
+  EXPECT_FALSE(knob(w, "scale")->visible);
+  w.click(w.icon("RED"));  // a style for nothing: the pencil only, no command on a dead object
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+}
+
+TEST(Select, ASelectedSurfaceShowsItsControlPointsAndEvenItsCornersCanBeDragged) {
+  World w;
+  w.make_ruled_surface();
+  document::ObjectId id = 0;
+  glm::dvec3 inner(0.0), corner(0.0);
+  w.registry.view<const document::Surface, const document::DocObject>().each(
+      [&](const document::Surface& s, const document::DocObject& o) {
+        id = o.id;
+        inner = s.surface.point(1, 1);
+        corner = s.surface.point(0, 0);
+      });
+  w.click(inner);  // selects the surface (a press and release on a control point: no change)
+  ASSERT_EQ(w.resources.get<select::Selection>().object, id);
+  const select::SelectionHighlight* h = highlight(w);
+  ASSERT_TRUE(h->visible);
+  const document::Surface& s = *w.all<document::Surface>()[0];
+  EXPECT_EQ(h->control_points_mm.size(), s.surface.points.size());
+  EXPECT_TRUE(h->closed);  // around the boundary
+  bool shown = false;
+  w.registry.view<const select::SelectionHighlight, const render::PointsDrawable>().each(
+      [&](const select::SelectionHighlight&, const render::PointsDrawable& p) {
+        shown = p.visible && p.points_mm.size() == s.surface.points.size();
+      });
+  EXPECT_TRUE(shown);
+  // The corner is also the curve's end, which a press takes first when nothing is selected;
+  // with the surface selected it grabs the surface's corner, live.
+  w.pen(corner, true);
+  for (int i = 1; i <= 10; ++i) {
+    w.pen(corner + glm::dvec3(0, 0, -2.0 * i), true);
+    if (i == 5) {  // mid-drag: the surface already follows
+      EXPECT_NEAR(w.all<document::Surface>()[0]->surface.point(0, 0).z, corner.z - 10.0, 1e-9);
+    }
+  }
+  w.pen(corner + glm::dvec3(0, 0, -20), false);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  EXPECT_NEAR(glm::distance(w.all<document::Surface>()[0]->surface.point(0, 0), corner + glm::dvec3(0, 0, -20)), 0.0,
+              1e-9);
+  for (const document::Curve* c : w.all<document::Curve>()) {  // the curves stay
+    for (const glm::dvec3& p : c->passage) EXPECT_GT(glm::distance(p, corner + glm::dvec3(0, 0, -20)), 1.0);
+  }
+  EXPECT_EQ(w.resources.get<select::Selection>().object, id);
+  ASSERT_TRUE(w.session.undo().ok());  // one step
+  EXPECT_NEAR(glm::distance(w.all<document::Surface>()[0]->surface.point(0, 0), corner), 0.0, 1e-9);
+}
+
+// select alone, with a DragGesture the test decides (no classifier installed) and
+// PenClick set by the test (no command_switch).
+struct SelectAlone {
+  ecs::Registry registry;
+  frame::Resources resources;
+  workbench::Session session{registry};
+  frame::FrameGraph graph;
+  std::uint64_t frame_index = 0;
+  SelectAlone() : graph(make_graph()) {}
+  frame::FrameGraph make_graph() {
+    resources.emplace<input::PenState>();
+    resources.emplace<input::EyePoints>();
+    resources.emplace<game::DragGesture>();
+    frame::FrameGraphBuilder b;
+    workbench::install_workbench(b, resources);
+    select::install_select(b, resources);
+    auto g = b.compile({.worker_threads = 0});
+    SPATIAL_ASSERT(g.ok(), g.ok() ? "" : g.error().message);
+    resources.get<workbench::Workbench>().mode = Mode::CleanUp;
+    return std::move(g).value();
+  }
+  workbench::Session::Applied frame(glm::dvec3 p, bool pressed) {
+    auto& pen = resources.get<input::PenState>();
+    pen.position_mm = pen.raw_position_mm = p;
+    pen.buttons = pressed ? input::kPenPrimary : 0u;
+    pen.tracked = true;
+    pen.sample_time_s = 0.01 * double(frame_index);
+    graph.run_frame(registry, resources, {frame_index++, pen.sample_time_s, 0.01});
+    resources.get<workbench::PenClick>() = workbench::PenClick{};  // a click lasts one frame
+    return session.apply(resources);
+  }
+};
+
+TEST(Select, AGestureThatFellBackToAMoveIsToldOnScreen) {
+  SelectAlone w;
+  w.resources.get<workbench::CommandQueue>().push(
+      "curve.create", {{"points", {{100, -100, 0}, {120, 0, 40}, {100, 100, 0}}}, {"degree", 2}});
+  w.frame({0, 0, 0}, false);
+  document::ObjectId id = 0;
+  w.registry.view<const document::Curve, const document::DocObject>().each(
+      [&](const document::Curve&, const document::DocObject& o) { id = o.id; });
+  ASSERT_NE(id, 0u);
+  auto drag = [&](const std::string& fallback) {
+    const glm::dvec3 from(110, 50, 25);  // near the curve, away from its passage points (a press there grabs one)
+    auto& click = w.resources.get<workbench::PenClick>();
+    click.action = game::SwitchAction::Selected;
+    click.object = id;
+    click.position_mm = from;
+    auto& gesture = w.resources.get<game::DragGesture>();
+    gesture.dragging = true;
+    gesture.decision = game::Gesture::Undecided;
+    gesture.fallback.clear();
+    for (int i = 0; i <= 10; ++i) w.frame(from + glm::dvec3(0, 3.0 * i, 0), true);
+    gesture.dragging = false;
+    gesture.decision = game::Gesture::Move;
+    gesture.fallback = fallback;  // as the classifier leaves it at the release
+    auto applied = w.frame(from + glm::dvec3(0, 30, 0), false);
+    EXPECT_TRUE(applied.errors.empty());
+    EXPECT_EQ(applied.executed, 1u);  // the move
+    return applied.notices;
+  };
+  EXPECT_EQ(drag("a loop not closed: moved"), std::vector<std::string>{"a loop not closed: moved"});
+  EXPECT_TRUE(drag("").empty());  // a plain move says nothing
+  // Moved twice by 30 mm.
+  w.registry.view<const document::Curve>().each(
+      [&](const document::Curve& c) { EXPECT_NEAR(glm::distance(c.passage[1], glm::dvec3(120, 60, 40)), 0.0, 1e-9); });
 }
 
 TEST(Mirror, DeletingOneOfALinkedPairDeletesBoth) {
@@ -475,8 +931,8 @@ TEST(Menu, IconsFloatAsEntitiesWithLabels) {
         ++icons;
         labels += l.text.empty() ? 0 : 1;
       });
-  EXPECT_EQ(icons, 33u);  // 28 and the VIEW row (grid, shadow, mirror plane, zebra, stripes)
-  EXPECT_EQ(labels, 33u);
+  EXPECT_EQ(icons, 50u);  // game/tools/menu/menu.cpp's default_icons: 10 rows (tests/game/tools/menu checks them)
+  EXPECT_EQ(labels, 50u);
 }
 
 TEST(Menu, UnchangedPreviewsAreNotRebuilt) {

@@ -46,26 +46,150 @@ MenuIcon make_icon(std::string action, nlohmann::json value = nullptr) {
   return icon;
 }
 
-TEST(MenuIcons, TheRowsTracesClickKeepTheirPlacesAndTheViewRowIsLast) {
+TEST(MenuIcons, TheRowsTracesClickKeepTheirPlacesAndNewIconsComeAtTheEnds) {
   const auto rows = default_icons();
-  ASSERT_EQ(rows.size(), 7u);
-  // scripts/story.py's icon(row, column), as the traces and e2e tests click them.
+  ASSERT_EQ(rows.size(), 10u);
+  // scripts/story.py's icon(row, column), as the traces and e2e tests click them:
+  // the first seven rows' first icons as they were, new ones after them and in new rows.
   const std::vector<std::vector<std::string>> expected = {
       {"LINE", "RIBBON", "ERASE", "CLEAN"},
-      {"BLACK", "RED", "BLUE", "GREEN"},
+      {"BLACK", "RED", "BLUE", "GREEN", "GREY", "WHITE"},
       {"1 MM", "2 MM", "4 MM", "8 MM"},
       {"LAYER+", "LAYER>", "HIDE", "LOCK", "TO LAYER"},
       {"MIRROR", "UNLINK", "SNAP", "GUIDES", "1:2", "1:1"},
       {"RULED", "T-TYPE", "SWEEP", "LOFT", "COONS"},
       {"GRID", "SHADOW", "PLANE", "ZEBRA", "STRIPES"},
+      {"FRAME", "RESET", "< ALT", "ALT >"},
+      {"ORANGE", "YELLOW", "PURPLE", "CYAN", "BROWN", "PINK"},
+      {"DK GREY", "SILVER", "HUE", "LIGHT", "SAT"},
   };
   for (std::size_t r = 0; r < rows.size(); ++r) {
     ASSERT_EQ(rows[r].size(), expected[r].size()) << "row " << r;
+    EXPECT_LE(rows[r].size(), std::size_t(kMenuColumns)) << "row " << r;  // the desktop places the menu by it
     for (std::size_t c = 0; c < rows[r].size(); ++c) EXPECT_EQ(rows[r][c].label, expected[r][c]);
   }
   const std::vector<std::string> view_actions = {"view.grid", "view.shadow", "view.mirror_plane", "view.zebra",
                                                  "view.zebra_density"};
   for (std::size_t c = 0; c < view_actions.size(); ++c) EXPECT_EQ(rows[6][c].action, view_actions[c]);
+  const std::vector<std::string> row7 = {"view.frame_all", "view.reset", "history.previous", "history.next"};
+  for (std::size_t c = 0; c < row7.size(); ++c) EXPECT_EQ(rows[7][c].action, row7[c]);
+  const std::vector<std::string> custom = {"colour.hue", "colour.lightness", "colour.saturation"};
+  for (std::size_t c = 0; c < custom.size(); ++c) EXPECT_EQ(rows[9][c + 2].action, custom[c]);
+}
+
+TEST(MenuPalette, AtLeastTwelveDistinctColoursBlackGreysAndWhiteAmongThem) {
+  std::vector<glm::vec3> colours;
+  std::vector<std::string> names;
+  for (const auto& row : default_icons())
+    for (const MenuIcon& icon : row) {
+      if (icon.action != "colour") continue;
+      ASSERT_TRUE(icon.value.is_array() && icon.value.size() == 4) << icon.label;
+      colours.emplace_back(icon.value[0].get<float>(), icon.value[1].get<float>(), icon.value[2].get<float>());
+      names.push_back(icon.label);
+    }
+  EXPECT_GE(colours.size(), 12u);
+  for (std::size_t i = 0; i < colours.size(); ++i)
+    for (std::size_t j = i + 1; j < colours.size(); ++j)  // apart enough to tell (and for the HUD to name)
+      EXPECT_GT(glm::distance(colours[i], colours[j]), 0.1f) << names[i] << " " << names[j];
+  std::size_t greys = 0;
+  for (const glm::vec3& c : colours) greys += std::abs(c.r - c.g) < 1e-6f && std::abs(c.g - c.b) < 1e-6f;
+  EXPECT_GE(greys, 5u);  // black, dark grey, grey, silver, white
+}
+
+TEST(MenuCustomColour, TheStripsReadTheClickAcrossTheirMiddle) {
+  EXPECT_DOUBLE_EQ(workbench::strip_value(0.0), 0.5);
+  EXPECT_DOUBLE_EQ(workbench::strip_value(-workbench::kStripSpan), 0.0);
+  EXPECT_DOUBLE_EQ(workbench::strip_value(workbench::kStripSpan), 1.0);
+  EXPECT_DOUBLE_EQ(workbench::strip_value(-1.0), 0.0);  // past the strip's end: its end
+  EXPECT_DOUBLE_EQ(workbench::strip_value(1.0), 1.0);
+  EXPECT_NEAR(workbench::strip_value(0.4), 0.75, 1e-12);
+}
+
+TEST(MenuCustomColour, HslRoundTrips) {
+  for (const glm::vec3 rgb : {glm::vec3(0.85f, 0.15f, 0.1f), glm::vec3(0.1f, 0.35f, 0.85f), glm::vec3(0.2f, 0.6f, 0.3f),
+                              glm::vec3(0.5f), glm::vec3(0.95f, 0.85f, 0.15f)}) {
+    const glm::vec3 back = workbench::hsl_to_rgb(workbench::rgb_to_hsl(rgb));
+    EXPECT_NEAR(glm::distance(back, rgb), 0.0f, 1e-5f);
+  }
+  const glm::vec3 red = workbench::hsl_to_rgb({0.0f, 1.0f, 0.5f}),
+                  green = workbench::hsl_to_rgb({1.0f / 3.0f, 1.0f, 0.5f});
+  EXPECT_NEAR(glm::distance(red, glm::vec3(1, 0, 0)), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::distance(green, glm::vec3(0, 1, 0)), 0.0f, 1e-6f);
+}
+
+TEST(MenuCustomColour, HueLightnessAndSaturationClicksSetThatPartOfThePencilColour) {
+  workbench::Workbench bench;  // black
+  workbench::CommandOutbox outbox;
+  const MenuIcon hue = make_icon("colour.hue"), light = make_icon("colour.lightness"),
+                 sat = make_icon("colour.saturation");
+  auto at = [](double value) { return glm::dvec2((2.0 * value - 1.0) * workbench::kStripSpan, 0.3); };
+  // A hue on black comes vivid at middle lightness: a third of the way along, green.
+  ASSERT_TRUE(workbench::apply_menu_action(hue, bench, outbox, {}, {}, at(1.0 / 3.0)));
+  glm::vec3 hsl = workbench::rgb_to_hsl(glm::vec3(bench.colour));
+  EXPECT_NEAR(hsl.x, 1.0f / 3.0f, 1e-4f);
+  EXPECT_NEAR(hsl.y, 0.8f, 1e-4f);
+  EXPECT_NEAR(hsl.z, 0.5f, 1e-4f);
+  EXPECT_GT(bench.colour.g, bench.colour.r + 0.5f);
+  // Darker: the hue and saturation stay.
+  ASSERT_TRUE(workbench::apply_menu_action(light, bench, outbox, {}, {}, at(0.25)));
+  hsl = workbench::rgb_to_hsl(glm::vec3(bench.colour));
+  EXPECT_NEAR(hsl.x, 1.0f / 3.0f, 1e-4f);
+  EXPECT_NEAR(hsl.y, 0.8f, 1e-4f);
+  EXPECT_NEAR(hsl.z, 0.25f, 1e-4f);
+  // Muted: the hue and lightness stay.
+  ASSERT_TRUE(workbench::apply_menu_action(sat, bench, outbox, {}, {}, at(0.3)));
+  hsl = workbench::rgb_to_hsl(glm::vec3(bench.colour));
+  EXPECT_NEAR(hsl.x, 1.0f / 3.0f, 1e-3f);
+  EXPECT_NEAR(hsl.y, 0.3f, 1e-4f);
+  EXPECT_NEAR(hsl.z, 0.25f, 1e-4f);
+  // A new hue keeps that lightness and saturation (the colour shows a hue).
+  ASSERT_TRUE(workbench::apply_menu_action(hue, bench, outbox, {}, {}, at(0.6)));
+  hsl = workbench::rgb_to_hsl(glm::vec3(bench.colour));
+  EXPECT_NEAR(hsl.x, 0.6f, 1e-4f);
+  EXPECT_NEAR(hsl.y, 0.3f, 1e-4f);
+  EXPECT_NEAR(hsl.z, 0.25f, 1e-4f);
+  // Lightness on a grey gives greys.
+  bench.colour = {0.5f, 0.5f, 0.5f, 1.0f};
+  ASSERT_TRUE(workbench::apply_menu_action(light, bench, outbox, {}, {}, at(0.8)));
+  EXPECT_NEAR(bench.colour.r, 0.8f, 1e-4f);
+  EXPECT_NEAR(bench.colour.g, 0.8f, 1e-4f);
+  EXPECT_NEAR(bench.colour.b, 0.8f, 1e-4f);
+  EXPECT_FLOAT_EQ(bench.colour.a, 1.0f);
+  EXPECT_TRUE(outbox.requests.empty());  // the pencil colour: nothing for the document
+  EXPECT_FALSE(workbench::icon_is_current(hue, bench));
+}
+
+TEST(MenuViewAndHistoryIcons, FrameAllAndResetAskTheApplicationAndAlternativesAreQueued) {
+  workbench::Workbench bench;
+  workbench::CommandOutbox outbox;
+  ASSERT_TRUE(workbench::apply_menu_action(make_icon("view.frame_all"), bench, outbox));
+  EXPECT_EQ(bench.view_request, workbench::Workbench::ViewRequest::FrameAll);
+  ASSERT_TRUE(workbench::apply_menu_action(make_icon("view.reset"), bench, outbox));
+  EXPECT_EQ(bench.view_request, workbench::Workbench::ViewRequest::ResetView);
+  EXPECT_TRUE(outbox.requests.empty());
+  ASSERT_TRUE(workbench::apply_menu_action(make_icon("history.previous"), bench, outbox));
+  ASSERT_TRUE(workbench::apply_menu_action(make_icon("history.next"), bench, outbox));
+  ASSERT_EQ(outbox.requests.size(), 2u);
+  EXPECT_EQ(outbox.requests[0].command, "history.alternative");
+  EXPECT_EQ(outbox.requests[0].params, (nlohmann::json{{"step", -1}}));
+  EXPECT_EQ(outbox.requests[1].command, "history.alternative");
+  EXPECT_EQ(outbox.requests[1].params, (nlohmann::json{{"step", 1}}));
+  for (const char* a : {"view.frame_all", "view.reset", "history.previous", "history.next"})
+    EXPECT_FALSE(workbench::icon_is_current(make_icon(a), bench)) << a;
+}
+
+TEST(MenuGlyphs, TheStripsShowTheirColoursAcrossTheRangeTheClickReads) {
+  MenuIcon icon = make_icon("colour.hue");
+  icon.size_mm = 30.0;
+  const Glyph g = icon_glyph(icon, glyph_box(icon));
+  ASSERT_EQ(g.dots.size(), 16u);  // one hue a set
+  const float half = 0.5f * static_cast<float>(icon.size_mm);
+  for (const render::PointsDrawable& d : g.dots) {
+    const float across = (d.points_mm[0].y - static_cast<float>(icon.centre_mm.y)) / half;
+    const glm::vec3 hsl = workbench::rgb_to_hsl(glm::vec3(d.color));
+    // The hue drawn there is the hue a click there picks.
+    EXPECT_NEAR(hsl.x, workbench::strip_value(across), 1e-3) << across;
+  }
 }
 
 TEST(MenuGlyphs, EveryDefaultIconHasAGlyphInsideItsSquareAboveItsLabel) {
@@ -247,7 +371,8 @@ TEST(MenuHighlight, EveryToggleAndCurrentSettingIsCurrentAndCommandsNever) {
   EXPECT_TRUE(current(make_icon("colour", {0.1, 0.1, 0.1, 1.0})));
   EXPECT_TRUE(current(make_icon("workspace.scale", 1.0)));
   EXPECT_FALSE(current(make_icon("workspace.scale", 0.5)));
-  for (const char* command : {"layer.new", "layer.next", "mirror.unlink", "object.to_layer", "guides.car"})
+  for (const char* command : {"layer.new", "layer.next", "mirror.unlink", "object.to_layer", "guides.car",
+                              "view.frame_all", "view.reset", "history.previous", "history.next", "colour.hue"})
     EXPECT_FALSE(current(make_icon(command))) << command;
 }
 
@@ -312,7 +437,7 @@ TEST(MenuInTheWorld, EveryIconHasItsDrawablesInTheOverlayLayer) {
     }
     EXPECT_EQ(w.registry.try_get<render::LineDrawable>(e), nullptr);  // lines stay on the icons' entities
   });
-  EXPECT_EQ(icons, 33u);
+  EXPECT_EQ(icons, 50u);
   EXPECT_EQ(parts, icons + dot_sets);
   EXPECT_EQ(shown_dots, dot_sets);
 }

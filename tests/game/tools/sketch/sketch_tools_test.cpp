@@ -71,7 +71,8 @@ glm::dvec3 wave(double u) { return {100.0 + 20.0 * std::sin(3.0 * u), -150.0 + 3
 
 double max_distance_to_curve(const geom::NurbsCurve& c, const std::vector<document::PenSample>& samples) {
   double worst = 0.0;
-  for (const auto& s : samples) worst = std::max(worst, glm::distance(geom::closest_point(c, s.position).point, s.position));
+  for (const auto& s : samples)
+    worst = std::max(worst, glm::distance(geom::closest_point(c, s.position).point, s.position));
   return worst;
 }
 
@@ -94,7 +95,9 @@ TEST(LineSketch, ADragBecomesOneFittedStrokeShownLiveWhileDrawing) {
   // The document's stroke is drawn (game/view), with the workbench's width.
   bool drawn = false;
   w.registry.view<const document::Stroke, const render::LineDrawable>().each(
-      [&](const document::Stroke&, const render::LineDrawable& l) { drawn = l.points_mm.size() > 10 && l.width_mm == 2.0f; });
+      [&](const document::Stroke&, const render::LineDrawable& l) {
+        drawn = l.points_mm.size() > 10 && l.width_mm == 2.0f;
+      });
   EXPECT_TRUE(drawn);
 }
 
@@ -103,7 +106,8 @@ TEST(LineSketch, FastSparseStrokesAreShownSmooth) {
   // 12 samples over 300 mm: 27 mm apart.
   for (int i = 0; i <= 11; ++i) w.pen(i / 120.0, wave(i / 11.0), true);
   std::size_t shown = 0;
-  w.registry.view<const line_sketch::LiveStroke>().each([&](const line_sketch::LiveStroke& l) { shown = l.shown_mm.size(); });
+  w.registry.view<const line_sketch::LiveStroke>().each(
+      [&](const line_sketch::LiveStroke& l) { shown = l.shown_mm.size(); });
   EXPECT_GT(shown, 40u);  // the B-spline, tessellated, not the 12 corners
 }
 
@@ -211,7 +215,8 @@ TEST(Eraser, RubbingTheMiddleSplitsTheStrokeAndUndoRestoresIt) {
   const auto pieces = w.strokes();
   ASSERT_EQ(pieces.size(), 2u);
   for (const document::Stroke* s : pieces)
-    for (const auto& sample : s->samples) EXPECT_GT(std::abs(sample.position.y), 12.0 - 1e-6);  // 5 mm + 8 mm radius, less a sample
+    for (const auto& sample : s->samples)
+      EXPECT_GT(std::abs(sample.position.y), 12.0 - 1e-6);  // 5 mm + 8 mm radius, less a sample
   // One rub, one undo step.
   ASSERT_TRUE(w.session.undo().ok());
   ASSERT_EQ(w.strokes().size(), 1u);
@@ -326,7 +331,8 @@ TEST(RibbonSketch, ALongRibbonCostsTheSameEveryFrameAndIsTheStoredSurface) {
     return glm::dvec3(100.0 + 10.0 * std::sin(7.0 * a), 100.0 * std::cos(a), 100.0 * std::sin(a));
   };
   constexpr int kSamples = 1500;
-  constexpr std::size_t kPerFace = std::size_t(ribbon_sketch::kRibbonSegments + 1) * (ribbon_sketch::kRibbonSegments + 1);
+  constexpr std::size_t kPerFace =
+      std::size_t(ribbon_sketch::kRibbonSegments + 1) * (ribbon_sketch::kRibbonSegments + 1);
   std::size_t most_faces = 0, most_shown = 0;
   for (int i = 0; i < kSamples; ++i) {
     w.pen(i / 120.0, at(i), true);
@@ -361,7 +367,8 @@ TEST(RibbonSketch, ALongRibbonCostsTheSameEveryFrameAndIsTheStoredSurface) {
   const geom::SurfaceMesh mesh = whole->tessellate(ribbon_sketch::kRibbonSegments);
   ASSERT_EQ(drawn.size(), mesh.positions.size());
   double worst = 0.0;
-  for (std::size_t k = 0; k < drawn.size(); ++k) worst = std::max(worst, glm::distance(glm::dvec3(drawn[k]), mesh.positions[k]));
+  for (std::size_t k = 0; k < drawn.size(); ++k)
+    worst = std::max(worst, glm::distance(glm::dvec3(drawn[k]), mesh.positions[k]));
   EXPECT_LT(worst, 1e-3) << "mm between the preview and the stored ribbon's limit surface";
   EXPECT_EQ(w.count<ribbon_sketch::LiveRibbon>() + w.count<ribbon_sketch::LiveRibbonPart>(), 0u);
 }
@@ -406,14 +413,15 @@ TEST(Workspace, TheThreeDMouseScalesTheWorkspaceAndDrawingStaysInDocumentCoordin
   World w;
   auto& nav = w.resources.get<input::NavInput>().state;
   nav.connected = true;
-  // Push the cap down for about 0.7 s at full deflection: the scale falls to about 1/2.
+  // Push the cap down for 1 s at full deflection, then let go: eased in (0.2 s)
+  // and out (0.08 s), the scale falls to e^-0.7 x (0.88 s) (about 1/2).
   nav.translation = {0, 0, 1};
   double t = 0.0;
-  for (int i = 0; i < 83; ++i, t += 1.0 / 120) w.pen(t, {0, 0, 0}, false);
+  for (int i = 0; i < 120; ++i, t += 1.0 / 120) w.pen(t, {0, 0, 0}, false);
   nav.translation = {0, 0, 0};
-  w.pen(t, {0, 0, 0}, false);
+  for (int i = 0; i < 240; ++i, t += 1.0 / 120) w.pen(t, {0, 0, 0}, false);
   const auto& ws = w.resources.get<workbench::Workspace>();
-  EXPECT_NEAR(ws.scale, std::exp(-83.0 / 120), 0.02);
+  EXPECT_NEAR(ws.scale, std::exp(-0.7 * 0.88), 0.02);
   EXPECT_EQ(w.session.document().settings().workspace, ws.to_screen);  // recorded in the document
   // A stroke drawn now is stored in document coordinates and shown where the pen was.
   const double scale = ws.scale;
@@ -445,6 +453,96 @@ TEST(Workspace, TheThreeDMouseScalesTheWorkspaceAndDrawingStaysInDocumentCoordin
   EXPECT_NEAR(w.resources.get<workbench::Workspace>().scale, scale, 1e-9);
 }
 
+// Issue 15, item 4: the keys (0.6 deflection) held for a third of a second
+// turn the model by a bounded, eased angle (it was about 90 degrees), about the
+// model's centre, which stays where it is on the screen.
+// Issue 15, item 5: drawing on a hidden or locked layer draws nothing (no
+// invisible objects, no work refused only at release) and says why on the HUD.
+TEST(LineSketch, ALockedOrHiddenLayerRefusesThePressAndSaysWhy) {
+  World w;
+  auto layer = w.session.editor().execute("layer.create", {{"name", "Wheels"}, {"activate", true}});
+  ASSERT_TRUE(layer) << layer.error().message;
+  const document::ObjectId id = w.session.document().settings().active_layer;
+  ASSERT_TRUE(w.session.editor().execute("layer.set_locked", {{"layer", id}, {"locked", true}}));
+  w.session.apply(w.resources);  // the LayerState mirror
+  for (const workbench::Tool tool : {workbench::Tool::Line, workbench::Tool::Ribbon}) {
+    w.bench().tool = tool;
+    w.notices.clear();
+    double t = w.drag(w.t, 30, [](double u) { return glm::dvec3(150.0, 100.0 * u, 20.0); });
+    EXPECT_TRUE(w.strokes().empty());
+    EXPECT_EQ(w.count<document::Ribbon>(), 0u);
+    ASSERT_EQ(w.notices.size(), 1u);  // once per press, not every frame
+    EXPECT_EQ(w.notices[0], "layer 'Wheels' is locked: unlock it to draw");
+    EXPECT_EQ(w.visible_lines(), 0u);  // no preview either
+    w.t = t;
+  }
+  w.bench().tool = workbench::Tool::Line;
+  ASSERT_TRUE(w.session.editor().execute("layer.set_locked", {{"layer", id}, {"locked", false}}));
+  ASSERT_TRUE(w.session.editor().execute("layer.set_visible", {{"layer", id}, {"visible", false}}));
+  w.session.apply(w.resources);
+  w.notices.clear();
+  double t = w.drag(w.t, 30, [](double u) { return glm::dvec3(150.0, 100.0 * u, 20.0); });
+  EXPECT_TRUE(w.strokes().empty());
+  ASSERT_EQ(w.notices.size(), 1u);
+  EXPECT_EQ(w.notices[0], "layer 'Wheels' is hidden: show it to draw");
+  // Shown again: the next press draws.
+  ASSERT_TRUE(w.session.editor().execute("layer.set_visible", {{"layer", id}, {"visible", true}}));
+  w.session.apply(w.resources);
+  w.drag(t, 30, [](double u) { return glm::dvec3(150.0, 100.0 * u, 20.0); });
+  EXPECT_EQ(w.strokes().size(), 1u);
+}
+
+TEST(Workspace, TurnsAreBoundedEasedAndAboutTheModel) {
+  World w;
+  // A stroke far from the pen's working space (whose middle was the pivot).
+  double t = w.drag(0.0, 30, [](double u) { return glm::dvec3(100.0, 500.0 + 200.0 * u, 300.0); });
+  ASSERT_EQ(w.strokes().size(), 1u);
+  const auto& ws = w.resources.get<workbench::Workspace>();
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (const auto& p : w.strokes()[0]->curve.points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  const glm::dvec3 centre_doc = 0.5 * (lo + hi);
+  const glm::dvec3 centre_before = ws.screen_point(centre_doc);
+  auto& nav = w.resources.get<input::NavInput>().state;
+  nav.rotation = {0.0, 0.6, 0.0};  // Shift+Right, for a third of a second (the world runs at 120 Hz)
+  for (int i = 0; i < 40; ++i, t += 1.0 / 120) w.pen(t, {0, 0, 0}, false);
+  nav.rotation = {0.0, 0.0, 0.0};
+  for (int i = 0; i < 120; ++i, t += 1.0 / 120) w.pen(t, {0, 0, 0}, false);
+  const glm::dvec3 x = glm::dvec3(ws.to_screen * glm::dvec4(1, 0, 0, 0));
+  const double turned = glm::degrees(std::acos(std::clamp(x.x / glm::length(x), -1.0, 1.0)));
+  EXPECT_GT(turned, 8.0);  // it did turn: 0.6 x 75 deg/s for 1/3 s, eased in and out, is about 10.6 degrees
+  EXPECT_LT(turned, 13.0);
+  EXPECT_LT(glm::distance(ws.screen_point(centre_doc), centre_before), 1e-6);  // the model stays put
+  // The turn is one undo step, and a tap (one frame) only nudges.
+  ASSERT_TRUE(w.session.undo());
+  w.session.apply(w.resources);
+  EXPECT_NEAR(w.resources.get<workbench::Workspace>().to_screen[0][0], 1.0, 1e-12);
+  nav.rotation = {0.0, 1.0, 0.0};
+  w.pen(t, {0, 0, 0}, false);
+  t += 1.0 / 120;
+  nav.rotation = {0.0, 0.0, 0.0};
+  for (int i = 0; i < 120; ++i, t += 1.0 / 120) w.pen(t, {0, 0, 0}, false);
+  const glm::dvec3 x2 = glm::dvec3(w.resources.get<workbench::Workspace>().to_screen * glm::dvec4(1, 0, 0, 0));
+  EXPECT_LT(glm::degrees(std::acos(std::clamp(x2.x / glm::length(x2), -1.0, 1.0))), 1.5);
+}
+
+TEST(Workspace, TheThreeDMouseButtonsAskForFrameAllAndResetView) {
+  World w;
+  auto& nav = w.resources.get<input::NavInput>().state;
+  auto& view = w.resources.get<workspace::ViewCommands>();
+  nav.buttons = 1u << 2;
+  w.pen(0.0, {0, 0, 0}, false);
+  EXPECT_EQ(view.request, workbench::Workbench::ViewRequest::FrameAll);
+  view.request = workbench::Workbench::ViewRequest::None;
+  w.pen(0.01, {0, 0, 0}, false);  // held: asked once
+  EXPECT_EQ(view.request, workbench::Workbench::ViewRequest::None);
+  nav.buttons = 1u << 3;
+  w.pen(0.02, {0, 0, 0}, false);
+  EXPECT_EQ(view.request, workbench::Workbench::ViewRequest::ResetView);
+}
+
 TEST(LineSketch, FromAReplayedTraceThroughInputAndRegistration) {
   // A screen-frame trace at 120 Hz: press, a 0.5 s wave, release.
   std::ostringstream text;
@@ -454,7 +552,10 @@ TEST(LineSketch, FromAReplayedTraceThroughInputAndRegistration) {
     input::TraceSample head{t, input::TraceSensor::Head, {700.0, 0.0, 0.0}, {1, 0, 0, 0}, 0};
     writer.write(head);
     const bool down = i >= 5 && i <= 65;
-    input::TraceSample pen{t, input::TraceSensor::Pen, wave(std::clamp((i - 5) / 60.0, 0.0, 1.0)), {1, 0, 0, 0},
+    input::TraceSample pen{t,
+                           input::TraceSensor::Pen,
+                           wave(std::clamp((i - 5) / 60.0, 0.0, 1.0)),
+                           {1, 0, 0, 0},
                            down ? std::uint32_t(input::kPenPrimary) : 0u};
     writer.write(pen);
   }
@@ -474,7 +575,6 @@ TEST(LineSketch, FromAReplayedTraceThroughInputAndRegistration) {
   }
   EXPECT_LT(worst, 5.0);
 }
-
 
 TEST(RibbonWidthFilter, ASteadyHandWithTrackerNoiseGivesACleanEdge) {
   // 300 mm/s with +-0.4 mm of tracker noise at 120 Hz: sample-to-sample speeds
@@ -547,6 +647,41 @@ TEST(Widths, AreWhatTheDesignerChoseAtEveryWorkspaceScale) {
     w.registry.view<const document::Stroke, const render::LineDrawable>().each(
         [&](const document::Stroke&, const render::LineDrawable& l) { drawn = l.width_mm; });
     EXPECT_NEAR(drawn, 2.0f / float(scale), 1e-3f) << scale;
+  }
+}
+
+// The same rule through the wall's path: a recorded pen trace replayed
+// through input and registration at 1:1, 1:2 and 1:10.
+TEST(Widths, AreWhatTheDesignerChoseThroughAReplayedTraceAtEveryScale) {
+  std::ostringstream text;
+  input::TraceWriter writer(text, /*screen_frame=*/true);
+  for (int i = 0; i <= 80; ++i) {
+    const double t = i / 120.0;
+    writer.write({t, input::TraceSensor::Head, {700.0, 0.0, 0.0}, {1, 0, 0, 0}, 0});
+    const bool down = i >= 5 && i <= 65;
+    writer.write({t,
+                  input::TraceSensor::Pen,
+                  wave(std::clamp((i - 5) / 60.0, 0.0, 1.0)),
+                  {1, 0, 0, 0},
+                  down ? std::uint32_t(input::kPenPrimary) : 0u});
+  }
+  writer.flush();
+  auto trace = input::parse_trace(text.str(), "test trace");
+  ASSERT_TRUE(trace.ok()) << trace.error().message;
+  for (double scale : {1.0, 0.5, 0.1}) {
+    World w(input::make_replay_source(*trace, /*as_fast_as_possible=*/false));
+    nlohmann::json m = nlohmann::json::array();
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m.push_back(c == r ? (c == 3 ? 1.0 : scale) : 0.0);
+    ASSERT_TRUE(w.session.editor().execute("workspace.set", {{"matrix", m}}));
+    w.bench().width_mm = 2.0;
+    for (int i = 0; i <= 80; ++i) w.run(i / 120.0);
+    ASSERT_EQ(w.strokes().size(), 1u) << scale;
+    w.registry.view<const document::Stroke, const document::Style>().each(
+        [&](ecs::Entity e, const document::Stroke&, const document::Style& st) {
+          EXPECT_NEAR(st.width_mm, 2.0 / scale, 1e-9) << scale;
+          EXPECT_NEAR(w.registry.get<render::LineDrawable>(e).width_mm, 2.0f, 1e-4f) << scale;
+        });
   }
 }
 

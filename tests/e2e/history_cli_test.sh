@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# End-to-end checks of `spatial-sketch history DOC [--list | --checkout NODE |
+# --name NODE NAME]`: a document with two alternatives made by `edit`
+# scripts (an undo, then a new command), listed, named, checked out by name
+# and number (checked with `info`), and clear errors for bad input; a
+# document with unsaved work in its journal is never rewritten.
+# Usage: history_cli_test.sh SPATIAL_SKETCH WORK_DIR
+set -u
+sketch="$1"; work="$2"
+rm -rf "$work"; mkdir -p "$work"
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+doc="$work/car.ssk"
+
+# Two alternatives from one base layer: a "roof" layer, undone, then a "door" layer.
+cat >"$work/make.json" <<'EOF'
+[{"command": "layer.create", "params": {"name": "body"}},
+ {"command": "layer.create", "params": {"name": "roof"}},
+ {"undo": 1},
+ {"command": "layer.create", "params": {"name": "door"}}]
+EOF
+"$sketch" edit "$doc" --commands "$work/make.json" >"$work/out.txt" 2>&1 || fail "edit: $(cat "$work/out.txt")"
+
+"$sketch" history "$doc" >"$work/list.txt" 2>&1 || fail "list: $(cat "$work/list.txt")"
+grep -q "3 steps in the history, 2 alternatives, at step 3 (alternative 2 of 2)" "$work/list.txt" || fail "list header: $(cat "$work/list.txt")"
+grep -q "^  0 (the empty document)$" "$work/list.txt" || fail "list root: $(cat "$work/list.txt")"
+grep -q "^    2 layer.create  \[tip of alternative 1\]$" "$work/list.txt" || fail "list branch 1: $(cat "$work/list.txt")"
+grep -q "^    3 layer.create  \[current, tip of alternative 2\]$" "$work/list.txt" || fail "list branch 2: $(cat "$work/list.txt")"
+"$sketch" history "$doc" --list | cmp -s - "$work/list.txt" || fail "--list differs from the default"
+
+# Names, by number and by name.
+"$sketch" history "$doc" --name 2 "version A" >"$work/out.txt" 2>&1 || fail "name: $(cat "$work/out.txt")"
+grep -q 'step 2 is named "version A"; saved' "$work/out.txt" || fail "name message: $(cat "$work/out.txt")"
+"$sketch" history "$doc" --name 3 "version B" >/dev/null 2>&1 || fail "name 3"
+"$sketch" info "$doc" | grep -q 'branch tip 2 (layer.create) "version A"' || fail "info has no name: $("$sketch" info "$doc")"
+
+# Check out by name: the document is version A (roof, no door), and says so.
+"$sketch" history "$doc" --checkout "version A" >"$work/out.txt" 2>&1 || fail "checkout: $(cat "$work/out.txt")"
+grep -q "at step 2 (alternative 1 of 2: version A); saved" "$work/out.txt" || fail "checkout message: $(cat "$work/out.txt")"
+"$sketch" info "$doc" >"$work/info.txt"
+grep -q "roof" "$work/info.txt" && ! grep -q "door" "$work/info.txt" && grep -q "at step 2" "$work/info.txt" ||
+  fail "version A not checked out: $(cat "$work/info.txt")"
+"$sketch" history "$doc" | grep -q '2 layer.create "version A"  \[current, tip of alternative 1: version A\]' ||
+  fail "list after checkout: $("$sketch" history "$doc")"
+# By number, back to version B.
+"$sketch" history "$doc" --checkout 3 >/dev/null 2>&1 || fail "checkout 3"
+"$sketch" info "$doc" >"$work/info.txt"
+grep -q "door" "$work/info.txt" && ! grep -q "roof" "$work/info.txt" || fail "version B not checked out: $(cat "$work/info.txt")"
+"$sketch" history "$doc" --checkout "version B" >"$work/out.txt" 2>&1 && grep -q "already at step 3" "$work/out.txt" ||
+  fail "checkout of the current step: $(cat "$work/out.txt")"
+
+# Bad input: a clear message, the right exit code, and the document unchanged.
+cp "$doc" "$work/before.ssk"
+expect() {  # expect CODE TEXT ARGS...
+  local code="$1" text="$2"; shift 2
+  "$sketch" history "$@" >/dev/null 2>"$work/err.txt"
+  local rc=$?
+  [ "$rc" -eq "$code" ] && grep -q -- "$text" "$work/err.txt" || fail "history $* gave $rc: $(cat "$work/err.txt")"
+  cmp -s "$doc" "$work/before.ssk" || fail "history $* changed the document"
+}
+expect 1 "there is no step 9 in the history (it has steps 0 to 3)" "$doc" --checkout 9
+expect 1 "no step is named 'version C'" "$doc" --checkout "version C"
+expect 1 "no step is named 'version C'" "$doc" --name "version C" "x"
+expect 1 "the name 'version A' is already used (by step 2)" "$doc" --name 3 "version A"
+expect 1 "a name cannot be empty" "$doc" --name 3 ""
+expect 1 "a name cannot be only digits" "$doc" --name 3 "12"
+expect 1 "step 0 (the empty document) cannot be named" "$doc" --name 0 "start"
+expect 2 "excludes" "$doc" --checkout 2 --name 3 "x"
+expect 2 "excludes" "$doc" --list --checkout 2
+expect 2 "At least 2 required" "$doc" --name 3
+expect 2 "DOC is required"
+expect 1 "cannot open" "$work/missing.ssk" --list
+
+# Unsaved work in the journal (an edit whose second step fails keeps its first):
+# --list says so, --checkout and --name refuse and change nothing.
+echo '[{"command": "layer.create", "params": {"name": "unsaved"}}, {"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/half.json"
+"$sketch" edit "$doc" --commands "$work/half.json" >/dev/null 2>&1
+cp "$doc.journal" "$work/journal.before"
+"$sketch" history "$doc" | grep -q "unsaved work from a crash is waiting in $doc.journal" || fail "list does not mention the journal"
+expect 1 "holds unsaved work" "$doc" --checkout 2
+expect 1 "Recover it first" "$doc" --name 2 "x"
+cmp -s "$doc.journal" "$work/journal.before" || fail "a refused history command changed the journal"
+echo '[]' >"$work/nothing.json"
+"$sketch" edit "$doc" --commands "$work/nothing.json" >/dev/null 2>&1 || fail "recovery"
+"$sketch" history "$doc" --checkout "version A" >/dev/null 2>&1 || fail "checkout after recovery"
+# The recovered step went on from version B: its name stays with the alternative.
+"$sketch" history "$doc" | grep -q "^    4 layer.create  \[tip of alternative 2: version B\]$" ||
+  fail "the recovered step is not on version B: $("$sketch" history "$doc")"
+
+if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
+echo "history cli: all checks passed"

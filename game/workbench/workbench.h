@@ -126,6 +126,14 @@ struct Workspace {
   void set(const glm::dmat4& m);
 };
 
+// What the workspace turns and scales about: the selected object, or 0 for
+// the whole design. Written in the modeling phase by the select tool, read by
+// the workspace tool when a movement starts (the next frame's interaction).
+struct NavigationFocus {
+  static constexpr std::string_view kTypeName = "workbench.NavigationFocus";
+  document::ObjectId object = 0;
+};
+
 // The document's layers as the menu needs them, mirrored by the Session.
 struct LayerState {
   static constexpr std::string_view kTypeName = "workbench.LayerState";

@@ -15,27 +15,43 @@ namespace spatial::tools::select {
 
 SelectSystem::Grab SelectSystem::grab_point(frame::Context<SelectSystem>& ctx, document::ObjectId object,
                                             const glm::dvec3& at, double radius) const {
-  Grab g;
-  double best = radius;
+  // The object's grabbable points: a curve's passage points, a surface's control points.
+  std::vector<glm::dvec3> points;
+  std::vector<Grab> grabs;
   ctx.view<const document::Curve, const document::DocObject>().each(
       [&](const document::Curve& c, const document::DocObject& o) {
         if (o.id != object) return;
-        for (std::size_t k = 0; k < c.passage.size(); ++k)
-          if (const double d = glm::distance(c.passage[k], at); d <= best) {
-            best = d;
-            g = {static_cast<int>(k), -1, false};
-          }
+        for (std::size_t k = 0; k < c.passage.size(); ++k) {
+          points.push_back(c.passage[k]);
+          grabs.push_back({static_cast<int>(k), -1, false, c.passage[k]});
+        }
       });
   ctx.view<const document::Surface, const document::DocObject>().each(
       [&](const document::Surface& s, const document::DocObject& o) {
         if (o.id != object) return;
         for (int i = 0; i < s.surface.count_u; ++i)
-          for (int j = 0; j < s.surface.count_v; ++j)
-            if (const double d = glm::distance(s.surface.point(i, j), at); d <= best) {
-              best = d;
-              g = {i, j, true};
-            }
+          for (int j = 0; j < s.surface.count_v; ++j) {
+            points.push_back(s.surface.point(i, j));
+            grabs.push_back({i, j, true, s.surface.point(i, j)});
+          }
       });
+  const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
+  if (bench.picking.mode == workbench::Workbench::Picking::Mode::ViewRay) {
+    // The desktop: the point under the cursor, at whatever depth (a point's disc is about half the grab radius).
+    const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
+    const workbench::PickRay ray =
+        workbench::view_ray(ctx.resource<const input::EyePoints>(), ws.screen_point(at), bench.picking.pixels,
+                            bench.picking.screen_mm_per_pixel, ws.to_document);
+    const int k = workbench::nearest_point_on_ray(points, ray, 0.5 * radius);
+    return k >= 0 ? grabs[static_cast<std::size_t>(k)] : Grab{};
+  }
+  Grab g;
+  double best = radius;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    if (const double d = glm::distance(points[k], at); d <= best) {
+      best = d;
+      g = grabs[k];
+    }
   return g;
 }
 
@@ -46,16 +62,22 @@ document::ObjectId SelectSystem::pick_afresh(frame::Context<SelectSystem>& ctx, 
   if (bench.snapping && workbench::snap_to_curve_ends(at, bench.snap_mm / ws.scale, ctx.view<const document::Curve>()))
     return 0;  // on a curve's end with snapping on: a curve point there
   const auto& layers = ctx.resource<const workbench::LayerState>();
-  return workbench::pick_object(
-             at, bench.pick_radius_mm / ws.scale,
-             workbench::on_visible_layers(
-                 ctx.view<const document::Curve, const document::DocObject, const document::LayerRef>(), layers),
-             workbench::on_visible_layers(
-                 ctx.view<const document::Surface, const document::DocObject, const document::LayerRef>(), layers))
-      .object;
+  const auto curves = workbench::on_visible_layers(
+      ctx.view<const document::Curve, const document::DocObject, const document::LayerRef>(), layers);
+  const auto surfaces = workbench::on_visible_layers(
+      ctx.view<const document::Surface, const document::DocObject, const document::LayerRef>(), layers);
+  const double radius = bench.pick_radius_mm / ws.scale;
+  if (bench.picking.mode == workbench::Workbench::Picking::Mode::ViewRay) {
+    const workbench::PickRay ray =
+        workbench::view_ray(ctx.resource<const input::EyePoints>(), ws.screen_point(at), bench.picking.pixels,
+                            bench.picking.screen_mm_per_pixel, ws.to_document);
+    return workbench::pick_along_ray(ray, 0.25 * radius, curves, surfaces).object;
+  }
+  return workbench::pick_object(at, radius, curves, surfaces).object;
 }
 
-void SelectSystem::start_point_drag(Selection& sel, const Grab& g, const glm::dvec3& at) {
+void SelectSystem::start_point_drag(Selection& sel, const Grab& g, const glm::dvec3& at, double drag_depth_x) {
+  sel.drag_depth_x = drag_depth_x;
   sel.grabbed_at_mm = at;
   sel.dragging = true;
   sel.point_i = g.i;
@@ -284,11 +306,17 @@ void SelectSystem::handle_click(frame::Context<SelectSystem>& ctx, Selection& se
   }
   const double grab = bench.point_grab_mm / ws.scale;
   // A press on the selected object's point grabs it, whatever else is under the pen.
+  // At the desktop the grabbed point is dragged in the screen-parallel plane through it.
+  auto depth_of = [&](const Grab& g) {
+    return bench.picking.mode == workbench::Workbench::Picking::Mode::ViewRay
+               ? ws.screen_point(g.point).x
+               : std::numeric_limits<double>::quiet_NaN();
+  };
   auto grab_selected = [&] {
     if (sel.object == 0 || sel.aux_pick || armed) return false;
     const Grab g = grab_point(ctx, sel.object, click.position_mm, grab);
     if (g.i < 0) return false;
-    start_point_drag(sel, g, click.position_mm);
+    start_point_drag(sel, g, click.position_mm, depth_of(g));
     return true;
   };
   if (action == SwitchAction::Selected) {
@@ -307,7 +335,7 @@ void SelectSystem::handle_click(frame::Context<SelectSystem>& ctx, Selection& se
     sel.grabbed_at_mm = click.position_mm;
     sel.dragging = true;
     if (const Grab g = grab_point(ctx, object, click.position_mm, grab); g.i >= 0)
-      start_point_drag(sel, g, click.position_mm);
+      start_point_drag(sel, g, click.position_mm, depth_of(g));
     return;
   }
   if (action == SwitchAction::StartedCurve) {
@@ -430,12 +458,19 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
       sel.handle.clear();
     }
   } else if (sel.dragging && sel.point_i >= 0) {
-    // Editing a point: follow the pen every frame, one undo step per drag.
-    if (glm::distance(pen_doc, last_point_mm_) > 1e-9) {
-      last_point_mm_ = pen_doc;
-      const glm::dvec3 p = bench.snapping ? workbench::snap_to_guides(pen_doc, bench.snap_mm / ws.scale,
+    // Editing a point: follow the pen every frame, one undo step per drag. At the desktop the
+    // point stays at its depth, under the cursor: where the eye's ray through the pen meets its plane.
+    glm::dvec3 target = pen_doc;
+    if (!std::isnan(sel.drag_depth_x)) {
+      const glm::dvec3 eye = workbench::cyclopean_eye(ctx.resource<const input::EyePoints>());
+      const glm::dvec3 along = pen.position_mm - eye;
+      if (std::abs(along.x) > 1e-9) target = ws.document_point(eye + along * ((sel.drag_depth_x - eye.x) / along.x));
+    }
+    if (glm::distance(target, last_point_mm_) > 1e-9) {
+      last_point_mm_ = target;
+      const glm::dvec3 p = bench.snapping ? workbench::snap_to_guides(target, bench.snap_mm / ws.scale,
                                                                       ctx.view<const document::Guide>())
-                                          : pen_doc;
+                                          : target;
       const std::string key = "point-drag-" + std::to_string(point_drags_);
       if (sel.surface_point)
         ctx.resource<Outbox>().push(
@@ -540,12 +575,13 @@ void show_handle(workbench::PreviewContext& p) {
 void install_select(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
   workbench::ensure_resources<workbench::Workbench, workbench::PenClick, Selection, Outbox, workbench::Workspace,
                               workbench::ArmedSurfaceFunction, workbench::LayerState, workbench::CleanUpClick,
-                              input::EyePoints, render::ViewSetup>(resources);
+                              input::EyePoints, render::ViewSetup, workbench::NavigationFocus>(resources);
   // The drag gesture is the engine of move / copy / delete; the application
   // may have installed it already (it also feeds the replay report).
   if (!resources.has<game::DragGesture>()) game::install_drag_gesture(graph, resources);
   graph.add(SelectSystem{});
   graph.add(HandleSystem{});
+  graph.add(FocusSystem{});
 }
 
 }  // namespace spatial::tools::select

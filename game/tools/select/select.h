@@ -44,6 +44,7 @@
 // are kept inside the screen rectangle (as the eyes see them). A dragged knob
 // stays under the pen.
 #include <glm/vec3.hpp>
+#include <limits>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -77,6 +78,10 @@ struct Selection {
   game::Gesture last_gesture = game::Gesture::Undecided;  // of the last finished drag
   bool aux_pick = false;  // picked by the non-dominant hand: kept in Rough Sketch too, never dragged
   bool mark = false;      // a curve picked for the armed surface function: dropped when it is done
+  // At the desktop (ViewRay picking) a grabbed point moves under the cursor at
+  // its own depth: the screen X of the plane it is dragged in; NaN at the wall
+  // (it follows the pen tip).
+  double drag_depth_x = std::numeric_limits<double>::quiet_NaN();
 };
 
 // What is held while dragging (one tool entity): at the pen, hidden otherwise.
@@ -104,7 +109,7 @@ struct SelectSystem {
   using Reads =
       frame::TypeList<workbench::PenClick, workbench::Workbench, input::PenState, game::DragGesture, document::Curve,
                       document::Surface, document::DocObject, document::Guide, document::LayerRef, workbench::Workspace,
-                      workbench::HandleKnob, workbench::ArmedSurfaceFunction, workbench::LayerState>;
+                      workbench::HandleKnob, workbench::ArmedSurfaceFunction, workbench::LayerState, input::EyePoints>;
   using Writes = frame::TypeList<Selection, SelectionMarker, Outbox, workbench::CleanUpClick>;
   void run(frame::Context<SelectSystem>& ctx);
 
@@ -112,12 +117,13 @@ struct SelectSystem {
   struct Grab {
     int i = -1, j = -1;
     bool surface = false;
+    glm::dvec3 point{0.0};  // where the grabbed point is (document)
   };
   Grab grab_point(frame::Context<SelectSystem>& ctx, document::ObjectId object, const glm::dvec3& at,
                   double radius) const;
   // What command_switch would pick at `at` (document) with no curve begun: 0 for empty space.
   document::ObjectId pick_afresh(frame::Context<SelectSystem>& ctx, const glm::dvec3& at) const;
-  void start_point_drag(Selection& sel, const Grab& g, const glm::dvec3& at);
+  void start_point_drag(Selection& sel, const Grab& g, const glm::dvec3& at, double drag_depth_x);
   void handle_click(frame::Context<SelectSystem>& ctx, Selection& sel);
   bool marker_made_ = false;
   double min_move_mm_ = 1.0;  // a click without a drag does not move
@@ -133,6 +139,19 @@ inline constexpr double kRingMarginKnobs = 2.0;  // the ring clears the object b
 // Modeling phase: places the handle's knobs for the selection (document
 // geometry, through the workspace, sized to the view), for the next frame's
 // clicks and the view, and the selection's highlight.
+// Publishes the selection as the workspace's navigation focus (modeling
+// phase, so the workspace tool reads it in the next frame's interaction).
+struct FocusSystem {
+  static constexpr std::string_view kName = "select.focus";
+  static constexpr frame::Phase kPhase = frame::Phase::Modeling;
+  using Reads = frame::TypeList<Selection>;
+  using Writes = frame::TypeList<workbench::NavigationFocus>;
+  void run(frame::Context<FocusSystem>& ctx) {
+    const Selection& sel = ctx.resource<const Selection>();
+    ctx.resource<workbench::NavigationFocus>().object = sel.mark || sel.aux_pick ? 0 : sel.object;
+  }
+};
+
 struct HandleSystem {
   static constexpr std::string_view kName = "select.handles";
   static constexpr frame::Phase kPhase = frame::Phase::Modeling;

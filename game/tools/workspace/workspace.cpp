@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <tuple>
+#include <utility>
 
 #include "game/core/tool_registry.h"
 
@@ -71,32 +73,42 @@ void WorkspaceSystem::run(frame::Context<WorkspaceSystem>& ctx) {
     moving_ = true;
     ++moves_;
     // The pivot: the design's centre, fixed for the whole movement.
-    glm::dvec3 lo(1e300), hi(-1e300);
+    // The pivot: the selection's centre, or the design's, fixed for the whole movement.
     const auto& layers = ctx.resource<const workbench::LayerState>();
-    auto add = [&](const geom::Vec3& p) {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
+    const document::ObjectId focus = ctx.resource<const workbench::NavigationFocus>().object;
+    auto centre_of = [&](document::ObjectId only) {
+      glm::dvec3 lo(1e300), hi(-1e300);
+      auto add = [&](const geom::Vec3& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      };
+      auto counts = [&](const document::DocObject& o, const document::LayerRef& l) {
+        return only != 0 ? o.id == only : layers.shows(l.layer);
+      };
+      ctx.view<const document::Stroke, const document::DocObject, const document::LayerRef>().each(
+          [&](const document::Stroke& s, const document::DocObject& o, const document::LayerRef& l) {
+            if (counts(o, l))
+              for (const auto& p : s.curve.points) add(p);
+          });
+      ctx.view<const document::Ribbon, const document::DocObject, const document::LayerRef>().each(
+          [&](const document::Ribbon& r, const document::DocObject& o, const document::LayerRef& l) {
+            if (counts(o, l))
+              for (const auto& p : r.cage) add(p);
+          });
+      ctx.view<const document::Curve, const document::DocObject, const document::LayerRef>().each(
+          [&](const document::Curve& c, const document::DocObject& o, const document::LayerRef& l) {
+            if (counts(o, l))
+              for (const auto& p : c.curve.points) add(p);
+          });
+      ctx.view<const document::Surface, const document::DocObject, const document::LayerRef>().each(
+          [&](const document::Surface& s, const document::DocObject& o, const document::LayerRef& l) {
+            if (counts(o, l))
+              for (const auto& p : s.surface.points) add(p);
+          });
+      return std::pair{lo, hi};
     };
-    ctx.view<const document::Stroke, const document::LayerRef>().each(
-        [&](const document::Stroke& s, const document::LayerRef& l) {
-          if (layers.shows(l.layer))
-            for (const auto& p : s.curve.points) add(p);
-        });
-    ctx.view<const document::Ribbon, const document::LayerRef>().each(
-        [&](const document::Ribbon& r, const document::LayerRef& l) {
-          if (layers.shows(l.layer))
-            for (const auto& p : r.cage) add(p);
-        });
-    ctx.view<const document::Curve, const document::LayerRef>().each(
-        [&](const document::Curve& c, const document::LayerRef& l) {
-          if (layers.shows(l.layer))
-            for (const auto& p : c.curve.points) add(p);
-        });
-    ctx.view<const document::Surface, const document::LayerRef>().each(
-        [&](const document::Surface& s, const document::LayerRef& l) {
-          if (layers.shows(l.layer))
-            for (const auto& p : s.surface.points) add(p);
-        });
+    auto [lo, hi] = centre_of(focus);
+    if (focus != 0 && lo.x > hi.x) std::tie(lo, hi) = centre_of(0);  // the selection is gone
     pivot_doc_ = lo.x <= hi.x ? 0.5 * (lo + hi) : ws.document_point(settings.pivot_mm);
   }
   ws.set(navigation_step(rates_, settings, dt, ws.scale, ws.screen_point(pivot_doc_)) * ws.to_screen);
@@ -107,8 +119,8 @@ void WorkspaceSystem::run(frame::Context<WorkspaceSystem>& ctx) {
 }
 
 void install_workspace(frame::FrameGraphBuilder& graph, frame::Resources& resources) {
-  workbench::ensure_resources<workbench::Workspace, workbench::LayerState, NavigationSettings, input::NavInput, Outbox,
-                              ViewCommands>(resources);
+  workbench::ensure_resources<workbench::Workspace, workbench::LayerState, workbench::NavigationFocus,
+                              NavigationSettings, input::NavInput, Outbox, ViewCommands>(resources);
   graph.add(WorkspaceSystem{});
 }
 

@@ -6,10 +6,11 @@
 //   translation x, y -> move along the screen's Y (right) and Z (up),
 //   translation z    -> scale (push the cap down: smaller),
 //   rotation x, y, z -> turn about the screen's Y, Z and X axes.
-// Turning and scaling go about the model's centre (the middle of the bounding
-// box of the design's objects on visible layers, taken when a movement
-// starts), so the model stays where it is on the screen and is never swung
-// out of view; with no design, about the middle of the pen's working space.
+// Turning and scaling go about the selected object's centre, or with nothing
+// selected the model's (the middle of the bounding box of the design's objects
+// on visible layers), taken when a movement starts, so what the designer looks
+// at stays where it is on the screen and is never swung out of view; with no
+// design, about the middle of the pen's working space.
 // Rates are bounded (NavigationSettings: a quarter turn takes 1.2 s at full
 // deflection, the scale halves in about 1 s) and eased: they follow the
 // deflection with a time constant, in and out, so a tap is a nudge. While the
@@ -66,8 +67,9 @@ input::NavState eased_rates(const input::NavState& rates, const input::NavState&
 struct WorkspaceSystem {
   static constexpr std::string_view kName = "workspace.navigate";
   static constexpr frame::Phase kPhase = frame::Phase::Interaction;
-  using Reads = frame::TypeList<input::NavInput, NavigationSettings, workbench::LayerState, document::LayerRef,
-                                document::Stroke, document::Ribbon, document::Curve, document::Surface>;
+  using Reads = frame::TypeList<input::NavInput, NavigationSettings, workbench::LayerState, workbench::NavigationFocus,
+                                document::DocObject, document::LayerRef, document::Stroke, document::Ribbon,
+                                document::Curve, document::Surface>;
   using Writes = frame::TypeList<workbench::Workspace, Outbox, ViewCommands>;
   void run(frame::Context<WorkspaceSystem>& ctx);
 

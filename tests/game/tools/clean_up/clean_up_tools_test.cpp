@@ -26,24 +26,6 @@ namespace {
 using workbench::Mode;
 
 struct World : test::ToolWorld {
-  std::vector<std::string> notices;  // what the HUD was told, in order
-  // One frame and the queued commands, keeping the notices (hides ToolWorld::run and pen).
-  void run(double at) {
-    graph.run_frame(registry, resources, {frame_index++, at, 1.0 / 120});
-    auto applied = session.apply(resources);
-    errors.insert(errors.end(), applied.errors.begin(), applied.errors.end());
-    notices.insert(notices.end(), applied.notices.begin(), applied.notices.end());
-    t = at + 1.0 / 120;
-  }
-  void pen(double at, glm::dvec3 p, bool pressed) {
-    auto& s = resources.get<input::PenState>();
-    s.position_mm = s.raw_position_mm = p;
-    s.buttons = pressed ? input::kPenPrimary : 0u;
-    s.tracked = true;
-    s.sample_time_s = at;
-    run(at);
-  }
-  void pen(glm::dvec3 p, bool pressed) { pen(t, p, pressed); }
   bool told(const std::string& part) const {
     for (const std::string& n : notices)
       if (n.find(part) != std::string::npos) return true;
@@ -256,6 +238,38 @@ TEST(CleanUpCurve, EscCancelsTheCurveBeingClickedAndTheNextClickIsJudgedAfresh) 
   for (const document::Curve* c : w.all<document::Curve>())
     if (c->passage[0].z == 300.0) new_points = c->passage.size();
   EXPECT_EQ(new_points, 3u);
+}
+
+// Issue 15, item 4: the workspace turns about the selected object's centre,
+// so the selection stays where it is on the screen while the rest turns.
+TEST(Select, TheWorkspaceTurnsAboutTheSelection) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.make_curve({0, 0, 200});
+  w.click(w.on_curve_between_points());  // selects the first curve (the lower one)
+  const document::ObjectId selected = w.resources.get<select::Selection>().object;
+  ASSERT_NE(selected, 0u);
+  auto centre = [&](bool of_selected) {
+    glm::dvec3 lo(1e300), hi(-1e300);
+    w.registry.view<const document::Curve, const document::DocObject>().each(
+        [&](const document::Curve& c, const document::DocObject& o) {
+          if ((o.id == selected) != of_selected) return;
+          for (const auto& p : c.curve.points) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+          }
+        });
+    return w.resources.get<workbench::Workspace>().screen_point(0.5 * (lo + hi));
+  };
+  const glm::dvec3 selected_before = centre(true), other_before = centre(false);
+  auto& nav = w.resources.get<input::NavInput>().state;
+  nav.rotation = {0.0, 0.0, 1.0};  // a turn about the viewing axis
+  for (int i = 0; i < 60; ++i) w.pen({0, 0, 0}, false);
+  nav.rotation = {0.0, 0.0, 0.0};
+  for (int i = 0; i < 60; ++i) w.pen({0, 0, 0}, false);
+  EXPECT_LT(glm::distance(centre(true), selected_before), 1e-6);
+  EXPECT_GT(glm::distance(centre(false), other_before), 20.0);
 }
 
 TEST(Select, APlainDragMovesTheObject) {

@@ -319,5 +319,29 @@ TEST(ViewRayInTheWorld, AClickOnACurveAtAnotherDepthSelectsItAndStartsNoCurve) {
   EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
 }
 
+// The selected curve's passage point under the cursor is grabbed at any pen
+// depth too (select's grab), and dragged.
+TEST(ViewRayInTheWorld, ThePassagePointUnderTheCursorIsGrabbedAtAnotherDepth) {
+  World w;
+  const document::ObjectId id = w.add_curve(curve_at(400.0));
+  w.bench().mode = workbench::Mode::CleanUp;
+  w.bench().tool = workbench::Tool::Select;
+  w.desktop();
+  ASSERT_EQ(w.press(on_ray_at({400, 5, 0}, 100.0)).object, id);  // selected (on the curve, between points)
+  // Press on the ray through the passage point (400, -30, 0), 300 mm in front of it, and drag up.
+  const glm::dvec3 at = on_ray_at({400, -30, 0}, 100.0);
+  for (int i = 0; i <= 20; ++i) w.pen(at + glm::dvec3(0, 0, 1.0 * i), true);
+  w.pen(at + glm::dvec3(0, 0, 20.0), false);
+  const auto curves = w.all<document::Curve>();
+  ASSERT_EQ(curves.size(), 1u);
+  EXPECT_GT(curves[0]->passage[1].z, 5.0);            // the point moved with the pen (half as far: twice as deep),
+  EXPECT_NEAR(curves[0]->passage[1].x, 400.0, 1e-6);  // at its own depth,
+  const glm::dvec3 under = on_ray_at(at + glm::dvec3(0, 0, 20.0), 400.0);  // under the cursor
+  EXPECT_NEAR(glm::distance(curves[0]->passage[1], under), 0.0, 1e-6);
+  EXPECT_NEAR(curves[0]->passage[0].z, 0.0, 1e-9);  // and only that point
+  EXPECT_NEAR(curves[0]->passage[2].z, 0.0, 1e-9);
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+}
+
 }  // namespace
 }  // namespace spatial::workbench

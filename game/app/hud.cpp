@@ -96,7 +96,9 @@ std::vector<std::string> hud_lines(const HudInputs& in, std::vector<std::string>
   if (in.history)
     if (std::string alternative = in.history->describe_alternative(); !alternative.empty())
       lines.push_back(upper(std::move(alternative)));
-  for (std::string& m : messages) lines.push_back(std::move(m));
+  // A message that only repeats the alternative's line (the switch's notice) is not shown twice.
+  for (std::string& m : messages)
+    if (lines.size() == 3 || m != lines.back()) lines.push_back(std::move(m));
   return lines;
 }
 

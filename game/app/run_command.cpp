@@ -18,8 +18,8 @@
 // wall, 1:2 with the car package in view at the desktop), arrows /
 // Shift+arrows / PgUp PgDn move / turn / scale the workspace (the 3D mouse's
 // axes, eased and bounded), Esc cancel what is in progress (a curve being
-// clicked, an armed surface function, the selection; quits when nothing is),
-// Ctrl+Q quit. A log goes to DOC.log; every HUD message is logged too.
+// clicked, an armed surface function, the selection; with nothing in progress
+// a second Esc within 2 s quits), Ctrl+Q quit. A log goes to DOC.log; every HUD message is logged too.
 #include <GLFW/glfw3.h>
 #include <unistd.h>
 
@@ -434,7 +434,16 @@ class RunCommand final : public cli::Subcommand {
         if (ctrl && k.key == GLFW_KEY_Q)
           window.request_close();
         else if (k.key == GLFW_KEY_ESCAPE) {
-          if (!cancel_in_progress()) window.request_close();  // quits only when nothing was in progress
+          // Cancels what is in progress; with nothing in progress a second Esc within 2 s quits
+          // (one Esc too many, pressed to dismiss a message, does not close the window).
+          if (cancel_in_progress()) {
+            last_idle_escape_s_ = -1e9;
+          } else if (now_s_ - last_idle_escape_s_ <= 2.0) {
+            window.request_close();
+          } else {
+            last_idle_escape_s_ = now_s_;
+            say("nothing to cancel: Esc again to quit (Ctrl+Q quits at once)", now_s_);
+          }
         } else if (ctrl && k.key == GLFW_KEY_Z)
           queue.push("history.undo", {});
         else if (ctrl && k.key == GLFW_KEY_Y)
@@ -606,6 +615,7 @@ class RunCommand final : public cli::Subcommand {
 
   std::string record_;
   glm::dmat4 home_{1.0};                                      // home_workspace() for this display
+  double last_idle_escape_s_ = -1e9;                          // when Esc last found nothing to cancel
   nlohmann::json unknown_fields_ = nlohmann::json::object();  // the document file's fields this version does not read
   const workbench::Workbench* bench_ = nullptr;               // the loop's, for saving the designer's choices
   app::HudMessages messages_;

@@ -104,15 +104,23 @@ Session::Applied Session::apply(CommandOutbox& queue) {
   queue.requests.clear();
   for (const CommandRequest& r : requests) {
     if (apply_history(r, out)) continue;
-    // Every request gets a merge key, so what follows from it (twins) joins its undo step.
-    const std::string key = r.merge_key.empty() ? "session-" + std::to_string(++auto_keys_) : r.merge_key;
+    // Every request gets a merge key, so what follows from it (twins) joins its undo step. Keys
+    // carry this session's prefix: the tools' counters start again in every process, and a key
+    // saved with an earlier session's last step (an alternative's tip, checked out again) must
+    // not merge today's edit into it. The prefix is the history's size when this session first
+    // applied a command: it grows from session to session, and a replay gets the same one.
+    if (key_prefix_.empty()) key_prefix_ = "s" + std::to_string(editor_.history().size()) + ":";
+    const std::string key =
+        key_prefix_ + (r.merge_key.empty() ? "session-" + std::to_string(++auto_keys_) : r.merge_key);
     // The twins of what the command may delete (a deleted object cannot say who its twin was).
     std::vector<std::pair<document::ObjectId, document::ObjectId>> twins_before;
     registry_.view<const document::MirrorTwin, const document::DocObject>().each(
         [&](const document::MirrorTwin& t, const document::DocObject& o) { twins_before.emplace_back(o.id, t.twin); });
     auto done = run(r.command, r.params, key, r.time_s);
     if (!done) {
-      out.errors.push_back(r.command + ": " + done.error().message);
+      // The editor's message may name the command already ("surface.create_coons: ...").
+      const std::string& why = done.error().message;
+      out.errors.push_back(why.rfind(r.command + ":", 0) == 0 ? why : r.command + ": " + why);
       continue;
     }
     ++out.executed;
@@ -185,9 +193,10 @@ bool Session::apply_history(const CommandRequest& r, Applied& out) {
   const document::History& history = editor_.history();
   Status s;
   if (r.command == "history.undo") {
-    s = undo();
+    const document::NodeId undone = history.current();
+    if (s = undo(); s) out.notices.push_back("undone: " + history.node(undone).command);
   } else if (r.command == "history.redo") {
-    s = redo();
+    if (s = redo(); s) out.notices.push_back("redone: " + history.node(history.current()).command);
   } else if (r.command == "history.alternative") {
     const auto step = r.params.find("step");
     if (step == r.params.end() || !step->is_number_integer() || (*step != 1 && *step != -1))

@@ -266,6 +266,7 @@ class Session {
   ecs::Registry& registry_;
   glm::dvec4 mirror_plane_ = CarPackage{}.centre_plane();
   std::uint64_t auto_keys_ = 0;
+  std::string key_prefix_;  // this session's merge-key prefix (see apply)
   document::Document doc_;
   document::Editor editor_;
   view::DocumentView view_;

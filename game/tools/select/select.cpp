@@ -85,6 +85,7 @@ void SelectSystem::start_point_drag(Selection& sel, const Grab& g, const glm::dv
   sel.surface_point = g.surface;
   ++point_drags_;
   last_point_mm_ = at;
+  point_moved_ = false;
 }
 
 std::pair<glm::dvec3, double> object_extent(const std::vector<glm::dvec3>& points) {
@@ -466,7 +467,10 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
       const glm::dvec3 along = pen.position_mm - eye;
       if (std::abs(along.x) > 1e-9) target = ws.document_point(eye + along * ((sel.drag_depth_x - eye.x) / along.x));
     }
-    if (glm::distance(target, last_point_mm_) > 1e-9) {
+    // A press without a drag changes nothing (no empty undo step): the point follows once the
+    // pen has moved min_move_mm_ (as drawn) from where it was pressed.
+    if (!point_moved_ && glm::distance(pen_doc, sel.grabbed_at_mm) * ws.scale >= min_move_mm_) point_moved_ = true;
+    if (point_moved_ && glm::distance(target, last_point_mm_) > 1e-9) {
       last_point_mm_ = target;
       const glm::dvec3 p = bench.snapping ? workbench::snap_to_guides(target, bench.snap_mm / ws.scale,
                                                                       ctx.view<const document::Guide>())
@@ -498,10 +502,12 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
     auto& out = ctx.resource<Outbox>();
     if (gesture == game::Gesture::Delete) {
       out.push("object.delete", {{"objects", objects}}, "", pen.sample_time_s);
+      out.notify("shake: deleted (Ctrl+Z brings it back)");
       sel.object = 0;
     } else if (gesture == game::Gesture::Copy) {
       out.push("object.copy", {{"objects", objects}, {"offset", off}}, "", pen.sample_time_s,
                ctx.resource<const workbench::Workbench>().mirror);
+      out.notify("loop: copied");
     } else if (glm::length(offset) >= min_move_mm_) {
       out.push("object.move", {{"objects", objects}, {"offset", off}}, "", pen.sample_time_s);
       sel.grabbed_at_mm = pen_doc;

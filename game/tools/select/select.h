@@ -128,6 +128,7 @@ struct SelectSystem {
   bool marker_made_ = false;
   double min_move_mm_ = 1.0;  // a click without a drag does not move
   std::uint64_t point_drags_ = 0;
+  bool point_moved_ = false;  // the grabbed point has followed the pen (it moved far enough)
   glm::dvec3 last_point_mm_{0.0};
 };
 

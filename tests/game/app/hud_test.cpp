@@ -62,6 +62,10 @@ TEST(Hud, SaysWhichAlternativeTheDesignIsAtWhenTheHistoryHasBranches) {
   EXPECT_EQ(lines[4], "SAVED") << "messages stay last";
   ASSERT_TRUE(history.checkout(doc, a));
   EXPECT_EQ(hud_lines(in, {})[3], "ALTERNATIVE 1 OF 2");
+  // The switch's own notice says what the line says: shown once.
+  lines = hud_lines(in, {"ALTERNATIVE 1 OF 2", "SAVED"});
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[4], "SAVED");
   // At the empty document redo leads along the newest branch: version B, two steps on.
   ASSERT_TRUE(history.checkout(doc, 0));
   EXPECT_EQ(hud_lines(in, {})[3], "ALTERNATIVE 2 OF 2: VERSION B, 2 STEPS BACK");

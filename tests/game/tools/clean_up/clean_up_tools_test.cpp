@@ -7,13 +7,12 @@
 #include <random>
 
 #include "engine/geom/curve_query.h"
-
 #include "game/core/tool_registry.h"
 #include "game/gesture/gesture_generator.h"
 #include "game/tools/clean_up_curve/clean_up_curve.h"
 #include "game/tools/command_switch/command_switch.h"
-#include "game/tools/menu/menu.h"
 #include "game/tools/depth_cues/depth_cues.h"
+#include "game/tools/menu/menu.h"
 #include "game/tools/select/select.h"
 #include "game/tools/surface_build/surface_build.h"
 #include "game/workbench/guides.h"
@@ -295,8 +294,12 @@ TEST(Select, ALoopAtTheStartCopiesTheObject) {
   w.gesture_drag(game::Gesture::Copy, w.on_curve_between_points());
   EXPECT_EQ(w.resources.get<select::Selection>().last_gesture, game::Gesture::Copy);
   EXPECT_EQ(w.all<document::Curve>().size(), 2u);
-  ASSERT_TRUE(w.session.undo().ok());
+  EXPECT_TRUE(w.told("loop: copied"));
+  // Undo from the keys (the Session's pseudo-command) says what it undid.
+  w.resources.get<workbench::CommandQueue>().push("history.undo", {});
+  w.pen(w.resources.get<input::PenState>().position_mm, false);
   EXPECT_EQ(w.all<document::Curve>().size(), 1u);
+  EXPECT_TRUE(w.told("undone: object.copy"));
 }
 
 TEST(Select, AShakeDeletesTheObject) {
@@ -306,8 +309,26 @@ TEST(Select, AShakeDeletesTheObject) {
   w.gesture_drag(game::Gesture::Delete, w.on_curve_between_points());
   EXPECT_EQ(w.resources.get<select::Selection>().last_gesture, game::Gesture::Delete);
   EXPECT_TRUE(w.all<document::Curve>().empty());
+  EXPECT_TRUE(w.told("shake: deleted"));
   ASSERT_TRUE(w.session.undo().ok());
   EXPECT_EQ(w.all<document::Curve>().size(), 1u);
+}
+
+// A press on the selected curve's passage point without a drag records
+// nothing, also at the desktop, where the pen is at another depth on the
+// point's ray (it made an empty curve.move_point step).
+TEST(Select, APressOnAPointWithoutADragIsNoUndoStep) {
+  World w;
+  w.to_clean_up();
+  w.make_curve();
+  w.bench().picking.mode = workbench::Workbench::Picking::Mode::ViewRay;
+  w.click(w.on_curve_between_points());
+  ASSERT_NE(w.resources.get<select::Selection>().object, 0u);
+  const std::size_t steps = w.session.editor().history().size();
+  const glm::dvec3 eye(700, 0, 0), point(120, -30, 40);               // the second passage point
+  w.click(eye + (point - eye) * ((700.0 - 60.0) / (700.0 - 120.0)));  // on its ray, at depth 60
+  EXPECT_EQ(w.session.editor().history().size(), steps);
+  EXPECT_NEAR(glm::distance(w.all<document::Curve>()[0]->passage[1], glm::dvec3(120, -30, 40)), 0.0, 1e-9);
 }
 
 TEST(Select, AClickOnEmptySpaceStartsACurveWhenNothingIsSelected) {
@@ -890,7 +911,7 @@ TEST(NonDominantHand, PicksAStrokeInRoughSketchForTheMenusColourWidthAndLayer) {
   for (int i = 0; i <= 40; ++i) w.pen({100.0, -100.0 + 5.0 * i, 0.0}, true);
   w.pen({100.0, 100.0, 0.0}, false);
   ASSERT_EQ(w.all<document::Stroke>().size(), 1u);
-  w.click(w.icon("LAYER+"));  // Layer 1 (the stroke's) and Layer 2, now active
+  w.click(w.icon("LAYER+"));        // Layer 1 (the stroke's) and Layer 2, now active
   aux_click(w, {100.0, 2.0, 1.0});  // the other hand on the stroke
   EXPECT_EQ(w.bench().mode, Mode::RoughSketch);
   w.click(w.icon("RED"));
@@ -1099,7 +1120,8 @@ TEST(SurfaceBuild, SweepByDraggingTheBasisCurve) {
   // The basis did not move (select stays out of the way while a function is armed).
   int unmoved = 0;
   for (const document::Curve* c : w.all<document::Curve>())
-    if (c->passage.size() == profile.passage.size() && glm::distance(c->passage[0], profile.passage[0]) < 1e-9) ++unmoved;
+    if (c->passage.size() == profile.passage.size() && glm::distance(c->passage[0], profile.passage[0]) < 1e-9)
+      ++unmoved;
   EXPECT_EQ(unmoved, 1);
   // The path runs from the press to the release.
   const document::Curve* path = nullptr;
@@ -1172,9 +1194,9 @@ struct OneGuide {
 TEST(Guides, SnappingOntoTheSurfacesOfKnownStructures) {
   using workbench::closest_on_triangle;
   const glm::dvec3 a(0, 0, 0), b(100, 0, 0), c(0, 100, 0);
-  EXPECT_EQ(closest_on_triangle({20, 20, 7}, a, b, c), glm::dvec3(20, 20, 0));    // over the face
-  EXPECT_EQ(closest_on_triangle({50, -9, 3}, a, b, c), glm::dvec3(50, 0, 0));     // beside an edge
-  EXPECT_EQ(closest_on_triangle({-5, -5, 1}, a, b, c), a);                        // past a corner
+  EXPECT_EQ(closest_on_triangle({20, 20, 7}, a, b, c), glm::dvec3(20, 20, 0));                       // over the face
+  EXPECT_EQ(closest_on_triangle({50, -9, 3}, a, b, c), glm::dvec3(50, 0, 0));                        // beside an edge
+  EXPECT_EQ(closest_on_triangle({-5, -5, 1}, a, b, c), a);                                           // past a corner
   EXPECT_LT(glm::distance(closest_on_triangle({80, 80, 0}, a, b, c), glm::dvec3(50, 50, 0)), 1e-9);  // the long edge
   document::Guide box{"box", {{0, 0, 0}, {100, 50, 40}}};
   EXPECT_EQ(workbench::closest_on_guide(box, {50, 25, 45}), glm::dvec3(50, 25, 40));  // above the top face
@@ -1182,7 +1204,8 @@ TEST(Guides, SnappingOntoTheSurfacesOfKnownStructures) {
   document::Guide mesh{"mesh", {a, b, c}};
   // A point drawn 6 mm above the middle of a face snaps onto the face, not onto an edge 20+ mm away.
   EXPECT_EQ(workbench::snap_to_guides(glm::dvec3(25, 25, 6), 10.0, OneGuide{mesh}), glm::dvec3(25, 25, 0));
-  EXPECT_EQ(workbench::snap_to_guides(glm::dvec3(25, 25, 16), 10.0, OneGuide{mesh}), glm::dvec3(25, 25, 16));  // too far
+  EXPECT_EQ(workbench::snap_to_guides(glm::dvec3(25, 25, 16), 10.0, OneGuide{mesh}),
+            glm::dvec3(25, 25, 16));  // too far
 }
 
 TEST(CleanUpCurve, WithSnappingACurveStartsOnAnothersEndAndClosesACoonsLoop) {
@@ -1220,7 +1243,8 @@ TEST(CleanUpCurve, WithSnappingACurveStartsOnAnothersEndAndClosesACoonsLoop) {
 TEST(Guides, KnownStructuresFromObjFilesAreSemiTransparent) {
   World w;
   workbench::CommandQueue& q = w.resources.get<workbench::CommandQueue>();
-  q.push("guide.import_obj", {{"file", std::string(SPATIAL_ASSETS_DIR) + "/guides/hvac_unit.obj"}, {"scale", 0.2},
+  q.push("guide.import_obj", {{"file", std::string(SPATIAL_ASSETS_DIR) + "/guides/hvac_unit.obj"},
+                              {"scale", 0.2},
                               {"offset", {150, 0, -100}}});
   w.pen({0, 0, 0}, false);
   EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
@@ -1302,6 +1326,35 @@ TEST(ViewCues, TheFloorGridThePensDropAndTheMirrorPlane) {
   EXPECT_FALSE(cue(Part::Grid)->visible);
   EXPECT_FALSE(cue(Part::Drop)->visible);
   EXPECT_FALSE(cue(Part::MirrorPlane)->visible);
+}
+
+}  // namespace
+}  // namespace spatial::tools
+
+namespace spatial::tools {
+namespace {
+
+// Merge keys restart in every process (the tools count their drags from 1):
+// a session's edit never merges into the step an earlier session ended with.
+TEST(SessionMergeKeys, AnEarlierSessionsLastStepIsNeverMergedInto) {
+  const nlohmann::json identity = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  nlohmann::json moved = identity;
+  moved[13] = 50.0;
+  ecs::Registry first_registry;
+  workbench::Session first(first_registry);
+  workbench::CommandOutbox box;
+  box.push("workspace.set", {{"matrix", moved}}, "workspace-1");
+  ASSERT_TRUE(first.apply(box).errors.empty());
+  box.push("workspace.set", {{"matrix", identity}}, "workspace-1");  // the same movement: merged
+  ASSERT_TRUE(first.apply(box).errors.empty());
+  ASSERT_EQ(first.editor().history().size(), 1u);
+  // The next process, on the saved history: its first movement has the same tool key.
+  ecs::Registry second_registry;
+  workbench::Session second(second_registry);
+  second.editor().history() = first.editor().history();
+  box.push("workspace.set", {{"matrix", moved}}, "workspace-1");
+  ASSERT_TRUE(second.apply(box).errors.empty());
+  EXPECT_EQ(second.editor().history().size(), 2u) << "a step of its own, undone on its own";
 }
 
 }  // namespace

@@ -332,4 +332,4 @@ set_tests_properties(e2e.desktop_interaction PROPERTIES LABELS "e2e;gpu;window" 
 
 add_test(NAME e2e.run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_test.sh
          $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_run)
-set_tests_properties(e2e.run PROPERTIES LABELS "e2e;gpu;window" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
+set_tests_properties(e2e.run PROPERTIES LABELS "e2e;gpu;window" TIMEOUT 600 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")

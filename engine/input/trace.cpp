@@ -1,5 +1,6 @@
 #include "engine/input/trace.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
@@ -67,6 +68,12 @@ Result<Trace> parse_trace(std::string_view text, const std::string& name) {
           trace.screen_frame = true;
         else if (f != "tracker" && f != "raw")
           return error("unknown frame '" + std::string(f) + "' (screen or tracker)");
+      } else if (const std::size_t colon = c.find(':'); !header && colon != std::string_view::npos && colon > 0) {
+        const std::string_view key = c.substr(0, colon);
+        const bool named = std::all_of(key.begin(), key.end(), [](char ch) {
+          return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '-';
+        });
+        if (named) trace.directives[std::string(key)] = std::string(trim(c.substr(colon + 1)));
       }
       continue;
     }
@@ -154,8 +161,11 @@ Status check_record_target(const std::string& record_path, const std::vector<Pro
   return {};
 }
 
-TraceWriter::TraceWriter(std::ostream& out, bool screen_frame, int flush_every) : out_(out), flush_every_(flush_every) {
+TraceWriter::TraceWriter(std::ostream& out, bool screen_frame, int flush_every,
+                         const std::map<std::string, std::string>& directives)
+    : out_(out), flush_every_(flush_every) {
   if (screen_frame) out_ << "# frame: screen\n";
+  for (const auto& [name, value] : directives) out_ << "# " << name << ": " << value << '\n';
   out_ << kTraceHeader << '\n';
 }
 

@@ -18,6 +18,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 #include <iosfwd>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,6 +40,10 @@ struct TraceSample {
 
 struct Trace {
   bool screen_frame = false;  // `# frame: screen`
+  // Other `# name: value` lines before the header (name: lower-case letters,
+  // digits and '-'), for the application that recorded it: e.g. `run` at the
+  // desktop writes `# desktop: ...` so a replay picks and frames as it did.
+  std::map<std::string, std::string> directives;
   std::vector<TraceSample> samples;
   std::vector<int> lines;  // each sample's line in its file (parse_trace; may be empty otherwise)
 };
@@ -63,7 +68,8 @@ Status check_record_target(const std::string& record_path, const std::vector<Pro
 // crash loses little.
 class TraceWriter {
  public:
-  explicit TraceWriter(std::ostream& out, bool screen_frame = false, int flush_every = 64);
+  explicit TraceWriter(std::ostream& out, bool screen_frame = false, int flush_every = 64,
+                       const std::map<std::string, std::string>& directives = {});
   void write(const TraceSample& s);
   void flush();
 

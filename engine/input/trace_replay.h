@@ -80,7 +80,8 @@ class GapCompressedClock {
 
 class TraceRecorder {
  public:
-  TraceRecorder(std::ostream& out, bool screen_frame) : writer_(out, screen_frame) {}
+  TraceRecorder(std::ostream& out, bool screen_frame, const std::map<std::string, std::string>& directives = {})
+      : writer_(out, screen_frame, 64, directives) {}
   void record(const RawTrackerFrame& frame, const NavState* nav, double nav_time);
   void flush() { writer_.flush(); }
 

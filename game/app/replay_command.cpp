@@ -15,37 +15,37 @@
 // measured CPU time; the GPU's time is not in it, as headless replay draws only
 // the PNGs).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
-
 #include <tuple>
 
 #include "engine/cli/parse_size.h"
 #include "engine/cli/subcommand.h"
-#include "game/app/calibration_files.h"
-#include "game/app/workbench_options.h"
+#include "engine/core/atomic_file.h"
 #include "engine/ecs/registry.h"
 #include "engine/frame/frame_graph.h"
-#include "engine/input/tracker_source.h"
-#include "game/core/tool_registry.h"
-#include "game/gesture/drag_gesture_system.h"
-#include "game/registration/registration_system.h"
-#include "engine/core/atomic_file.h"
 #include "engine/gpu/device.h"
+#include "engine/input/tracker_source.h"
 #include "engine/render/render_prep.h"
 #include "engine/render/scene_renderer.h"
+#include "game/app/calibration_files.h"
+#include "game/app/desktop_view.h"
+#include "game/app/workbench_options.h"
+#include "game/core/tool_registry.h"
 #include "game/document/document_file.h"
 #include "game/document/guide_import.h"
 #include "game/document/iges_export.h"
+#include "game/gesture/drag_gesture_system.h"
+#include "game/registration/registration_system.h"
 #include "game/workbench/workbench.h"
-
-#include <algorithm>
-#include <filesystem>
-#include <map>
-#include <nlohmann/json.hpp>
 
 namespace spatial::game {
 namespace {
@@ -61,7 +61,9 @@ class ReplayCommand final : public cli::Subcommand {
     app.add_option("--out", out_, "Write the document, model.igs, final.png and summary.json into this folder");
     app.add_option("--stereo", stereo_, "Stereo layout of the PNGs (see `render --help`)");
     app.add_option("--size", size_, "PNG size WxH");
-    app.add_option("--aa", aa_, "Anti-aliasing: off, 2, 4 or 8 samples per pixel (default 4; the device's largest supported count not above it)");
+    app.add_option("--aa", aa_,
+                   "Anti-aliasing: off, 2, 4 or 8 samples per pixel (default 4; the device's largest supported count "
+                   "not above it)");
     app.add_option("--screen-mm", screen_, "The screen's size WxH in mm (for the PNGs)");
     app.add_option("--frames-every", frames_every_, "Also write DIR/frame_NNNNN.png every N frames (0: none)");
     files_.add_options(app);
@@ -84,6 +86,14 @@ class ReplayCommand final : public cli::Subcommand {
     for (const input::TraceGap& g : replay_clock.gaps())
       std::fprintf(stderr, "spatial-sketch replay: warning: %s %s\n", trace_.c_str(),
                    input::describe_gap(g, fast_ ? 0.0 : replay_clock.max_gap_s()).c_str());
+    // Recorded at the desktop: the new document opens at the desktop's home view and picks along
+    // the eye's ray, as the recorded session did (game/app/desktop_view.h).
+    std::optional<DesktopSetup> desktop;
+    if (const auto it = trace->directives.find(kDesktopDirective); it != trace->directives.end()) {
+      auto d = parse_desktop_directive(it->second);
+      if (!d) return fail(trace_ + ": " + d.error().message);
+      desktop = *d;
+    }
     std::shared_ptr<input::TrackerSource> source = input::make_replay_source(std::move(*trace), fast_);
 
     ecs::Registry registry;
@@ -103,6 +113,21 @@ class ReplayCommand final : public cli::Subcommand {
     for (const std::string& g : settings_.guides)
       if (auto guide = document::read_obj_triangles(g); !guide) return fail(guide.error().message);
     settings_.apply(resources.get<workbench::Workbench>());
+    if (desktop) {
+      auto& picking = resources.get<workbench::Workbench>().picking;
+      picking.mode = workbench::Workbench::Picking::Mode::ViewRay;
+      picking.screen_mm_per_pixel = desktop->mm_per_pixel;
+      picking.pixels = desktop->pick_pixels;
+      nlohmann::json settings = session.document().settings_json();
+      const glm::dmat4 home = home_workspace(true, desktop->screen_width_mm, desktop->screen_height_mm);
+      nlohmann::json m = nlohmann::json::array();
+      for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) m.push_back(home[c][r]);
+      settings["workspace"] = m;
+      if (Status s = session.document().set_settings(settings); !s) return fail(s.error().message);
+      resources.get<workbench::Workspace>().set(home);
+      place_menu_in_view(resources.get<tools::menu::MenuLayout>(), desktop->screen_width_mm, desktop->screen_height_mm);
+    }
     settings_.queue_guides(resources.get<workbench::CommandQueue>(), session.document());
     // Per-system percentiles over the whole replay (up to 65,536 frames, then the latest).
     auto graph = builder.compile({.timing_window = 65536});
@@ -182,7 +207,10 @@ class ReplayCommand final : public cli::Subcommand {
       // What the source delivered, before the guards: a recording keeps the glitches.
       const auto& delivered = resources.get<input::TrackerInput>().delivered;
       if (record_file.is_open() && !recorder)
-        recorder = std::make_unique<input::TraceRecorder>(record_file, delivered.screen_frame);
+        recorder = std::make_unique<input::TraceRecorder>(
+            record_file, delivered.screen_frame,
+            desktop ? std::map<std::string, std::string>{{kDesktopDirective, desktop_directive(*desktop)}}
+                    : std::map<std::string, std::string>{});
       if (recorder) recorder->record(delivered, nullptr, delivered.time_s);
       const bool tracked = resources.get<input::PenState>().tracked;
       // Input to frame: how old the pen sample was when the frame started (virtual clock), plus
@@ -254,13 +282,18 @@ class ReplayCommand final : public cli::Subcommand {
     summary["entities"] = kinds;
     nlohmann::json systems = nlohmann::json::array();
     for (const auto& s : graph.timing_stats())
-      systems.push_back({{"name", s.name}, {"phase", std::string(frame::phase_name(s.phase))}, {"p50_us", s.p50_us},
-                         {"p95_us", s.p95_us}, {"p99_us", s.p99_us}, {"max_us", s.max_us}, {"mean_us", s.mean_us}});
+      systems.push_back({{"name", s.name},
+                         {"phase", std::string(frame::phase_name(s.phase))},
+                         {"p50_us", s.p50_us},
+                         {"p95_us", s.p95_us},
+                         {"p99_us", s.p99_us},
+                         {"max_us", s.max_us},
+                         {"mean_us", s.mean_us}});
     summary["systems"] = systems;
     std::sort(latency.begin(), latency.end());
     auto pct = [&](double q) { return latency.empty() ? 0.0 : latency[std::size_t(q * double(latency.size() - 1))]; };
-    summary["input_to_frame_latency_ms"] = {{"p50", pct(0.5)}, {"p95", pct(0.95)}, {"p99", pct(0.99)},
-                                            {"max", latency.empty() ? 0.0 : latency.back()}};
+    summary["input_to_frame_latency_ms"] = {
+        {"p50", pct(0.5)}, {"p95", pct(0.95)}, {"p99", pct(0.99)}, {"max", latency.empty() ? 0.0 : latency.back()}};
     if (Status s = core::write_file_atomically(out_ + "/summary.json", summary.dump(2) + "\n", {.backups = 0}); !s)
       return fail(s.error().message);
     std::printf("wrote %s/document.ssk, model.igs, final.png, summary.json\n", out_.c_str());

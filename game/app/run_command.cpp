@@ -48,6 +48,7 @@
 #include "engine/render/render_system.h"
 #include "engine/render/window_presenter.h"
 #include "game/app/calibration_files.h"
+#include "game/app/desktop_view.h"
 #include "game/app/hud.h"
 #include "game/app/workbench_options.h"
 #include "game/core/tool_registry.h"
@@ -70,27 +71,6 @@
 
 namespace spatial::game {
 namespace {
-
-// The desktop's fixed head and pen plane (screen frame, mm).
-constexpr double kDeskHeadMm = 700.0, kDeskPlaneMm = 150.0;
-
-// The view a new document opens with and Home (reset view) returns to. At the
-// wall: the identity workspace, 1:1 and upright (the car package where the
-// wall shows it). At the desktop's smaller screen: 1:2, upright, with the
-// package's near side on the pen plane, its ground line a fifth of the way
-// up from the bottom of what the head sees there and its middle a tenth of
-// the width left of the centre (clear of the menu at the top right), so the
-// package guides (a 1:5 car) are in view at the default scale.
-glm::dmat4 home_workspace(bool desktop, double screen_width_mm, double screen_height_mm) {
-  if (!desktop) return glm::dmat4(1.0);
-  const workbench::CarPackage car;
-  const double scale = 0.5;
-  const double seen = (kDeskHeadMm - kDeskPlaneMm) / kDeskHeadMm;  // screen -> pen plane
-  const double half_w = 0.5 * screen_width_mm * seen, half_h = 0.5 * screen_height_mm * seen;
-  const glm::dvec3 from(car.x_mm, car.centre_y_mm, car.ground_z_mm), to(kDeskPlaneMm, -0.2 * half_w, -0.6 * half_h);
-  return glm::translate(glm::dmat4(1.0), to) * glm::scale(glm::dmat4(1.0), glm::dvec3(scale)) *
-         glm::translate(glm::dmat4(1.0), -from);
-}
 
 nlohmann::json matrix_json(const glm::dmat4& m) {
   nlohmann::json a = nlohmann::json::array();
@@ -360,7 +340,7 @@ class RunCommand final : public cli::Subcommand {
     auto graph = builder.compile();
     if (!graph) return fail(graph.error().message);
     resources.get<render::ViewSetup>().screen = screen;
-    if (desktop) place_menu_in_view(resources.get<tools::menu::MenuLayout>(), desk, screen);
+    if (desktop) place_menu_in_view(resources.get<tools::menu::MenuLayout>(), screen.width_mm, screen.height_mm);
     resources.get<render::RenderSettings>().output = (*presenter)->output();
     session.view();  // drawables are attached already (refresh_all)
 
@@ -514,7 +494,13 @@ class RunCommand final : public cli::Subcommand {
       const auto applied = session.apply(resources);
       if (record_file.is_open()) {  // what the devices delivered, before the guards
         const auto& delivered = resources.get<input::TrackerInput>().delivered;
-        if (!recorder) recorder = std::make_unique<input::TraceRecorder>(record_file, delivered.screen_frame);
+        if (!recorder) {  // at the desktop the recording says how it was set up, so a replay picks and frames alike
+          std::map<std::string, std::string> directives;
+          if (desktop)
+            directives[kDesktopDirective] = desktop_directive(
+                {screen.width_mm, screen.height_mm, bench.picking.screen_mm_per_pixel, bench.picking.pixels});
+          recorder = std::make_unique<input::TraceRecorder>(record_file, delivered.screen_frame, directives);
+        }
         recorder->record(delivered, &resources.get<input::NavInput>().state, t);
       }
       for (const std::string& m : source_problems.update(source->status(), t)) {
@@ -560,22 +546,6 @@ class RunCommand final : public cli::Subcommand {
     log_.line("quit after " + std::to_string(frame) + " frames; " + latency);
     std::printf("ran %llu frames; saved %s; %s\n", static_cast<unsigned long long>(frame), doc_.c_str(), latency);
     return cli::kExitOk;
-  }
-
-  // At the desktop the window shows less than a wall: the floating menu goes,
-  // smaller, into the top right of what the fixed head sees at the pen plane.
-  static void place_menu_in_view(tools::menu::MenuLayout& menu, const input::DesktopPenOptions& desk,
-                                 const render::ScreenRect& screen) {
-    const double shrink = (desk.head_mm.x - desk.plane_depth_mm) / desk.head_mm.x;  // screen -> pen plane
-    const double half_w = 0.5 * screen.width_mm * shrink, half_h = 0.5 * screen.height_mm * shrink;
-    // About 40 px icons at 1280 px: the menu keeps to a corner (a fifth of the
-    // width), its glyphs still legible.
-    menu.icon_mm = std::clamp(half_w / 16.0, 8.0, 30.0);
-    menu.spacing_mm = 1.2 * menu.icon_mm;
-    const double columns = tools::menu::kMenuColumns, rows = double(tools::menu::default_icons().size());
-    menu.anchor_mm = {desk.plane_depth_mm, half_w - (columns - 0.5) * menu.spacing_mm, half_h - 0.5 * menu.spacing_mm};
-    if (rows * menu.spacing_mm > 2.0 * half_h) menu.anchor_mm.z = (rows - 0.5) * menu.spacing_mm - half_h;
-    ++menu.revision;
   }
 
   void save(workbench::Session& session) {

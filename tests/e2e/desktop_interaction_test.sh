@@ -9,7 +9,8 @@
 #     still answer (picking along the eye's ray): RED, then the curve dragged down;
 #   - the model lost from view (the arrow held), F frames it, Home goes back to the
 #     home view (1:2 at the desktop, the car package in view);
-#   - Ctrl+Q quits and saves, with the tool and mode to reopen with.
+#   - Ctrl+Q quits and saves, with the tool and mode to reopen with;
+#   - a recorded session (pen and menu) replays to the same document.
 # Checks the saved document and the log (every HUD message is logged too).
 # Usage: desktop_interaction_test.sh SPATIAL_SKETCH WORK_DIR   (run inside xvfb-run)
 set -u
@@ -72,6 +73,32 @@ w = d["document"]["settings"]["workspace"]
 assert d["workbench"]["tool"] == "select" and d["workbench"]["mode"] == "clean_up", d.get("workbench")  # for reopening
 home = list(map(float, sys.argv[5:21]))
 assert all(abs(w[i] - home[i]) < 1e-6 for i in range(16)), "reset view: the home view %s, not %s" % (home, w)
+PY
+
+# A recorded desktop session (the pen and the menu only: keys are not recorded) replays to the
+# same document: the replay opens at the desktop's home view and picks along the eye's ray too.
+start_app rec.ssk --record rec.trace
+drag_mm -150 -60 50 -60 20                 # a line
+click_at $(px icon 0 3)                    # CLEAN (Clean Up, from the menu)
+fast_click_at $(px -100 -20); fast_click_at $(px -40 0)
+read -r x y <<<"$(px 20 -10)"; move $x $y; sleep 0.2
+xdotool click --repeat 2 --delay 60 1; sleep 0.8  # the curve
+move $(px -70 -6); sleep 0.2
+xdotool click --repeat 12 --delay 40 5; sleep 0.5  # the pen plane 120 mm deeper
+drag_mm -70 -6 -70 -46 20                  # the curve picked along the ray at another depth, moved down
+quit_app || fail "the recorded run failed: $(cat run.txt)"
+grep -q "^# desktop: " rec.trace || fail "the recording does not say it was made at the desktop: $(head -3 rec.trace)"
+"$sketch" replay rec.trace --fast --out replayed >replay.txt 2>&1 || fail "replay: $(cat replay.txt)"
+python3 - rec.ssk replayed/document.ssk <<'PY' || fail "the replay did not make the recorded session's document"
+import json, sys
+live, again = (json.load(open(f))["document"] for f in sys.argv[1:3])
+def curves(d): return [o["passage"] for o in d["objects"] if o["kind"] == "curve"]
+def kinds(d): return sorted(o["kind"] for o in d["objects"])
+assert kinds(live) == kinds(again), (kinds(live), kinds(again))
+assert len(curves(live)) == 1, curves(live)
+a, b = curves(live)[0], curves(again)[0]
+assert len(a) == len(b) and max(abs(p - q) for u, v in zip(a, b) for p, q in zip(u, v)) < 2.0, (a, b)
+assert all(abs(p - q) < 1e-6 for p, q in zip(live["settings"]["workspace"], again["settings"]["workspace"]))
 PY
 if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
 echo "desktop interaction: all checks passed"

@@ -64,6 +64,21 @@ TEST(TraceRecorder, RecordingReplaysExactly) {
   }
 }
 
+// `# name: value` lines before the header reach the application that replays
+// the recording (run at the desktop writes its setup so); other comments, and
+// any after the header, are ignored.
+TEST(TraceRecorder, DirectivesBeforeTheHeaderComeBack) {
+  std::ostringstream out;
+  TraceRecorder rec(out, true, {{"desktop", "600 337.5 0.75 5"}});
+  rec.flush();
+  out << "# after: the header\n";
+  auto again = parse_trace("# a note without a name\n# Made By: hand\n" + out.str(), "rec.csv");
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_TRUE(again->screen_frame);
+  ASSERT_EQ(again->directives.size(), 1u);
+  EXPECT_EQ(again->directives.at("desktop"), "600 337.5 0.75 5");
+}
+
 const char* kGappy =
     "t,sensor,x,y,z,qw,qx,qy,qz,buttons\n"
     "0.0,pen,1,0,0,1,0,0,0,0\n0.5,pen,2,0,0,1,0,0,0,0\n"

@@ -9,10 +9,12 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat4x4.hpp>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
 #include "engine/core/result.h"
+#include "game/document/document.h"
 #include "game/tools/menu/menu.h"
 #include "game/workbench/car_package.h"
 
@@ -53,6 +55,21 @@ inline void place_menu_in_view(tools::menu::MenuLayout& menu, double screen_widt
   menu.anchor_mm = {kDeskPlaneMm, half_w - (columns - 0.5) * menu.spacing_mm, half_h - 0.5 * menu.spacing_mm};
   if (rows * menu.spacing_mm > 2.0 * half_h) menu.anchor_mm.z = (rows - 0.5) * menu.spacing_mm - half_h;
   ++menu.revision;
+}
+
+// A workspace matrix as document settings and `workspace.set` hold it: 16 numbers, column-major.
+inline nlohmann::json matrix_json(const glm::dmat4& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) a.push_back(m[c][r]);
+  return a;
+}
+
+// A new document opens at `home`: its saved workspace, not an undo step (there is nothing to undo to).
+inline Status open_new_document_at(document::Document& doc, const glm::dmat4& home) {
+  nlohmann::json settings = doc.settings_json();
+  settings["workspace"] = matrix_json(home);
+  return doc.set_settings(settings);
 }
 
 struct DesktopSetup {

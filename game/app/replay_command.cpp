@@ -118,13 +118,8 @@ class ReplayCommand final : public cli::Subcommand {
       picking.mode = workbench::Workbench::Picking::Mode::ViewRay;
       picking.screen_mm_per_pixel = desktop->mm_per_pixel;
       picking.pixels = desktop->pick_pixels;
-      nlohmann::json settings = session.document().settings_json();
       const glm::dmat4 home = home_workspace(true, desktop->screen_width_mm, desktop->screen_height_mm);
-      nlohmann::json m = nlohmann::json::array();
-      for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) m.push_back(home[c][r]);
-      settings["workspace"] = m;
-      if (Status s = session.document().set_settings(settings); !s) return fail(s.error().message);
+      if (Status s = open_new_document_at(session.document(), home); !s) return fail(s.error().message);
       resources.get<workbench::Workspace>().set(home);
       place_menu_in_view(resources.get<tools::menu::MenuLayout>(), desktop->screen_width_mm, desktop->screen_height_mm);
     }

@@ -72,13 +72,6 @@
 namespace spatial::game {
 namespace {
 
-nlohmann::json matrix_json(const glm::dmat4& m) {
-  nlohmann::json a = nlohmann::json::array();
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 4; ++r) a.push_back(m[c][r]);
-  return a;
-}
-
 class Log {
  public:
   bool open(const std::string& path) {
@@ -222,9 +215,7 @@ class RunCommand final : public cli::Subcommand {
     session.editor().history() = std::move(history);
     home_ = home_workspace(desktop, sw, sh);
     if (!std::filesystem::exists(doc_) && !recovered) {  // a new document opens at the home view
-      nlohmann::json settings = session.document().settings_json();
-      settings["workspace"] = matrix_json(home_);
-      if (Status s = session.document().set_settings(settings); !s) return fail(s.error().message);
+      if (Status s = open_new_document_at(session.document(), home_); !s) return fail(s.error().message);
     }
     session.refresh_all();
     // After a recovery the journal goes on from its last record (not restarted),
@@ -370,10 +361,7 @@ class RunCommand final : public cli::Subcommand {
       }
       const glm::dmat4 m = view::framed_workspace(box, session.document().settings().workspace, screen.width_mm,
                                                   screen.height_mm, desk.head_mm.x);
-      nlohmann::json matrix = nlohmann::json::array();
-      for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) matrix.push_back(m[c][r]);
-      queue.push("workspace.set", {{"matrix", matrix}}, "frame-all");
+      queue.push("workspace.set", {{"matrix", matrix_json(m)}}, "frame-all");
       say("framed the model", now_s_);
       return true;
     };

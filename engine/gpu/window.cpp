@@ -57,6 +57,7 @@ Result<std::unique_ptr<Window>> Window::create(const WindowOptions& options) {
                       " window: " + g_glfw_error);
   }
   glfwSetWindowUserPointer(w->window_, w.get());
+  w->last_poll_s_ = glfwGetTime();
   glfwSetFramebufferSizeCallback(w->window_, [](GLFWwindow* handle, int, int) {
     static_cast<Window*>(glfwGetWindowUserPointer(handle))->resized_ = true;
   });
@@ -121,7 +122,17 @@ void Window::framebuffer_size(std::uint32_t& width, std::uint32_t& height) const
 
 bool Window::should_close() const { return glfwWindowShouldClose(window_) == GLFW_TRUE; }
 void Window::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
-void Window::poll_events() { glfwPollEvents(); }
+void Window::poll_events() {
+  const std::size_t before = button_events_.size();
+  glfwPollEvents();
+  const double now = glfwGetTime();
+  // The transitions of this poll happened since the last one: spread them over that time.
+  const std::size_t n = button_events_.size() - before;
+  const double since = std::max(last_poll_s_, now - 1.0);  // never further back than a second
+  for (std::size_t k = 0; k < n; ++k)
+    button_events_[before + k].at_s = since + (now - since) * double(k + 1) / double(n);
+  last_poll_s_ = now;
+}
 bool Window::take_resized() { return std::exchange(resized_, false); }
 
 PointerState Window::take_pointer() {
@@ -134,6 +145,7 @@ PointerState Window::take_pointer() {
     (e.button == GLFW_MOUSE_BUTTON_LEFT ? left_ : right_) = e.pressed;
     p.x = e.x;
     p.y = e.y;
+    p.button_age_s = std::max(0.0, glfwGetTime() - e.at_s);
   } else {
     left_ = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     right_ = glfwGetMouseButton(window_, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;

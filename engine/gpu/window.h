@@ -41,6 +41,10 @@ struct PointerState {
   int width = 1, height = 1;
   bool left = false, right = false, shift = false, space = false;
   double wheel = 0.0;  // notches since the last take_pointer()
+  // How long ago the button transition reported here happened (seconds; 0 when
+  // none is): under a loaded frame rate the transitions queue up and come one
+  // per call, later than they happened (take_pointer()).
+  double button_age_s = 0.0;
 };
 
 // A key press (GLFW key code and modifier bits), in the order they came.
@@ -71,8 +75,12 @@ class Window {
   bool take_resized();
   // The pointer now (the wheel since the last call). Button presses and
   // releases come one per call, in order, each with the cursor where it
-  // happened: a click made between two calls (a loaded frame rate) is
-  // reported pressed, then released, so it still counts; none is lost.
+  // happened and its age: a click made between two calls (a loaded frame
+  // rate) is reported pressed, then released, so it still counts; none is
+  // lost. GLFW gives no event times, so the transitions that one
+  // poll_events() receives are spread evenly over the time since the
+  // previous poll (the last at the poll): a double-click made within one
+  // slow frame keeps its two presses close in time and is still one.
   PointerState take_pointer();
   // The keys pressed since the last call.
   std::vector<KeyPress> take_keys();
@@ -86,7 +94,9 @@ class Window {
     int button;  // GLFW_MOUSE_BUTTON_LEFT or _RIGHT
     bool pressed;
     double x, y;
+    double at_s = 0.0;  // glfwGetTime() when it happened (estimated: poll_events())
   };
+  double last_poll_s_ = 0.0;  // glfwGetTime() at the last poll_events()
   std::deque<ButtonEvent> button_events_;  // since the last take_pointer(), oldest first
   bool left_ = false, right_ = false;      // the buttons as last reported
   VkInstance instance_ = VK_NULL_HANDLE;

@@ -19,6 +19,7 @@ void DesktopPen::update(const DesktopInput& in, double t, RawTrackerFrame& out) 
   const glm::dvec3 pen = head + (on_screen - head) * along;
   out.readings.clear();
   out.screen_frame = true;
+  out.pointer = true;
   out.time_s = t;
   // The pen points into the screen (-X): its local +Z axis turned onto -X.
   const glm::dquat into_screen = glm::angleAxis(-glm::half_pi<double>(), glm::dvec3(0, 1, 0)) *

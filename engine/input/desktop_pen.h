@@ -30,6 +30,11 @@ struct DesktopInput {
   double nib_roll_deg = 0.0;  // the pen turned about its own axis (the ribbon's across direction)
   // Keys standing in for the 3D mouse (added to a real one's axes, clamped to [-1, 1]).
   NavState nav{};
+  // How long before this poll the button state above came about (the
+  // window's PointerState::button_age_s): a transition that waited in the
+  // queue behind a slow frame is stamped when it happened, not when it came,
+  // so a double-click keeps its timing. 0: now.
+  double event_age_s = 0.0;
 };
 
 class DesktopPen {

@@ -23,7 +23,7 @@ const char* verdict_name(SampleVerdict v) {
   return "?";
 }
 
-SampleVerdict SampleGuard::check(double t, const glm::dvec3& p, const glm::dquat& q) {
+SampleVerdict SampleGuard::check(double t, const glm::dvec3& p, const glm::dquat& q, bool speed_limited) {
   for (int c = 0; c < 3; ++c)
     if (!std::isfinite(p[c])) return SampleVerdict::NonFinite;
   if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) || !std::isfinite(t))
@@ -38,7 +38,7 @@ SampleVerdict SampleGuard::check(double t, const glm::dvec3& p, const glm::dquat
   if (!has_last_ || t - last_t_ > options_.dropout_timeout_s)
     return accept(has_last_ ? SampleVerdict::Reacquired : SampleVerdict::Accepted);
   const double dt = std::max(t - last_t_, 1e-4);
-  if (glm::length(p - last_) <= options_.max_speed_mm_s * dt) return accept(SampleVerdict::Accepted);
+  if (!speed_limited || glm::length(p - last_) <= options_.max_speed_mm_s * dt) return accept(SampleVerdict::Accepted);
   // A jump: maybe this sample is wrong, maybe the last accepted one was.
   if (candidates_ > 0 && glm::length(p - cand_) <= options_.max_speed_mm_s * std::max(t - cand_t_, 1e-4)) {
     ++candidates_;

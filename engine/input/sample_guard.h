@@ -32,7 +32,10 @@ class SampleGuard {
   explicit SampleGuard(SampleGuardOptions options = {}) : options_(options) {}
 
   // Judges a sample; accepted ones (Accepted, Reacquired) become the reference.
-  SampleVerdict check(double t, const glm::dvec3& position, const glm::dquat& orientation);
+  // `speed_limited` false (a pointer's readings: RawTrackerFrame::pointer):
+  // no Jump, every finite in-range sample is taken.
+  SampleVerdict check(double t, const glm::dvec3& position, const glm::dquat& orientation,
+                      bool speed_limited = true);
   // Tracked: a good sample within the timeout before `now`.
   bool tracked(double now) const { return has_last_ && now - last_t_ <= options_.dropout_timeout_s; }
   void reset() { has_last_ = false, candidates_ = 0; }

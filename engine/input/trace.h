@@ -30,6 +30,9 @@ namespace spatial::input {
 enum class TraceSensor : std::uint8_t { Head, Pen, Aux, Nav };
 std::string_view sensor_name(TraceSensor s);
 
+// The directive a desktop recording carries (its value: game/app/desktop_view.h).
+inline constexpr std::string_view kPointerDirective = "desktop";
+
 struct TraceSample {
   double t = 0.0;
   TraceSensor sensor = TraceSensor::Pen;
@@ -44,6 +47,8 @@ struct Trace {
   // digits and '-'), for the application that recorded it: e.g. `run` at the
   // desktop writes `# desktop: ...` so a replay picks and frames as it did.
   std::map<std::string, std::string> directives;
+  // Recorded from a pointer (RawTrackerFrame::pointer): `# desktop: ...` is present.
+  [[nodiscard]] bool from_pointer() const { return directives.contains(std::string(kPointerDirective)); }
   std::vector<TraceSample> samples;
   std::vector<int> lines;  // each sample's line in its file (parse_trace; may be empty otherwise)
 };

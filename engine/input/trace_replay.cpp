@@ -6,6 +6,7 @@ namespace spatial::input {
 
 void TraceReplay::deliver(const TraceSample& s, RawTrackerFrame& out, NavState& nav) {
   out.screen_frame = trace_.screen_frame;
+  out.pointer = trace_.from_pointer();
   out.time_s = s.t;
   if (s.sensor == TraceSensor::Nav) {
     nav.connected = true;

@@ -30,6 +30,11 @@ struct RawTrackerFrame {
   std::uint32_t pen_buttons = 0;        // PenButton bits
   bool screen_frame = false;            // readings are already registered (desktop source, `# frame: screen` traces)
   double time_s = 0.0;                  // the newest reading's time
+  // The readings come from a pointer (the desktop mouse, or a trace recorded
+  // there): a cursor jumps across the window between two readings but never
+  // lies, so the sample guard sets it no speed limit (it still rejects
+  // non-finite and out-of-range values).
+  bool pointer = false;
 };
 
 // The eye points the stereo pass renders with: screen frame, with the

@@ -1,5 +1,6 @@
 #include "engine/input/tracker_source.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 
@@ -120,7 +121,11 @@ class DesktopSource final : public TrackerSource {
   DesktopSource(std::function<DesktopInput()> input, DesktopPenOptions o) : input_(std::move(input)), pen_(o) {}
   void poll(double now, RawTrackerFrame& out, NavState& nav) override {
     const DesktopInput in = input_();
-    pen_.update(in, now, out);  // stamps now
+    // Stamped when its button transition happened (a queued one came late),
+    // never before the last stamp (times never go back) nor after now.
+    const double at = std::clamp(now - std::max(in.event_age_s, 0.0), std::min(last_stamp_, now), now);
+    last_stamp_ = at;
+    pen_.update(in, at, out);
     // The keys are added to the 3D mouse's state, not to what they added last
     // frame: without a device nobody rewrites `nav`, and adding to it again
     // would keep the workspace moving after the key is released.
@@ -140,6 +145,7 @@ class DesktopSource final : public TrackerSource {
   std::function<DesktopInput()> input_;
   DesktopPen pen_;
   NavState device_{}, written_{};  // the device's part of the state, and what this source made of it
+  double last_stamp_ = -1e300;
 };
 
 }  // namespace
@@ -242,7 +248,7 @@ void TrackerInputSystem::run(frame::Context<TrackerInputSystem>& ctx) {
       seen[k] = true;
       continue;
     }
-    const SampleVerdict v = guards_[k].check(r.time_s, r.position_mm, r.orientation);
+    const SampleVerdict v = guards_[k].check(r.time_s, r.position_mm, r.orientation, !raw.pointer);
     if (v == SampleVerdict::Accepted || v == SampleVerdict::Reacquired) {
       kept.push_back(r);
       seen[k] = true;

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "engine/core/result.h"
+#include "engine/input/trace.h"
 #include "game/document/document.h"
 #include "game/tools/menu/menu.h"
 #include "game/workbench/car_package.h"
@@ -23,6 +24,7 @@ namespace spatial::game {
 // The desktop's fixed head and pen plane (screen frame, mm).
 inline constexpr double kDeskHeadMm = 700.0, kDeskPlaneMm = 150.0;
 inline constexpr const char* kDesktopDirective = "desktop";
+static_assert(input::kPointerDirective == std::string_view(kDesktopDirective), "the engine knows a desktop trace by it");
 
 // The view a new document opens with and Home (reset view) returns to. At the
 // wall: the identity workspace, 1:1 and upright (the car package where the

@@ -285,6 +285,7 @@ class RunCommand final : public cli::Subcommand {
             in.window_width = p.width;
             in.window_height = p.height;
             in.wheel_notches = p.wheel;
+            in.event_age_s = p.button_age_s;
             in.primary = (p.left && !p.shift) || p.space;
             in.secondary = p.right;
             in.aux_primary = p.left && p.shift;
@@ -489,7 +490,9 @@ class RunCommand final : public cli::Subcommand {
                 {screen.width_mm, screen.height_mm, bench.picking.screen_mm_per_pixel, bench.picking.pixels});
           recorder = std::make_unique<input::TraceRecorder>(record_file, delivered.screen_frame, directives);
         }
-        recorder->record(delivered, &resources.get<input::NavInput>().state, t);
+        // At the desktop the readings carry their button's time (a queued click's is earlier
+        // than the frame's): the 3D-mouse row goes with them, so the trace's times never go back.
+        recorder->record(delivered, &resources.get<input::NavInput>().state, desktop ? delivered.time_s : t);
       }
       for (const std::string& m : source_problems.update(source->status(), t)) {
         log_.line(m);

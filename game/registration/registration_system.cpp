@@ -28,8 +28,11 @@ void RegistrationSystem::run(frame::Context<RegistrationSystem>& ctx) {
         const calib::Pose p = reg.to_screen({r.position_mm, r.orientation});
         // Checked before and after the filters: a NaN would also poison the filters' state.
         if (finite(p.position) && finite(p.orientation)) {
-          const glm::dvec3 position = pen_position_.filter(p.position, r.time_s);
-          const glm::dquat orientation = pen_rotation_.filter(p.orientation, r.time_s);
+          // A pointer (the desktop mouse) is exact to the pixel and has no jitter to
+          // smooth: filtering it would only put the pen behind the cursor after a
+          // quick move (a click there would land short of where it was aimed).
+          const glm::dvec3 position = raw.pointer ? p.position : pen_position_.filter(p.position, r.time_s);
+          const glm::dquat orientation = raw.pointer ? p.orientation : pen_rotation_.filter(p.orientation, r.time_s);
           if (finite(position) && finite(orientation)) {
             pen.raw_position_mm = p.position;
             pen.position_mm = position;

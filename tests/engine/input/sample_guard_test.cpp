@@ -27,6 +27,18 @@ TEST(SampleGuard, RejectsEachKindOfFault) {
   EXPECT_EQ(g.check(0.3, {400, 0, 0}, kId), SampleVerdict::Reacquired);  // after a dropout anything goes
 }
 
+// A pointer's cursor jumps across the window between two frames: no Jump,
+// but still no NaN and nothing out of range.
+TEST(SampleGuard, APointerHasNoSpeedLimit) {
+  SampleGuard g;
+  EXPECT_EQ(g.check(0.00, {0, 0, 0}, kId, false), SampleVerdict::Accepted);
+  EXPECT_EQ(g.check(0.01, {500, 0, 0}, kId, false), SampleVerdict::Accepted);  // 50 m/s
+  EXPECT_EQ(g.check(0.01, {0, 900, 0}, kId, false), SampleVerdict::Accepted);  // same stamp
+  EXPECT_EQ(g.check(0.02, {NAN, 0, 0}, kId, false), SampleVerdict::NonFinite);
+  EXPECT_EQ(g.check(0.02, {1e308, 0, 0}, kId, false), SampleVerdict::OutOfRange);
+  EXPECT_EQ(g.check(0.03, {500, 0, 0}, kId), SampleVerdict::Jump);  // a tracker's sample is still judged
+}
+
 TEST(SampleGuard, PositionsOutsideThePlausibleVolumeNeverPass) {
   SampleGuard g;
   EXPECT_EQ(g.check(0.00, {0, 0, 0}, kId), SampleVerdict::Accepted);

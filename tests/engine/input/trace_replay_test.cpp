@@ -187,6 +187,34 @@ TEST(DesktopPen, MouseOnAPlaneWheelForDepthKeysForButtons) {
   EXPECT_NEAR(std::abs(across.z), 1.0, 1e-12);
 }
 
+// A button transition that waited behind a slow frame is stamped when it
+// happened (now - its age), never before the last stamp nor after now, and the
+// readings say they come from a pointer (no speed limit in the guard).
+TEST(DesktopPen, AQueuedTransitionIsStampedWhenItHappened) {
+  DesktopInput in{.cursor_x = 10, .cursor_y = 10, .window_width = 100, .window_height = 100};
+  auto source = make_desktop_source([&] { return in; });
+  RawTrackerFrame f;
+  NavState nav;
+  source->poll(1.0, f, nav);
+  EXPECT_DOUBLE_EQ(f.time_s, 1.0);
+  EXPECT_TRUE(f.pointer);
+  in.primary = true;
+  in.event_age_s = 0.2;  // pressed at 1.05, delivered at 1.25
+  source->poll(1.25, f, nav);
+  EXPECT_DOUBLE_EQ(f.time_s, 1.05);
+  ASSERT_FALSE(f.readings.empty());
+  EXPECT_DOUBLE_EQ(f.readings[0].time_s, 1.05);
+  in.event_age_s = 1.0;  // older than the last stamp: kept in order
+  source->poll(1.5, f, nav);
+  EXPECT_DOUBLE_EQ(f.time_s, 1.05);
+  in.event_age_s = 0.0;
+  source->poll(1.75, f, nav);
+  EXPECT_DOUBLE_EQ(f.time_s, 1.75);
+  in.event_age_s = -3.0;  // a clock glitch: never after now
+  source->poll(2.0, f, nav);
+  EXPECT_DOUBLE_EQ(f.time_s, 2.0);
+}
+
 TEST(DesktopPen, KeysStandInForThe3DMouse) {
   DesktopInput keys{.cursor_x = 10, .cursor_y = 10, .window_width = 100, .window_height = 100};
   keys.nav.translation = {0.6, 0.0, 0.0};

@@ -4,9 +4,12 @@
 // each checked in the document and undone.
 #include <gtest/gtest.h>
 
+#include <deque>
 #include <random>
 
 #include "engine/geom/curve_query.h"
+#include "engine/input/desktop_pen.h"
+#include "engine/input/tracker_source.h"
 #include "game/core/tool_registry.h"
 #include "game/gesture/gesture_generator.h"
 #include "game/tools/clean_up_curve/clean_up_curve.h"
@@ -25,6 +28,7 @@ namespace {
 using workbench::Mode;
 
 struct World : test::ToolWorld {
+  using test::ToolWorld::ToolWorld;
   bool told(const std::string& part) const {
     for (const std::string& n : notices)
       if (n.find(part) != std::string::npos) return true;
@@ -1355,6 +1359,61 @@ TEST(SessionMergeKeys, AnEarlierSessionsLastStepIsNeverMergedInto) {
   box.push("workspace.set", {{"matrix", moved}}, "workspace-1");
   ASSERT_TRUE(second.apply(box).errors.empty());
   EXPECT_EQ(second.editor().history().size(), 2u) << "a step of its own, undone on its own";
+}
+
+// A desktop mouse under a loaded frame rate (250 ms frames): the four button
+// transitions of a double-click all arrive in one slow frame and come out one
+// per frame (gpu::Window). Each is stamped when it happened, so the two
+// presses stay 0.1 s apart and finish the curve; stamped with the frames'
+// times they were 0.5 s apart and the double-click was taken for two clicks.
+TEST(CleanUpCurve, ADoubleClickQueuedBehindSlowFramesStillFinishesTheCurve) {
+  struct Event {
+    double x, y;
+    bool pressed;
+    double at_s;  // when the user did it
+  };
+  std::deque<Event> queue;
+  input::DesktopInput now_in{.cursor_x = 500, .cursor_y = 500, .window_width = 1000, .window_height = 1000};
+  double frame_t = 0.0;
+  auto source = input::make_desktop_source([&] {
+    input::DesktopInput in = now_in;
+    in.event_age_s = 0.0;
+    // The window's queue: what happened before this frame, one transition per frame.
+    if (!queue.empty() && queue.front().at_s <= frame_t) {
+      const Event e = queue.front();
+      queue.pop_front();
+      in.cursor_x = e.x, in.cursor_y = e.y, in.primary = e.pressed;
+      in.event_age_s = frame_t - e.at_s;
+      now_in.primary = e.pressed, now_in.cursor_x = e.x, now_in.cursor_y = e.y;
+    }
+    return in;
+  });
+  World w(std::shared_ptr<input::TrackerSource>(std::move(source)));
+  w.bench().mode = Mode::CleanUp;
+  w.bench().tool = workbench::Tool::Select;
+  auto frames_until_drained = [&] {
+    for (int k = 0; k < 12; ++k) {
+      frame_t += 0.25;
+      w.run(frame_t);
+    }
+  };
+  auto click_at = [&](double x, double y, double at) {
+    queue.push_back({x, y, true, at});
+    queue.push_back({x, y, false, at + 0.05});
+  };
+  w.run(0.0);
+  click_at(300, 500, 0.1);
+  frames_until_drained();
+  click_at(500, 400, frame_t + 0.1);
+  frames_until_drained();
+  // The double-click: presses at +0.1 s and +0.2 s, all four inside the next frame.
+  click_at(700, 500, frame_t + 0.02);
+  click_at(700, 500, frame_t + 0.12);
+  frames_until_drained();
+  EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
+  const auto curves = w.all<document::Curve>();
+  ASSERT_EQ(curves.size(), 1u) << "the double-click was not recognised";
+  EXPECT_EQ(curves[0]->passage.size(), 3u);
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ PACKAGES=(
   mesa-vulkan-drivers libvulkan-dev vulkan-tools vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools
   libglfw3-dev libglm-dev libosd-dev libhidapi-dev libstb-dev
-  nlohmann-json3-dev libcli11-dev libeigen3-dev libtinygltf-dev
+  nlohmann-json3-dev libcli11-dev libeigen3-dev libtinygltf-dev libsqlite3-dev sqlite3
   libgtest-dev libgmock-dev libbenchmark-dev
   libocct-modeling-data-dev libocct-modeling-algorithms-dev libocct-data-exchange-dev libocct-visualization-dev
   libocct-ocaf-dev libtbb-dev

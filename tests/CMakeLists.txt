@@ -135,8 +135,8 @@ spatial_test(game_document_test
   SOURCES game/document/document_test.cpp game/document/journal_test.cpp game/document/gltf_export_test.cpp
           game/document/hostile_document_test.cpp
           game/document/builtin_commands_bounds_test.cpp game/document/export_budget_test.cpp
-          game/document/history_alternatives_test.cpp
-  DEPS TinyGLTF::TinyGLTF
+          game/document/history_alternatives_test.cpp game/document/document_store_test.cpp
+  DEPS TinyGLTF::TinyGLTF SQLite::SQLite3
   WHOLE game_document
   TIMEOUT 300)
 

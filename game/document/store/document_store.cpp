@@ -1,0 +1,861 @@
+#include "game/document/store/document_store.h"
+
+#include <fcntl.h>
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "game/document/store/value_codec.h"
+
+namespace spatial::document::store {
+
+using nlohmann::json;
+
+namespace {
+
+// The schema, version 1 (docs/FILE_FORMAT.md explains every table and column).
+constexpr const char* kSchema = R"sql(
+CREATE TABLE meta(
+  key TEXT PRIMARY KEY,        -- format, next_id, current_node, settings, unknown_fields, created_by
+  value TEXT NOT NULL
+) WITHOUT ROWID;
+CREATE TABLE vals(
+  id INTEGER PRIMARY KEY,
+  hash INTEGER NOT NULL,       -- FNV-1a 64 of data (as a signed integer)
+  data BLOB NOT NULL           -- a value: CBOR with packed float64 arrays (value_codec.h)
+);
+CREATE INDEX vals_by_hash ON vals(hash);
+CREATE TABLE states(
+  id INTEGER PRIMARY KEY,
+  object INTEGER NOT NULL,     -- the object's id
+  kind TEXT NOT NULL,          -- layer, stroke, ribbon, curve, surface, guide, or a newer kind
+  hash INTEGER NOT NULL        -- of (object, kind, fields): finds an equal state
+);
+CREATE INDEX states_by_hash ON states(hash);
+CREATE TABLE state_fields(
+  state INTEGER NOT NULL REFERENCES states(id),
+  field TEXT NOT NULL,         -- a top-level field of the object: samples, curve, colour, layer, ...
+  value INTEGER NOT NULL REFERENCES vals(id),
+  PRIMARY KEY(state, field)
+) WITHOUT ROWID;
+CREATE INDEX state_fields_by_value ON state_fields(value);
+CREATE TABLE objects(
+  id INTEGER PRIMARY KEY,      -- the object's id
+  state INTEGER NOT NULL REFERENCES states(id)
+);
+CREATE INDEX objects_by_state ON objects(state);
+CREATE TABLE damaged(
+  seq INTEGER PRIMARY KEY,
+  json TEXT NOT NULL           -- an object that could not be read, written back as it came
+);
+CREATE TABLE nodes(
+  id INTEGER PRIMARY KEY,      -- 1, 2, ... in the order they were recorded; 0 is the empty document
+  parent INTEGER NOT NULL,
+  command TEXT NOT NULL,       -- stroke.draw, curve.move_point, ...
+  name TEXT,                   -- a design alternative's name
+  merge_key TEXT,
+  time_s REAL NOT NULL,
+  settings_before TEXT,        -- JSON, NULL when the command left the settings alone
+  settings_after TEXT
+);
+CREATE TABLE node_params(
+  node INTEGER NOT NULL REFERENCES nodes(id),
+  field TEXT NOT NULL,         -- a top-level parameter ('' holds parameters that are not an object)
+  value INTEGER NOT NULL REFERENCES vals(id),
+  PRIMARY KEY(node, field)
+) WITHOUT ROWID;
+CREATE INDEX node_params_by_value ON node_params(value);
+CREATE TABLE changes(
+  node INTEGER NOT NULL REFERENCES nodes(id),
+  seq INTEGER NOT NULL,        -- the order the command touched its objects in
+  object INTEGER NOT NULL,
+  before INTEGER REFERENCES states(id),  -- NULL: the object did not exist
+  after INTEGER REFERENCES states(id),   -- NULL: the command erased it
+  PRIMARY KEY(node, seq)
+) WITHOUT ROWID;
+CREATE INDEX changes_by_before ON changes(before);
+CREATE INDEX changes_by_after ON changes(after);
+)sql";
+
+std::string sqlite_message(sqlite3* db) { return db ? sqlite3_errmsg(db) : "out of memory"; }
+
+// A prepared statement, reset on scope exit.
+struct Bound {
+  sqlite3_stmt* s;
+  ~Bound() {
+    sqlite3_reset(s);
+    sqlite3_clear_bindings(s);
+  }
+  Bound& i64(int k, std::int64_t v) {
+    sqlite3_bind_int64(s, k, v);
+    return *this;
+  }
+  Bound& real(int k, double v) {
+    sqlite3_bind_double(s, k, v);
+    return *this;
+  }
+  Bound& text(int k, const std::string& v) {
+    sqlite3_bind_text(s, k, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Bound& null(int k) {
+    sqlite3_bind_null(s, k);
+    return *this;
+  }
+  Bound& blob(int k, const std::vector<std::uint8_t>& v) {
+    sqlite3_bind_blob(s, k, v.data(), static_cast<int>(v.size()), SQLITE_STATIC);
+    return *this;
+  }
+  Bound& opt_state(int k, std::int64_t v) { return v == 0 ? null(k) : i64(k, v); }
+  int step() { return sqlite3_step(s); }
+};
+
+std::int64_t as_signed(std::uint64_t h) {
+  std::int64_t v;
+  std::memcpy(&v, &h, 8);
+  return v;
+}
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  for (int k = 0; k < 8; ++k) h = (h ^ ((v >> (8 * k)) & 0xff)) * 1099511628211ull;
+  return h;
+}
+std::uint64_t mix(std::uint64_t h, std::string_view s) {
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return (h ^ 0xff) * 1099511628211ull;  // a separator: "ab"+"c" differs from "a"+"bc"
+}
+
+// The backups that exist beside `path` (FILE.bak1, .bak2, .bak3), for a message.
+std::string backups_beside(const std::string& path) {
+  std::string out;
+  for (int k = 1; k <= 9; ++k) {
+    const std::string b = path + ".bak" + std::to_string(k);
+    if (std::filesystem::exists(b)) out += (out.empty() ? "" : ", ") + b;
+  }
+  return out.empty() ? "no backup of it exists" : "the backups are " + out + " (open one, or copy it over the file)";
+}
+
+// A transaction that rolls back unless committed.
+class Tx {
+ public:
+  explicit Tx(sqlite3* db) : db_(db) { ok_ = sqlite3_exec(db_, "BEGIN IMMEDIATE", nullptr, nullptr, nullptr) == SQLITE_OK; }
+  ~Tx() {
+    if (ok_ && !done_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  }
+  bool began() const { return ok_; }
+  Status commit() {
+    if (sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr) != SQLITE_OK) return make_error(sqlite_message(db_));
+    done_ = true;
+    return {};
+  }
+
+ private:
+  sqlite3* db_;
+  bool ok_ = false, done_ = false;
+};
+
+}  // namespace
+
+bool is_store_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[16] = {};
+  in.read(head, 16);
+  return in.gcount() == 16 && std::memcmp(head, "SQLite format 3\0", 16) == 0;
+}
+
+DocumentStore::DocumentStore(sqlite3* db, std::string path, const Document& doc, const History& history)
+    : db_(db), path_(std::move(path)), doc_(doc), history_(history) {}
+
+DocumentStore::~DocumentStore() {
+  for (auto& [sql, s] : statements_) sqlite3_finalize(s);
+  if (db_) sqlite3_close(db_);
+}
+
+sqlite3_stmt* DocumentStore::statement(const char* sql) {
+  auto it = statements_.find(sql);
+  if (it != statements_.end()) return it->second;
+  sqlite3_stmt* s = nullptr;
+  if (sqlite3_prepare_v3(db_, sql, -1, SQLITE_PREPARE_PERSISTENT, &s, nullptr) != SQLITE_OK) {
+    // A damaged schema: the caller's step on a null statement fails with SQLITE_MISUSE.
+    fail("preparing a statement", sqlite_message(db_));
+    return nullptr;
+  }
+  statements_.emplace(sql, s);
+  return s;
+}
+
+void DocumentStore::fail(const std::string& what, const std::string& message) {
+  if (error_.empty()) error_ = "'" + path_ + "': " + what + " failed: " + message;
+}
+
+namespace {
+
+Result<sqlite3*> open_db(const std::string& path, bool create) {
+  sqlite3* db = nullptr;
+  const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0) | SQLITE_OPEN_NOMUTEX;
+  if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
+    const std::string m = sqlite_message(db);
+    sqlite3_close(db);
+    return make_error("'" + path + "' cannot be opened: " + m);
+  }
+  sqlite3_extended_result_codes(db, 1);
+  sqlite3_busy_timeout(db, 2000);
+  // Durable when a command returns: the write-ahead log, synced at every commit.
+  const char* pragmas = "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; PRAGMA foreign_keys=OFF;";
+  char* err = nullptr;
+  if (sqlite3_exec(db, pragmas, nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string m = err ? err : sqlite_message(db);
+    sqlite3_free(err);
+    sqlite3_close(db);
+    return make_error(m);
+  }
+  return db;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<DocumentStore>> DocumentStore::create(const std::string& path, const Document& doc,
+                                                             const History& history, const json& unknown_fields) {
+  if (std::filesystem::exists(path)) return make_error("'" + path + "' exists already; a new document is not written over it");
+  auto db = open_db(path, true);
+  if (!db) return make_error("'" + path + "' cannot be written as a document database: " + db.error().message);
+  std::unique_ptr<DocumentStore> store(new DocumentStore(*db, path, doc, history));
+  if (Status s = store->init_schema(); !s) return s.error();
+  if (Status s = store->write_all(unknown_fields); !s) return s.error();
+  return store;
+}
+
+Status DocumentStore::init_schema() {
+  char* err = nullptr;
+  std::string sql = std::string("BEGIN;") + kSchema + "PRAGMA user_version=" + std::to_string(kSchemaVersion) +
+                    "; PRAGMA application_id=" + std::to_string(kApplicationId) + "; COMMIT;";
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string m = err ? err : sqlite_message(db_);
+    sqlite3_free(err);
+    return make_error("'" + path_ + "': the schema could not be written: " + m);
+  }
+  return {};
+}
+
+Status DocumentStore::set_meta(const std::string& key, const std::string& value) {
+  Bound b{statement("INSERT OR REPLACE INTO meta(key, value) VALUES(?, ?)")};
+  if (b.text(1, key).text(2, value).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
+  return {};
+}
+
+Status DocumentStore::write_document_meta() {
+  if (Status s = set_meta("current_node", std::to_string(history_.current())); !s) return s;
+  if (Status s = set_meta("next_id", std::to_string(doc_.next_id())); !s) return s;
+  return set_meta("settings", doc_.settings_json().dump());
+}
+
+Result<std::int64_t> DocumentStore::put_value(const json& value) {
+  const std::vector<std::uint8_t> bytes = encode_value(value);
+  const std::uint64_t h = value_hash(bytes);
+  for (std::int64_t id : values_by_hash_[h]) {  // equal hashes: compare the bytes
+    Bound b{statement("SELECT data FROM vals WHERE id = ?")};
+    if (b.i64(1, id).step() != SQLITE_ROW) continue;
+    const auto n = static_cast<std::size_t>(sqlite3_column_bytes(b.s, 0));
+    if (n == bytes.size() && std::memcmp(sqlite3_column_blob(b.s, 0), bytes.data(), n) == 0) return id;
+  }
+  Bound b{statement("INSERT INTO vals(hash, data) VALUES(?, ?)")};
+  if (b.i64(1, as_signed(h)).blob(2, bytes).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
+  const std::int64_t id = sqlite3_last_insert_rowid(db_);
+  values_by_hash_[h].push_back(id);
+  return id;
+}
+
+Result<std::int64_t> DocumentStore::put_state(const json& object) {
+  if (!object.is_object() || !object.contains("id") || !object["id"].is_number_unsigned() || !object.contains("kind") ||
+      !object["kind"].is_string())
+    return make_error("an object without an id and a kind: " + object.dump().substr(0, 80));
+  const auto id = object["id"].get<ObjectId>();
+  const std::string kind = object["kind"].get<std::string>();
+  std::vector<std::pair<std::string, std::int64_t>> fields;  // sorted by name (json objects are)
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    if (it.key() == "id" || it.key() == "kind") continue;
+    auto v = put_value(it.value());
+    if (!v) return v.error();
+    fields.emplace_back(it.key(), *v);
+  }
+  std::uint64_t h = mix(mix(1469598103934665603ull, id), kind);
+  for (const auto& [name, v] : fields) h = mix(mix(h, name), static_cast<std::uint64_t>(v));
+  for (std::int64_t sid : states_by_hash_[h]) {  // an equal state: the same object, kind and fields
+    Bound s{statement("SELECT object, kind FROM states WHERE id = ?")};
+    if (s.i64(1, sid).step() != SQLITE_ROW || static_cast<ObjectId>(sqlite3_column_int64(s.s, 0)) != id ||
+        kind != reinterpret_cast<const char*>(sqlite3_column_text(s.s, 1)))
+      continue;
+    std::vector<std::pair<std::string, std::int64_t>> stored;
+    Bound f{statement("SELECT field, value FROM state_fields WHERE state = ? ORDER BY field")};
+    f.i64(1, sid);
+    while (f.step() == SQLITE_ROW)
+      stored.emplace_back(reinterpret_cast<const char*>(sqlite3_column_text(f.s, 0)), sqlite3_column_int64(f.s, 1));
+    if (stored == fields) return sid;
+  }
+  {
+    Bound s{statement("INSERT INTO states(object, kind, hash) VALUES(?, ?, ?)")};
+    if (s.i64(1, static_cast<std::int64_t>(id)).text(2, kind).i64(3, as_signed(h)).step() != SQLITE_DONE)
+      return make_error(sqlite_message(db_));
+  }
+  const std::int64_t sid = sqlite3_last_insert_rowid(db_);
+  for (const auto& [name, v] : fields) {
+    Bound f{statement("INSERT INTO state_fields(state, field, value) VALUES(?, ?, ?)")};
+    if (f.i64(1, sid).text(2, name).i64(3, v).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
+  }
+  states_by_hash_[h].push_back(sid);
+  return sid;
+}
+
+Status DocumentStore::set_object(ObjectId id, std::int64_t state) {
+  if (state == 0) {
+    Bound b{statement("DELETE FROM objects WHERE id = ?")};
+    if (b.i64(1, static_cast<std::int64_t>(id)).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
+    return {};
+  }
+  Bound b{statement("INSERT OR REPLACE INTO objects(id, state) VALUES(?, ?)")};
+  if (b.i64(1, static_cast<std::int64_t>(id)).i64(2, state).step() != SQLITE_DONE)
+    return make_error(sqlite_message(db_));
+  return {};
+}
+
+Status DocumentStore::collect(const std::vector<std::int64_t>& candidates) {
+  std::set<std::int64_t> states(candidates.begin(), candidates.end());
+  states.erase(0);
+  std::set<std::int64_t> values;
+  for (std::int64_t s : states) {
+    Bound used{statement(
+        "SELECT EXISTS(SELECT 1 FROM objects WHERE state = ?1) OR EXISTS(SELECT 1 FROM changes WHERE before = ?1) OR "
+        "EXISTS(SELECT 1 FROM changes WHERE after = ?1)")};
+    if (used.i64(1, s).step() != SQLITE_ROW) return make_error(sqlite_message(db_));
+    if (sqlite3_column_int(used.s, 0) != 0) continue;
+    {
+      Bound f{statement("SELECT value FROM state_fields WHERE state = ?")};
+      f.i64(1, s);
+      while (f.step() == SQLITE_ROW) values.insert(sqlite3_column_int64(f.s, 0));
+    }
+    std::uint64_t h = 0;
+    {
+      Bound q{statement("SELECT hash FROM states WHERE id = ?")};
+      if (q.i64(1, s).step() == SQLITE_ROW) {
+        const std::int64_t v = sqlite3_column_int64(q.s, 0);
+        std::memcpy(&h, &v, 8);
+      }
+    }
+    auto& same = states_by_hash_[h];
+    std::erase(same, s);
+    Bound d1{statement("DELETE FROM state_fields WHERE state = ?")};
+    Bound d2{statement("DELETE FROM states WHERE id = ?")};
+    if (d1.i64(1, s).step() != SQLITE_DONE || d2.i64(1, s).step() != SQLITE_DONE)
+      return make_error(sqlite_message(db_));
+  }
+  for (std::int64_t v : values) {
+    Bound used{statement(
+        "SELECT EXISTS(SELECT 1 FROM state_fields WHERE value = ?1) OR EXISTS(SELECT 1 FROM node_params WHERE value = "
+        "?1)")};
+    if (used.i64(1, v).step() != SQLITE_ROW) return make_error(sqlite_message(db_));
+    if (sqlite3_column_int(used.s, 0) != 0) continue;
+    std::uint64_t h = 0;
+    {
+      Bound q{statement("SELECT hash FROM vals WHERE id = ?")};
+      if (q.i64(1, v).step() == SQLITE_ROW) {
+        const std::int64_t x = sqlite3_column_int64(q.s, 0);
+        std::memcpy(&h, &x, 8);
+      }
+    }
+    std::erase(values_by_hash_[h], v);
+    Bound d{statement("DELETE FROM vals WHERE id = ?")};
+    if (d.i64(1, v).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
+  }
+  return {};
+}
+
+Status DocumentStore::write_node(const HistoryNode& node, bool merged) {
+  std::vector<std::int64_t> garbage;
+  std::vector<std::int64_t> old_values;
+  const auto nid = static_cast<std::int64_t>(node.id);
+  if (merged) {  // a drag frame: the node's own rows are rewritten, nothing else
+    {
+      Bound q{statement("SELECT before, after FROM changes WHERE node = ?")};
+      q.i64(1, nid);
+      while (q.step() == SQLITE_ROW) {
+        garbage.push_back(sqlite3_column_int64(q.s, 0));
+        garbage.push_back(sqlite3_column_int64(q.s, 1));
+      }
+    }
+    {
+      Bound q{statement("SELECT value FROM node_params WHERE node = ?")};
+      q.i64(1, nid);
+      while (q.step() == SQLITE_ROW) old_values.push_back(sqlite3_column_int64(q.s, 0));
+    }
+    Bound d1{statement("DELETE FROM changes WHERE node = ?")};
+    Bound d2{statement("DELETE FROM node_params WHERE node = ?")};
+    Bound d3{statement("DELETE FROM nodes WHERE id = ?")};
+    if (d1.i64(1, nid).step() != SQLITE_DONE || d2.i64(1, nid).step() != SQLITE_DONE ||
+        d3.i64(1, nid).step() != SQLITE_DONE)
+      return make_error(sqlite_message(db_));
+  }
+  {
+    Bound b{statement(
+        "INSERT INTO nodes(id, parent, command, name, merge_key, time_s, settings_before, settings_after) "
+        "VALUES(?, ?, ?, ?, ?, ?, ?, ?)")};
+    b.i64(1, nid).i64(2, static_cast<std::int64_t>(node.parent)).text(3, node.command).real(6, node.time_s);
+    if (!node.name.empty()) b.text(4, node.name);
+    if (!node.merge_key.empty()) b.text(5, node.merge_key);
+    if (!node.delta.settings_before.is_null())
+      b.text(7, node.delta.settings_before.dump()).text(8, node.delta.settings_after.dump());
+    if (b.step() != SQLITE_DONE) return make_error(sqlite_message(db_));
+  }
+  auto put_param = [&](const std::string& field, const json& v) -> Status {
+    auto id = put_value(v);
+    if (!id) return id.error();
+    Bound b{statement("INSERT INTO node_params(node, field, value) VALUES(?, ?, ?)")};
+    if (b.i64(1, nid).text(2, field).i64(3, *id).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
+    return {};
+  };
+  if (node.params.is_object()) {
+    for (auto it = node.params.begin(); it != node.params.end(); ++it)
+      if (Status s = put_param(it.key(), it.value()); !s) return s;
+  } else if (Status s = put_param("", node.params); !s) {
+    return s;
+  }
+  std::int64_t seq = 0;
+  for (const ObjectChange& c : node.delta.objects) {
+    std::int64_t before = 0, after = 0;
+    if (!c.before.is_null()) {
+      auto s = put_state(c.before);
+      if (!s) return s.error();
+      before = *s;
+    }
+    if (!c.after.is_null()) {
+      auto s = put_state(c.after);
+      if (!s) return s.error();
+      after = *s;
+    }
+    {
+      Bound b{statement("INSERT INTO changes(node, seq, object, before, after) VALUES(?, ?, ?, ?, ?)")};
+      b.i64(1, nid).i64(2, seq++).i64(3, static_cast<std::int64_t>(c.id)).opt_state(4, before).opt_state(5, after);
+      if (b.step() != SQLITE_DONE) return make_error(sqlite_message(db_));
+    }
+    {
+      Bound q{statement("SELECT state FROM objects WHERE id = ?")};
+      if (q.i64(1, static_cast<std::int64_t>(c.id)).step() == SQLITE_ROW) garbage.push_back(sqlite3_column_int64(q.s, 0));
+    }
+    if (Status s = set_object(c.id, after); !s) return s;
+  }
+  if (node.id >= parents_.size()) parents_.resize(node.id + 1, 0);
+  parents_[node.id] = node.parent;
+  current_ = node.id;
+  if (Status s = write_document_meta(); !s) return s;
+  if (Status s = collect(garbage); !s) return s;
+  if (!old_values.empty()) {  // a merged node's old parameters: values nothing else uses
+    for (std::int64_t v : old_values) {
+      Bound used{statement(
+          "SELECT EXISTS(SELECT 1 FROM state_fields WHERE value = ?1) OR EXISTS(SELECT 1 FROM node_params WHERE value "
+          "= ?1)")};
+      if (used.i64(1, v).step() != SQLITE_ROW) return make_error(sqlite_message(db_));
+      if (sqlite3_column_int(used.s, 0) != 0) continue;
+      Bound q{statement("SELECT hash FROM vals WHERE id = ?")};
+      std::uint64_t h = 0;
+      if (q.i64(1, v).step() == SQLITE_ROW) {
+        const std::int64_t x = sqlite3_column_int64(q.s, 0);
+        std::memcpy(&h, &x, 8);
+      }
+      std::erase(values_by_hash_[h], v);
+      Bound d{statement("DELETE FROM vals WHERE id = ?")};
+      if (d.i64(1, v).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
+    }
+  }
+  return {};
+}
+
+void DocumentStore::executed(const HistoryNode& node, bool merged) {
+  if (!error_.empty()) return;  // after a failure the file stays as it was last consistent
+  Tx tx(db_);
+  if (!tx.began()) return fail("saving '" + node.command + "'", sqlite_message(db_));
+  if (Status s = write_node(node, merged); !s) return fail("saving '" + node.command + "'", s.error().message);
+  if (Status s = tx.commit(); !s) return fail("saving '" + node.command + "'", s.error().message);
+}
+
+Status DocumentStore::write_moved(NodeId from, NodeId to) {
+  // Undo from `from` up to the common ancestor, then redo down to `to`: the
+  // objects table takes each change's before (undo) or after (redo) state.
+  auto depth = [&](NodeId n) {
+    int d = 0;
+    while (n != 0 && n < parents_.size()) n = parents_[n], ++d;
+    return d;
+  };
+  std::vector<NodeId> up, down;
+  NodeId a = from, b = to;
+  int da = depth(a), db = depth(b);
+  while (da > db) up.push_back(a), a = parents_[a], --da;
+  while (db > da) down.push_back(b), b = parents_[b], --db;
+  while (a != b) {
+    up.push_back(a), a = parents_[a];
+    down.push_back(b), b = parents_[b];
+  }
+  std::vector<std::int64_t> garbage;
+  auto apply = [&](NodeId n, bool forward) -> Status {
+    std::vector<std::pair<ObjectId, std::int64_t>> rows;
+    {
+      Bound q{statement(forward ? "SELECT object, after FROM changes WHERE node = ? ORDER BY seq"
+                                : "SELECT object, before FROM changes WHERE node = ? ORDER BY seq DESC")};
+      q.i64(1, static_cast<std::int64_t>(n));
+      while (q.step() == SQLITE_ROW)
+        rows.emplace_back(static_cast<ObjectId>(sqlite3_column_int64(q.s, 0)), sqlite3_column_int64(q.s, 1));
+    }
+    for (const auto& [object, state] : rows) {
+      {
+        Bound q{statement("SELECT state FROM objects WHERE id = ?")};
+        if (q.i64(1, static_cast<std::int64_t>(object)).step() == SQLITE_ROW)
+          garbage.push_back(sqlite3_column_int64(q.s, 0));
+      }
+      if (Status s = set_object(object, state); !s) return s;
+    }
+    return {};
+  };
+  for (NodeId n : up)
+    if (Status s = apply(n, false); !s) return s;
+  for (auto it = down.rbegin(); it != down.rend(); ++it)
+    if (Status s = apply(*it, true); !s) return s;
+  current_ = to;
+  if (Status s = write_document_meta(); !s) return s;
+  return collect(garbage);  // states written at creation that no change explains
+}
+
+void DocumentStore::moved(NodeId current) {
+  if (!error_.empty()) return;
+  Tx tx(db_);
+  if (!tx.began()) return fail("saving an undo or redo", sqlite_message(db_));
+  if (Status s = write_moved(current_, current); !s) return fail("saving an undo or redo", s.error().message);
+  if (Status s = tx.commit(); !s) return fail("saving an undo or redo", s.error().message);
+}
+
+void DocumentStore::named(NodeId node, const std::string& name) {
+  if (!error_.empty()) return;
+  Bound b{statement("UPDATE nodes SET name = ? WHERE id = ?")};
+  if (name.empty()) {
+    b.null(1);
+  } else {
+    b.text(1, name);
+  }
+  if (b.i64(2, static_cast<std::int64_t>(node)).step() != SQLITE_DONE)
+    fail("saving the name '" + name + "'", sqlite_message(db_));
+}
+
+Status DocumentStore::set_unknown_fields(const json& fields) {
+  if (Status s = set_meta("unknown_fields", (fields.is_object() ? fields : json::object()).dump()); !s)
+    return make_error("'" + path_ + "': " + s.error().message);
+  return {};
+}
+
+Status DocumentStore::write_all(const json& unknown_fields) {
+  Tx tx(db_);
+  if (!tx.began()) return make_error("'" + path_ + "': " + sqlite_message(db_));
+  const char* clear =
+      "DELETE FROM objects; DELETE FROM changes; DELETE FROM node_params; DELETE FROM nodes; DELETE FROM "
+      "state_fields; DELETE FROM states; DELETE FROM vals; DELETE FROM damaged; DELETE FROM meta;";
+  if (sqlite3_exec(db_, clear, nullptr, nullptr, nullptr) != SQLITE_OK)
+    return make_error("'" + path_ + "': " + sqlite_message(db_));
+  values_by_hash_.clear();
+  states_by_hash_.clear();
+  parents_.assign(history_.size() + 1, 0);
+  auto failed = [&](const Status& s) { return make_error("'" + path_ + "': " + s.error().message); };
+  if (Status s = set_meta("format", "spatial-sketch-document"); !s) return failed(s);
+  if (Status s = set_unknown_fields(unknown_fields); !s) return s;
+  // The history first (each node's states), then the document's objects (mostly the same states).
+  for (NodeId n = 1; n <= history_.size(); ++n)
+    if (Status s = write_node(history_.node(n), false); !s) return failed(s);
+  // Writing the nodes left the objects table at the last node recorded, not at the
+  // current one: it is the document's objects, as they are.
+  if (sqlite3_exec(db_, "DELETE FROM objects", nullptr, nullptr, nullptr) != SQLITE_OK)
+    return make_error("'" + path_ + "': " + sqlite_message(db_));
+  const json objects = doc_.to_json()["objects"];
+  std::int64_t seq = 0;
+  for (const json& o : objects) {
+    const bool readable = o.is_object() && o.contains("id") && o["id"].is_number_unsigned() &&
+                          doc_.contains(o["id"].get<ObjectId>()) && o.contains("kind") && o["kind"].is_string();
+    if (!readable) {
+      Bound b{statement("INSERT INTO damaged(seq, json) VALUES(?, ?)")};
+      if (b.i64(1, seq++).text(2, o.dump()).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
+      continue;
+    }
+    auto state = put_state(o);
+    if (!state) return failed(state.error());
+    if (Status s = set_object(o["id"].get<ObjectId>(), *state); !s) return failed(s);
+  }
+  current_ = history_.current();
+  if (Status s = write_document_meta(); !s) return failed(s);
+  return tx.commit();
+}
+
+Status DocumentStore::rewrite(const json& unknown_fields) { return write_all(unknown_fields); }
+
+Result<DocumentStore::Stats> DocumentStore::stats() const {
+  Stats st;
+  auto count = [&](const char* sql) -> std::int64_t {
+    sqlite3_stmt* s = nullptr;
+    std::int64_t n = -1;
+    if (sqlite3_prepare_v2(db_, sql, -1, &s, nullptr) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW)
+      n = sqlite3_column_int64(s, 0);
+    sqlite3_finalize(s);
+    return n;
+  };
+  st.objects = count("SELECT count(*) FROM objects");
+  st.states = count("SELECT count(*) FROM states");
+  st.values = count("SELECT count(*) FROM vals");
+  st.nodes = count("SELECT count(*) FROM nodes");
+  st.value_bytes = count("SELECT coalesce(sum(length(data)), 0) FROM vals");
+  if (st.objects < 0 || st.states < 0 || st.values < 0 || st.nodes < 0) return make_error(sqlite_message(db_));
+  return st;
+}
+
+Status DocumentStore::backup(const std::string& to) const {
+  const std::string tmp = to + ".tmp";
+  std::filesystem::remove(tmp);
+  sqlite3* dest = nullptr;
+  if (sqlite3_open_v2(tmp.c_str(), &dest, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+    const std::string m = sqlite_message(dest);
+    sqlite3_close(dest);
+    return make_error("backup '" + to + "': " + m);
+  }
+  sqlite3_backup* b = sqlite3_backup_init(dest, "main", db_, "main");
+  int rc = b ? sqlite3_backup_step(b, -1) : SQLITE_ERROR;
+  if (b) sqlite3_backup_finish(b);
+  std::string m = rc == SQLITE_DONE ? "" : sqlite_message(dest);
+  // The copy is a plain file (rollback journal), complete and synced before it takes the backup's name.
+  if (m.empty() && sqlite3_exec(dest, "PRAGMA journal_mode=DELETE;", nullptr, nullptr, nullptr) != SQLITE_OK)
+    m = sqlite_message(dest);
+  sqlite3_close(dest);
+  if (m.empty()) {
+    const int fd = ::open(tmp.c_str(), O_RDONLY);
+    if (fd < 0 || ::fsync(fd) != 0) m = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+  }
+  std::error_code ec;
+  if (m.empty()) std::filesystem::rename(tmp, to, ec);
+  if (ec) m = ec.message();
+  if (!m.empty()) {
+    std::filesystem::remove(tmp, ec);
+    return make_error("backup '" + to + "': " + m);
+  }
+  return {};
+}
+
+Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& path, Document& doc, History& history,
+                                                           StoreLoad* load) {
+  if (!std::filesystem::exists(path)) return make_error("'" + path + "' does not exist");
+  if (!is_store_file(path)) return make_error("'" + path + "' is not a document database");
+  auto opened = open_db(path, false);
+  if (!opened) return make_error("'" + path + "' is damaged (" + opened.error().message + "); " + backups_beside(path));
+  sqlite3* db = *opened;
+  std::unique_ptr<DocumentStore> store(new DocumentStore(db, path, doc, history));
+  const std::string damaged = "'" + path + "' is damaged (";
+  auto broken = [&](const std::string& what) {
+    return make_error(damaged + what + "); " + backups_beside(path));
+  };
+  auto pragma_int = [&](const char* sql, std::int64_t& out) {
+    sqlite3_stmt* s = nullptr;
+    const bool ok = sqlite3_prepare_v2(db, sql, -1, &s, nullptr) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW;
+    if (ok) out = sqlite3_column_int64(s, 0);
+    sqlite3_finalize(s);
+    return ok;
+  };
+  std::int64_t version = 0, app = 0;
+  if (!pragma_int("PRAGMA user_version", version) || !pragma_int("PRAGMA application_id", app))
+    return broken(sqlite_message(db));
+  if (app != kApplicationId) return make_error("'" + path + "' is an SQLite database, but not a Spatial Sketch document");
+  if (version > kSchemaVersion)
+    return make_error("'" + path + "' was written by a newer Spatial Sketch (schema " + std::to_string(version) +
+                      ", this version reads " + std::to_string(kSchemaVersion) + "); it is left as it is");
+  if (version < 1) return broken("no schema version");
+
+  StoreLoad local;
+  StoreLoad& out = load ? *load : local;
+  // Every query below either succeeds or names what is broken.
+  std::string failure;
+  auto query = [&](const char* sql, auto&& row) {
+    if (!failure.empty()) return;
+    sqlite3_stmt* s = nullptr;
+    if (sqlite3_prepare_v2(db, sql, -1, &s, nullptr) != SQLITE_OK) {
+      failure = sqlite_message(db);
+      return;
+    }
+    int rc;
+    while ((rc = sqlite3_step(s)) == SQLITE_ROW) row(s);
+    if (rc != SQLITE_DONE) failure = sqlite_message(db);
+    sqlite3_finalize(s);
+  };
+  auto text_at = [](sqlite3_stmt* s, int k) {
+    const auto* t = reinterpret_cast<const char*>(sqlite3_column_text(s, k));
+    return t ? std::string(t, static_cast<std::size_t>(sqlite3_column_bytes(s, k))) : std::string();
+  };
+  std::map<std::string, std::string> meta;
+  query("SELECT key, value FROM meta", [&](sqlite3_stmt* s) { meta[text_at(s, 0)] = text_at(s, 1); });
+  if (!failure.empty()) return broken(failure);
+  if (meta["format"] != "spatial-sketch-document") return broken("its meta table does not say it is a document");
+
+  // Values and states, decoded once each.
+  std::unordered_map<std::int64_t, json> values;
+  std::string bad_value;
+  query("SELECT id, hash, data FROM vals", [&](sqlite3_stmt* s) {
+    const std::int64_t id = sqlite3_column_int64(s, 0);
+    const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(s, 2));
+    const std::span<const std::uint8_t> bytes(p, static_cast<std::size_t>(sqlite3_column_bytes(s, 2)));
+    auto v = decode_value(bytes, "value " + std::to_string(id));
+    if (!v) {
+      if (bad_value.empty()) bad_value = v.error().message;
+      return;
+    }
+    std::int64_t h = sqlite3_column_int64(s, 1);
+    std::uint64_t uh;
+    std::memcpy(&uh, &h, 8);
+    store->values_by_hash_[uh].push_back(id);
+    values.emplace(id, std::move(*v));
+  });
+  if (!failure.empty()) return broken(failure);
+  if (!bad_value.empty()) return broken(bad_value);
+  std::unordered_map<std::int64_t, json> states;
+  query("SELECT id, object, kind, hash FROM states", [&](sqlite3_stmt* s) {
+    const std::int64_t id = sqlite3_column_int64(s, 0);
+    states[id] = {{"id", static_cast<ObjectId>(sqlite3_column_int64(s, 1))}, {"kind", text_at(s, 2)}};
+    std::int64_t h = sqlite3_column_int64(s, 3);
+    std::uint64_t uh;
+    std::memcpy(&uh, &h, 8);
+    store->states_by_hash_[uh].push_back(id);
+  });
+  std::string missing;
+  query("SELECT state, field, value FROM state_fields", [&](sqlite3_stmt* s) {
+    const auto st = states.find(sqlite3_column_int64(s, 0));
+    const auto v = values.find(sqlite3_column_int64(s, 2));
+    if (st == states.end() || v == values.end()) {
+      if (missing.empty())
+        missing = "state " + std::to_string(sqlite3_column_int64(s, 0)) + " field '" + text_at(s, 1) +
+                  "' refers to a value or state that does not exist";
+      return;
+    }
+    st->second[text_at(s, 1)] = v->second;
+  });
+  if (!failure.empty()) return broken(failure);
+  if (!missing.empty()) return broken(missing);
+
+  // The document.
+  json objects = json::array();
+  query("SELECT id, state FROM objects ORDER BY id", [&](sqlite3_stmt* s) {
+    const auto st = states.find(sqlite3_column_int64(s, 1));
+    if (st == states.end()) {
+      out.problems.push_back("object " + std::to_string(sqlite3_column_int64(s, 0)) +
+                             " refers to a state that does not exist; it is left out");
+      return;
+    }
+    if (st->second["id"].get<std::int64_t>() != sqlite3_column_int64(s, 0)) {
+      out.problems.push_back("object " + std::to_string(sqlite3_column_int64(s, 0)) +
+                             " refers to another object's state; it is left out");
+      return;
+    }
+    objects.push_back(st->second);
+  });
+  query("SELECT json FROM damaged ORDER BY seq", [&](sqlite3_stmt* s) {
+    try {
+      objects.push_back(json::parse(text_at(s, 0)));
+    } catch (const json::exception&) {
+      out.problems.push_back("a damaged object's text is not JSON; it is dropped");
+    }
+  });
+  if (!failure.empty()) return broken(failure);
+  json settings = json::object();
+  std::uint64_t next_id = 1, current = 0;
+  try {
+    if (meta.contains("settings")) settings = json::parse(meta["settings"]);
+    if (meta.contains("unknown_fields")) out.unknown_fields = json::parse(meta["unknown_fields"]);
+    if (!out.unknown_fields.is_object()) out.unknown_fields = json::object();
+    next_id = std::stoull(meta.contains("next_id") ? meta["next_id"] : "1");
+    current = std::stoull(meta.contains("current_node") ? meta["current_node"] : "0");
+  } catch (const std::exception& e) {
+    return broken(std::string("its meta table: ") + e.what());
+  }
+  if (Status s = doc.from_json({{"next_id", next_id}, {"settings", settings}, {"objects", std::move(objects)}},
+                               &out.problems);
+      !s)
+    return make_error("'" + path + "': " + s.error().message);
+
+  // The history: nodes in id order with their parameters and deltas.
+  json nodes = json::array();
+  std::unordered_map<std::int64_t, std::size_t> node_index;
+  query("SELECT id, parent, command, name, merge_key, time_s, settings_before, settings_after FROM nodes ORDER BY id",
+        [&](sqlite3_stmt* s) {
+          json n = {{"id", sqlite3_column_int64(s, 0)}, {"parent", sqlite3_column_int64(s, 1)},
+                    {"command", text_at(s, 2)},        {"params", json::object()},
+                    {"objects", json::array()},        {"time", sqlite3_column_double(s, 5)}};
+          if (sqlite3_column_type(s, 3) != SQLITE_NULL) n["name"] = text_at(s, 3);
+          if (sqlite3_column_type(s, 4) != SQLITE_NULL) n["merge_key"] = text_at(s, 4);
+          if (sqlite3_column_type(s, 6) != SQLITE_NULL) {
+            try {
+              n["settings_before"] = json::parse(text_at(s, 6));
+              n["settings_after"] = json::parse(text_at(s, 7));
+            } catch (const json::exception&) {
+              if (failure.empty()) failure = "node " + std::to_string(sqlite3_column_int64(s, 0)) + "'s settings";
+            }
+          }
+          node_index[sqlite3_column_int64(s, 0)] = nodes.size();
+          nodes.push_back(std::move(n));
+        });
+  query("SELECT node, field, value FROM node_params", [&](sqlite3_stmt* s) {
+    const auto n = node_index.find(sqlite3_column_int64(s, 0));
+    const auto v = values.find(sqlite3_column_int64(s, 2));
+    if (n == node_index.end() || v == values.end()) {
+      if (missing.empty()) missing = "a parameter of node " + std::to_string(sqlite3_column_int64(s, 0));
+      return;
+    }
+    const std::string field = text_at(s, 1);
+    if (field.empty()) {
+      nodes[n->second]["params"] = v->second;
+    } else {
+      nodes[n->second]["params"][field] = v->second;
+    }
+  });
+  query("SELECT node, object, before, after FROM changes ORDER BY node, seq", [&](sqlite3_stmt* s) {
+    const auto n = node_index.find(sqlite3_column_int64(s, 0));
+    auto state = [&](int k) -> json {
+      if (sqlite3_column_type(s, k) == SQLITE_NULL) return nullptr;
+      const auto st = states.find(sqlite3_column_int64(s, k));
+      if (st == states.end()) {
+        if (missing.empty()) missing = "a change of node " + std::to_string(sqlite3_column_int64(s, 0));
+        return nullptr;
+      }
+      return st->second;
+    };
+    if (n == node_index.end()) {
+      if (missing.empty()) missing = "a change of node " + std::to_string(sqlite3_column_int64(s, 0)) + " (no such node)";
+      return;
+    }
+    nodes[n->second]["objects"].push_back(
+        {{"id", sqlite3_column_int64(s, 1)}, {"before", state(2)}, {"after", state(3)}});
+  });
+  if (!failure.empty()) return broken(failure);
+  states.clear();
+  values.clear();
+  if (!missing.empty()) {
+    out.problems.push_back("the history is damaged (" + missing + "); the document is loaded without its history");
+    history = History();
+  } else {
+    auto h = History::from_json({{"current", current}, {"nodes", std::move(nodes)}});
+    if (h) {
+      history = std::move(*h);
+    } else {
+      out.problems.push_back(h.error().message + "; the document is loaded without its history");
+      history = History();
+    }
+  }
+  store->parents_.assign(history.size() + 1, 0);
+  for (NodeId n = 1; n <= history.size(); ++n) store->parents_[n] = history.node(n).parent;
+  store->current_ = history.current();
+  return store;
+}
+
+}  // namespace spatial::document::store

@@ -1,0 +1,116 @@
+#pragma once
+// The .ssk file: the design document and its whole undo tree in an SQLite
+// database (schema: docs/FILE_FORMAT.md; `sqlite3 design.ssk .schema`).
+//
+//   objects (id, state)          the document now: each object's current state
+//   states (id, object, kind)    an object as it was at some moment ...
+//   state_fields (state, field, value)  ... field by field ("samples", "curve", "colour"...)
+//   vals (id, hash, data)        the fields' values (value_codec.h), each stored once:
+//                                a state that changes one field shares the others
+//   nodes (id, parent, command, params, ...)  the history tree
+//   changes (node, seq, object, before, after)  each node's delta, as states
+//   damaged (seq, json)          objects that could not be read, kept verbatim
+//   meta (key, value)            format, next id, current node, settings, other fields
+//
+// Durable per command: the store is the editor's observer, and every executed
+// command (a new node, or a merged drag frame rewriting its own node), every
+// undo / redo / checkout and every name is one SQLite transaction, committed
+// (write-ahead log, synchronous=FULL) before the editor returns. A kill -9
+// loses nothing that was committed; a drag costs only its own node's rows.
+//
+// Not thread-safe: one store, one editor, the main thread.
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "engine/core/result.h"
+#include "game/document/document.h"
+#include "game/document/editor.h"
+#include "game/document/history.h"
+
+struct sqlite3;
+struct sqlite3_stmt;
+
+namespace spatial::document::store {
+
+inline constexpr int kSchemaVersion = 1;
+inline constexpr std::int32_t kApplicationId = 0x53534b31;  // "SSK1"
+
+// True when the file begins with SQLite's header (else: the JSON format of version 1, or not a document).
+bool is_store_file(const std::string& path);
+
+struct StoreLoad {
+  std::vector<std::string> problems;                         // damaged parts (the rest was loaded)
+  nlohmann::json unknown_fields = nlohmann::json::object();  // the file's other top-level fields
+};
+
+class DocumentStore final : public CommandObserver {
+ public:
+  // A new .ssk at `path` (an existing file there is refused) holding `doc`
+  // and `history` as they are; the store then follows the editor that owns them.
+  static Result<std::unique_ptr<DocumentStore>> create(const std::string& path, const Document& doc,
+                                                       const History& history,
+                                                       const nlohmann::json& unknown_fields = nlohmann::json::object());
+  // Opens an .ssk and loads it into `doc` and `history` (replacing what they
+  // held). Errors name the file and what is wrong (not an SQLite file, a
+  // newer schema, a damaged database: then the backups that exist are named).
+  static Result<std::unique_ptr<DocumentStore>> open(const std::string& path, Document& doc, History& history,
+                                                     StoreLoad* load = nullptr);
+  ~DocumentStore() override;
+  DocumentStore(const DocumentStore&) = delete;
+  DocumentStore& operator=(const DocumentStore&) = delete;
+
+  // CommandObserver: one transaction each (see the top of this file).
+  void executed(const HistoryNode& node, bool merged) override;
+  void moved(NodeId current) override;
+  void named(NodeId node, const std::string& name) override;
+
+  // The first write error (the HUD shows it); the document in memory is unaffected.
+  const std::string& error() const { return error_; }
+  const std::string& path() const { return path_; }
+  // The file's other top-level fields (the designer's choices: workbench_state.h).
+  Status set_unknown_fields(const nlohmann::json& fields);
+  // Rewrites the whole store from `doc` and `history` in one transaction
+  // (after a load that dropped damaged parts, `history --checkout`, ...).
+  Status rewrite(const nlohmann::json& unknown_fields);
+  // A consistent copy of the database at `to` (SQLite's online backup API),
+  // written to `to`.tmp, synced and renamed over `to`.
+  Status backup(const std::string& to) const;
+
+  struct Stats {
+    std::int64_t objects = 0, states = 0, values = 0, nodes = 0;
+    std::int64_t value_bytes = 0;  // the values' data, all together
+  };
+  Result<Stats> stats() const;
+
+ private:
+  DocumentStore(sqlite3* db, std::string path, const Document& doc, const History& history);
+  Status init_schema();
+  Status write_all(const nlohmann::json& unknown_fields);
+  Status write_node(const HistoryNode& node, bool merged);
+  Status write_moved(NodeId from, NodeId to);
+  Result<std::int64_t> put_state(const nlohmann::json& object);
+  Result<std::int64_t> put_value(const nlohmann::json& value);
+  Status set_object(ObjectId id, std::int64_t state);  // state 0: erased
+  Status collect(const std::vector<std::int64_t>& states);  // deletes those no longer referenced
+  Status set_meta(const std::string& key, const std::string& value);
+  Status write_document_meta();
+  void fail(const std::string& what, const std::string& message);
+  sqlite3_stmt* statement(const char* sql);
+
+  sqlite3* db_ = nullptr;
+  std::string path_;
+  const Document& doc_;
+  const History& history_;
+  NodeId current_ = 0;              // the node the database's objects table shows
+  std::vector<NodeId> parents_;     // node id -> parent (for moves)
+  std::unordered_map<std::string, sqlite3_stmt*> statements_;
+  std::unordered_map<std::uint64_t, std::vector<std::int64_t>> values_by_hash_;
+  std::unordered_map<std::uint64_t, std::vector<std::int64_t>> states_by_hash_;
+  std::string error_;
+};
+
+}  // namespace spatial::document::store

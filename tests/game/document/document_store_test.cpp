@@ -1,0 +1,384 @@
+// The .ssk database (game/document/store): values stored exactly, every
+// command durable as it returns, drags costing only their own rows, undo /
+// redo / checkout / names kept, damaged and foreign files named.
+#include "game/document/store/document_store.h"
+
+#include <gtest/gtest.h>
+#include <sqlite3.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "game/document/document_file.h"
+#include "game/document/store/value_codec.h"
+
+namespace spatial::document::store {
+namespace {
+
+using nlohmann::json;
+
+std::string temp(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()) + ".ssk");
+  for (const char* suffix : {"", "-wal", "-shm", ".bak1", ".tmp"}) std::filesystem::remove(p.string() + suffix);
+  return p.string();
+}
+
+json random_value(std::mt19937& rng, int depth) {
+  std::uniform_int_distribution<int> kind(0, depth > 2 ? 4 : 8);
+  std::uniform_real_distribution<double> real(-1e4, 1e4);
+  switch (kind(rng)) {
+    case 0: return real(rng);
+    case 1: return static_cast<int>(rng() % 1000) - 500;
+    case 2: return std::string(rng() % 5, 'a' + static_cast<char>(rng() % 26));
+    case 3: return rng() % 2 == 0;
+    case 4: return nullptr;
+    case 5: {  // floats only: packed
+      json a = json::array();
+      for (int k = int(rng() % 6); k > 0; --k) a.push_back(real(rng));
+      return a;
+    }
+    case 6: {  // rows of floats: packed when all the same length
+      json a = json::array();
+      const int cols = 1 + int(rng() % 8);
+      for (int r = int(rng() % 5); r > 0; --r) {
+        json row = json::array();
+        for (int c = 0; c < cols - (rng() % 7 == 0 ? 1 : 0); ++c) row.push_back(real(rng));
+        a.push_back(row);
+      }
+      return a;
+    }
+    case 7: {
+      json a = json::array();
+      for (int k = int(rng() % 4); k > 0; --k) a.push_back(random_value(rng, depth + 1));
+      return a;
+    }
+    default: {
+      json o = json::object();
+      for (int k = int(rng() % 4); k > 0; --k) o["f" + std::to_string(rng() % 10)] = random_value(rng, depth + 1);
+      return o;
+    }
+  }
+}
+
+TEST(ValueCodec, EveryValueComesBackExactlyAndDumpsTheSame) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const json v = random_value(rng, 0);
+    const auto bytes = encode_value(v);
+    auto back = decode_value(bytes, "value");
+    ASSERT_TRUE(back) << back.error().message;
+    EXPECT_EQ(*back, v);
+    EXPECT_EQ(back->dump(), v.dump());
+  }
+  // Whole numbers stored as floats stay floats ("1.0"), integers stay integers ("1").
+  const json mixed = {{"a", {1.0, 2.0}}, {"b", {1, 2}}, {"c", {1.0, 2}}, {"d", json::array({json::array({0.5})})}};
+  EXPECT_EQ(decode_value(encode_value(mixed), "v")->dump(), mixed.dump());
+}
+
+TEST(ValueCodec, PenSamplesAreStoredAsDoubles) {
+  json samples = json::array();
+  for (int k = 0; k < 200; ++k)
+    samples.push_back({k / 120.0, 0.1 * k + 0.01, std::sin(0.1 * k), 3.3, 0.9, 0.1, 0.3, std::cos(k * 1.0)});
+  const auto bytes = encode_value(samples);
+  EXPECT_LE(bytes.size(), 200u * 8u * 8u + 16u);  // 8 bytes a number, a few of header
+  EXPECT_EQ(*decode_value(bytes, "samples"), samples);
+}
+
+TEST(ValueCodec, DamagedBytesAreAnErrorNeverACrash) {
+  const auto good = encode_value(json{{"samples", {{0.5, 1.5, 2.5}, {3.5, 4.5, 5.5}}}, {"name", "x"}});
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 3000; ++trial) {
+    auto bad = good;
+    const int edits = 1 + int(rng() % 3);
+    for (int e = 0; e < edits; ++e) bad[rng() % bad.size()] = static_cast<std::uint8_t>(rng());
+    if (rng() % 4 == 0) bad.resize(rng() % bad.size());
+    (void)decode_value(bad, "value");  // either result; no crash, no exception
+  }
+  EXPECT_FALSE(decode_value(std::vector<std::uint8_t>{0xff, 0x00}, "value 3"));
+  auto e = decode_value(std::vector<std::uint8_t>{}, "value 3");
+  ASSERT_FALSE(e);
+  EXPECT_NE(e.error().message.find("value 3"), std::string::npos);
+}
+
+struct Session {
+  ecs::Registry reg;
+  Document doc{reg};
+  Editor editor{doc};
+  std::vector<ObjectId> exec(const char* id, json p, std::string key = {}) {
+    auto r = editor.execute(id, p, key);
+    EXPECT_TRUE(r) << id << ": " << (r ? "" : r.error().message);
+    return r ? r->created : std::vector<ObjectId>{};
+  }
+};
+
+json stroke_samples(int n, double z) {
+  json s = json::array();
+  for (int k = 0; k < n; ++k)
+    s.push_back({k / 120.0, 3.0 * k, 40.0 * std::sin(0.05 * k), z, 1.0, 0.0, 0.0, 0.0});
+  return s;
+}
+
+// A designer's short session: strokes, a curve and its drag, undo and a branch, names, mirror.
+void work(Session& s) {
+  s.exec("layer.create", {{"name", "body"}});
+  s.exec("stroke.draw", {{"samples", stroke_samples(120, 0.0)}});
+  s.exec("stroke.draw", {{"samples", stroke_samples(80, 30.0)}, {"colour", {0.8, 0.1, 0.1, 1.0}}});
+  const auto c = s.exec("curve.create", {{"points", {{0, 0, 0}, {10, 5, 0}, {20, 0, 3}, {30, 2, 1}}}});
+  for (int k = 1; k <= 20; ++k)
+    s.exec("curve.move_point", {{"curve", c[0]}, {"index", 1}, {"position", {10, 5 + 0.5 * k, 0}}}, "drag-1");
+  s.exec("curve.create", {{"points", {{0, 0, 10}, {5, 5, 10}}}});
+  ASSERT_TRUE(s.editor.undo());
+  s.exec("mirror.toggle", json::object());  // a branch
+  ASSERT_TRUE(s.editor.name(s.editor.history().current(), "version B"));
+  ASSERT_TRUE(s.editor.undo());
+  ASSERT_TRUE(s.editor.redo());
+  s.exec("object.move", {{"objects", c[0]}, {"offset", {0, 0, 7}}});
+}
+
+void expect_same(const Session& a, const Document& doc, const History& history) {
+  EXPECT_EQ(doc.hash(), a.doc.hash());
+  EXPECT_EQ(doc.next_id(), a.doc.next_id());
+  EXPECT_EQ(history.to_json(), a.editor.history().to_json());
+}
+
+TEST(DocumentStore, EveryCommandIsInTheFileWhenItReturns) {
+  const std::string path = temp("store_live");
+  Session s;
+  auto store = DocumentStore::create(path, s.doc, s.editor.history());
+  ASSERT_TRUE(store) << store.error().message;
+  s.editor.set_observer(store->get());
+  work(s);
+  EXPECT_EQ((*store)->error(), "");
+  // Another reader, while the first is still open (as after a kill -9: nothing was closed).
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  StoreLoad load;
+  auto again = DocumentStore::open(path, doc, history, &load);
+  ASSERT_TRUE(again) << again.error().message;
+  EXPECT_TRUE(load.problems.empty()) << load.problems[0];
+  expect_same(s, doc, history);
+  // Undo works on what came back, and reaches the empty document.
+  while (history.can_undo()) ASSERT_TRUE(history.undo(doc));
+  EXPECT_EQ(doc.size(), 0u);
+}
+
+TEST(DocumentStore, ADragIsOneNodeAndLeavesNoGarbage) {
+  const std::string path = temp("store_drag");
+  Session s;
+  auto store = DocumentStore::create(path, s.doc, s.editor.history());
+  ASSERT_TRUE(store);
+  s.editor.set_observer(store->get());
+  const auto c = s.exec("curve.create", {{"points", {{0, 0, 0}, {10, 5, 0}, {20, 0, 3}}}});
+  s.exec("curve.move_point", {{"curve", c[0]}, {"index", 1}, {"position", {10, 6, 0}}}, "drag");
+  const auto one = (*store)->stats();
+  ASSERT_TRUE(one);
+  for (int k = 0; k < 50; ++k)
+    s.exec("curve.move_point", {{"curve", c[0]}, {"index", 1}, {"position", {10, 6 + k, 0}}}, "drag");
+  const auto many = (*store)->stats();
+  ASSERT_TRUE(many);
+  EXPECT_EQ(many->nodes, 2);
+  EXPECT_EQ(many->states, one->states);  // the frames in between were dropped
+  EXPECT_EQ(many->values, one->values);
+}
+
+TEST(DocumentStore, EqualFieldsAreStoredOnce) {
+  const std::string path = temp("store_shared");
+  Session s;
+  auto store = DocumentStore::create(path, s.doc, s.editor.history());
+  ASSERT_TRUE(store);
+  s.editor.set_observer(store->get());
+  const auto id = s.exec("stroke.draw", {{"samples", stroke_samples(200, 0.0)}});
+  const auto before = (*store)->stats();
+  // A recolour changes one field: the samples and the curve are shared with the first state.
+  s.exec("object.set_style", {{"objects", id}, {"colour", {0.2, 0.6, 0.2, 1.0}}});
+  const auto after = (*store)->stats();
+  ASSERT_TRUE(before) << before.error().message;
+  ASSERT_TRUE(after) << after.error().message;
+  EXPECT_EQ(after->states, before->states + 1);
+  EXPECT_LT(after->value_bytes - before->value_bytes, 200) << "a recolour stored the samples again";
+  EXPECT_GT(before->value_bytes, 200 * 8 * 8) << "the stroke's samples are stored";
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  ASSERT_TRUE(DocumentStore::open(path, doc, history));
+  expect_same(s, doc, history);
+}
+
+TEST(DocumentStore, AJsonDocumentMigratesWithItsHistory) {
+  const std::string json_path = temp("store_json_source");
+  Session s;
+  work(s);
+  ASSERT_TRUE(save_document(json_path, s.doc, s.editor.history(), {}, {{"workbench", {{"tool", "line"}}}}));
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  auto report = load_document(json_path, doc, history);
+  ASSERT_TRUE(report);
+  const std::string path = temp("store_migrated");
+  ASSERT_TRUE(DocumentStore::create(path, doc, history, report->unknown_fields));
+  ecs::Registry reg2;
+  Document doc2(reg2);
+  History history2;
+  StoreLoad load;
+  ASSERT_TRUE(DocumentStore::open(path, doc2, history2, &load));
+  EXPECT_EQ(doc.hash(), s.doc.hash()) << "the JSON round trip";
+  expect_same(s, doc2, history2);
+  EXPECT_EQ(load.unknown_fields["workbench"]["tool"], "line");
+  std::filesystem::remove(json_path);
+}
+
+TEST(DocumentStore, ABackupIsACompleteDocument) {
+  const std::string path = temp("store_backup");
+  Session s;
+  auto store = DocumentStore::create(path, s.doc, s.editor.history());
+  ASSERT_TRUE(store);
+  s.editor.set_observer(store->get());
+  work(s);
+  ASSERT_TRUE((*store)->backup(path + ".bak1"));
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  ASSERT_TRUE(DocumentStore::open(path + ".bak1", doc, history));
+  expect_same(s, doc, history);
+}
+
+TEST(DocumentStore, ItsSchemaIsReadable) {
+  const std::string path = temp("store_schema");
+  Session s;
+  ASSERT_TRUE(DocumentStore::create(path, s.doc, s.editor.history()));
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
+  std::vector<std::string> tables;
+  sqlite3_exec(
+      db, "SELECT name FROM sqlite_master WHERE type = 'table' ORDER BY name",
+      [](void* out, int, char** v, char**) {
+        static_cast<std::vector<std::string>*>(out)->push_back(v[0]);
+        return 0;
+      },
+      &tables, nullptr);
+  sqlite3_close(db);
+  EXPECT_EQ(tables, (std::vector<std::string>{"changes", "damaged", "meta", "node_params", "nodes", "objects",
+                                              "state_fields", "states", "vals"}));
+}
+
+TEST(DocumentStore, ForeignNewerAndDamagedFilesAreNamed) {
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  const std::string text = temp("store_text");
+  std::ofstream(text) << "{\"format\":\"spatial-sketch-document\"}";
+  auto e = DocumentStore::open(text, doc, history);
+  ASSERT_FALSE(e);
+  EXPECT_NE(e.error().message.find("not a document database"), std::string::npos);
+
+  const std::string other = temp("store_other");
+  sqlite3* db = nullptr;
+  sqlite3_open(other.c_str(), &db);
+  sqlite3_exec(db, "CREATE TABLE t(x)", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  e = DocumentStore::open(other, doc, history);
+  ASSERT_FALSE(e);
+  EXPECT_NE(e.error().message.find("not a Spatial Sketch document"), std::string::npos) << e.error().message;
+
+  const std::string newer = temp("store_newer");
+  Session s;
+  ASSERT_TRUE(DocumentStore::create(newer, s.doc, s.editor.history()));
+  sqlite3_open(newer.c_str(), &db);
+  sqlite3_exec(db, "PRAGMA user_version = 9", nullptr, nullptr, nullptr);
+  sqlite3_close(db);
+  e = DocumentStore::open(newer, doc, history);
+  ASSERT_FALSE(e);
+  EXPECT_NE(e.error().message.find("newer"), std::string::npos) << e.error().message;
+}
+
+// Cut at many lengths and with bytes overwritten: a clear error (naming the
+// backup), or a document with its problems listed; never a crash.
+TEST(DocumentStore, TruncatedOrCorruptedFilesGiveAnErrorThatOffersTheBackup) {
+  const std::string path = temp("store_whole");
+  {
+    Session s;
+    auto store = DocumentStore::create(path, s.doc, s.editor.history());
+    ASSERT_TRUE(store);
+    s.editor.set_observer(store->get());
+    work(s);
+    ASSERT_TRUE((*store)->backup(path + ".bak1"));
+  }  // closed: the log is checkpointed into the file
+  ASSERT_FALSE(std::filesystem::exists(path + "-wal"));
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const std::string bad = temp("store_bad");
+  std::filesystem::copy_file(path + ".bak1", bad + ".bak1");
+  std::mt19937 rng(11);
+  int errors = 0, named_backup = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::string b = bytes;
+    if (trial % 2 == 0) {
+      b.resize(100 + rng() % (bytes.size() - 100));
+    } else {
+      for (int k = 0; k < 20; ++k) b[100 + rng() % (b.size() - 100)] = static_cast<char>(rng());
+    }
+    std::filesystem::remove(bad);
+    std::filesystem::remove(bad + "-wal");
+    std::filesystem::remove(bad + "-shm");
+    std::ofstream(bad, std::ios::binary) << b;
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    auto r = DocumentStore::open(bad, doc, history);
+    if (!r) {
+      ++errors;
+      if (r.error().message.find(bad + ".bak1") != std::string::npos) ++named_backup;
+    }
+  }
+  EXPECT_GT(errors, 20);
+  EXPECT_EQ(named_backup, errors) << "every damaged file is reported with the backup to open";
+}
+
+// kill -9 in the middle of a session: what the file holds is exactly the
+// commands that had returned (a prefix), never less than the last one reported.
+TEST(DocumentStore, AKilledSessionKeepsEveryCommittedCommand) {
+  for (int trial = 0; trial < 12; ++trial) {
+    const std::string path = temp("store_kill");
+    int pipefd[2];
+    ASSERT_EQ(::pipe(pipefd), 0);
+    const pid_t child = ::fork();
+    if (child == 0) {
+      ::close(pipefd[0]);
+      Session s;
+      auto store = DocumentStore::create(path, s.doc, s.editor.history());
+      if (!store) ::_exit(3);
+      s.editor.set_observer(store->get());
+      for (int k = 0;; ++k) {
+        s.exec("stroke.draw", {{"samples", stroke_samples(60, double(k))}});
+        const std::uint64_t committed = s.editor.history().size();
+        if (::write(pipefd[1], &committed, sizeof committed) != sizeof committed) ::_exit(4);
+      }
+    }
+    ::close(pipefd[1]);
+    std::uint64_t last = 0, got = 0;
+    const int wanted = 3 + trial * 2;
+    for (int k = 0; k < wanted && ::read(pipefd[0], &got, sizeof got) == sizeof got; ++k) last = got;
+    ::kill(child, SIGKILL);
+    ::waitpid(child, nullptr, 0);
+    ::close(pipefd[0]);
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    auto r = DocumentStore::open(path, doc, history);
+    ASSERT_TRUE(r) << r.error().message;
+    EXPECT_GE(history.size(), last) << "a command that had returned was lost";
+    EXPECT_LE(history.size(), last + 1);
+    EXPECT_EQ(doc.size(), history.size() + 1) << "each stroke, and the layer the first one made";
+    // The prefix is consistent: undo all reaches the empty document.
+    while (history.can_undo()) ASSERT_TRUE(history.undo(doc));
+    EXPECT_EQ(doc.size(), 0u);
+  }
+}
+
+}  // namespace
+}  // namespace spatial::document::store

@@ -28,7 +28,7 @@ spatial_module(game_document
   SOURCES document/document.cpp document/history.cpp document/editor.cpp document/builtin_commands.cpp document/ribbon_cage.cpp
           document/document_file.cpp document/journal.cpp document/edit_script.cpp document/iges_export.cpp document/obj_export.cpp
           document/gltf_export.cpp document/guide_import.cpp
-          document/store/value_codec.cpp document/store/document_store.cpp
+          document/store/value_codec.cpp document/store/document_store.cpp document/document_open.cpp
   DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json
   PRIVATE_DEPS TinyGLTF::TinyGLTF SQLite::SQLite3)
 spatial_module(game_document_cli

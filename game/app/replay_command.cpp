@@ -30,6 +30,7 @@
 #include "engine/cli/parse_size.h"
 #include "engine/cli/subcommand.h"
 #include "engine/core/atomic_file.h"
+#include "engine/core/json_text.h"
 #include "engine/ecs/registry.h"
 #include "engine/frame/frame_graph.h"
 #include "engine/gpu/device.h"
@@ -41,6 +42,7 @@
 #include "game/app/workbench_options.h"
 #include "game/core/tool_registry.h"
 #include "game/document/document_file.h"
+#include "game/document/document_open.h"
 #include "game/document/guide_import.h"
 #include "game/document/iges_export.h"
 #include "game/gesture/drag_gesture_system.h"
@@ -108,6 +110,8 @@ class ReplayCommand final : public cli::Subcommand {
     install_all_tools(builder, resources);
     render::install_render_prep(builder, resources);
     workbench::Session session(registry);
+    // The same trace gives the same document, its ids included (random otherwise: document.h, "Object ids").
+    if (auto bytes = core::read_text_file(trace_)) session.document().seed_ids(std::hash<std::string>{}(*bytes));
     if (Status s = settings_.check(); !s) return usage(s.error().message);
     // A --guide the import would refuse (a bad line, over a limit) fails here, with its message.
     for (const std::string& g : settings_.guides)
@@ -257,7 +261,7 @@ class ReplayCommand final : public cli::Subcommand {
                     std::size_t executed, const std::vector<std::string>& errors, std::vector<double> latency,
                     Draw& draw) {
     document::Document& doc = session.document();
-    if (Status s = document::save_document(out_ + "/document.ssk", doc, session.editor().history()); !s)
+    if (Status s = document::write_database(out_ + "/document.ssk", doc, session.editor().history()); !s)
       return fail(s.error().message);
     auto iges = document::export_iges(doc, {.file_name = "model.igs"});
     if (!iges) return fail(iges.error().message);

@@ -5,11 +5,15 @@
 // The frame: input (tracker or desktop mouse, 3D mouse) -> registration ->
 // the workbench and every tool -> render.prepare -> render.frame (the
 // window); after each frame the tools' commands are applied to the document
-// (Session). Every command also goes to DOC.journal, so a crash loses
-// nothing: the next `run --open DOC` offers to recover the journal (at a
-// terminal it asks; otherwise, or with --recover, it recovers and says so;
-// --discard-journal sets it aside as DOC.journal.discarded). The
-// document is saved every --autosave-s seconds and on quit. Keys: Ctrl+Z
+// (Session). The document is an .ssk database that every command goes into
+// as it is made (one SQLite transaction each), so a crash or a kill -9 loses
+// nothing committed and there is nothing to recover. A document of version 1
+// (JSON) is migrated when it opens (the original kept as DOC.v1.json); its
+// journal of unsaved work, if any, is recovered first (at a terminal it
+// asks; otherwise, or with --recover, it recovers and says so;
+// --discard-journal sets it aside as DOC.journal.discarded). The designer's
+// choices are saved every --autosave-s seconds and on quit; at the end of a
+// session the file is copied to DOC.bak1 (.bak2, .bak3 the older). Keys: Ctrl+Z
 // undo, Ctrl+Y redo, [ / ] the previous / next alternative of the undo tree,
 // Ctrl+S save, Tab Rough Sketch / Clean Up, 1-4 line / ribbon / eraser /
 // select, M mirror, R turn the desktop pen's nib 45 degrees, Z zebra on/off,
@@ -54,6 +58,7 @@
 #include "game/core/tool_registry.h"
 #include "game/document/document_file.h"
 #include "game/document/guide_import.h"
+#include "game/document/document_open.h"
 #include "game/document/journal.h"
 #include "game/gesture/drag_gesture_system.h"
 #include "game/registration/registration_system.h"
@@ -107,7 +112,9 @@ class RunCommand final : public cli::Subcommand {
     app.add_option("--screen-mm", screen_,
                    "The screen's size WxH in mm (desktop: the virtual screen the window shows)");
     app.add_option("--frames", frames_, "Quit after this many frames (0: when the window closes)");
-    app.add_option("--autosave-s", autosave_s_, "Save every this many seconds (0: only on quit)");
+    app.add_option("--autosave-s", autosave_s_,
+                   "Save the designer's choices (tool, colour, ...) every this many seconds (0: only on quit); "
+                   "commands are saved as they are made");
     app.add_flag("--validation", validation_, "Run under the Vulkan validation layer; fail on any message");
     app.add_flag("--discard-journal", discard_journal_,
                  "Do not recover unsaved work from the journal (it is kept as DOC.journal.discarded)");
@@ -167,65 +174,87 @@ class RunCommand final : public cli::Subcommand {
     auto registration = files_.load();
     if (!registration) return fail(registration.error().message);
 
-    // The document, recovering a crashed session's journal.
+    // The document: an .ssk database that takes every command as it is made
+    // (game/document/document_open.h); a document of version 1 (JSON) is read
+    // with its journal's unsaved work, then migrated (the original kept).
     ecs::Registry registry;
     workbench::Session session(registry);
-    document::History history;
-    if (std::filesystem::exists(doc_)) {
-      auto loaded = document::load_document(doc_, session.document(), history);
+    document::Document& doc = session.document();
+    document::History& history = session.editor().history();
+    home_ = home_workspace(desktop, sw, sh);
+    auto problems_on_screen = [&](const std::vector<std::string>& problems) {
+      for (const std::string& p : problems) log_.line("warning: " + p, true);
+      if (!problems.empty())
+        messages_.post(std::to_string(problems.size()) + " problem(s) opening " +
+                           std::filesystem::path(doc_).filename().string() + ": " + problems.front() +
+                           (problems.size() > 1 ? " (the rest in the log)" : ""),
+                       0.0);
+    };
+    std::error_code size_error;
+    if (std::filesystem::exists(doc_) && std::filesystem::file_size(doc_, size_error) > 0 &&
+        !document::store::is_store_file(doc_)) {
+      auto loaded = document::load_document(doc_, doc, history);
       if (!loaded) return fail(loaded.error().message);
       unknown_fields_ = std::move(loaded->unknown_fields);
-      for (const std::string& p : loaded->problems) log_.line("warning: " + p, true);
+      problems_on_screen(loaded->problems);
       if (!loaded->problems.empty())
-        messages_.post(std::to_string(loaded->problems.size()) + " problem(s) opening " +
-                           std::filesystem::path(doc_).filename().string() + ": " + loaded->problems.front() +
-                           (loaded->problems.size() > 1 ? " (the rest in the log)" : ""),
-                       0.0);
-    }
-    const std::string journal_path = doc_ + ".journal";
-    std::optional<document::Recovery> recovered;
-    if (document::journal_has_records(journal_path)) {
-      bool discard = discard_journal_;
-      if (!discard && !recover_journal_ && isatty(STDIN_FILENO)) {
-        // The recovery offer: a person at the terminal chooses; anyone else gets the work back.
-        std::cerr << "spatial-sketch run: " << journal_path
-                  << " holds unsaved work from a session that did not quit cleanly.\n"
-                     "  Recover it? [Y/n] (n keeps it aside as .journal.discarded) ";
-        std::string answer;
-        std::getline(std::cin, answer);
-        discard = !answer.empty() && (answer[0] == 'n' || answer[0] == 'N');
+        return fail(doc_ + " (a document of version 1) has damaged parts; it is left as it is. Export what could "
+                    "be read with: spatial-sketch export " + doc_ + " --format json --out FILE");
+      const std::string journal_path = doc_ + ".journal";
+      bool recovered = false;
+      if (document::journal_has_records(journal_path)) {
+        bool discard = discard_journal_;
+        if (!discard && !recover_journal_ && isatty(STDIN_FILENO)) {
+          // The recovery offer: a person at the terminal chooses; anyone else gets the work back.
+          std::cerr << "spatial-sketch run: " << journal_path
+                    << " holds unsaved work from a session that did not quit cleanly.\n"
+                       "  Recover it? [Y/n] (n keeps it aside as .journal.discarded) ";
+          std::string answer;
+          std::getline(std::cin, answer);
+          discard = !answer.empty() && (answer[0] == 'n' || answer[0] == 'N');
+        }
+        if (discard) {
+          // Kept aside, never deleted (nor overwritten): the work can still be recovered by hand.
+          auto aside = document::set_journal_aside(journal_path);
+          if (!aside) return fail(aside.error().message);
+          log_.line("set the unsaved work aside in " + *aside + " (not recovered)", true);
+          messages_.post("unsaved work set aside in " + std::filesystem::path(*aside).filename().string(), 0.0);
+        } else {
+          auto r = document::recover_journal(journal_path, doc, history);
+          if (!r) return fail(r.error().message);
+          log_.line("recovered " + std::to_string(r->steps) + " unsaved step(s) (" + std::to_string(r->commands) +
+                        " journal records) from " + journal_path +
+                        (r->torn_tail ? "; its torn last record was dropped" : ""),
+                    true);
+          messages_.post("recovered " + std::to_string(r->steps) + " unsaved step(s)", 0.0);
+          recovered = true;
+        }
       }
-      if (discard) {
-        // Kept aside, never deleted (nor overwritten): the work can still be recovered by hand.
-        auto aside = document::set_journal_aside(journal_path);
-        if (!aside) return fail(aside.error().message);
-        log_.line("set the unsaved work aside in " + *aside + " (not recovered)", true);
-        messages_.post("unsaved work set aside in " + std::filesystem::path(*aside).filename().string(), 0.0);
-      } else {
-        auto r = document::recover_journal(journal_path, session.document(), history);
-        if (!r) return fail(r.error().message);
-        log_.line("recovered " + std::to_string(r->steps) + " unsaved step(s) (" + std::to_string(r->commands) +
-                      " journal records) from " + journal_path +
-                      (r->torn_tail ? "; its torn last record was dropped" : ""),
-                  true);
-        messages_.post("recovered " + std::to_string(r->steps) + " unsaved step(s)", 0.0);
-        recovered = *r;
+      auto migrated = document::migrate_to_database(doc_, doc, history, unknown_fields_);
+      if (!migrated) return fail(migrated.error().message);
+      store_ = std::move(migrated->store);
+      log_.line("opened a document of version 1: " + doc_ + " is now a database; the original is kept as " +
+                    migrated->original_kept,
+                true);
+      if (recovered) {  // its work is in the database now; the journal is kept beside it, not replayed again
+        if (auto aside = document::set_journal_aside(journal_path))
+          log_.line("the recovered journal is kept as " + *aside, true);
       }
-    }
-    session.editor().history() = std::move(history);
-    home_ = home_workspace(desktop, sw, sh);
-    if (!std::filesystem::exists(doc_) && !recovered) {  // a new document opens at the home view
-      if (Status s = open_new_document_at(session.document(), home_); !s) return fail(s.error().message);
+    } else {
+      auto opened = document::open_database(doc_, doc, history);
+      if (!opened) return fail(opened.error().message);
+      unknown_fields_ = std::move(opened->unknown_fields);
+      problems_on_screen(opened->problems);
+      if (!opened->backup.empty())
+        log_.line("the damaged file was copied to " + opened->backup + " before what could be read was kept", true);
+      store_ = std::move(opened->store);
+      if (opened->created) {  // a new document opens at the home view
+        if (Status s = open_new_document_at(doc, home_); !s) return fail(s.error().message);
+        if (Status s = store_->rewrite(unknown_fields_); !s) return fail(s.error().message);
+      }
     }
     session.refresh_all();
-    // After a recovery the journal goes on from its last record (not restarted),
-    // so the recovered work stays in it until the document is saved, whatever
-    // happens before then (no window, no device, a crash).
-    auto journal = recovered ? document::Journal::resume(journal_path, *recovered)
-                             : document::Journal::start(journal_path, session.document(), session.editor().history());
-    if (!journal) return fail(journal.error().message);
-    journal_ = std::make_unique<document::Journal>(std::move(*journal));
-    session.editor().set_observer(journal_.get());
+    session.editor().set_observer(store_.get());
 
     // Window, device, renderer.
     auto window = gpu::Window::create({.title = "Spatial Sketch - " + doc_,
@@ -515,13 +544,23 @@ class RunCommand final : public cli::Subcommand {
       // Input to frame: the sources are read at the frame's start (the pen sample's age then,
       // nonzero for replays), and the frame is presented when render.frame returns.
       latency_ms.push_back(last_frame_ms + 1000.0 * std::max(0.0, t - resources.get<input::PenState>().sample_time_s));
-      if (autosave_s_ > 0 && t - last_save >= autosave_s_) {
-        save(session);
+      if (autosave_s_ > 0 && t - last_save >= autosave_s_) {  // the designer's choices (commands are saved as made)
+        save(session, /*quiet=*/true);
         last_save = t;
+      }
+      if (store_ && store_->error() != shown_store_error_) {  // a write failed (a full disk), or came right again
+        shown_store_error_ = store_->error();
+        say(shown_store_error_.empty() ? "saved again: the document is whole in " + doc_
+                                       : "could not save: " + shown_store_error_ +
+                                             " (the work is kept in memory and written when it can be)",
+            t);
       }
       ++frame;
     }
     save(session);
+    if (store_ && store_->error().empty()) {  // the session's end state, copied aside (FILE.bak1, .bak2, .bak3)
+      if (Status b = document::rotate_backups(*store_); !b) log_.line("warning: " + b.error().message, true);
+    }
     bench_ = nullptr;  // the workbench goes with the loop's resources
     if (recorder) {
       recorder->flush();
@@ -539,23 +578,21 @@ class RunCommand final : public cli::Subcommand {
     return cli::kExitOk;
   }
 
-  void save(workbench::Session& session) {
+  // Every command is in the file when it is made (the database); saving writes
+  // the designer's choices (tool, colour, ...) and says so, or says why not.
+  void save(workbench::Session&, bool quiet = false) {
+    if (!store_) return;
     // The file's other top-level fields (a newer version's) go back as they came, with the designer's choices.
     if (bench_) unknown_fields_[workbench::kWorkbenchField] = workbench::workbench_state_json(*bench_);
-    if (Status s = document::save_document(doc_, session.document(), session.editor().history(), {}, unknown_fields_);
-        !s) {
-      log_.line("could not save: " + s.error().message, true);  // the journal still holds the work
-      messages_.post("could not save: " + s.error().message + " (the journal keeps the work)", now_s_);
+    Status s = store_->set_unknown_fields(unknown_fields_);
+    if (s && !store_->error().empty()) s = store_->rewrite(unknown_fields_);  // try to make the file whole again
+    if (!s || !store_->error().empty()) {
+      const std::string why = !s ? s.error().message : store_->error();
+      log_.line("could not save: " + why, true);
+      messages_.post("could not save: " + why + " (the work is kept in memory; free space and save again)", now_s_);
       return;
     }
-    // Saved: the journal starts afresh from the saved state.
-    session.editor().set_observer(nullptr);
-    journal_.reset();
-    auto j = document::Journal::start(doc_ + ".journal", session.document(), session.editor().history());
-    if (j) {
-      journal_ = std::make_unique<document::Journal>(std::move(*j));
-      session.editor().set_observer(journal_.get());
-    }
+    if (quiet) return;
     log_.line("saved " + doc_);
     messages_.post("saved " + std::filesystem::path(doc_).filename().string(), now_s_);
   }
@@ -591,7 +628,8 @@ class RunCommand final : public cli::Subcommand {
   CalibrationFiles files_;
   WorkbenchOptions settings_;
   Log log_;
-  std::unique_ptr<document::Journal> journal_;
+  std::unique_ptr<document::store::DocumentStore> store_;
+  std::string shown_store_error_;
   std::unique_ptr<input::HidBackend> hid_;
 };
 

@@ -186,7 +186,10 @@ Status check_unlocked(CommandContext& ctx, const json& obj) {
 
 Status layer_create(CommandContext& ctx) {
   const ObjectId id = ctx.doc.allocate_id();
-  const std::string name = ctx.params.value("name", "Layer " + std::to_string(id));
+  std::size_t layers = 0;  // unnamed: "Layer N", the document's Nth layer (ids are not counts)
+  for (const ObjectId other : ctx.doc.ids())
+    if (ctx.doc.registry().has<Layer>(ctx.doc.entity(other))) ++layers;
+  const std::string name = ctx.params.value("name", "Layer " + std::to_string(layers + 1));
   if (Status s = ctx.tx.put({{"id", id}, {"kind", kLayer}, {"name", name}, {"visible", true}, {"locked", false}}); !s)
     return s;
   ctx.created.push_back(id);
@@ -601,6 +604,7 @@ Status object_copy(CommandContext& ctx) {
     json copy = *obj;
     copy["id"] = ctx.doc.allocate_id();
     copy.erase("mirror_twin");
+    copy.erase("mirror_plane");
     transform_object(copy, m);
     if (Status s = ctx.tx.put(copy); !s) return s;
     ctx.created.push_back(copy["id"].get<ObjectId>());
@@ -652,9 +656,22 @@ void weld_to_plane(json& o, const json& plane) {
   }
 }
 
+// A plane [nx, ny, nz, d] (checked by mirror_matrix) with a unit normal, as links keep it.
+json unit_plane(const json& plane) {
+  const glm::dvec3 n(plane[0].get<double>(), plane[1].get<double>(), plane[2].get<double>());
+  const double len = glm::length(n);
+  return {n.x / len, n.y / len, n.z / len, plane[3].get<double>() / len};
+}
+
+// The plane of a link, as an object's JSON has it (none written: the default).
+json link_plane(const json& obj) {
+  if (auto it = obj.find("mirror_plane"); it != obj.end()) return *it;
+  return json(kDefaultMirrorPlane);
+}
+
 // The mirror image of an object (drawn or edited on one side of the car's
-// centre plane), linked to it: editing either one later updates the other
-// (the workbench's Session queues object.mirror_update) until unlinked.
+// centre plane), linked to it with the plane: editing either one later
+// updates the other, in the same transaction (keep_mirror_twins), until unlinked.
 Status object_mirror(CommandContext& ctx) {
   const ObjectId id = id_param(ctx.params, "object");
   auto obj = object(ctx, id);
@@ -662,7 +679,8 @@ Status object_mirror(CommandContext& ctx) {
   if ((*obj)["kind"] == kLayer) return make_error("object " + std::to_string(id) + " is a layer");
   auto m = mirror_matrix(ctx.params.at("plane"));
   if (!m) return m.error();
-  weld_to_plane(*obj, ctx.params.at("plane"));
+  const json plane = unit_plane(ctx.params.at("plane"));
+  weld_to_plane(*obj, plane);
   json twin = *obj;
   const ObjectId twin_id = ctx.doc.allocate_id();
   twin["id"] = twin_id;
@@ -670,15 +688,18 @@ Status object_mirror(CommandContext& ctx) {
   if (ctx.params.value("link", true)) {
     twin["mirror_twin"] = id;
     (*obj)["mirror_twin"] = twin_id;
+    twin["mirror_plane"] = (*obj)["mirror_plane"] = plane;
   } else {
     twin.erase("mirror_twin");
+    twin.erase("mirror_plane");
   }
   if (Status s = ctx.tx.put(*obj); !s) return s;
   ctx.created.push_back(twin_id);
   return ctx.tx.put(twin);
 }
 
-// Rewrites an object's linked twin as its mirror image.
+// Rewrites an object's linked twin as its mirror image, about the given plane
+// (which the link keeps from then on) or the link's own.
 Status object_mirror_update(CommandContext& ctx) {
   const ObjectId id = id_param(ctx.params, "object");
   auto obj = object(ctx, id);
@@ -688,15 +709,19 @@ Status object_mirror_update(CommandContext& ctx) {
   auto twin_now = object(ctx, twin_id);
   if (!twin_now)
     return make_error("object " + std::to_string(id) + "'s mirror twin " + std::to_string(twin_id) + " is gone");
-  auto m = mirror_matrix(ctx.params.at("plane"));
+  const bool given = ctx.params.contains("plane");
+  auto m = mirror_matrix(given ? ctx.params["plane"] : link_plane(*obj));
   if (!m) return m.error();
+  const json plane = given ? unit_plane(ctx.params["plane"]) : link_plane(*obj);  // a link's is kept as it is
   json welded = *obj;
-  weld_to_plane(welded, ctx.params.at("plane"));
+  weld_to_plane(welded, plane);
+  if (given) welded["mirror_plane"] = plane;
   if (welded != *obj)
     if (Status s = ctx.tx.put(welded); !s) return s;
   json twin = welded;
   twin["id"] = twin_id;
   twin["mirror_twin"] = id;
+  twin["mirror_plane"] = plane;
   transform_object(twin, *m);
   return ctx.tx.put(twin);
 }
@@ -708,9 +733,11 @@ Status object_unlink_mirror(CommandContext& ctx) {
     if (!obj->contains("mirror_twin")) continue;
     const ObjectId twin_id = (*obj)["mirror_twin"].get<ObjectId>();
     obj->erase("mirror_twin");
+    obj->erase("mirror_plane");
     if (Status s = ctx.tx.put(*obj); !s) return s;
     if (auto twin = object(ctx, twin_id)) {
       twin->erase("mirror_twin");
+      twin->erase("mirror_plane");
       if (Status s = ctx.tx.put(*twin); !s) return s;
     }
   }
@@ -898,6 +925,58 @@ Status guide_create(CommandContext& ctx) {
 }
 
 }  // namespace
+
+// editor.h: mirror twins follow whatever a command did to their objects, in its transaction.
+Status keep_mirror_twins(Document& doc, Transaction& tx, std::vector<ObjectId>& created, const json& mirror_plane) {
+  // What the command did (an object written back unchanged is no change), before the twins add to it.
+  std::vector<ObjectId> changed;
+  std::vector<json> erased;  // the before states of what it erased
+  for (const ObjectChange& c : tx.delta().objects) {
+    if (c.before == c.after) continue;
+    changed.push_back(c.id);
+    if (c.after.is_null() && c.before.is_object()) erased.push_back(c.before);
+  }
+  const auto was_changed = [&](ObjectId id) { return std::find(changed.begin(), changed.end(), id) != changed.end(); };
+  const auto run = [&](Status (*command)(CommandContext&), const json& params, std::vector<ObjectId>* made) {
+    CommandContext ctx{doc, tx, params, {}};
+    Status s = command(ctx);
+    if (s && made) made->insert(made->end(), ctx.created.begin(), ctx.created.end());
+    return s;
+  };
+  // Linked twins follow their object (unless the command changed both: the mirror itself, a move of both).
+  for (const ObjectId id : changed) {
+    if (!doc.contains(id)) continue;
+    const auto* link = doc.registry().try_get<MirrorTwin>(doc.entity(id));
+    const ObjectId twin = link ? link->twin : 0;
+    if (twin == 0 || !doc.contains(twin) || was_changed(twin)) continue;
+    if (Status s = run(object_mirror_update, {{"object", id}}, nullptr); !s)
+      return make_error("object " + std::to_string(id) + "'s mirror twin " + std::to_string(twin) + ": " +
+                        s.error().message);
+  }
+  // A linked twin goes with its object.
+  json replaced_plane;  // the plane of the last link erased
+  for (const json& before : erased) {
+    const ObjectId twin = before.value("mirror_twin", ObjectId{0});
+    if (twin == 0 || !doc.contains(twin)) continue;
+    replaced_plane = link_plane(before);
+    CommandContext ctx{doc, tx, json::object(), {}};
+    if (Status s = check_unlocked(ctx, *doc.get(twin)); !s)
+      return make_error("object " + std::to_string(before.value("id", ObjectId{0})) +
+                        "'s mirror twin: " + s.error().message);
+    tx.erase(twin);
+  }
+  // What replaces a linked object (the pieces the eraser leaves) is mirrored and linked in its
+  // place; with mirror drawing, everything the command made.
+  if (mirror_plane.is_null() && replaced_plane.is_null()) return {};
+  const json& plane = mirror_plane.is_null() ? replaced_plane : mirror_plane;
+  const std::vector<ObjectId> made = created;
+  for (const ObjectId id : made)
+    if (const auto o = doc.get(id); o && (*o)["kind"] != kLayer)
+      if (Status s = run(object_mirror, {{"object", id}, {"plane", plane}}, &created); !s)
+        return make_error("the mirror image of object " + std::to_string(id) + ": " + s.error().message);
+  return {};
+}
+
 }  // namespace spatial::document
 
 using namespace spatial::document;
@@ -925,7 +1004,8 @@ SPATIAL_REGISTER_COMMAND("object.move", "Move or transform objects {objects, off
 SPATIAL_REGISTER_COMMAND("object.copy", "Copy objects {objects, offset | matrix}", object_copy)
 SPATIAL_REGISTER_COMMAND("object.mirror",
                          "The mirror image of an object, linked {object, plane: [nx, ny, nz, d], link}", object_mirror)
-SPATIAL_REGISTER_COMMAND("object.mirror_update", "Rewrite an object's linked twin as its mirror image {object, plane}",
+SPATIAL_REGISTER_COMMAND("object.mirror_update",
+                         "Rewrite an object's linked twin as its mirror image {object, plane (default: the link's)}",
                          object_mirror_update)
 SPATIAL_REGISTER_COMMAND("object.unlink_mirror", "Unlink mirror twins {objects}", object_unlink_mirror)
 SPATIAL_REGISTER_COMMAND("object.delete", "Delete objects (a layer with its contents) {objects}", object_delete)

@@ -172,6 +172,63 @@ void Document::clear() {
   settings_ = {};
   next_id_ = 1;
   damaged_.clear();
+  // A new session (and, until a file says otherwise, a new document): the random source stays.
+  site_ = block_ = counter_ = session_block_ = 0;
+  block_recorded_ = false;
+  used_blocks_.clear();
+}
+
+// --- ids (document.h, "Object ids") ------------------------------------------
+
+std::uint64_t Document::draw(std::uint64_t lo, std::uint64_t hi) {
+  if (!rng_) {
+    std::random_device device;
+    rng_.emplace((std::uint64_t{device()} << 32) ^ device());
+  }
+  return std::uniform_int_distribution<std::uint64_t>(lo, hi)(*rng_);
+}
+
+void Document::seed_ids(std::uint64_t seed) { rng_.emplace(seed); }
+
+void Document::open_block() {
+  constexpr std::uint64_t kMaxWriter = (std::uint64_t{1} << kIdWriterBits) - 1;
+  for (int tries = 0;; ++tries) {
+    // A site whose writers are (nearly) all used up, after 2 million sessions, gives way to another.
+    if (site_ == 0 || tries == 64) site_ = draw(1, kMaxSite), tries = 0;
+    const std::uint64_t block = (site_ << kIdWriterBits) | draw(0, kMaxWriter);
+    if (used_blocks_.contains(block) || block == block_) continue;
+    block_ = block;
+    counter_ = 0;
+    block_recorded_ = false;
+    if (session_block_ == 0) session_block_ = block;
+    return;
+  }
+}
+
+ObjectId Document::allocate_id() {
+  for (;;) {
+    if (block_ == 0 || (counter_ >> kIdCounterBits) != 0) open_block();
+    if (!block_recorded_) used_blocks_.insert(block_), block_recorded_ = true;
+    const ObjectId id = (block_ << kIdCounterBits) | counter_++;
+    if (contains(id)) continue;  // only a hand-made file could hold it: skipped
+    next_id_ = std::max(next_id_, id + 1);
+    return id;
+  }
+}
+
+std::uint64_t Document::session_block() {
+  if (session_block_ == 0) open_block();
+  return session_block_;
+}
+
+void Document::note_id(ObjectId id) {
+  next_id_ = std::max(next_id_, id + 1);
+  const std::uint64_t block = id_block(id);
+  if (id < kFirstSitedId || id_site(id) > kMaxSite) return;  // the old ids (site 0), and 2^53 itself
+  used_blocks_.insert(block);
+  // An id from elsewhere (a file, a journal) ahead of the open block's counter: that block is
+  // no longer this session's alone, so the next id comes from a fresh one.
+  if (block == block_ && (id & ((ObjectId{1} << kIdCounterBits) - 1)) >= counter_) block_ = 0;
 }
 
 std::vector<ObjectId> Document::ids() const {
@@ -224,6 +281,14 @@ Status Document::put(const json& in) {
         if (!is_id(*it)) throw ReadError(what + ".mirror_twin must be an object id");
         twin = MirrorTwin{it->get<ObjectId>()};
         rest.erase(it);
+        if (auto p = rest.find("mirror_plane"); p != rest.end()) {
+          // [nx, ny, nz, d]: a normal that is not zero, d within the document's bounds.
+          if (!p->is_array() || p->size() != 4) throw ReadError(what + ".mirror_plane must be [nx, ny, nz, d]");
+          for (std::size_t k = 0; k < 4; ++k) twin->plane[k] = bounded((*p)[k], what + ".mirror_plane");
+          if (twin->plane[0] == 0.0 && twin->plane[1] == 0.0 && twin->plane[2] == 0.0)
+            throw ReadError(what + ".mirror_plane has a zero normal");
+          rest.erase(p);
+        }
       }
       if (kind == kLayer) {
         Layer l;
@@ -302,7 +367,7 @@ Status Document::put(const json& in) {
   if (surface) registry_.emplace<Surface>(e, std::move(*surface));
   if (guide) registry_.emplace<Guide>(e, std::move(*guide));
   entities_[id] = e;
-  next_id_ = std::max(next_id_, id + 1);
+  note_id(id);
   return {};
 }
 
@@ -316,7 +381,11 @@ std::optional<json> Document::get(ObjectId id) const {
   if (const auto* l = registry_.try_get<LayerRef>(e)) j["layer"] = l->layer;
   if (const auto* s = registry_.try_get<Style>(e))
     j["style"] = {{"colour", {s->colour[0], s->colour[1], s->colour[2], s->colour[3]}}, {"width_mm", s->width_mm}};
-  if (const auto* t = registry_.try_get<MirrorTwin>(e)) j["mirror_twin"] = t->twin;
+  if (const auto* t = registry_.try_get<MirrorTwin>(e)) {
+    j["mirror_twin"] = t->twin;
+    // Only a plane other than the default is written: links of the centre plane read as before.
+    if (t->plane != kDefaultMirrorPlane) j["mirror_plane"] = {t->plane[0], t->plane[1], t->plane[2], t->plane[3]};
+  }
   if (const auto* l = registry_.try_get<Layer>(e))
     j["name"] = l->name, j["visible"] = l->visible, j["locked"] = l->locked;
   if (const auto* s = registry_.try_get<Stroke>(e))
@@ -367,11 +436,20 @@ Status Document::set_settings(const json& j) {
   return {};
 }
 
+json Document::header_json() const {
+  json j = {{"next_id", next_id_}, {"settings", settings_json()}};
+  if (site_ != 0) j["site"] = site_;
+  if (!used_blocks_.empty()) j["id_blocks"] = used_blocks_;
+  return j;
+}
+
 json Document::to_json() const {
   json objects = json::array();
   for (ObjectId id : ids()) objects.push_back(*get(id));
   for (const json& d : damaged_) objects.push_back(d);
-  return {{"next_id", next_id_}, {"settings", settings_json()}, {"objects", objects}};
+  json j = header_json();
+  j["objects"] = std::move(objects);
+  return j;
 }
 
 Status Document::from_json(const json& j, std::vector<std::string>* problems) {
@@ -382,6 +460,33 @@ Status Document::from_json(const json& j, std::vector<std::string>* problems) {
   const auto problem = [&](std::string text) {
     if (problems) problems->push_back(std::move(text));
   };
+  // The id state (document.h, "Object ids"); a damaged one is replaced by fresh draws, which
+  // still never meet an id the document holds.
+  const auto whole_in = [](const json& v, std::uint64_t lo, std::uint64_t hi) {
+    return v.is_number_unsigned()  ? v.get<std::uint64_t>() >= lo && v.get<std::uint64_t>() <= hi
+           : v.is_number_integer() ? v.get<std::int64_t>() >= 0 && std::uint64_t(v.get<std::int64_t>()) >= lo &&
+                                         std::uint64_t(v.get<std::int64_t>()) <= hi
+                                   : false;
+  };
+  if (auto it = j.find("site"); it != j.end()) {
+    if (whole_in(*it, 1, kMaxSite))
+      site_ = it->get<std::uint64_t>();
+    else
+      problem("site " + it->dump() + " is not a site (a whole number from 1 to " + std::to_string(kMaxSite) +
+              "); new objects get a new one");
+  }
+  if (auto it = j.find("id_blocks"); it != j.end()) {
+    constexpr std::uint64_t kLowest = id_block(kFirstSitedId), kHighest = (std::uint64_t{1} << kIdBlockBits) - 1;
+    bool bad = !it->is_array();
+    for (std::size_t k = 0; !bad && k < it->size(); ++k) {
+      if (whole_in((*it)[k], kLowest, kHighest))
+        used_blocks_.insert((*it)[k].get<std::uint64_t>());
+      else
+        bad = true;
+    }
+    if (bad)
+      problem("id_blocks must be a list of id blocks (whole numbers from 2^21 to 2^37 - 1); the rest is skipped");
+  }
   if (auto it = j.find("objects"); it != j.end()) {
     if (!it->is_array()) problem("objects must be a list; none were loaded (the file is left as it is until saved)");
     std::unordered_map<ObjectId, std::size_t> first_index;
@@ -395,6 +500,7 @@ Status Document::from_json(const json& j, std::vector<std::string>* problems) {
           problem(where + ": id " + std::to_string(id) + " is also used by objects[" + std::to_string(at->second) +
                   "]; this one is kept aside unchanged (not shown) and written back at the next save");
           damaged_.push_back(o);
+          note_id(id);
           continue;
         }
         if (o.value("kind", json()) == kLayer)
@@ -407,6 +513,7 @@ Status Document::from_json(const json& j, std::vector<std::string>* problems) {
       if (Status s = put(o); !s) {
         problem(where + ": " + s.error().message);
         damaged_.push_back(o);
+        if (o.is_object() && o.contains("id") && is_id(o["id"])) note_id(o["id"].get<ObjectId>());  // never made again
       }
     }
   }
@@ -421,10 +528,13 @@ Status Document::from_json(const json& j, std::vector<std::string>* problems) {
 }
 
 std::uint64_t Document::hash() const {
-  // The content only: next_id is an allocation counter (it never goes back,
-  // so ids stay unique across undo and branches) and is left out.
+  // The content only: next_id, site and id_blocks are the id allocation's
+  // state (it never goes back, so ids stay unique across undo and branches)
+  // and are left out.
   json j = to_json();
   j.erase("next_id");
+  j.erase("site");
+  j.erase("id_blocks");
   const std::string text = j.dump();
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;

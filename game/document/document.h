@@ -16,6 +16,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <random>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -31,6 +33,44 @@ using ObjectId = std::uint64_t;  // 0 = none
 // The largest id: 2^53, so every id is exact in a double (JSON readers in
 // other tools) and the id counter can never wrap. Larger ids are refused.
 inline constexpr ObjectId kMaxObjectId = ObjectId{1} << 53;
+
+// Object ids are unique across sessions and sites, so two journals, or two
+// walls' copies of one document, can later be merged without renumbering
+// anything. A new id is
+//
+//   bits 52..37  the site: a random number in [1, 65535] chosen once per
+//                document (at its first new id) and kept in its file ("site");
+//   bits 36..16  the writer: a random number chosen by each session (a
+//                Document from its construction or load to the next load)
+//                when it first makes an id;
+//   bits 15..0   a counter, from 0.
+//
+// Site and writer together (id >> 16) are an id *block* of 65,536 ids; a
+// session that uses all of its block opens another. The blocks a document
+// has used (made or seen: every object put, by a command, undo, redo or the
+// journal, marks its block) are kept in its file ("id_blocks") and never
+// drawn again, so within one document and its history a new id can never
+// repeat an old one. Between copies edited at the same time the writers are
+// drawn independently: two sessions on copies of one document share a block
+// with a chance of 1 in 2^21, on different documents 1 in 2^37.
+//
+// Every new id is at least 2^37 and below 2^53. The ids of documents made
+// before this scheme (a counter from 1) are all below 2^37 (site 0): they
+// load and keep their ids, and never meet a new one. The draws come from
+// std::random_device, or from seed_ids() where the same input must give the
+// same document (replays, tests).
+inline constexpr int kIdCounterBits = 16, kIdWriterBits = 21, kIdSiteBits = 16;
+inline constexpr std::uint64_t kIdBlockBits = kIdWriterBits + kIdSiteBits;  // id >> kIdCounterBits
+inline constexpr std::uint64_t kMaxSite = (std::uint64_t{1} << kIdSiteBits) - 1;
+inline constexpr ObjectId kFirstSitedId = ObjectId{1} << (kIdCounterBits + kIdWriterBits);  // 2^37
+// The block (site and writer) of an id: id >> 16; 0..2^21-1 are the old ids' (site 0).
+constexpr std::uint64_t id_block(ObjectId id) { return id >> kIdCounterBits; }
+constexpr std::uint64_t id_site(ObjectId id) { return id >> (kIdCounterBits + kIdWriterBits); }
+
+// The plane a mirror twin link made before links kept their plane is taken
+// to be: the car package's centre plane X = -30 mm (workbench::CarPackage's
+// default; n.x = d).
+inline constexpr std::array<double, 4> kDefaultMirrorPlane{1.0, 0.0, 0.0, -30.0};
 
 // Kinds this version knows; others are kept opaque.
 inline constexpr const char* kLayer = "layer";
@@ -108,10 +148,15 @@ struct Guide {
   std::vector<geom::Vec3> points;
 };
 
-// A mirrored twin: the object drawn on the other side of the car's centre plane.
+// A mirrored twin: the object drawn on the other side of the car's centre
+// plane, and that plane ([nx, ny, nz, d], n.x = d; JSON "mirror_twin" and
+// "mirror_plane"). The commands keep a linked pair mirrored: whatever a
+// command changes of one, the same transaction rewrites the other as its
+// mirror image about `plane`; erasing one erases the other (editor.h).
 struct MirrorTwin {
   static constexpr std::string_view kTypeName = "document.MirrorTwin";
   ObjectId twin = 0;
+  std::array<double, 4> plane = kDefaultMirrorPlane;
 };
 
 // Document-wide state.
@@ -125,8 +170,21 @@ class Document {
  public:
   explicit Document(ecs::Registry& registry) : registry_(registry) {}
 
-  ObjectId allocate_id() { return next_id_++; }
+  // A new id (see "Object ids" above): never one this document holds or has
+  // used. Choosing the site and the session's writer when it first needs them.
+  ObjectId allocate_id();
+  // One more than the largest id this document has held or made (written to
+  // the file as "next_id", for older versions, which count on from it).
   ObjectId next_id() const { return next_id_; }
+  // The document's site (0 until its first new id or a file that has one).
+  std::uint64_t site() const { return site_; }
+  // This session's first id block (opened if it has none yet): a number no
+  // other session of this document has, for what must be unique to the
+  // session (the editor's merge-key prefix).
+  std::uint64_t session_block();
+  // The random draws (site, writers) from `seed` from now on: the same
+  // commands then make the same ids (replays, tests). Kept across loads.
+  void seed_ids(std::uint64_t seed);
 
   // Creates or replaces the object described by `object` (which holds "id"
   // and "kind"). Unknown fields go to DocObject::extra; an unknown kind is kept
@@ -143,15 +201,17 @@ class Document {
   nlohmann::json settings_json() const;
   Status set_settings(const nlohmann::json& j);
 
-  // {"next_id":..,"settings":{..},"objects":[..]} in id order.
+  // to_json() without "objects": what the file keeps about the document besides its objects.
+  nlohmann::json header_json() const;
+  // {"next_id":..,"site":..,"id_blocks":[..],"settings":{..},"objects":[..]}, objects in id order.
   nlohmann::json to_json() const;
   // Replaces everything. Damaged objects are skipped and reported in
   // `problems` (their raw JSON is kept aside so a re-save does not lose them).
   Status from_json(const nlohmann::json& j, std::vector<std::string>* problems = nullptr);
   void clear();
 
-  // FNV-1a of the canonical JSON (keys sorted, next_id left out): equal
-  // documents hash equal.
+  // FNV-1a of the canonical JSON (keys sorted, next_id, site and id_blocks
+  // left out): equal documents hash equal.
   std::uint64_t hash() const;
 
   ecs::Registry& registry() { return registry_; }
@@ -160,8 +220,18 @@ class Document {
  private:
   ecs::Registry& registry_;
   std::unordered_map<ObjectId, ecs::Entity> entities_;
+  void note_id(ObjectId id);  // an id the document holds or made: next_id_, the used blocks
+  std::uint64_t draw(std::uint64_t lo, std::uint64_t hi);  // uniform in [lo, hi]
+  void open_block();
   Settings settings_;
   ObjectId next_id_ = 1;
+  std::uint64_t site_ = 0;               // 0: not chosen yet
+  std::uint64_t block_ = 0;              // the block new ids come from (0: none open)
+  std::uint64_t counter_ = 0;            // the next id's low bits in block_
+  bool block_recorded_ = false;          // block_ is in used_blocks_ (once it made an id)
+  std::uint64_t session_block_ = 0;      // this session's first block
+  std::set<std::uint64_t> used_blocks_;  // blocks (>= 2^21) made or seen; never drawn again
+  std::optional<std::mt19937_64> rng_;   // seeded from std::random_device at the first draw
   std::vector<nlohmann::json> damaged_;  // objects that could not be read, written back verbatim
 };
 

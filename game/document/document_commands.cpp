@@ -10,6 +10,7 @@
 #include "engine/cli/subcommand.h"
 #include "engine/core/json_text.h"
 #include "game/document/document_file.h"
+#include "game/document/document_open.h"
 #include "game/document/edit_script.h"
 #include "game/document/editor.h"
 #include "game/document/gltf_export.h"
@@ -29,7 +30,11 @@ class ExportCommand final : public cli::Subcommand {
  public:
   void configure(CLI::App& app) override {
     app.add_option("DOC", doc_, "Document file")->required();
-    app.add_option("--format", format_, "iges, obj or gltf")->required()->check(CLI::IsMember({"iges", "obj", "gltf"}));
+    app.add_option("--format", format_,
+                   "iges, obj, gltf, or json (the document and its whole history as readable JSON: the format of "
+                   "version 1, which every command also opens)")
+        ->required()
+        ->check(CLI::IsMember({"iges", "obj", "gltf", "json"}));
     app.add_option("--out", out_, "File to write")->required();
     app.add_option("--chord", chord_, "Tessellation tolerance for obj and gltf, mm")->check(CLI::Range(1e-4, 100.0));
   }
@@ -42,6 +47,12 @@ class ExportCommand final : public cli::Subcommand {
     if (!loaded) return fail("export", loaded.error().message);
     for (const std::string& p : loaded->problems) std::cerr << "spatial-sketch export: warning: " << p << "\n";
     Result<std::string> text = make_error("");
+    if (format_ == "json") {
+      if (Status s = save_document(out_, doc, history, {.backups = 0}, loaded->unknown_fields); !s)
+        return fail("export", s.error().message);
+      std::printf("wrote %s (json, %ju bytes)\n", out_.c_str(), static_cast<std::uintmax_t>(std::filesystem::file_size(out_)));
+      return cli::kExitOk;
+    }
     if (format_ == "iges") {
       text = export_iges(doc, {.file_name = std::filesystem::path(out_).filename().string()});
     } else if (format_ == "obj") {
@@ -74,6 +85,8 @@ class InfoCommand final : public cli::Subcommand {
     if (!loaded) return fail("info", loaded.error().message);
     std::map<std::string, int> kinds;
     std::printf("%s\n", doc_.c_str());
+    std::printf("format: %s\n", loaded->database ? "an .ssk database (schema 1)"
+                                                  : "version 1 (JSON; opening it to edit makes it a database)");
     std::printf("layers:\n");
     for (ObjectId id : doc.ids()) {
       const nlohmann::json o = *doc.get(id);
@@ -123,55 +136,64 @@ class EditCommand final : public cli::Subcommand {
 
     ecs::Registry reg;
     Document doc(reg);
-    History history;
-    nlohmann::json unknown_fields =
-        nlohmann::json::object();  // written back as they were (newer versions, `run`'s workbench)
-    if (std::filesystem::exists(doc_)) {
-      auto loaded = load_document(doc_, doc, history);
+    Editor editor(doc);
+    std::unique_ptr<store::DocumentStore> database;
+    bool made_here = false;  // no document was there: a failed script leaves none either
+    std::error_code size_error;
+    if (std::filesystem::exists(doc_) && std::filesystem::file_size(doc_, size_error) > 0 &&
+        !store::is_store_file(doc_)) {
+      // A document of version 1 (JSON): read, its journal's unsaved work recovered (or set
+      // aside when asked), then migrated to a database (the original kept).
+      auto loaded = load_document(doc_, doc, editor.history());
       if (!loaded) return fail("edit", loaded.error().message);
       for (const std::string& p : loaded->problems) std::cerr << "spatial-sketch edit: warning: " << p << "\n";
-      unknown_fields = std::move(loaded->unknown_fields);
-    }
-    // Unsaved work from a crash: recover it (or set it aside when asked).
-    const std::string journal_path = doc_ + ".journal";
-    std::optional<Recovery> recovered;
-    if (journal_has_records(journal_path)) {
-      if (discard_) {
-        auto aside = set_journal_aside(journal_path);
-        if (!aside) return fail("edit", aside.error().message);
-        std::printf("set the unsaved work aside in %s (not recovered)\n", aside->c_str());
-      } else {
-        auto r = recover_journal(journal_path, doc, history);
-        if (!r) return fail("edit", r.error().message);
-        std::printf("recovered %d unsaved step(s) from %s%s\n", r->steps, journal_path.c_str(),
-                    r->torn_tail ? " (its last, incomplete record was dropped)" : "");
-        recovered = *r;
+      const std::string journal_path = doc_ + ".journal";
+      bool recovered = false;
+      if (journal_has_records(journal_path)) {
+        if (discard_) {
+          auto aside = set_journal_aside(journal_path);
+          if (!aside) return fail("edit", aside.error().message);
+          std::printf("set the unsaved work aside in %s (not recovered)\n", aside->c_str());
+        } else {
+          auto r = recover_journal(journal_path, doc, editor.history());
+          if (!r) return fail("edit", r.error().message);
+          std::printf("recovered %d unsaved step(s) from %s%s\n", r->steps, journal_path.c_str(),
+                      r->torn_tail ? " (its last, incomplete record was dropped)" : "");
+          recovered = true;
+        }
       }
+      auto migrated = migrate_to_database(doc_, doc, editor.history(), loaded->unknown_fields);
+      if (!migrated) return fail("edit", migrated.error().message);
+      std::printf("%s was a document of version 1; it is now a database (the original is kept as %s)\n",
+                  doc_.c_str(), migrated->original_kept.c_str());
+      if (recovered)
+        if (auto aside = set_journal_aside(journal_path))
+          std::printf("the recovered journal is kept as %s\n", aside->c_str());
+      database = std::move(migrated->store);
+    } else {
+      auto opened = open_database(doc_, doc, editor.history());
+      if (!opened) return fail("edit", opened.error().message);
+      for (const std::string& p : opened->problems) std::cerr << "spatial-sketch edit: warning: " << p << "\n";
+      if (!opened->backup.empty())
+        std::cerr << "spatial-sketch edit: warning: the damaged file was copied to " << opened->backup << "\n";
+      database = std::move(opened->store);
+      made_here = opened->created;
     }
-    Editor editor(doc, std::move(history));
-    // After a recovery the journal goes on from its last record, so the
-    // recovered work stays in it until the document is saved.
-    auto journal =
-        recovered ? Journal::resume(journal_path, *recovered) : Journal::start(journal_path, doc, editor.history());
-    if (!journal) return fail("edit", journal.error().message);
-    editor.set_observer(&*journal);
+    auto refuse = [&](const std::string& message) {
+      if (made_here) {
+        database.reset();
+        std::error_code ec;
+        for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(doc_ + suffix, ec);
+      }
+      return fail("edit", message + " (nothing of the script was saved; the document is as it was)");
+    };
+    // The script is one transaction: all of its steps, or (when one fails) none.
+    std::vector<ObjectId> created;  // what the script's references ({"created": N}) name
     for (std::size_t k = 0; k < script.size(); ++k) {
-      if (Status s = run_edit_step(editor, script[k]); !s) {
-        editor.set_observer(nullptr);
-        // The steps before it (and any recovered ones) are in the journal: the next run recovers them.
-        return fail("edit", "step " + std::to_string(k + 1) + ": " + s.error().message + " (not saved; " +
-                                (k > 0 || recovered ? "the steps before it are kept in " + journal_path +
-                                                          " and the next edit or run recovers them"
-                                                    : std::string("the document is unchanged")) +
-                                ")");
-      }
+      if (Status s = run_edit_step(editor, script[k], &created); !s)
+        return refuse("step " + std::to_string(k + 1) + ": " + s.error().message);
     }
-    if (!journal->error().empty()) std::fprintf(stderr, "spatial-sketch edit: warning: %s\n", journal->error().c_str());
-    if (Status s = save_document(doc_, doc, editor.history(), {}, unknown_fields); !s)
-      return fail("edit", s.error().message + " (not saved; the journal " + journal_path + " keeps the work)");
-    editor.set_observer(nullptr);
-    if (auto fresh = Journal::start(journal_path, doc, editor.history()); !fresh)
-      std::fprintf(stderr, "spatial-sketch edit: warning: %s\n", fresh.error().message.c_str());
+    if (Status s = database->sync(); !s) return refuse(s.error().message);
     std::printf("%s: %zu objects, %zu commands in the history\n", doc_.c_str(), doc.size(), editor.history().size());
     return cli::kExitOk;
   }

@@ -1,6 +1,7 @@
 #include "game/document/document_file.h"
 
 #include "engine/core/json_text.h"
+#include "game/document/store/document_store.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -79,7 +80,8 @@ Status check_output_is_not_document(const std::string& out, const std::string& d
   // A companion's name: DOC.journal, DOC.journal.discarded[.N], DOC.log, DOC.bakN, DOC.tmp. It belongs to
   // the document DOC whatever name the document was opened by (a hard link's own name gives other
   // companion names), and to any other document of that name: never written over.
-  static const std::regex companion(R"((.+)\.(journal(\.discarded(\.[0-9]+)?)?|log|bak[0-9]+|tmp))");
+  static const std::regex companion(
+      R"((.+)(?:\.(journal(\.discarded(\.[0-9]+)?)?|log|bak[0-9]+|tmp|v1(\.[0-9]+)?\.json)|-(wal|shm)))");
   const fs::path out_path = fs::absolute(out, ec);
   std::smatch m;
   const std::string name = out_path.filename().string();
@@ -88,6 +90,8 @@ Status check_output_is_not_document(const std::string& out, const std::string& d
     const std::string kind = m[2].str().rfind("journal", 0) == 0 ? "journal"
                              : m[2].str() == "log"              ? "log"
                              : m[2].str() == "tmp"              ? "save in progress"
+                             : m[2].str().rfind("v1", 0) == 0   ? "original before it became a database"
+                             : m[6].matched                      ? "database log"
                                                                 : "backup";
     if (same_file(base, doc))
       return make_error("'" + out + "' belongs to the document '" + doc + "' (its " + kind +
@@ -98,7 +102,7 @@ Status check_output_is_not_document(const std::string& out, const std::string& d
   }
   // Any other document (.ssk) or journal: an export is never wanted over one.
   if (fs::is_regular_file(out, ec)) {
-    if (out_path.extension() == ".ssk")
+    if (out_path.extension() == ".ssk" || store::is_store_file(out))
       return make_error("'" + out + "' is a Spatial Sketch document; choose another output file");
     std::ifstream in(out, std::ios::binary);
     std::string head(128, '\0');
@@ -111,6 +115,17 @@ Status check_output_is_not_document(const std::string& out, const std::string& d
 }
 
 Result<LoadReport> load_document(const std::string& path, Document& doc, History& history) {
+  if (store::is_store_file(path)) {  // an .ssk database: read, then closed again
+    store::StoreLoad load;
+    auto opened = store::DocumentStore::open(path, doc, history, &load);
+    if (!opened) return opened.error();
+    LoadReport report;
+    report.problems = std::move(load.problems);
+    report.unknown_fields = std::move(load.unknown_fields);
+    report.version = store::kSchemaVersion;
+    report.database = true;
+    return report;
+  }
   auto text = core::read_text_file(path);
   if (!text) return text.error();
   return load_document_text(*text, path, doc, history);

@@ -29,7 +29,9 @@ struct LoadReport {
   std::vector<std::string> problems;                         // damaged parts (the rest was loaded)
   nlohmann::json unknown_fields = nlohmann::json::object();  // top-level fields of newer versions
   int version = kFileVersion;
+  bool database = false;  // an .ssk database (store/document_store.h); else the JSON of version 1
 };
+// Either format: an .ssk database (read, and closed again) or the JSON of version 1.
 Result<LoadReport> load_document(const std::string& path, Document& doc, History& history);
 Result<LoadReport> load_document_text(std::string_view text, const std::string& name, Document& doc, History& history);
 

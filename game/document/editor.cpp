@@ -1,5 +1,7 @@
 #include "game/document/editor.h"
 
+#include <cstdio>
+
 namespace spatial::document {
 
 const CommandInfo* find_command(std::string_view id) {
@@ -8,8 +10,14 @@ const CommandInfo* find_command(std::string_view id) {
   return nullptr;
 }
 
+std::string Editor::merge_key_prefix() {
+  char hex[24];
+  std::snprintf(hex, sizeof hex, "%llx/", static_cast<unsigned long long>(doc_.session_block()));
+  return hex;
+}
+
 Result<Editor::Executed> Editor::execute(std::string_view command, const nlohmann::json& params, std::string merge_key,
-                                         double time_s) {
+                                         double time_s, const nlohmann::json& mirror_plane) {
   const CommandInfo* info = find_command(command);
   if (!info) return make_error("unknown command '" + std::string(command) + "'");
   Transaction tx(doc_);
@@ -17,6 +25,7 @@ Result<Editor::Executed> Editor::execute(std::string_view command, const nlohman
   Status status;
   try {
     status = info->run(ctx);
+    if (status) status = keep_mirror_twins(doc_, tx, ctx.created, mirror_plane);
   } catch (const nlohmann::json::exception& e) {
     status = make_error(std::string(command) + ": bad parameters: " + e.what());
   }
@@ -33,6 +42,7 @@ Result<Editor::Executed> Editor::execute(std::string_view command, const nlohman
     return out;
   }
   const NodeId before = history_.current();
+  if (!merge_key.empty()) merge_key = merge_key_prefix() + merge_key;
   out.node = history_.record(std::string(command), params, std::move(delta), std::move(merge_key), time_s);
   modified_ = true;
   if (observer_) observer_->executed(history_.node(out.node), out.node == before);

@@ -10,6 +10,20 @@
 //   editor.execute("layer.create", {{"name", "body"}});
 //   editor.execute("curve.move_point", {{"curve", 12}, {"index", 2}, {"position", {1, 2, 3}}}, "drag-7");
 //   editor.undo();
+//
+// Mirror twins (document::MirrorTwin) are kept by the editor, whoever calls
+// it (the workbench's Session, `spatial-sketch edit`, tests): after a command
+// runs, in the same transaction and so the same undo step,
+//   - every object it changed whose linked twin it did not change has the
+//     twin rewritten as its mirror image about the link's plane
+//     (object.mirror_update);
+//   - the twin of every object it erased is erased too (refused, with the
+//     whole command, on a locked layer);
+//   - when it erased a linked object, what it created (the pieces the eraser
+//     leaves) gets linked twins in its place, about the erased link's plane;
+//   - with mirror drawing (execute's mirror_plane), everything it created
+//     gets a linked twin about that plane (object.mirror).
+// object.unlink_mirror ends a link.
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -52,14 +66,21 @@ class Editor {
 
   struct Executed {
     NodeId node = 0;
-    std::vector<ObjectId> created;
-    std::vector<ObjectId> changed;  // every object this command touched (created, changed or erased)
+    std::vector<ObjectId> created;  // the command's, then the twins made for them
+    std::vector<ObjectId> changed;  // every object this command touched (created, changed or erased), twins too
   };
-  // Runs a command. On failure nothing is changed (the partial delta is
-  // rolled back) and the error says why. Commands with the same non-empty
-  // merge_key in a row become one undo step.
+  // Runs a command, then keeps mirror twins (above). On failure nothing is
+  // changed (the partial delta is rolled back) and the error says why.
+  // Commands of the same id with the same non-empty merge_key in a row become
+  // one undo step (History::record); the key is stored with this session's
+  // prefix (merge_key_prefix()), so it never matches a key of another
+  // session. mirror_plane ([nx, ny, nz, d], or null): mirror drawing, every
+  // object the command creates gets a linked twin about it.
   Result<Executed> execute(std::string_view command, const nlohmann::json& params = nlohmann::json::object(),
-                           std::string merge_key = {}, double time_s = 0.0);
+                           std::string merge_key = {}, double time_s = 0.0,
+                           const nlohmann::json& mirror_plane = nullptr);
+  // "<this session's id block, hex>/": what execute() puts before a merge key.
+  std::string merge_key_prefix();
   Status undo();
   Status redo(std::optional<NodeId> child = std::nullopt);
   Status checkout(NodeId node);
@@ -79,6 +100,12 @@ class Editor {
   CommandObserver* observer_ = nullptr;
   bool modified_ = false;
 };
+
+// The twin rule above, for a command that has just run in `tx` (Editor::execute
+// calls it; it is here for commands that run others). `created` is the
+// command's; the twins made are appended.
+Status keep_mirror_twins(Document& doc, Transaction& tx, std::vector<ObjectId>& created,
+                         const nlohmann::json& mirror_plane = nullptr);
 
 }  // namespace spatial::document
 

@@ -74,9 +74,11 @@ History::History() { nodes_.push_back(HistoryNode{}); }
 
 NodeId History::record(std::string command, json params, Delta delta, std::string merge_key, double time_s) {
   HistoryNode& cur = nodes_[current_];
-  // Merge a continuous edit into the current node: same key, and nothing was
-  // done after it (it is a leaf), so one drag is one undo step.
-  if (!merge_key.empty() && current_ != 0 && cur.merge_key == merge_key && cur.children.empty()) {
+  // Merge a continuous edit into the current node: the node this history
+  // recorded last (nothing was undone, redone or loaded since, so it is a
+  // leaf), the same key and the same command, so one drag is one undo step.
+  if (!merge_key.empty() && current_ != 0 && merge_open_ == current_ && cur.merge_key == merge_key &&
+      cur.command == command && cur.children.empty()) {
     for (ObjectChange& c : delta.objects) {
       auto it = std::find_if(cur.delta.objects.begin(), cur.delta.objects.end(), [&](auto& o) { return o.id == c.id; });
       if (it == cur.delta.objects.end())
@@ -92,6 +94,7 @@ NodeId History::record(std::string command, json params, Delta delta, std::strin
     cur.time_s = time_s;
     return current_;
   }
+  merge_open_ = nodes_.size();
   HistoryNode n;
   n.id = nodes_.size();
   n.parent = current_;
@@ -108,12 +111,14 @@ NodeId History::record(std::string command, json params, Delta delta, std::strin
 
 Status History::undo(Document& doc) {
   if (current_ == 0) return make_error("nothing to undo");
+  merge_open_ = 0;
   if (Status s = apply_delta(doc, nodes_[current_].delta, false); !s) return s;
   current_ = nodes_[current_].parent;
   return {};
 }
 
 Status History::redo(Document& doc, std::optional<NodeId> child) {
+  merge_open_ = 0;
   const auto& kids = nodes_[current_].children;
   if (kids.empty()) return make_error("nothing to redo");
   NodeId next = kids.back();
@@ -136,6 +141,7 @@ std::vector<NodeId> History::path_to(NodeId node) const {
 
 Status History::checkout(Document& doc, NodeId target) {
   if (target >= nodes_.size()) return make_error("no history node " + std::to_string(target));
+  merge_open_ = 0;
   const std::vector<NodeId> here = path_to(current_), there = path_to(target);
   std::size_t common = 0;
   while (common < here.size() && common < there.size() && here[common] == there[common]) ++common;
@@ -296,6 +302,7 @@ json History::to_json() const {
 }
 
 Status History::adopt(Document& doc, const HistoryNode& node) {
+  merge_open_ = 0;  // a node recorded elsewhere: never merged into here
   if (node.id == nodes_.size()) {
     if (node.parent != current_)
       return make_error("node " + std::to_string(node.id) + " follows " + std::to_string(node.parent) +

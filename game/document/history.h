@@ -52,6 +52,8 @@ class Transaction {
   Status put(const nlohmann::json& object);
   void erase(ObjectId id);
   Status set_settings(const nlohmann::json& settings);
+  // What was recorded so far (an object written back unchanged has before == after).
+  const Delta& delta() const { return delta_; }
   Delta take();
 
  private:
@@ -63,7 +65,15 @@ class Transaction {
 // Applies a delta forward (after states) or backward (before states).
 Status apply_delta(Document& doc, const Delta& delta, bool forward);
 
-using NodeId = std::uint64_t;  // 0 = the root (the empty document)
+// A history node's id is its index in its history: 0 the root (the empty
+// document), then 1, 2, ... in the order the nodes were recorded. It is
+// unique within one document's history (its file and its journal, which
+// continues the numbering) and is what the designer types ("history
+// --checkout 12"); it is not unique across documents or copies of one. What
+// a node changed refers to objects by ObjectId, which is unique across
+// sessions and sites (document.h), so merging two histories would renumber
+// their nodes only, never the objects.
+using NodeId = std::uint64_t;
 
 struct Alternative {
   NodeId tip = 0;
@@ -89,7 +99,7 @@ struct HistoryNode {
   Delta delta;
   std::vector<NodeId> children;  // in creation order
   std::string name;              // a design alternative's name, if given
-  std::string merge_key;         // continuous edits with the same key merge
+  std::string merge_key;         // continuous edits with the same key merge (see History::record)
   double time_s = 0.0;
 };
 
@@ -103,10 +113,19 @@ class History {
   bool can_undo() const { return current_ != 0; }
   bool can_redo() const { return !nodes_.at(current_).children.empty(); }
 
-  // Adds a command's delta as a child of the current node (or merges it into
-  // the current node when the merge keys match) and makes it current.
+  // Adds a command's delta as a child of the current node and makes it
+  // current; or merges it into the current node (one drag, one undo step):
+  // only when the merge key is not empty and the same as the current node's,
+  // the command is the same, and the current node is the one this History
+  // recorded last (merging_into()). Loading, undo, redo, checkout and adopt
+  // close it, so an edit never merges into a step of an earlier session (an
+  // alternative's tip checked out again, a journal's last record), nor into
+  // one it went back to. A merged node keeps its command, takes the last
+  // command's parameters and time, and the deltas are combined.
   NodeId record(std::string command, nlohmann::json params, Delta delta, std::string merge_key = {},
                 double time_s = 0.0);
+  // The node the next record() may merge into, or 0: transient, never saved.
+  NodeId merging_into() const { return merge_open_; }
 
   Status undo(Document& doc);
   // Redo along the most recent branch, or the given child of the current node.
@@ -149,6 +168,7 @@ class History {
  private:
   std::vector<HistoryNode> nodes_;  // index = id
   NodeId current_ = 0;
+  NodeId merge_open_ = 0;  // the node record() made or merged last, until undo/redo/checkout/adopt (0: none)
 };
 
 }  // namespace spatial::document

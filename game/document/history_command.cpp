@@ -15,6 +15,7 @@
 #include "engine/cli/subcommand.h"
 #include "game/document/document_file.h"
 #include "game/document/history.h"
+#include "game/document/document_open.h"
 #include "game/document/journal.h"
 
 namespace spatial::document {
@@ -134,8 +135,26 @@ class HistoryCommand final : public cli::Subcommand {
       if (Status s = history.name(*node, name_[1]); !s)
         return fail("cannot name step " + name_[0] + ": " + s.error().message);
     }
-    if (Status s = save_document(doc_, doc, history, {}, loaded->unknown_fields); !s)
-      return fail(s.error().message + " (not saved; the file is as it was)");
+    if (loaded->database) {
+      // The database takes the change as the editor would give it: one transaction.
+      auto store = store::DocumentStore::open(doc_, doc2_, history2_);
+      if (!store) return fail(store.error().message + " (nothing was changed)");
+      if (checking_out) {
+        if (Status s = history2_.checkout(doc2_, history.current()); !s)
+          return fail("cannot check out step " + checkout_ + ": " + s.error().message);
+        (*store)->moved(history2_.current());
+      } else {
+        const NodeId node = *history.find(name_[1]);
+        if (Status s = history2_.name(node, name_[1]); !s) return fail(s.error().message);
+        (*store)->named(node, name_[1]);
+      }
+      if (!(*store)->error().empty()) return fail((*store)->error() + " (not saved; the file is as it was)");
+    } else if (auto migrated = migrate_to_database(doc_, doc, history, loaded->unknown_fields); !migrated) {
+      return fail(migrated.error().message + " (not saved; the file is as it was)");
+    } else {
+      std::printf("%s was a document of version 1; it is now a database (the original is kept as %s)\n",
+                  doc_.c_str(), migrated->original_kept.c_str());
+    }
     if (checking_out) {
       const std::string where = history.describe_alternative();
       std::printf("%s: at step %llu%s; saved\n", doc_.c_str(), static_cast<unsigned long long>(history.current()),
@@ -148,6 +167,9 @@ class HistoryCommand final : public cli::Subcommand {
   }
 
  private:
+  ecs::Registry reg2_;
+  Document doc2_{reg2_};  // the database's own copy, which its store follows
+  History history2_;
   std::string doc_, checkout_;
   std::vector<std::string> name_;
   bool list_ = false;

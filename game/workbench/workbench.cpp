@@ -54,8 +54,9 @@ Session::Session(ecs::Registry& registry, view::ViewStyle style)
     : registry_(registry), doc_(registry), editor_(doc_), view_(style) {}
 
 Result<document::Editor::Executed> Session::run(const std::string& command, const nlohmann::json& params,
-                                                const std::string& key, double time_s) {
-  auto done = editor_.execute(command, params, key, time_s);
+                                                const std::string& key, double time_s,
+                                                const nlohmann::json& mirror_plane) {
+  auto done = editor_.execute(command, params, key, time_s, mirror_plane);
   if (done) refresh(editor_.history().node(done->node).delta);
   return done;
 }
@@ -102,21 +103,13 @@ Session::Applied Session::apply(CommandOutbox& queue) {
   Applied out;
   std::vector<CommandRequest> requests = std::move(queue.requests);
   queue.requests.clear();
+  const nlohmann::json plane = {mirror_plane_.x, mirror_plane_.y, mirror_plane_.z, mirror_plane_.w};
   for (const CommandRequest& r : requests) {
     if (apply_history(r, out)) continue;
-    // Every request gets a merge key, so what follows from it (twins) joins its undo step. Keys
-    // carry this session's prefix: the tools' counters start again in every process, and a key
-    // saved with an earlier session's last step (an alternative's tip, checked out again) must
-    // not merge today's edit into it. The prefix is the history's size when this session first
-    // applied a command: it grows from session to session, and a replay gets the same one.
-    if (key_prefix_.empty()) key_prefix_ = "s" + std::to_string(editor_.history().size()) + ":";
-    const std::string key =
-        key_prefix_ + (r.merge_key.empty() ? "session-" + std::to_string(++auto_keys_) : r.merge_key);
-    // The twins of what the command may delete (a deleted object cannot say who its twin was).
-    std::vector<std::pair<document::ObjectId, document::ObjectId>> twins_before;
-    registry_.view<const document::MirrorTwin, const document::DocObject>().each(
-        [&](const document::MirrorTwin& t, const document::DocObject& o) { twins_before.emplace_back(o.id, t.twin); });
-    auto done = run(r.command, r.params, key, r.time_s);
+    // Linked twins are kept by the editor, in the command's own transaction
+    // (game/document/editor.h); mirror drawing asks it for twins of what the
+    // command makes. The editor scopes merge keys to this session.
+    auto done = run(r.command, r.params, r.merge_key, r.time_s, r.mirror ? plane : nlohmann::json());
     if (!done) {
       // The editor's message may name the command already ("surface.create_coons: ...").
       const std::string& why = done.error().message;
@@ -125,33 +118,6 @@ Session::Applied Session::apply(CommandOutbox& queue) {
     }
     ++out.executed;
     out.created.insert(out.created.end(), done->created.begin(), done->created.end());
-    const nlohmann::json plane = {mirror_plane_.x, mirror_plane_.y, mirror_plane_.z, mirror_plane_.w};
-    // Linked twins follow their object (unless the command changed both, e.g. the mirror itself).
-    for (const document::ObjectId id : done->changed) {
-      if (!doc_.contains(id)) continue;
-      const auto* twin = registry_.try_get<document::MirrorTwin>(doc_.entity(id));
-      if (!twin || !doc_.contains(twin->twin)) continue;
-      if (std::find(done->changed.begin(), done->changed.end(), twin->twin) != done->changed.end()) continue;
-      if (auto t = run("object.mirror_update", {{"object", id}, {"plane", plane}}, key, r.time_s); !t)
-        out.errors.push_back("object.mirror_update: " + t.error().message);
-    }
-    // A linked twin goes with its object; what replaces a linked object (the
-    // pieces the eraser leaves) is mirrored and linked in its place.
-    std::vector<document::ObjectId> orphans;
-    for (const auto& [id, twin] : twins_before)
-      if (!doc_.contains(id) && doc_.contains(twin)) orphans.push_back(twin);
-    if (!orphans.empty())
-      if (auto d = run("object.delete", {{"objects", orphans}}, key, r.time_s); !d)
-        out.errors.push_back("object.delete (twins): " + d.error().message);
-    if (r.mirror || !orphans.empty()) {
-      for (const document::ObjectId id : done->created) {
-        if (auto m = run("object.mirror", {{"object", id}, {"plane", plane}}, key, r.time_s); m) {
-          out.created.insert(out.created.end(), m->created.begin(), m->created.end());
-        } else {
-          out.errors.push_back("object.mirror: " + m.error().message);
-        }
-      }
-    }
   }
   return out;
 }

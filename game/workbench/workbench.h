@@ -11,12 +11,11 @@
 //   order, each command one undo step (or merged by merge_key). CommandQueue
 //   is the application's own outbox (menu, 3D mouse buttons, scripts).
 // - Session: the document on the frame's registry, its Editor, and the
-//   drawables of the objects each command changed (game/view). It keeps
-//   mirror twins linked: after a command changes an object that has a twin
-//   (and not the twin), it queues object.mirror_update into the same undo step,
-//   deleting one of a linked pair deletes the other in the same step, and
-//   what replaces a linked object (the pieces left by the eraser) gets
-//   linked twins in place of the old one.
+//   drawables of the objects each command changed (game/view). Linked
+//   mirror twins are the Editor's to keep (game/document/editor.h: a twin
+//   follows every command on its object in the same transaction, whoever
+//   runs it); the Session only asks it for twins of what a request with
+//   `mirror` creates (mirror drawing, about Workbench::mirror_plane).
 // - Previews: a tool shows what it is doing (the line being drawn, the eraser)
 //   through its own component type and a registered adapter that turns it into
 //   drawables; one system (workbench.previews, modeling phase) runs every
@@ -181,7 +180,8 @@ struct CommandRequest {
   std::string merge_key;
   double time_s = 0.0;
   // Mirror drawing: every object the command creates gets a linked mirror
-  // twin (object.mirror about Workbench::mirror_plane) in the same undo step.
+  // twin (object.mirror about Workbench::mirror_plane) in the same undo step
+  // (Editor::execute's mirror_plane).
   bool mirror = false;
 };
 
@@ -262,11 +262,10 @@ class Session {
   // One history pseudo-command ("history.*"); false when `r` is not one.
   bool apply_history(const CommandRequest& r, Applied& out);
   Result<document::Editor::Executed> run(const std::string& command, const nlohmann::json& params,
-                                         const std::string& key, double time_s);
+                                         const std::string& key, double time_s,
+                                         const nlohmann::json& mirror_plane = nullptr);
   ecs::Registry& registry_;
   glm::dvec4 mirror_plane_ = CarPackage{}.centre_plane();
-  std::uint64_t auto_keys_ = 0;
-  std::string key_prefix_;  // this session's merge-key prefix (see apply)
   document::Document doc_;
   document::Editor editor_;
   view::DocumentView view_;

@@ -1,16 +1,33 @@
 // The document's costs: saving and loading a document of 2,000 strokes (200
 // samples each) and 50 surfaces, its file size, and executing and undoing a
-// command.
+// command. The BM_Day_ benchmarks (issue 16) measure a designer's day with
+// its whole history (day_document.h) on today's code: file size, open, peak
+// resident memory while opening, stroke.draw and a drag frame committed with
+// the journal, an autosave.
 #include <benchmark/benchmark.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string_view>
 
+#include "engine/core/json_text.h"
 #include "game/document/document_file.h"
+#include "game/document/document_open.h"
 #include "game/document/editor.h"
+#include "game/document/journal.h"
 #include "game/document/ribbon_cage.h"
 #include "engine/geom/subdivision_surface.h"
+#include "tests/bench/day_document.h"
+
+extern char** environ;
 
 namespace {
 
@@ -152,4 +169,360 @@ void BM_LiveRibbonPreview(benchmark::State& state) {
 }
 BENCHMARK(BM_LiveRibbonPreview)->Arg(30)->Arg(60)->Arg(120)->Arg(240)->Unit(benchmark::kMicrosecond);
 
+// --- a designer's day (issue 16) ---------------------------------------------
+//
+// Built once (the first BM_Day_ to run) and kept: the read-only figures
+// (size, open, peak memory, autosave) come first, then the ones that execute
+// on it, each of which leaves the document's content as it found it.
+
+std::string day_path(const std::string& what) {
+  return (std::filesystem::temp_directory_path() / ("bench_day_" + std::to_string(::getpid()) + "_" + what)).string();
+}
+
+struct DayFixture {
+  ecs::Registry reg;
+  Document doc{reg};
+  Editor editor{doc};
+  bench::DayCounts counts;
+  double build_s = 0.0;
+  std::string file = day_path("document.ssk");  // the day, saved with its history
+  std::string journal_file = day_path("document.ssk.journal");
+  std::optional<Journal> journal;
+  std::string db_file = day_path("database.ssk");        // the day as an .ssk database (read-only figures)
+  std::string live_db_file = day_path("live.ssk");       // the database the editor writes into (Arg 2)
+  double db_write_s = 0.0;
+  std::unique_ptr<store::DocumentStore> live;
+
+  DayFixture() {
+    const auto t0 = std::chrono::steady_clock::now();
+    bench::make_day_document(editor);
+    build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    counts = bench::count_day(doc, editor.history());
+    if (!save_document(file, doc, editor.history(), {.backups = 0}))
+      std::fprintf(stderr, "could not save %s\n", file.c_str());
+    const auto t1 = std::chrono::steady_clock::now();
+    if (Status s = write_database(db_file, doc, editor.history()); !s)
+      std::fprintf(stderr, "could not write %s: %s\n", db_file.c_str(), s.error().message.c_str());
+    db_write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  }
+  ~DayFixture() {
+    editor.set_observer(nullptr);
+    journal.reset();
+    live.reset();
+    std::error_code ec;
+    for (const std::string& f : {file, journal_file, db_file, live_db_file, live_db_file + "-wal", live_db_file + "-shm"})
+      std::filesystem::remove(f, ec);
+  }
+  // The sink a benchmark's Arg names: 0 none, 1 the journal (today's run), 2 the database.
+  void attach(std::int64_t sink) {
+    if (sink == 1) attach_journal();
+    if (sink == 2) attach_database();
+    if (sink == 0) editor.set_observer(nullptr);
+  }
+  // The database, as a session has it after opening the document (written once).
+  store::DocumentStore& attach_database() {
+    if (!live) {
+      std::error_code ec;
+      for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(live_db_file + s, ec);
+      auto st = store::DocumentStore::create(live_db_file, doc, editor.history());
+      if (!st) std::fprintf(stderr, "database: %s\n", st.error().message.c_str());
+      live = std::move(*st);
+    }
+    editor.set_observer(live.get());
+    return *live;
+  }
+  std::string sink_error() const {
+    if (journal && !journal->error().empty()) return journal->error();
+    if (live && !live->error().empty()) return live->error();
+    return {};
+  }
+  // The journal, as a session has it after opening the document (started once).
+  Journal& attach_journal() {
+    if (!journal) {
+      auto j = Journal::start(journal_file, doc, editor.history());
+      if (!j) std::fprintf(stderr, "journal: %s\n", j.error().message.c_str());
+      journal.emplace(std::move(*j));
+    }
+    editor.set_observer(&*journal);
+    return *journal;
+  }
+};
+
+DayFixture& day() {
+  static DayFixture fixture;
+  return fixture;
+}
+
+void day_counters(benchmark::State& state) {
+  const DayFixture& d = day();
+  state.counters["strokes"] = static_cast<double>(d.counts.strokes);
+  state.counters["surfaces"] = static_cast<double>(d.counts.surfaces);
+  state.counters["curves"] = static_cast<double>(d.counts.curves);
+  state.counters["samples"] = static_cast<double>(d.counts.samples);
+  state.counters["history_nodes"] = static_cast<double>(d.counts.history_nodes);
+  state.counters["alternatives"] = static_cast<double>(d.counts.branch_tips);
+  state.counters["drags"] = static_cast<double>(d.counts.merged_nodes);
+  state.counters["build_s"] = d.build_s;
+}
+
+double file_mb(const std::string& path) { return static_cast<double>(std::filesystem::file_size(path)) / 1e6; }
+
+// The file's size, and what the history adds: the same document saved with an empty History.
+void BM_Day_FileSize(benchmark::State& state) {
+  DayFixture& d = day();
+  const std::string bare = day_path("no_history.ssk");
+  for (auto _ : state)
+    if (!save_document(bare, d.doc, History(), {.backups = 0})) state.SkipWithError("save failed");
+  const double full = file_mb(d.file), without = file_mb(bare);
+  std::filesystem::remove(bare);
+  state.counters["file_MB"] = full;
+  state.counters["database_MB"] = file_mb(d.db_file);
+  state.counters["database_write_s"] = d.db_write_s;
+  state.counters["without_history_MB"] = without;
+  state.counters["history_share_pct"] = 100.0 * (full - without) / full;
+  day_counters(state);
+  char hash[40];
+  std::snprintf(hash, sizeof hash, "document hash %016llx", static_cast<unsigned long long>(d.counts.document_hash));
+  state.SetLabel(hash);  // the same on every run: the day is deterministic
+}
+BENCHMARK(BM_Day_FileSize)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// Opening the day: load_document (read, parse, check, rebuild the ECS and the history).
+void BM_Day_Open(benchmark::State& state) {
+  const std::string& path = day().file;
+  for (auto _ : state) {
+    auto reg = std::make_unique<ecs::Registry>();
+    auto doc = std::make_unique<Document>(*reg);
+    auto history = std::make_unique<History>();
+    if (!load_document(path, *doc, *history)) state.SkipWithError("load failed");
+    benchmark::DoNotOptimize(doc->size());
+    state.PauseTiming();  // closing is not opening
+    history.reset();
+    doc.reset();
+    reg.reset();
+    state.ResumeTiming();
+  }
+  state.counters["file_MB"] = file_mb(path);
+}
+BENCHMARK(BM_Day_Open)->Unit(benchmark::kMillisecond);
+
+// Opening the day's database: load_document on the .ssk database (the store's open: every
+// value decoded once, the objects built, the history assembled).
+void BM_Day_OpenDatabase(benchmark::State& state) {
+  const std::string& path = day().db_file;
+  for (auto _ : state) {
+    auto reg = std::make_unique<ecs::Registry>();
+    auto doc = std::make_unique<Document>(*reg);
+    auto history = std::make_unique<History>();
+    if (!load_document(path, *doc, *history)) state.SkipWithError("load failed");
+    benchmark::DoNotOptimize(doc->size());
+    state.PauseTiming();
+    history.reset();
+    doc.reset();
+    reg.reset();
+    state.ResumeTiming();
+  }
+  state.counters["file_MB"] = file_mb(path);
+}
+BENCHMARK(BM_Day_OpenDatabase)->Unit(benchmark::kMillisecond);
+
+// Of which reading and parsing the file's JSON (core::parse_json_text), before any object is built.
+void BM_Day_OpenParseOnly(benchmark::State& state) {
+  const std::string& path = day().file;
+  for (auto _ : state) {
+    std::ifstream in(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto parsed = core::parse_json_text(text, path);
+    if (!parsed) state.SkipWithError("parse failed");
+    benchmark::DoNotOptimize(parsed);
+    state.PauseTiming();
+    parsed = make_error("freed");
+    state.ResumeTiming();
+  }
+}
+BENCHMARK(BM_Day_OpenParseOnly)->Unit(benchmark::kMillisecond);
+
+// The peak resident memory of a fresh process that opens the day: this
+// program run again with kOpenChildFlag (see main()). The child reports its
+// VmHWM (/proc/self/status), not getrusage's ru_maxrss: ru_maxrss survives
+// execve and a fork copies the parent's pages, so a child of this process
+// (which holds the day already) would report this process's peak.
+constexpr std::string_view kOpenChildFlag = "--spatial-day-open-child";
+
+// "KEY:   123 kB" of /proc/self/status, in kB.
+double proc_status_kb(const char* key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(key, 0) == 0) return std::stod(line.substr(std::string_view(key).size() + 1));
+  return -1.0;
+}
+
+int open_child(const char* path) {
+  const double before_kb = proc_status_kb("VmRSS");
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = load_document(path, doc, history);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (!r) {
+    std::fprintf(stderr, "%s\n", r.error().message.c_str());
+    return 1;
+  }
+  std::printf("%f %f %f %zu\n", proc_status_kb("VmHWM"), before_kb, ms, doc.size());
+  std::fflush(stdout);
+  std::_Exit(0);  // the peak is taken; tearing the document down is not part of it
+}
+
+void BM_Day_OpenPeakResident(benchmark::State& state) {
+  const std::string& path = state.range(0) == 0 ? day().file : day().db_file;
+  double hwm_kb = 0, before_kb = 0, ms = 0;
+  for (auto _ : state) {
+    int fds[2];
+    if (::pipe(fds) != 0) {
+      state.SkipWithError("pipe failed");
+      break;
+    }
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&actions, fds[0]);
+    std::string exe = "/proc/self/exe", flag(kOpenChildFlag), file = path;
+    char* argv[] = {exe.data(), flag.data(), file.data(), nullptr};
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(fds[1]);
+    std::string out;
+    char buf[256];
+    for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
+    ::close(fds[0]);
+    int status = 0;
+    if (spawned == 0) ::waitpid(pid, &status, 0);
+    std::size_t objects = 0;
+    if (spawned != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
+        std::sscanf(out.c_str(), "%lf %lf %lf %zu", &hwm_kb, &before_kb, &ms, &objects) != 4) {
+      state.SkipWithError("the child could not open the day");
+      break;
+    }
+  }
+  state.counters["peak_resident_MB"] = hwm_kb * 1024.0 / 1e6;
+  state.counters["resident_before_open_MB"] = before_kb * 1024.0 / 1e6;
+  state.counters["child_open_ms"] = ms;
+}
+BENCHMARK(BM_Day_OpenPeakResident)->ArgName("database")->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// An autosave as `run` makes it: save_document with the default 3 backups
+// (write FILE.tmp, fsync, shift the .bak files, rename, fsync the folder).
+void BM_Day_Autosave(benchmark::State& state) {
+  DayFixture& d = day();
+  const std::string path = day_path("autosave.ssk");
+  for (auto _ : state)
+    if (!save_document(path, d.doc, d.editor.history())) state.SkipWithError("save failed");
+  state.counters["file_MB"] = file_mb(path);
+  std::error_code ec;
+  for (const char* suffix : {"", ".bak1", ".bak2", ".bak3", ".tmp"}) std::filesystem::remove(path + suffix, ec);
+}
+BENCHMARK(BM_Day_Autosave)->Unit(benchmark::kMillisecond);
+
+// The rest of `run`'s autosave: a fresh journal for the saved state
+// (Journal::start: the document's canonical hash, the header, fdatasync).
+void BM_Day_JournalRestart(benchmark::State& state) {
+  DayFixture& d = day();
+  const std::string path = day_path("restart.journal");
+  for (auto _ : state) {
+    auto j = Journal::start(path, d.doc, d.editor.history());
+    if (!j) state.SkipWithError("journal failed");
+    benchmark::DoNotOptimize(j);
+  }
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_Day_JournalRestart)->Unit(benchmark::kMillisecond);
+
+// stroke.draw of one of the day's strokes (200 samples), committed on the frame
+// thread: Editor::execute with the journal attached (Arg 1: the record written
+// and fdatasync'ed before execute returns) or without (Arg 0). Each stroke is
+// undone, outside the timing.
+void BM_Day_StrokeDraw(benchmark::State& state) {
+  DayFixture& d = day();
+  d.attach(state.range(0));
+  std::vector<json> strokes;
+  for (std::uint64_t k = 0; k < 16; ++k) strokes.push_back(bench::make_day_stroke(1000 + k, 200, 30000.0 + 10.0 * k));
+  std::size_t k = 0;
+  for (auto _ : state) {
+    auto r = d.editor.execute("stroke.draw", strokes[k++ % strokes.size()]);
+    if (!r) state.SkipWithError(r.error().message.c_str());
+    benchmark::DoNotOptimize(r);
+    state.PauseTiming();
+    (void)d.editor.undo();
+    state.ResumeTiming();
+  }
+  d.editor.set_observer(nullptr);
+  if (const std::string e = d.sink_error(); !e.empty()) state.SkipWithError(e.c_str());
+}
+// Arg (sink): 0 none, 1 the journal (today's run), 2 the .ssk database.
+BENCHMARK(BM_Day_StrokeDraw)->ArgName("sink")->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// One frame of a point drag on the day: one execute with the drag's merge key
+// (the frame's edit merges into the drag's undo step), the journal attached
+// (Arg 1) or not (Arg 0). The drag is undone at the end.
+void day_drag(benchmark::State& state, const char* command, json params, geom::Vec3 at) {
+  DayFixture& d = day();
+  d.attach(state.range(0));
+  static int drags = 0;
+  const std::string key = "bench-drag-" + std::to_string(drags++);
+  std::int64_t frame = 0;
+  for (auto _ : state) {
+    const double u = static_cast<double>(frame++ % 60) / 60.0;
+    params["position"] = {at.x + 30.0 * u, at.y - 10.0 * u, at.z + 20.0 * u};
+    auto r = d.editor.execute(command, params, key);
+    if (!r) state.SkipWithError(r.error().message.c_str());
+    benchmark::DoNotOptimize(r);
+  }
+  (void)d.editor.undo();
+  d.editor.set_observer(nullptr);
+  if (const std::string e = d.sink_error(); !e.empty()) state.SkipWithError(e.c_str());
+}
+
+// A passage point of one of the day's curves (curve.move_point: the curve re-interpolated).
+void BM_Day_DragFrame_CurvePoint(benchmark::State& state) {
+  DayFixture& d = day();
+  ObjectId curve = 0;
+  for (ObjectId id : d.doc.ids())
+    if (d.reg.has<Curve>(d.doc.entity(id))) curve = id;  // the last one made
+  const Curve& c = d.reg.get<Curve>(d.doc.entity(curve));
+  const std::size_t index = c.passage.size() / 2;
+  day_drag(state, "curve.move_point", {{"curve", curve}, {"index", index}}, c.passage[index]);
+}
+BENCHMARK(BM_Day_DragFrame_CurvePoint)->ArgName("sink")->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// A control point of the day's largest surface (surface.move_point).
+void BM_Day_DragFrame_SurfaceControlPoint(benchmark::State& state) {
+  DayFixture& d = day();
+  ObjectId surface = 0;  // the one with the most control points
+  std::size_t most = 0;
+  for (ObjectId id : d.doc.ids())
+    if (const Surface* s = d.reg.try_get<Surface>(d.doc.entity(id)); s && s->surface.points.size() > most) {
+      surface = id;
+      most = s->surface.points.size();
+    }
+  const geom::NurbsSurface& s = d.reg.get<Surface>(d.doc.entity(surface)).surface;
+  const int i = s.count_u / 2, j = s.count_v / 2;
+  day_drag(state, "surface.move_point", {{"surface", surface}, {"i", i}, {"j", j}},
+           s.points[static_cast<std::size_t>(i * s.count_v + j)]);
+  state.counters["control_points"] = static_cast<double>(s.points.size());
+}
+BENCHMARK(BM_Day_DragFrame_SurfaceControlPoint)->ArgName("sink")->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
+
+// benchmark_main's main, with the child that BM_Day_OpenPeakResident runs.
+int main(int argc, char** argv) {
+  if (argc == 3 && std::string_view(argv[1]) == kOpenChildFlag) return open_child(argv[2]);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

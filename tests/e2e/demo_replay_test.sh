@@ -26,6 +26,8 @@ grep -q "6 readings rejected by the guards, pen lost 0 time" "$work/replay.txt" 
 grep -q "drag .*: copy" "$work/replay.txt" || fail "no copy gesture: $(grep drag "$work/replay.txt" | tail -5)"
 grep -q "drag .*: delete" "$work/replay.txt" || fail "no delete gesture"
 
+# The document is a database: its readable form, for the checks below.
+"$sketch" export "$out/document.ssk" --format json --out "$out/document.json" >/dev/null || fail "export --format json"
 python3 - "$out" <<'PY' || fail "the demo's document or summary (above)"
 import json, math, struct, sys
 out = sys.argv[1]
@@ -42,7 +44,7 @@ for k in ("p50", "p95", "p99", "max"):
     assert k in s["input_to_frame_latency_ms"], s
 assert any(x["name"] == "registration.correct" or "registration" in x["name"] for x in s["systems"]), s["systems"]
 
-doc = json.load(open(out + "/document.ssk"))
+doc = json.load(open(out + "/document.json"))
 objects = {o["id"]: o for o in doc["document"]["objects"]}
 nodes = {n["id"]: n for n in doc["history"]["nodes"]}
 current = doc["history"]["current"]
@@ -92,7 +94,9 @@ fi
 # The same recording gives the same document every time (a virtual clock).
 "$sketch" replay "$src/assets/sessions/demo_car.csv" --fast --calib "$src/assets/calib" --out "$work/again" \
   --size 64x32 >/dev/null 2>&1 || fail "the second replay"
-python3 - "$out/document.ssk" "$work/again/document.ssk" <<'PY' || fail "the two replays differ"
+"$sketch" export "$work/again/document.ssk" --format json --out "$work/again/document.json" >/dev/null \
+  || fail "export --format json (again)"
+python3 - "$out/document.json" "$work/again/document.json" <<'PY' || fail "the two replays differ"
 import json, sys
 a, b = (json.load(open(p))["document"] for p in sys.argv[1:3])
 assert a == b

@@ -52,7 +52,8 @@ grep -qi "view reset" desk.ssk.log || fail "Home did not reset the view"
 grep -qi "alternative" desk.ssk.log || fail "[ did not say which alternative it went to"
 read -r _ line_a_z <<<"$(home_doc 0 -60)"
 read -r first_y first_z <<<"$(home_doc -100 -20)"
-python3 - desk.ssk "$line_a_z" "$first_y" "$first_z" $(home_matrix) <<'PY' || fail "the saved document is not what the designer made"
+"$sketch" export desk.ssk --format json --out desk.json >/dev/null || fail "export --format json desk.ssk"
+python3 - desk.json "$line_a_z" "$first_y" "$first_z" $(home_matrix) <<'PY' || fail "the saved document is not what the designer made"
 import json, sys
 d = json.load(open(sys.argv[1]))
 objs = d["document"]["objects"]
@@ -89,7 +90,9 @@ drag_mm -70 -6 -70 -46 20                  # the curve picked along the ray at a
 quit_app || fail "the recorded run failed: $(cat run.txt)"
 grep -q "^# desktop: " rec.trace || fail "the recording does not say it was made at the desktop: $(head -3 rec.trace)"
 "$sketch" replay rec.trace --fast --out replayed >replay.txt 2>&1 || fail "replay: $(cat replay.txt)"
-python3 - rec.ssk replayed/document.ssk <<'PY' || fail "the replay did not make the recorded session's document"
+"$sketch" export rec.ssk --format json --out rec.json >/dev/null || fail "export --format json rec.ssk"
+"$sketch" export replayed/document.ssk --format json --out replayed.json >/dev/null || fail "export --format json replayed"
+python3 - rec.json replayed.json <<'PY' || fail "the replay did not make the recorded session's document"
 import json, sys
 live, again = (json.load(open(f))["document"] for f in sys.argv[1:3])
 def curves(d): return [o["passage"] for o in d["objects"] if o["kind"] == "curve"]

@@ -27,7 +27,7 @@ xdotool mousedown 1; sleep 0.1; xdotool mouseup 1; sleep 0.12; xdotool mousedown
 sleep 0.6
 xdotool key --window "$win" ctrl+z; sleep 0.4     # undo the curve (and its twin)
 xdotool key --window "$win" ctrl+y; sleep 0.4     # redo
-drag_mm -90 52 -90 12 20                          # the curve dragged 40 mm down: moved (its twin follows)
+drag_mm -90 54.5 -90 14.5 20                      # on the curve (z 54.4 at y -90), dragged 40 mm down: moved (its twin follows)
 xdotool keydown --window "$win" Right; sleep 0.5; xdotool keyup --window "$win" Right; sleep 0.3  # the workspace moves
 quit_app; code=$?
 [ "$code" -eq 0 ] || { echo "FAIL: run exited $code: $(cat run.txt)"; exit 1; }
@@ -38,8 +38,9 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 grep -q "stroke 2," info.txt || fail "one line (drawn before mirror was on), rubbed in two"
 grep -q "ribbon 2," info.txt || fail "a ribbon and its twin"
 grep -q "curve 2," info.txt || fail "a curve and its twin, back after undo and redo"
-read -r _ moved_z <<<"$(home_doc 0 1.1)"  # where the curve's first point went: clicked at Z 40, dragged 38.9 down
-python3 - desk.ssk "$moved_z" $(home_matrix) <<'PY' || fail "the arrow key did not move the workspace"
+read -r _ moved_z <<<"$(home_doc 0 0)"  # where the curve's first point went: clicked at Z 40, dragged 40 down
+"$sketch" export desk.ssk --format json --out desk.json >/dev/null || fail "export --format json desk.ssk"
+python3 - desk.json "$moved_z" $(home_matrix) <<'PY' || fail "the arrow key did not move the workspace"
 import json, sys
 d = json.load(open(sys.argv[1]))
 w = d["document"]["settings"]["workspace"]

@@ -22,7 +22,7 @@ grep -q "T      1$" "$work/car.igs" || fail "IGES has no terminate section"
 [ "$(grep -c '^     126' "$work/car.igs")" -eq 4 ] || fail "expected 2 curve entities (2 DE lines each)"
 [ "$(grep -c '^     128' "$work/car.igs")" -eq 2 ] || fail "expected 1 surface entity"
 "$sketch" export "$doc" --format obj --out "$work/car.obj" >/dev/null 2>&1 || fail "OBJ export failed"
-grep -q "^o surface_4" "$work/car.obj" && grep -q "^f " "$work/car.obj" && grep -q "^l " "$work/car.obj" || fail "OBJ content"
+grep -q "^o surface_[0-9]" "$work/car.obj" && grep -q "^f " "$work/car.obj" && grep -q "^l " "$work/car.obj" || fail "OBJ content"
 
 "$sketch" export "$doc" --format gltf --out "$work/car.gltf" >/dev/null 2>&1 || fail "glTF export failed"
 grep -q '"asset"' "$work/car.gltf" && grep -q '"version": "2.0"' "$work/car.gltf" || fail "glTF asset header"
@@ -38,45 +38,32 @@ cp "$doc" "$work/before.ssk"
 "$sketch" edit "$doc" --commands "$work/bad.json" >/dev/null 2>"$work/err.txt"
 [ $? -eq 1 ] && grep -q "step 1: curve.create: interpolate: needs at least 2 points" "$work/err.txt" || fail "bad command: $(cat "$work/err.txt")"
 cmp -s "$doc" "$work/before.ssk" || fail "a failed edit changed the document"
-# The failed run's good steps wait in the journal; the next edit recovers them.
+# A script is one transaction: a good step before a failing one is not saved either.
 echo '[{"command": "layer.create", "params": {"name": "roof"}}, {"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/half.json"
-"$sketch" edit "$doc" --commands "$work/half.json" >/dev/null 2>&1
-"$sketch" info "$doc" | grep -q "unsaved work from a crash" || fail "info does not mention the journal"
+"$sketch" edit "$doc" --commands "$work/half.json" >/dev/null 2>"$work/err.txt"
+[ $? -eq 1 ] && grep -q "nothing of the script was saved" "$work/err.txt" || fail "half a script: $(cat "$work/err.txt")"
+"$sketch" info "$doc" | grep -q "roof" && fail "half a script was saved"
+"$sketch" edit "$work/new.ssk" --commands "$work/half.json" >/dev/null 2>&1
+[ -e "$work/new.ssk" ] && fail "a failed script on a new document left a file"
 echo '[]' >"$work/nothing.json"
-"$sketch" edit "$doc" --commands "$work/nothing.json" >"$work/recover.txt" 2>&1 || fail "recovery run failed: $(cat "$work/recover.txt")"
-grep -q "recovered 1 unsaved step" "$work/recover.txt" || fail "recovery message: $(cat "$work/recover.txt")"
-"$sketch" info "$doc" | grep -q "roof" || fail "the recovered layer is missing"
 "$sketch" export "$doc" --format stl --out "$work/x.stl" >/dev/null 2>&1
 [ $? -eq 2 ] || fail "unknown format should be a usage error"
 
-# Issue 19.1: a crash's recovered work survives an edit that fails after the
-# recovery, and the next edit gets both the crash's steps and the good ones.
-echo '[{"command": "layer.create", "params": {"name": "crash-work"}}, {"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/crash.json"
-"$sketch" edit "$doc" --commands "$work/crash.json" >/dev/null 2>&1   # the "crash": step 2 fails, step 1 is journalled
-echo '[{"command": "layer.create", "params": {"name": "after-crash"}}, {"comand": "typo"}]' >"$work/typo.json"
-"$sketch" edit "$doc" --commands "$work/typo.json" >/dev/null 2>"$work/err.txt"
-[ $? -eq 1 ] && grep -q "step 2: unknown field \"comand\"" "$work/err.txt" || fail "a typo in the script: $(cat "$work/err.txt")"
-echo '[{"command": "layer.create", "params": {"name": "after-crash"}}, {"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/fails.json"
-"$sketch" edit "$doc" --commands "$work/fails.json" >"$work/out.txt" 2>"$work/err.txt"
-[ $? -eq 1 ] && grep -q "recovered 1 unsaved step" "$work/out.txt" && grep -q "kept in" "$work/err.txt" || fail "failing edit after recovery: $(cat "$work/out.txt" "$work/err.txt")"
-"$sketch" edit "$doc" --commands "$work/nothing.json" >"$work/recover.txt" 2>&1 || fail "second recovery failed: $(cat "$work/recover.txt")"
-grep -q "recovered 2 unsaved step" "$work/recover.txt" || fail "second recovery: $(cat "$work/recover.txt")"
-"$sketch" info "$doc" >"$work/info.txt"
-grep -q "crash-work" "$work/info.txt" && grep -q "after-crash" "$work/info.txt" || fail "recovered work lost: $(cat "$work/info.txt")"
-
-# 19.2 / 17: a journal damaged in the middle stops edit with its line number,
-# and --discard-journal (which edit now has) sets it aside.
-echo '[{"command": "layer.create", "params": {"name": "a"}}, {"command": "layer.create", "params": {"name": "b"}}, {"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/crash2.json"
-"$sketch" edit "$doc" --commands "$work/crash2.json" >/dev/null 2>&1   # two good records in the journal
-sed -i '2s/"a"/"A"/' "$doc.journal"                                    # one byte changed in the first
-"$sketch" edit "$doc" --commands "$work/nothing.json" >/dev/null 2>"$work/err.txt"
-[ $? -eq 1 ] && grep -q "journal line 2 of" "$work/err.txt" && grep -q -- "--discard-journal" "$work/err.txt" || fail "damaged journal: $(cat "$work/err.txt")"
-"$sketch" edit "$doc" --commands "$work/nothing.json" --discard-journal >"$work/out.txt" 2>&1 || fail "--discard-journal: $(cat "$work/out.txt")"
-grep -q "set the unsaved work aside in $doc.journal.discarded" "$work/out.txt" && [ -f "$doc.journal.discarded" ] || fail "journal not set aside: $(cat "$work/out.txt")"
+# The document is a database that every edit goes into whole; its readable form is export --format json.
+[ "$(head -c 15 "$doc")" = "SQLite format 3" ] || fail "the document is not a database"
+"$sketch" export "$doc" --format json --out "$work/car.json" >/dev/null || fail "export --format json"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert len(d['history']['nodes']) == 6, d['history']" \
+  "$work/car.json" || fail "the readable form"
+# A document of version 1 (that JSON) opens with edit: migrated, the original kept.
+cp "$work/car.json" "$work/old.ssk"
+"$sketch" edit "$work/old.ssk" --commands "$work/nothing.json" >"$work/out.txt" 2>&1 || fail "edit on version 1: $(cat "$work/out.txt")"
+grep -q "it is now a database (the original is kept as $work/old.ssk.v1.json)" "$work/out.txt" || fail "migration message: $(cat "$work/out.txt")"
+cmp -s "$work/car.json" "$work/old.ssk.v1.json" || fail "the original was not kept as it was"
+"$sketch" info "$work/old.ssk" | grep -q "history: 6 commands, at step 6, 2 branch tips" || fail "the migrated history: $("$sketch" info "$work/old.ssk")"
 
 # 19.3: no output may replace the document or its companions.
 cp "$doc" "$work/before.ssk"
-for out in "$doc" "$doc.journal" "$doc.bak1"; do
+for out in "$doc" "$doc.journal" "$doc.bak1" "$doc-wal" "$doc.v1.json"; do
   "$sketch" export "$doc" --format obj --out "$out" >/dev/null 2>"$work/err.txt"
   [ $? -eq 1 ] && grep -q "choose another output file" "$work/err.txt" || fail "export over $out: $(cat "$work/err.txt")"
 done

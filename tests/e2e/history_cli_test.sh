@@ -3,7 +3,7 @@
 # --name NODE NAME]`: a document with two alternatives made by `edit`
 # scripts (an undo, then a new command), listed, named, checked out by name
 # and number (checked with `info`), and clear errors for bad input; a
-# document with unsaved work in its journal is never rewritten.
+# document of version 1 (JSON) is migrated to a database when it is changed.
 # Usage: history_cli_test.sh SPATIAL_SKETCH WORK_DIR
 set -u
 sketch="$1"; work="$2"
@@ -71,21 +71,23 @@ expect 2 "At least 2 required" "$doc" --name 3
 expect 2 "DOC is required"
 expect 1 "cannot open" "$work/missing.ssk" --list
 
-# Unsaved work in the journal (an edit whose second step fails keeps its first):
-# --list says so, --checkout and --name refuse and change nothing.
+# An edit whose second step fails saves nothing (a script is one transaction): the tree is as it was.
+"$sketch" history "$doc" >"$work/tree.before"
 echo '[{"command": "layer.create", "params": {"name": "unsaved"}}, {"command": "curve.create", "params": {"points": [[0,0,0]]}}]' >"$work/half.json"
-"$sketch" edit "$doc" --commands "$work/half.json" >/dev/null 2>&1
-cp "$doc.journal" "$work/journal.before"
-"$sketch" history "$doc" | grep -q "unsaved work from a crash is waiting in $doc.journal" || fail "list does not mention the journal"
-expect 1 "holds unsaved work" "$doc" --checkout 2
-expect 1 "Recover it first" "$doc" --name 2 "x"
-cmp -s "$doc.journal" "$work/journal.before" || fail "a refused history command changed the journal"
-echo '[]' >"$work/nothing.json"
-"$sketch" edit "$doc" --commands "$work/nothing.json" >/dev/null 2>&1 || fail "recovery"
-"$sketch" history "$doc" --checkout "version A" >/dev/null 2>&1 || fail "checkout after recovery"
-# The recovered step went on from version B: its name stays with the alternative.
+"$sketch" edit "$doc" --commands "$work/half.json" >/dev/null 2>&1 && fail "the half-bad script should fail"
+"$sketch" history "$doc" | cmp -s - "$work/tree.before" || fail "a failed edit changed the tree: $("$sketch" history "$doc")"
+# A step made on version B goes on from it: the name stays with the alternative.
+echo '[{"command": "layer.create", "params": {"name": "later"}}]' >"$work/one.json"
+"$sketch" edit "$doc" --commands "$work/one.json" >/dev/null 2>&1 || fail "a good edit"
+"$sketch" history "$doc" --checkout "version A" >/dev/null 2>&1 || fail "checkout after the edit"
 "$sketch" history "$doc" | grep -q "^    4 layer.create  \[tip of alternative 2: version B\]$" ||
-  fail "the recovered step is not on version B: $("$sketch" history "$doc")"
+  fail "the new step is not on version B: $("$sketch" history "$doc")"
+
+# A document of version 1 (JSON): listed as it is, migrated when a step is named (the original kept).
+"$sketch" export "$doc" --format json --out "$work/v1.ssk" >/dev/null || fail "export --format json"
+"$sketch" history "$work/v1.ssk" --name 2 "first" >"$work/out.txt" 2>&1 || fail "naming on version 1: $(cat "$work/out.txt")"
+grep -q "it is now a database" "$work/out.txt" && [ -s "$work/v1.ssk.v1.json" ] || fail "migration: $(cat "$work/out.txt"; ls "$work")"
+"$sketch" history "$work/v1.ssk" | grep -q 'first' || fail "the name after migration: $("$sketch" history "$work/v1.ssk")"
 
 if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
 echo "history cli: all checks passed"

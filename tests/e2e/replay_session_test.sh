@@ -38,7 +38,11 @@ PY
 done
 # The same trace gives the same document (a virtual clock).
 "$sketch" replay "$work/session.csv" --fast --out "$work/again" --size 320x120 >/dev/null 2>&1
-python3 - "$work/out_fast/document.ssk" "$work/again/document.ssk" <<'PY' || fail "two replays of one trace differ"
+for d in out_fast again; do
+  "$sketch" export "$work/$d/document.ssk" --format json --out "$work/$d/document.json" >/dev/null \
+    || fail "export --format json $d"
+done
+python3 - "$work/out_fast/document.json" "$work/again/document.json" <<'PY' || fail "two replays of one trace differ"
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 assert a["document"] == b["document"], "documents differ"

@@ -31,38 +31,32 @@ grep -q "curve 2" info.txt && grep -q "surface 1" info.txt && grep -q "ribbon 1"
 xrun "$sketch" run --frames 5 --open wall.ssk --size 320x180 >again.txt 2>&1 || fail "reopen: $(cat again.txt)"
 "$sketch" info wall.ssk | grep -q "surface 1" || fail "reopening lost work"
 
-# A crash (kill -9 mid-session) loses nothing: the next run offers the journal back; not at a
-# terminal it recovers without asking. --discard-journal sets the work aside, never deletes it.
-crash() {
-  xrun "$sketch" run --tracker replay:session.csv --open crash.ssk --size 320x120 --autosave-s 0 >crash.txt 2>&1 &
-  local waited=0
-  while [ "$waited" -lt 40 ] && ! [ "$(wc -l <crash.ssk.journal 2>/dev/null || echo 0)" -ge 3 ]; do
-    sleep 0.5; waited=$((waited + 1))
-  done
-  pkill -9 -f "^$sketch run --tracker replay:session.csv --open crash.ssk" || true
-  wait
-}
-crash
-[ "$(wc -l <crash.ssk.journal 2>/dev/null || echo 0)" -ge 3 ] || fail "no journal after the crash: $(cat crash.txt)"
-# Issue 19.1: a run that recovers and then fails (here: no display for its window)
-# leaves the recovered work in the journal, for the next run.
-env -u DISPLAY -u WAYLAND_DISPLAY "$sketch" run --frames 5 --open crash.ssk --size 320x180 </dev/null >nowindow.txt 2>&1 \
-  && fail "a run without a display should fail: $(cat nowindow.txt)"
-grep -q "recovered [1-9][0-9]* unsaved step(s)" nowindow.txt || fail "no recovery before the failure: $(cat nowindow.txt)"
-xrun "$sketch" run --frames 5 --open crash.ssk --size 320x180 </dev/null >recover.txt 2>&1 || fail "recovery run: $(cat recover.txt)"
-grep -q "recovered [1-9][0-9]* unsaved step(s)" recover.txt || fail "no recovery: $(cat recover.txt)"
-"$sketch" info crash.ssk | grep -q "stroke 1" || fail "the recovered work was not saved: $("$sketch" info crash.ssk)"
-crash
-xrun "$sketch" run --frames 5 --open crash.ssk --size 320x180 --discard-journal </dev/null >discard.txt 2>&1 \
-  || fail "discarding run: $(cat discard.txt)"
-[ -s crash.ssk.journal.discarded ] && grep -q "set the unsaved work aside" discard.txt \
-  || fail "the discarded journal was not kept aside: $(cat discard.txt)"
-# At a terminal the next run asks; "n" sets the work aside too, next to (not over) the first.
-crash
-printf 'n\n' | xrun script -qec "$sketch run --frames 5 --open crash.ssk --size 320x180" /dev/null >ask.txt 2>&1 \
-  || fail "the asking run: $(cat ask.txt)"
-grep -q "Recover it? \[Y/n\]" ask.txt && [ -s crash.ssk.journal.discarded.2 ] && [ -s crash.ssk.journal.discarded ] \
-  || fail "the recovery offer at a terminal: $(cat ask.txt; ls crash.ssk*)"
+# A crash (kill -9 mid-session) loses nothing: every command is in the database when it is
+# made, so the next run opens with every committed step, and asks nothing.
+nodes() { { [ -s "$1" ] && sqlite3 -readonly "$1" "SELECT count(*) FROM nodes" 2>/dev/null; } || echo 0; }
+xrun "$sketch" run --tracker replay:session.csv --open crash.ssk --size 320x120 --autosave-s 0 >crash.txt 2>&1 &
+waited=0
+while [ "$waited" -lt 60 ] && ! [ "$(nodes crash.ssk)" -ge 3 ]; do sleep 0.5; waited=$((waited + 1)); done
+pkill -9 -f "^$sketch run --tracker replay:session.csv --open crash.ssk" || true
+wait
+committed=$(nodes crash.ssk)
+[ "$committed" -ge 3 ] || fail "no steps in the database before the crash: $(cat crash.txt)"
+xrun "$sketch" run --frames 5 --open crash.ssk --size 320x180 </dev/null >recover.txt 2>&1 || fail "the run after the crash: $(cat recover.txt)"
+grep -qi "recover" recover.txt && fail "nothing to recover after a crash, yet: $(cat recover.txt)"
+[ "$(nodes crash.ssk)" -ge "$committed" ] || fail "the crash lost committed steps: $(nodes crash.ssk) < $committed"
+"$sketch" info crash.ssk | grep -q "stroke 1" || fail "the work before the crash: $("$sketch" info crash.ssk)"
+[ -s crash.ssk.bak1 ] || fail "no backup at the end of the session: $(ls crash.ssk*)"
+
+# A document of version 1 (JSON, with its whole history) opens: it becomes a database, the original is kept.
+"$sketch" export wall.ssk --format json --out v1.ssk >/dev/null || fail "export --format json"
+"$sketch" info v1.ssk >v1_before.txt 2>&1 || fail "info on a version 1 document: $(cat v1_before.txt)"
+xrun "$sketch" run --frames 5 --open v1.ssk --size 320x180 >v1.txt 2>&1 || fail "run on a version 1 document: $(cat v1.txt)"
+[ "$(head -c 15 v1.ssk)" = "SQLite format 3" ] || fail "v1.ssk was not migrated"
+cmp -s <(grep -v "^v1\|^format" v1_before.txt) <("$sketch" info v1.ssk | grep -v "^v1\|^format") \
+  || fail "the migrated document differs: $(cat v1_before.txt; "$sketch" info v1.ssk)"
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['format']=='spatial-sketch-document'" v1.ssk.v1.json \
+  || fail "the original was not kept as v1.ssk.v1.json: $(ls v1.ssk*)"
+grep -q "is now a database; the original is kept as v1.ssk.v1.json" v1.ssk.log || fail "the migration was not logged"
 
 # A known structure from --guide is imported once per document (reopening does not add it again).
 for i in 1 2; do

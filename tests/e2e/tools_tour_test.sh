@@ -13,13 +13,16 @@ python3 "$src/scripts/make_tools_tour_trace.py" "$work/tour.csv" || { echo "FAIL
 if ! "$sketch" replay "$work/tour.csv" --fast --out "$work/out" --size 320x120 >"$work/replay.txt" 2>&1; then
   echo "FAIL: replay: $(cat "$work/replay.txt")"; exit 1
 fi
+# The document is a database: its readable form, for the checks below.
+"$sketch" export "$work/out/document.ssk" --format json --out "$work/out/document.json" >/dev/null \
+  || { echo "FAIL: export --format json"; exit 1; }
 python3 - "$work/out" <<'PY' || { echo "FAIL: the tour's document (above)"; exit 1; }
 import json, math, sys
 out = sys.argv[1]
 s = json.load(open(out + "/summary.json"))
 assert s["commands_refused"] == [], s["commands_refused"]  # the locked layer was out of the eraser's reach
 assert s["entities"] == {"layer": 2, "stroke": 4, "guide": 6, "curve": 9, "surface": 3, "ribbon": 1}, s["entities"]
-doc = json.load(open(out + "/document.ssk"))
+doc = json.load(open(out + "/document.json"))
 objs = doc["document"]["objects"]
 layers = {o["name"]: o for o in objs if o["kind"] == "layer"}
 assert set(layers) == {"Layer 1", "Layer 2"}, layers
@@ -62,7 +65,9 @@ if ! "$sketch" replay "$work/tour.csv" --fast --out "$work/set" --size 64x32 --r
     --guide "$src/assets/guides/hvac_unit.obj" --guide-scale 0.2 --guide-at 150,-100,-150 >"$work/set.txt" 2>&1; then
   echo "FAIL: replay with settings: $(cat "$work/set.txt")"; exit 1
 fi
-python3 - "$work/set/document.ssk" <<'PY' || { echo "FAIL: the settings did not take"; exit 1; }
+"$sketch" export "$work/set/document.ssk" --format json --out "$work/set/document.json" >/dev/null \
+  || { echo "FAIL: export --format json (settings)"; exit 1; }
+python3 - "$work/set/document.json" <<'PY' || { echo "FAIL: the settings did not take"; exit 1; }
 import json, sys
 objs = json.load(open(sys.argv[1]))["document"]["objects"]
 ribbon = [o for o in objs if o["kind"] == "ribbon"][0]

@@ -20,6 +20,7 @@ endif()
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(SQLite3 REQUIRED)
 
 add_compile_options(-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                     -fno-omit-frame-pointer)
@@ -47,8 +48,9 @@ spatial_fuzz_library(fuzz_geom
 spatial_fuzz_library(fuzz_document
   SOURCES game/document/document.cpp game/document/history.cpp game/document/document_file.cpp
           game/document/journal.cpp game/document/edit_script.cpp game/document/editor.cpp game/document/builtin_commands.cpp
-          game/document/ribbon_cage.cpp
-  LIBS fuzz_geom)
+          game/document/ribbon_cage.cpp game/document/document_open.cpp game/document/store/value_codec.cpp
+          game/document/store/document_store.cpp
+  LIBS fuzz_geom SQLite::SQLite3)
 
 # spatial_fuzzer(NAME SOURCES ... [LIBS ...]): NAME_fuzz.cpp in this folder plus SOURCES.
 function(spatial_fuzzer name)

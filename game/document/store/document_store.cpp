@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -22,7 +23,7 @@ namespace {
 // The schema, version 1 (docs/FILE_FORMAT.md explains every table and column).
 constexpr const char* kSchema = R"sql(
 CREATE TABLE meta(
-  key TEXT PRIMARY KEY,        -- format, next_id, current_node, settings, unknown_fields, created_by
+  key TEXT PRIMARY KEY,        -- format, document (JSON: next_id, site, id_blocks, settings), current_node, unknown_fields
   value TEXT NOT NULL
 ) WITHOUT ROWID;
 CREATE TABLE vals(
@@ -191,6 +192,8 @@ sqlite3_stmt* DocumentStore::statement(const char* sql) {
 }
 
 void DocumentStore::fail(const std::string& what, const std::string& message) {
+  recent_.clear();  // ids of rows the failed transaction rolled back
+  recent_order_.clear();
   if (error_.empty()) error_ = "'" + path_ + "': " + what + " failed: " + message;
 }
 
@@ -251,8 +254,12 @@ Status DocumentStore::set_meta(const std::string& key, const std::string& value)
 
 Status DocumentStore::write_document_meta() {
   if (Status s = set_meta("current_node", std::to_string(history_.current())); !s) return s;
-  if (Status s = set_meta("next_id", std::to_string(doc_.next_id())); !s) return s;
-  return set_meta("settings", doc_.settings_json().dump());
+  // next_id, site, id_blocks, settings (Document::header_json), only when they changed.
+  std::string header = doc_.header_json().dump();
+  if (header == written_header_) return {};
+  if (Status s = set_meta("document", header); !s) return s;
+  written_header_ = std::move(header);
+  return {};
 }
 
 Result<std::int64_t> DocumentStore::put_value(const json& value) {
@@ -278,11 +285,25 @@ Result<std::int64_t> DocumentStore::put_state(const json& object) {
   const auto id = object["id"].get<ObjectId>();
   const std::string kind = object["kind"].get<std::string>();
   std::vector<std::pair<std::string, std::int64_t>> fields;  // sorted by name (json objects are)
+  // The fields of an object edited a moment ago (a drag frame) are mostly the same
+  // values as last time: found by comparing them, not by encoding them again.
+  auto& cached = recent_[id];
+  recent_order_.push_back(id);
   for (auto it = object.begin(); it != object.end(); ++it) {
     if (it.key() == "id" || it.key() == "kind") continue;
+    if (const auto c = cached.find(it.key()); c != cached.end() && c->second.value == it.value()) {
+      fields.emplace_back(it.key(), c->second.id);
+      continue;
+    }
     auto v = put_value(it.value());
     if (!v) return v.error();
     fields.emplace_back(it.key(), *v);
+    cached[it.key()] = {it.value(), *v};
+  }
+  while (recent_order_.size() > 64) {  // a few objects' worth: the ones being edited now
+    const ObjectId old = recent_order_.front();
+    recent_order_.pop_front();
+    if (std::find(recent_order_.begin(), recent_order_.end(), old) == recent_order_.end()) recent_.erase(old);
   }
   std::uint64_t h = mix(mix(1469598103934665603ull, id), kind);
   for (const auto& [name, v] : fields) h = mix(mix(h, name), static_cast<std::uint64_t>(v));
@@ -369,23 +390,30 @@ Status DocumentStore::collect(const std::vector<std::int64_t>& candidates) {
       }
     }
     std::erase(values_by_hash_[h], v);
+    forget_value(v);
     Bound d{statement("DELETE FROM vals WHERE id = ?")};
     if (d.i64(1, v).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
   }
   return {};
 }
 
-Status DocumentStore::write_node(const HistoryNode& node, bool merged) {
+void DocumentStore::forget_value(std::int64_t v) {
+  for (auto& [object, fields] : recent_) std::erase_if(fields, [v](const auto& f) { return f.second.id == v; });
+}
+
+Status DocumentStore::write_node(const HistoryNode& node, bool merged, bool apply) {
   std::vector<std::int64_t> garbage;
   std::vector<std::int64_t> old_values;
   const auto nid = static_cast<std::int64_t>(node.id);
+  std::unordered_map<ObjectId, std::int64_t> prior_before;  // a merged node keeps its first frame's befores
   if (merged) {  // a drag frame: the node's own rows are rewritten, nothing else
     {
-      Bound q{statement("SELECT before, after FROM changes WHERE node = ?")};
+      Bound q{statement("SELECT object, before, after FROM changes WHERE node = ?")};
       q.i64(1, nid);
       while (q.step() == SQLITE_ROW) {
-        garbage.push_back(sqlite3_column_int64(q.s, 0));
+        prior_before[static_cast<ObjectId>(sqlite3_column_int64(q.s, 0))] = sqlite3_column_int64(q.s, 1);
         garbage.push_back(sqlite3_column_int64(q.s, 1));
+        garbage.push_back(sqlite3_column_int64(q.s, 2));
       }
     }
     {
@@ -427,7 +455,10 @@ Status DocumentStore::write_node(const HistoryNode& node, bool merged) {
   std::int64_t seq = 0;
   for (const ObjectChange& c : node.delta.objects) {
     std::int64_t before = 0, after = 0;
-    if (!c.before.is_null()) {
+    if (const auto prior = prior_before.find(c.id); prior != prior_before.end() && prior->second != 0 &&
+                                                     !c.before.is_null()) {
+      before = prior->second;  // History keeps a merged node's first before: the same state
+    } else if (!c.before.is_null()) {
       auto s = put_state(c.before);
       if (!s) return s.error();
       before = *s;
@@ -442,6 +473,7 @@ Status DocumentStore::write_node(const HistoryNode& node, bool merged) {
       b.i64(1, nid).i64(2, seq++).i64(3, static_cast<std::int64_t>(c.id)).opt_state(4, before).opt_state(5, after);
       if (b.step() != SQLITE_DONE) return make_error(sqlite_message(db_));
     }
+    if (!apply) continue;
     {
       Bound q{statement("SELECT state FROM objects WHERE id = ?")};
       if (q.i64(1, static_cast<std::int64_t>(c.id)).step() == SQLITE_ROW) garbage.push_back(sqlite3_column_int64(q.s, 0));
@@ -450,6 +482,7 @@ Status DocumentStore::write_node(const HistoryNode& node, bool merged) {
   }
   if (node.id >= parents_.size()) parents_.resize(node.id + 1, 0);
   parents_[node.id] = node.parent;
+  if (!apply) return {};
   current_ = node.id;
   if (Status s = write_document_meta(); !s) return s;
   if (Status s = collect(garbage); !s) return s;
@@ -467,6 +500,7 @@ Status DocumentStore::write_node(const HistoryNode& node, bool merged) {
         std::memcpy(&h, &x, 8);
       }
       std::erase(values_by_hash_[h], v);
+      forget_value(v);
       Bound d{statement("DELETE FROM vals WHERE id = ?")};
       if (d.i64(1, v).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
     }
@@ -474,8 +508,23 @@ Status DocumentStore::write_node(const HistoryNode& node, bool merged) {
   return {};
 }
 
+bool DocumentStore::heal() {
+  if (error_.empty()) return false;
+  // After a failed write (a full disk) the file is as it was at its last commit, and
+  // the commands since are only in memory: each new one tries to write everything.
+  if (write_all(unknown_fields_)) error_.clear();
+  return true;
+}
+
 void DocumentStore::executed(const HistoryNode& node, bool merged) {
-  if (!error_.empty()) return;  // after a failure the file stays as it was last consistent
+  if (heal()) return;
+  // A drag's later frames are committed without waiting for the disk (synchronous=NORMAL:
+  // the log is synced by the next command's commit, or a checkpoint): its first frame, a
+  // new node, was synced, so a crash mid-drag leaves the drag at an earlier frame, whole.
+  if (merged != relaxed_) {
+    sqlite3_exec(db_, merged ? "PRAGMA synchronous=NORMAL" : "PRAGMA synchronous=FULL", nullptr, nullptr, nullptr);
+    relaxed_ = merged;
+  }
   Tx tx(db_);
   if (!tx.began()) return fail("saving '" + node.command + "'", sqlite_message(db_));
   if (Status s = write_node(node, merged); !s) return fail("saving '" + node.command + "'", s.error().message);
@@ -529,7 +578,11 @@ Status DocumentStore::write_moved(NodeId from, NodeId to) {
 }
 
 void DocumentStore::moved(NodeId current) {
-  if (!error_.empty()) return;
+  if (heal()) return;
+  if (relaxed_) {
+    sqlite3_exec(db_, "PRAGMA synchronous=FULL", nullptr, nullptr, nullptr);
+    relaxed_ = false;
+  }
   Tx tx(db_);
   if (!tx.began()) return fail("saving an undo or redo", sqlite_message(db_));
   if (Status s = write_moved(current_, current); !s) return fail("saving an undo or redo", s.error().message);
@@ -537,7 +590,7 @@ void DocumentStore::moved(NodeId current) {
 }
 
 void DocumentStore::named(NodeId node, const std::string& name) {
-  if (!error_.empty()) return;
+  if (heal()) return;
   Bound b{statement("UPDATE nodes SET name = ? WHERE id = ?")};
   if (name.empty()) {
     b.null(1);
@@ -549,6 +602,7 @@ void DocumentStore::named(NodeId node, const std::string& name) {
 }
 
 Status DocumentStore::set_unknown_fields(const json& fields) {
+  unknown_fields_ = fields.is_object() ? fields : json::object();
   if (Status s = set_meta("unknown_fields", (fields.is_object() ? fields : json::object()).dump()); !s)
     return make_error("'" + path_ + "': " + s.error().message);
   return {};
@@ -564,10 +618,13 @@ Status DocumentStore::write_all(const json& unknown_fields) {
     return make_error("'" + path_ + "': " + sqlite_message(db_));
   values_by_hash_.clear();
   states_by_hash_.clear();
+  written_header_.clear();
+  recent_.clear();
+  recent_order_.clear();
   parents_.assign(history_.size() + 1, 0);
   auto failed = [&](const Status& s) { return make_error("'" + path_ + "': " + s.error().message); };
   if (Status s = set_meta("format", "spatial-sketch-document"); !s) return failed(s);
-  if (Status s = set_unknown_fields(unknown_fields); !s) return s;
+  if (Status s = set_unknown_fields(json(unknown_fields)); !s) return s;
   // The history first (each node's states), then the document's objects (mostly the same states).
   for (NodeId n = 1; n <= history_.size(); ++n)
     if (Status s = write_node(history_.node(n), false); !s) return failed(s);
@@ -595,6 +652,38 @@ Status DocumentStore::write_all(const json& unknown_fields) {
 }
 
 Status DocumentStore::rewrite(const json& unknown_fields) { return write_all(unknown_fields); }
+
+Status DocumentStore::sync() {
+  if (!error_.empty()) {
+    if (Status s = write_all(unknown_fields_); !s) return s;
+    error_.clear();
+    return {};
+  }
+  if (relaxed_) {
+    sqlite3_exec(db_, "PRAGMA synchronous=FULL", nullptr, nullptr, nullptr);
+    relaxed_ = false;
+  }
+  Tx tx(db_);
+  if (!tx.began()) return make_error("'" + path_ + "': " + sqlite_message(db_));
+  auto failed = [&](const Status& s) { return make_error("'" + path_ + "': " + s.error().message); };
+  // The nodes recorded since the file last followed the editor, then the objects
+  // moved from the node the file shows to the current one, along the tree.
+  const NodeId written = parents_.empty() ? 0 : parents_.size() - 1;
+  for (NodeId n = written + 1; n <= history_.size(); ++n)
+    if (Status s = write_node(history_.node(n), false, /*apply=*/false); !s) return failed(s);
+  if (Status s = write_moved(current_, history_.current()); !s) return failed(s);
+  for (NodeId n = 1; n <= history_.size(); ++n)  // names given meanwhile
+    if (n > written || !history_.node(n).name.empty()) {
+      Bound b{statement("UPDATE nodes SET name = ? WHERE id = ?")};
+      if (history_.node(n).name.empty()) {
+        b.null(1);
+      } else {
+        b.text(1, history_.node(n).name);
+      }
+      if (b.i64(2, static_cast<std::int64_t>(n)).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
+    }
+  return tx.commit();
+}
 
 Result<DocumentStore::Stats> DocumentStore::stats() const {
   Stats st;
@@ -691,9 +780,12 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
     if (rc != SQLITE_DONE) failure = sqlite_message(db);
     sqlite3_finalize(s);
   };
-  auto text_at = [](sqlite3_stmt* s, int k) {
+  bool bad_text = false;  // a stored text that is not UTF-8 (the document's strings are dumped as JSON)
+  auto text_at = [&bad_text](sqlite3_stmt* s, int k) {
     const auto* t = reinterpret_cast<const char*>(sqlite3_column_text(s, k));
-    return t ? std::string(t, static_cast<std::size_t>(sqlite3_column_bytes(s, k))) : std::string();
+    std::string out = t ? std::string(t, static_cast<std::size_t>(sqlite3_column_bytes(s, k))) : std::string();
+    if (!is_utf8(out)) bad_text = true, out.clear();
+    return out;
   };
   std::map<std::string, std::string> meta;
   query("SELECT key, value FROM meta", [&](sqlite3_stmt* s) { meta[text_at(s, 0)] = text_at(s, 1); });
@@ -768,20 +860,20 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
     }
   });
   if (!failure.empty()) return broken(failure);
-  json settings = json::object();
-  std::uint64_t next_id = 1, current = 0;
+  json header = json::object();
+  std::uint64_t current = 0;
   try {
-    if (meta.contains("settings")) settings = json::parse(meta["settings"]);
+    if (meta.contains("document")) header = json::parse(meta["document"]);
+    if (!header.is_object()) header = json::object();
     if (meta.contains("unknown_fields")) out.unknown_fields = json::parse(meta["unknown_fields"]);
     if (!out.unknown_fields.is_object()) out.unknown_fields = json::object();
-    next_id = std::stoull(meta.contains("next_id") ? meta["next_id"] : "1");
+    store->unknown_fields_ = out.unknown_fields;
     current = std::stoull(meta.contains("current_node") ? meta["current_node"] : "0");
   } catch (const std::exception& e) {
     return broken(std::string("its meta table: ") + e.what());
   }
-  if (Status s = doc.from_json({{"next_id", next_id}, {"settings", settings}, {"objects", std::move(objects)}},
-                               &out.problems);
-      !s)
+  header["objects"] = std::move(objects);
+  if (Status s = doc.from_json(header, &out.problems); !s)
     return make_error("'" + path + "': " + s.error().message);
 
   // The history: nodes in id order with their parameters and deltas.
@@ -838,6 +930,7 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
         {{"id", sqlite3_column_int64(s, 1)}, {"before", state(2)}, {"after", state(3)}});
   });
   if (!failure.empty()) return broken(failure);
+  if (bad_text) return broken("a name or text in it is not UTF-8");
   states.clear();
   values.clear();
   if (!missing.empty()) {

@@ -10,16 +10,21 @@
 //   nodes (id, parent, command, params, ...)  the history tree
 //   changes (node, seq, object, before, after)  each node's delta, as states
 //   damaged (seq, json)          objects that could not be read, kept verbatim
-//   meta (key, value)            format, next id, current node, settings, other fields
+//   meta (key, value)            format, the document's header (ids, settings), current node, other fields
 //
 // Durable per command: the store is the editor's observer, and every executed
 // command (a new node, or a merged drag frame rewriting its own node), every
 // undo / redo / checkout and every name is one SQLite transaction, committed
 // (write-ahead log, synchronous=FULL) before the editor returns. A kill -9
-// loses nothing that was committed; a drag costs only its own node's rows.
+// loses nothing that was committed; a drag costs only its own node's rows,
+// and its frames after the first are committed without waiting for the disk
+// (the next command's commit syncs them), so a crash mid-drag can leave the
+// drag at an earlier frame, never half-written.
 //
 // Not thread-safe: one store, one editor, the main thread.
 #include <cstdint>
+#include <deque>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -68,7 +73,10 @@ class DocumentStore final : public CommandObserver {
   void moved(NodeId current) override;
   void named(NodeId node, const std::string& name) override;
 
-  // The first write error (the HUD shows it); the document in memory is unaffected.
+  // The first write error since the file was last whole (the HUD shows it); the
+  // document in memory is unaffected. While there is one, every command tries
+  // to write the whole document again (a full disk that has room again: the
+  // error clears and nothing is lost).
   const std::string& error() const { return error_; }
   const std::string& path() const { return path_; }
   // The file's other top-level fields (the designer's choices: workbench_state.h).
@@ -76,6 +84,12 @@ class DocumentStore final : public CommandObserver {
   // Rewrites the whole store from `doc` and `history` in one transaction
   // (after a load that dropped damaged parts, `history --checkout`, ...).
   Status rewrite(const nlohmann::json& unknown_fields);
+  // Catches up with an editor that ran without the store as its observer (a
+  // script of several commands, all or nothing: `spatial-sketch edit`): the
+  // nodes recorded since, the objects moved to the current node, names given;
+  // one transaction. Nodes recorded before must not have changed since
+  // (no merge into them), and none removed.
+  Status sync();
   // A consistent copy of the database at `to` (SQLite's online backup API),
   // written to `to`.tmp, synced and renamed over `to`.
   Status backup(const std::string& to) const;
@@ -90,7 +104,8 @@ class DocumentStore final : public CommandObserver {
   DocumentStore(sqlite3* db, std::string path, const Document& doc, const History& history);
   Status init_schema();
   Status write_all(const nlohmann::json& unknown_fields);
-  Status write_node(const HistoryNode& node, bool merged);
+  // apply: the objects table follows the node (false: its rows only, sync()).
+  Status write_node(const HistoryNode& node, bool merged, bool apply = true);
   Status write_moved(NodeId from, NodeId to);
   Result<std::int64_t> put_state(const nlohmann::json& object);
   Result<std::int64_t> put_value(const nlohmann::json& value);
@@ -99,6 +114,7 @@ class DocumentStore final : public CommandObserver {
   Status set_meta(const std::string& key, const std::string& value);
   Status write_document_meta();
   void fail(const std::string& what, const std::string& message);
+  bool heal();  // after an error: rewrites everything (true: this call is handled)
   sqlite3_stmt* statement(const char* sql);
 
   sqlite3* db_ = nullptr;
@@ -111,6 +127,16 @@ class DocumentStore final : public CommandObserver {
   std::unordered_map<std::uint64_t, std::vector<std::int64_t>> values_by_hash_;
   std::unordered_map<std::uint64_t, std::vector<std::int64_t>> states_by_hash_;
   std::string error_;
+  nlohmann::json unknown_fields_ = nlohmann::json::object();
+  struct CachedField {
+    nlohmann::json value;
+    std::int64_t id = 0;
+  };
+  std::unordered_map<ObjectId, std::map<std::string, CachedField>> recent_;  // put_state's cache
+  std::deque<ObjectId> recent_order_;
+  void forget_value(std::int64_t value);
+  bool relaxed_ = false;
+  std::string written_header_;  // meta "document" as last written  // synchronous=NORMAL (a drag's frames) rather than FULL
 };
 
 }  // namespace spatial::document::store

@@ -64,9 +64,12 @@ json pack(const json& v) {
 }
 
 Result<json> unpack(const json& v, const std::string& what) {
+  if (v.is_string() && !is_utf8(v.get_ref<const std::string&>()))
+    return make_error(what + ": a text that is not UTF-8");
   if (v.is_object()) {
     json out = json::object();
     for (auto it = v.begin(); it != v.end(); ++it) {
+      if (!is_utf8(it.key())) return make_error(what + ": a field name that is not UTF-8");
       auto x = unpack(it.value(), what);
       if (!x) return x.error();
       out[it.key()] = std::move(*x);
@@ -127,6 +130,39 @@ Result<json> decode_value(std::span<const std::uint8_t> bytes, const std::string
     return make_error(what + ": not a stored value (" + std::string(e.what()) + ")");
   }
   return unpack(raw, what);
+}
+
+bool is_utf8(std::string_view s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xe0) == 0xc0) {
+      n = 1, cp = c & 0x1f;
+    } else if ((c & 0xf0) == 0xe0) {
+      n = 2, cp = c & 0x0f;
+    } else if ((c & 0xf8) == 0xf0) {
+      n = 3, cp = c & 0x07;
+    } else {
+      return false;
+    }
+    if (i + n >= s.size()) return false;  // cut short
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xc0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3f);
+    }
+    // Overlong forms, surrogates and code points past U+10FFFF are not UTF-8.
+    if ((n == 1 && cp < 0x80) || (n == 2 && cp < 0x800) || (n == 3 && cp < 0x10000) || cp > 0x10ffff ||
+        (cp >= 0xd800 && cp <= 0xdfff))
+      return false;
+    i += n + 1;
+  }
+  return true;
 }
 
 std::uint64_t value_hash(std::span<const std::uint8_t> bytes) {

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/core/result.h"
@@ -27,6 +28,10 @@ inline constexpr std::uint8_t kPackedDoublesTag = 68;  // 'D'
 std::vector<std::uint8_t> encode_value(const nlohmann::json& value);
 // An error (naming `what`) for bytes that are not such a value.
 Result<nlohmann::json> decode_value(std::span<const std::uint8_t> bytes, const std::string& what);
+
+// Whether `text` is well-formed UTF-8 (what JSON text must be: a document's
+// strings are dumped as JSON, so a stored string of any other bytes is damage).
+bool is_utf8(std::string_view text);
 
 // FNV-1a 64 of the bytes (the store finds equal values by it, then compares).
 std::uint64_t value_hash(std::span<const std::uint8_t> bytes);

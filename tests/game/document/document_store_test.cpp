@@ -142,6 +142,7 @@ void work(Session& s) {
 void expect_same(const Session& a, const Document& doc, const History& history) {
   EXPECT_EQ(doc.hash(), a.doc.hash());
   EXPECT_EQ(doc.next_id(), a.doc.next_id());
+  EXPECT_EQ(doc.header_json(), a.doc.header_json()) << "the ids' site and blocks, the settings";
   EXPECT_EQ(history.to_json(), a.editor.history().to_json());
 }
 

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "game/workbench/workbench.h"
+
 namespace spatial::workbench {
 namespace {
 
@@ -47,6 +49,37 @@ TEST(WorkbenchState, MalformedFieldsAreNamedAndTheRestIsRestored) {
   EXPECT_DOUBLE_EQ(bench.width_mm, Workbench{}.width_mm);
   EXPECT_TRUE(bench.snapping);
   EXPECT_EQ(restore_workbench_state(nlohmann::json::array(), bench).size(), 1u);
+}
+
+// Mirror twins are the editor's (game/document/editor.h); the Session only
+// asks for twins of what a `mirror` request creates.
+TEST(SessionMirror, TheDocumentsDefaultPlaneIsTheCarPackagesCentrePlane) {
+  const glm::dvec4 p = CarPackage{}.centre_plane();
+  EXPECT_EQ(document::kDefaultMirrorPlane, (std::array<double, 4>{p.x, p.y, p.z, p.w}));
+}
+
+TEST(SessionMirror, AMirroredRequestIsOneStepOfItsOwnCommandAndTwinsFollowWithoutTheSession) {
+  ecs::Registry registry;
+  Session session(registry);
+  CommandOutbox box;
+  const nlohmann::json points = {{100, 0, 0}, {110, 50, 10}, {120, 100, 0}};
+  box.push("curve.create", {{"points", points}}, "", 0.0, /*mirror=*/true);
+  const Session::Applied made = session.apply(box);
+  ASSERT_TRUE(made.errors.empty()) << made.errors[0];
+  ASSERT_EQ(made.created.size(), 2u);
+  const document::History& history = session.editor().history();
+  ASSERT_EQ(history.size(), 1u);
+  EXPECT_EQ(history.node(1).command, "curve.create");
+  EXPECT_EQ(history.node(1).params["points"], points);  // its own parameters, not object.mirror's
+  // A drag through the Session and one straight through the editor: the twin follows both.
+  const document::ObjectId a = made.created[0], b = made.created[1];
+  for (int k = 1; k <= 3; ++k)
+    box.push("curve.move_point", {{"curve", a}, {"index", 1}, {"position", {110, 50, 10 + k}}}, "drag-1");
+  ASSERT_TRUE(session.apply(box).errors.empty());
+  EXPECT_EQ(history.size(), 2u);
+  EXPECT_EQ((*session.document().get(b))["passage"][1], nlohmann::json({-170, 50, 13}));
+  ASSERT_TRUE(session.editor().execute("object.move", {{"objects", a}, {"offset", {0, 0, 1}}}));
+  EXPECT_EQ((*session.document().get(b))["passage"][1], nlohmann::json({-170, 50, 14}));
 }
 
 }  // namespace

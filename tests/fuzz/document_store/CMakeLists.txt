@@ -1,0 +1,1 @@
+spatial_fuzzer(document_store LIBS fuzz_document)

@@ -139,6 +139,7 @@ spatial_test(game_document_test
   DEPS TinyGLTF::TinyGLTF SQLite::SQLite3
   WHOLE game_document
   TIMEOUT 300)
+target_compile_definitions(game_document_test PRIVATE SPATIAL_DOCUMENT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/game/document/data")
 
 spatial_test(game_document_guide_import_test
   SOURCES game/document/guide_import_test.cpp

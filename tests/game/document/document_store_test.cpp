@@ -14,6 +14,7 @@
 #include <random>
 
 #include "game/document/document_file.h"
+#include "game/document/document_open.h"
 #include "game/document/store/value_codec.h"
 
 namespace spatial::document::store {
@@ -378,6 +379,46 @@ TEST(DocumentStore, AKilledSessionKeepsEveryCommittedCommand) {
     // The prefix is consistent: undo all reaches the empty document.
     while (history.can_undo()) ASSERT_TRUE(history.undo(doc));
     EXPECT_EQ(doc.size(), 0u);
+  }
+}
+
+// Documents of version 1 written by earlier versions (tests/game/document/data/v1:
+// a session with its history and two alternatives, a small one, one from a
+// "newer" version with fields this one does not know): each opens to edit as a
+// database, the original kept byte for byte, with the same document, history
+// and other fields.
+TEST(DocumentStore, VersionOneDocumentsMigrateAndKeepTheOriginal) {
+  for (const char* name : {"session", "small", "newer"}) {
+    SCOPED_TRACE(name);
+    const std::string source = std::string(SPATIAL_DOCUMENT_TEST_DATA) + "/v1/" + name + ".ssk";
+    const std::string path = temp(std::string("store_v1_") + name);
+    for (const char* suffix : {".v1.json", ".tmp"}) std::filesystem::remove(path + suffix);
+    std::filesystem::copy_file(source, path);
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    auto report = load_document(path, doc, history);
+    ASSERT_TRUE(report) << report.error().message;
+    EXPECT_FALSE(report->database);
+    const std::uint64_t hash = doc.hash();
+    const json history_before = history.to_json();
+    auto migrated = migrate_to_database(path, doc, history, report->unknown_fields);
+    ASSERT_TRUE(migrated) << migrated.error().message;
+    EXPECT_EQ(migrated->original_kept, path + ".v1.json");
+    std::ifstream a(source, std::ios::binary), b(path + ".v1.json", std::ios::binary);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}), std::string(std::istreambuf_iterator<char>(b), {}));
+    EXPECT_TRUE(is_store_file(path));
+    migrated->store.reset();
+    ecs::Registry reg2;
+    Document doc2(reg2);
+    History history2;
+    auto again = load_document(path, doc2, history2);
+    ASSERT_TRUE(again) << again.error().message;
+    EXPECT_TRUE(again->database);
+    EXPECT_EQ(doc2.hash(), hash);
+    EXPECT_EQ(history2.to_json(), history_before);
+    EXPECT_EQ(again->unknown_fields, report->unknown_fields);
+    std::filesystem::remove(path + ".v1.json");
   }
 }
 

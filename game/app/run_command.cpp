@@ -236,6 +236,9 @@ class RunCommand final : public cli::Subcommand {
       log_.line("opened a document of version 1: " + doc_ + " is now a database; the original is kept as " +
                     migrated->original_kept,
                 true);
+      messages_.post("older document updated; original kept as " +
+                         std::filesystem::path(migrated->original_kept).filename().string(),
+                     0.0);
       if (recovered) {  // its work is in the database now; the journal is kept beside it, not replayed again
         if (auto aside = document::set_journal_aside(journal_path))
           log_.line("the recovered journal is kept as " + *aside, true);
@@ -245,8 +248,11 @@ class RunCommand final : public cli::Subcommand {
       if (!opened) return fail(opened.error().message);
       unknown_fields_ = std::move(opened->unknown_fields);
       problems_on_screen(opened->problems);
-      if (!opened->backup.empty())
+      if (!opened->backup.empty()) {
         log_.line("the damaged file was copied to " + opened->backup + " before what could be read was kept", true);
+        messages_.post("the damaged file was copied to " + std::filesystem::path(opened->backup).filename().string(),
+                       0.0);
+      }
       store_ = std::move(opened->store);
       if (opened->created) {  // a new document opens at the home view
         if (Status s = open_new_document_at(doc, home_); !s) return fail(s.error().message);

@@ -685,6 +685,17 @@ Status DocumentStore::sync() {
   return tx.commit();
 }
 
+void DocumentStore::limit_pages_for_tests(std::int64_t pages) {
+  std::string sql = "PRAGMA max_page_count = " + std::to_string(pages);
+  if (pages == 0) {
+    sqlite3_stmt* s = nullptr;
+    if (sqlite3_prepare_v2(db_, "PRAGMA page_count", -1, &s, nullptr) == SQLITE_OK && sqlite3_step(s) == SQLITE_ROW)
+      sql = "PRAGMA max_page_count = " + std::to_string(sqlite3_column_int64(s, 0));
+    sqlite3_finalize(s);
+  }
+  sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, nullptr);
+}
+
 Result<DocumentStore::Stats> DocumentStore::stats() const {
   Stats st;
   auto count = [&](const char* sql) -> std::int64_t {

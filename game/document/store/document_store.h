@@ -94,6 +94,10 @@ class DocumentStore final : public CommandObserver {
   // written to `to`.tmp, synced and renamed over `to`.
   Status backup(const std::string& to) const;
 
+  // The largest the file may grow, in pages (SQLite's max_page_count; 0: no
+  // larger than now): for tests, a full disk without filling one.
+  void limit_pages_for_tests(std::int64_t pages);
+
   struct Stats {
     std::int64_t objects = 0, states = 0, values = 0, nodes = 0;
     std::int64_t value_bytes = 0;  // the values' data, all together

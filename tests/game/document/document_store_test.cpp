@@ -341,10 +341,59 @@ TEST(DocumentStore, TruncatedOrCorruptedFilesGiveAnErrorThatOffersTheBackup) {
   EXPECT_EQ(named_backup, errors) << "every damaged file is reported with the backup to open";
 }
 
-// kill -9 in the middle of a session: what the file holds is exactly the
-// commands that had returned (a prefix), never less than the last one reported.
+// One step of a scripted session (the same for the same k on a document
+// seeded alike): strokes, curves, a drag of several merged frames, undo,
+// redo, restyles. Returns false when the step was refused (it is then no step).
+bool scripted_step(Session& s, int k) {
+  const auto& doc = s.doc;
+  auto last_curve = [&] {
+    ObjectId c = 0;
+    for (ObjectId id : doc.ids())
+      if (doc.get(id)->value("kind", "") == "curve") c = id;
+    return c;
+  };
+  switch (k % 9) {
+    case 0: return bool(s.editor.execute("stroke.draw", {{"samples", stroke_samples(40 + k % 7, double(k))}}));
+    case 1:
+      return bool(s.editor.execute("curve.create", {{"points", {{0, 0, double(k)}, {10, 5, 0}, {20, 0, 3}}}}));
+    case 2:
+    case 3:
+    case 4: {  // a drag: frames with one merge key
+      const ObjectId c = last_curve();
+      return c != 0 && bool(s.editor.execute("curve.move_point",
+                                             {{"curve", c}, {"index", 1}, {"position", {10, 5 + k, 0}}},
+                                             "drag-" + std::to_string(k / 9)));
+    }
+    case 5: return bool(s.editor.undo());
+    case 6: return bool(s.editor.redo());
+    case 7: {
+      const ObjectId c = last_curve();
+      return c != 0 && bool(s.editor.execute("object.set_style", {{"objects", c}, {"colour", {0.1 * (k % 10), 0.5, 0.2, 1.0}}}));
+    }
+    default: return bool(s.editor.undo());  // and the next stroke starts a branch
+  }
+}
+
+// kill -9 at 100 moments of a scripted session: the reopened file is always
+// the document as it was after the last step that had returned, or after the
+// one it was in (committed, not yet reported), never anything else; undo all
+// reaches the empty document.
 TEST(DocumentStore, AKilledSessionKeepsEveryCommittedCommand) {
-  for (int trial = 0; trial < 12; ++trial) {
+  constexpr int kSteps = 120;
+  constexpr std::uint64_t kSeed = 4242;
+  // The hashes after each step, computed in this process.
+  std::vector<std::uint64_t> hashes;
+  {
+    Session s;
+    s.doc.seed_ids(kSeed);
+    hashes.push_back(s.doc.hash());
+    for (int k = 0; k < kSteps; ++k) {
+      scripted_step(s, k);
+      hashes.push_back(s.doc.hash());
+    }
+  }
+  std::mt19937 rng(99);
+  for (int trial = 0; trial < 100; ++trial) {
     const std::string path = temp("store_kill");
     int pipefd[2];
     ASSERT_EQ(::pipe(pipefd), 0);
@@ -352,31 +401,37 @@ TEST(DocumentStore, AKilledSessionKeepsEveryCommittedCommand) {
     if (child == 0) {
       ::close(pipefd[0]);
       Session s;
+      s.doc.seed_ids(kSeed);
       auto store = DocumentStore::create(path, s.doc, s.editor.history());
       if (!store) ::_exit(3);
       s.editor.set_observer(store->get());
-      for (int k = 0;; ++k) {
-        s.exec("stroke.draw", {{"samples", stroke_samples(60, double(k))}});
-        const std::uint64_t committed = s.editor.history().size();
-        if (::write(pipefd[1], &committed, sizeof committed) != sizeof committed) ::_exit(4);
+      for (std::int32_t k = 0; k < kSteps; ++k) {
+        scripted_step(s, k);
+        if (::write(pipefd[1], &k, sizeof k) != sizeof k) ::_exit(4);
       }
+      ::pause();
     }
     ::close(pipefd[1]);
-    std::uint64_t last = 0, got = 0;
-    const int wanted = 3 + trial * 2;
-    for (int k = 0; k < wanted && ::read(pipefd[0], &got, sizeof got) == sizeof got; ++k) last = got;
+    // Kill it after a random number of steps, at a random moment inside the next one.
+    const int wait_for = 1 + int(rng() % (kSteps - 2));
+    std::int32_t got = -1;
+    for (int k = 0; k < wait_for && ::read(pipefd[0], &got, sizeof got) == sizeof got; ++k) {
+    }
+    ::usleep(rng() % 1500);
     ::kill(child, SIGKILL);
     ::waitpid(child, nullptr, 0);
+    std::int32_t more = 0;  // reports written before it died
+    while (::read(pipefd[0], &more, sizeof more) == sizeof more) got = more;
     ::close(pipefd[0]);
     ecs::Registry reg;
     Document doc(reg);
     History history;
     auto r = DocumentStore::open(path, doc, history);
-    ASSERT_TRUE(r) << r.error().message;
-    EXPECT_GE(history.size(), last) << "a command that had returned was lost";
-    EXPECT_LE(history.size(), last + 1);
-    EXPECT_EQ(doc.size(), history.size() + 1) << "each stroke, and the layer the first one made";
-    // The prefix is consistent: undo all reaches the empty document.
+    ASSERT_TRUE(r) << "trial " << trial << ": " << r.error().message;
+    const std::size_t done = static_cast<std::size_t>(got + 1);  // steps that had returned
+    const std::uint64_t h = doc.hash();
+    EXPECT_TRUE(h == hashes[done] || (done + 1 < hashes.size() && h == hashes[done + 1]))
+        << "trial " << trial << ": the file is not the document after step " << done << " or " << done + 1;
     while (history.can_undo()) ASSERT_TRUE(history.undo(doc));
     EXPECT_EQ(doc.size(), 0u);
   }
@@ -420,6 +475,38 @@ TEST(DocumentStore, VersionOneDocumentsMigrateAndKeepTheOriginal) {
     EXPECT_EQ(again->unknown_fields, report->unknown_fields);
     std::filesystem::remove(path + ".v1.json");
   }
+}
+
+// A full disk: the commands go on in memory, the error is there to show, the
+// file stays at its last commit; when there is room again the next command
+// writes everything, and reopening gives the whole session.
+TEST(DocumentStore, ADiskFullIsAnErrorThatLosesNothing) {
+  const std::string path = temp("store_full");
+  Session s;
+  auto store = DocumentStore::create(path, s.doc, s.editor.history());
+  ASSERT_TRUE(store);
+  s.editor.set_observer(store->get());
+  s.exec("layer.create", {{"name", "body"}});
+  s.exec("stroke.draw", {{"samples", stroke_samples(50, 1.0)}});
+  (*store)->limit_pages_for_tests(0);  // no room for anything more
+  for (int k = 0; k < 4; ++k) s.exec("stroke.draw", {{"samples", stroke_samples(400, 2.0 + k)}});
+  ASSERT_FALSE((*store)->error().empty()) << "the writes should have failed";
+  EXPECT_NE((*store)->error().find("full"), std::string::npos) << (*store)->error();
+  {  // meanwhile the file holds what was committed before
+    ecs::Registry reg;
+    Document doc(reg);
+    History history;
+    ASSERT_TRUE(DocumentStore::open(path, doc, history));
+    EXPECT_EQ(history.size(), 2u);
+  }
+  (*store)->limit_pages_for_tests(1 << 20);  // room again
+  s.exec("curve.create", {{"points", {{0, 0, 0}, {10, 5, 0}}}});
+  EXPECT_EQ((*store)->error(), "");
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  ASSERT_TRUE(DocumentStore::open(path, doc, history));
+  expect_same(s, doc, history);
 }
 
 }  // namespace

@@ -934,7 +934,7 @@ Status keep_mirror_twins(Document& doc, Transaction& tx, std::vector<ObjectId>& 
   for (const ObjectChange& c : tx.delta().objects) {
     if (c.before == c.after) continue;
     changed.push_back(c.id);
-    if (c.after.is_null() && c.before.is_object()) erased.push_back(c.before);
+    if (c.after.is_null() && c.before.json().is_object()) erased.push_back(c.before.json());
   }
   const auto was_changed = [&](ObjectId id) { return std::find(changed.begin(), changed.end(), id) != changed.end(); };
   const auto run = [&](Status (*command)(CommandContext&), const json& params, std::vector<ObjectId>* made) {

@@ -50,7 +50,7 @@ Delta Transaction::take() {
 
 Status apply_delta(Document& doc, const Delta& d, bool forward) {
   auto apply = [&](const ObjectChange& c) -> Status {
-    const json& state = forward ? c.after : c.before;
+    const json& state = (forward ? c.after : c.before).json();
     if (state.is_null()) {
       doc.erase(c.id);
       return {};
@@ -265,7 +265,7 @@ std::vector<NodeId> History::branch_tips() const {
 json History::node_to_json(const HistoryNode& n) {
   json objects = json::array();
   for (const ObjectChange& c : n.delta.objects)
-    objects.push_back({{"id", c.id}, {"before", c.before}, {"after", c.after}});
+    objects.push_back({{"id", c.id}, {"before", c.before.json()}, {"after", c.after.json()}});
   json j = {{"id", n.id},         {"parent", n.parent}, {"command", n.command},
             {"params", n.params}, {"objects", objects}, {"time", n.time_s}};
   if (!n.delta.settings_before.is_null())
@@ -283,7 +283,7 @@ Result<HistoryNode> History::node_from_json(const json& n) {
     node.command = n.at("command").get<std::string>();
     node.params = n.value("params", json::object());
     for (const json& c : n.at("objects"))
-      node.delta.objects.push_back({c.at("id").get<ObjectId>(), c.at("before"), c.at("after")});
+      node.delta.objects.push_back({c.at("id").get<ObjectId>(), ObjectState(c.at("before")), ObjectState(c.at("after"))});
     if (n.contains("settings_before"))
       node.delta.settings_before = n["settings_before"], node.delta.settings_after = n.at("settings_after");
     node.name = n.value("name", "");
@@ -326,6 +326,22 @@ Status History::adopt(Document& doc, const HistoryNode& node) {
   }
   return make_error("node " + std::to_string(node.id) + " does not fit the history (current " +
                     std::to_string(current_) + ", " + std::to_string(nodes_.size() - 1) + " nodes)");
+}
+
+Result<History> History::from_nodes(std::vector<HistoryNode> nodes, NodeId current) {
+  History h;
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    HistoryNode& node = nodes[k];
+    if (node.id != k + 1 || node.parent >= node.id)
+      return make_error("history: node " + std::to_string(k) + " is out of order (damaged file?)");
+    node.children.clear();
+    h.nodes_[node.parent].children.push_back(node.id);
+    h.nodes_.push_back(std::move(node));
+  }
+  h.current_ = current;
+  if (h.current_ >= h.nodes_.size())
+    return make_error("history: current node " + std::to_string(h.current_) + " does not exist");
+  return h;
 }
 
 Result<History> History::from_json(const json& j) {

@@ -22,6 +22,7 @@
 //   - stepping to the next / previous alternative checks out its tip, and
 //     wraps around at either end.
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -33,9 +34,34 @@
 
 namespace spatial::document {
 
+// An object's JSON at one moment, immutable and shared: the nodes of a
+// history that refer to one state (a node's after, the next node's before,
+// the states a document database loads once) hold one copy of it. Null: the
+// object does not exist.
+class ObjectState {
+ public:
+  ObjectState() = default;
+  ObjectState(std::nullptr_t) {}  // NOLINT: "no object", as JSON null
+  ObjectState(nlohmann::json j)   // NOLINT: a state from its JSON
+      : p_(j.is_null() ? nullptr : std::make_shared<const nlohmann::json>(std::move(j))) {}
+  explicit ObjectState(std::shared_ptr<const nlohmann::json> shared) : p_(std::move(shared)) {
+    if (p_ && p_->is_null()) p_.reset();
+  }
+  [[nodiscard]] bool is_null() const { return !p_; }
+  [[nodiscard]] const nlohmann::json& json() const {
+    static const nlohmann::json null;
+    return p_ ? *p_ : null;
+  }
+  [[nodiscard]] const std::shared_ptr<const nlohmann::json>& shared() const { return p_; }
+  bool operator==(const ObjectState& o) const { return p_ == o.p_ || (p_ && o.p_ && *p_ == *o.p_); }
+
+ private:
+  std::shared_ptr<const nlohmann::json> p_;
+};
+
 struct ObjectChange {
   ObjectId id = 0;
-  nlohmann::json before, after;  // null: the object does not exist
+  ObjectState before, after;  // null: the object does not exist
 };
 
 struct Delta {
@@ -162,6 +188,10 @@ class History {
 
   nlohmann::json to_json() const;
   static Result<History> from_json(const nlohmann::json& j);
+  // A history from its nodes (ids 1, 2, ... in order, each after its parent;
+  // children are rebuilt), checked as from_json checks them: for loaders that
+  // build nodes themselves (the document database shares states among them).
+  static Result<History> from_nodes(std::vector<HistoryNode> nodes, NodeId current);
   static nlohmann::json node_to_json(const HistoryNode& n);
   static Result<HistoryNode> node_from_json(const nlohmann::json& j);
 

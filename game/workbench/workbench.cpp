@@ -214,7 +214,7 @@ Status Session::checkout(document::NodeId node) {
       const document::Delta& d = history.node((*path)[k]).delta;
       everything = everything || !d.settings_before.is_null();
       for (const document::ObjectChange& c : d.objects) {
-        everything = everything || is_layer(c.before) || is_layer(c.after);
+        everything = everything || is_layer(c.before.json()) || is_layer(c.after.json());
         touched.push_back(c.id);
       }
     }
@@ -243,7 +243,7 @@ void Session::refresh(const document::Delta& delta) {
   // A layer's visibility or the workspace transform touches everything drawn.
   bool everything = !delta.settings_before.is_null();
   for (const document::ObjectChange& c : delta.objects)
-    everything = everything || (c.after.is_object() && c.after.value("kind", "") == document::kLayer);
+    everything = everything || (c.after.json().is_object() && c.after.json().value("kind", "") == document::kLayer);
   if (everything) {
     refresh_all();
     return;

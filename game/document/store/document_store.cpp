@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "game/document/store/value_codec.h"
@@ -459,12 +460,12 @@ Status DocumentStore::write_node(const HistoryNode& node, bool merged, bool appl
                                                      !c.before.is_null()) {
       before = prior->second;  // History keeps a merged node's first before: the same state
     } else if (!c.before.is_null()) {
-      auto s = put_state(c.before);
+      auto s = put_state(c.before.json());
       if (!s) return s.error();
       before = *s;
     }
     if (!c.after.is_null()) {
-      auto s = put_state(c.after);
+      auto s = put_state(c.after.json());
       if (!s) return s.error();
       after = *s;
     }
@@ -803,30 +804,47 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
   if (!failure.empty()) return broken(failure);
   if (meta["format"] != "spatial-sketch-document") return broken("its meta table does not say it is a document");
 
-  // Values and states, decoded once each.
+  // Values decoded once each; a value is moved into the last state or node that
+  // uses it, copied into the others.
   std::unordered_map<std::int64_t, json> values;
+  std::unordered_map<std::int64_t, int> uses;
+  query("SELECT value FROM state_fields UNION ALL SELECT value FROM node_params",
+        [&](sqlite3_stmt* s) { ++uses[sqlite3_column_int64(s, 0)]; });
   std::string bad_value;
   query("SELECT id, hash, data FROM vals", [&](sqlite3_stmt* s) {
     const std::int64_t id = sqlite3_column_int64(s, 0);
     const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(s, 2));
     const std::span<const std::uint8_t> bytes(p, static_cast<std::size_t>(sqlite3_column_bytes(s, 2)));
+    std::int64_t h = sqlite3_column_int64(s, 1);
+    std::uint64_t uh;
+    std::memcpy(&uh, &h, 8);
+    store->values_by_hash_[uh].push_back(id);
+    if (!uses.contains(id)) return;  // not used (it will be collected): not decoded
     auto v = decode_value(bytes, "value " + std::to_string(id));
     if (!v) {
       if (bad_value.empty()) bad_value = v.error().message;
       return;
     }
-    std::int64_t h = sqlite3_column_int64(s, 1);
-    std::uint64_t uh;
-    std::memcpy(&uh, &h, 8);
-    store->values_by_hash_[uh].push_back(id);
     values.emplace(id, std::move(*v));
   });
   if (!failure.empty()) return broken(failure);
   if (!bad_value.empty()) return broken(bad_value);
-  std::unordered_map<std::int64_t, json> states;
+  auto take_value = [&](std::int64_t id) -> std::optional<json> {
+    const auto v = values.find(id);
+    if (v == values.end()) return std::nullopt;
+    if (--uses[id] <= 0) {
+      json out = std::move(v->second);
+      values.erase(v);
+      return out;
+    }
+    return v->second;
+  };
+  // States: each one JSON, shared by every node (and the document) that refers to it.
+  std::unordered_map<std::int64_t, std::shared_ptr<json>> states;
   query("SELECT id, object, kind, hash FROM states", [&](sqlite3_stmt* s) {
     const std::int64_t id = sqlite3_column_int64(s, 0);
-    states[id] = {{"id", static_cast<ObjectId>(sqlite3_column_int64(s, 1))}, {"kind", text_at(s, 2)}};
+    states[id] = std::make_shared<json>(
+        json{{"id", static_cast<ObjectId>(sqlite3_column_int64(s, 1))}, {"kind", text_at(s, 2)}});
     std::int64_t h = sqlite3_column_int64(s, 3);
     std::uint64_t uh;
     std::memcpy(&uh, &h, 8);
@@ -835,14 +853,14 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
   std::string missing;
   query("SELECT state, field, value FROM state_fields", [&](sqlite3_stmt* s) {
     const auto st = states.find(sqlite3_column_int64(s, 0));
-    const auto v = values.find(sqlite3_column_int64(s, 2));
-    if (st == states.end() || v == values.end()) {
+    auto v = st == states.end() ? std::nullopt : take_value(sqlite3_column_int64(s, 2));
+    if (!v) {
       if (missing.empty())
         missing = "state " + std::to_string(sqlite3_column_int64(s, 0)) + " field '" + text_at(s, 1) +
                   "' refers to a value or state that does not exist";
       return;
     }
-    st->second[text_at(s, 1)] = v->second;
+    (*st->second)[text_at(s, 1)] = std::move(*v);
   });
   if (!failure.empty()) return broken(failure);
   if (!missing.empty()) return broken(missing);
@@ -856,12 +874,12 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
                              " refers to a state that does not exist; it is left out");
       return;
     }
-    if (st->second["id"].get<std::int64_t>() != sqlite3_column_int64(s, 0)) {
+    if ((*st->second)["id"].get<std::int64_t>() != sqlite3_column_int64(s, 0)) {
       out.problems.push_back("object " + std::to_string(sqlite3_column_int64(s, 0)) +
                              " refers to another object's state; it is left out");
       return;
     }
-    objects.push_back(st->second);
+    objects.push_back(*st->second);
   });
   query("SELECT json FROM damaged ORDER BY seq", [&](sqlite3_stmt* s) {
     try {
@@ -886,21 +904,25 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
   header["objects"] = std::move(objects);
   if (Status s = doc.from_json(header, &out.problems); !s)
     return make_error("'" + path + "': " + s.error().message);
+  header = json();  // the objects' JSON, built into the document
 
-  // The history: nodes in id order with their parameters and deltas.
-  json nodes = json::array();
+  // The history: nodes in id order with their parameters and deltas (states shared).
+  std::vector<HistoryNode> nodes;
   std::unordered_map<std::int64_t, std::size_t> node_index;
   query("SELECT id, parent, command, name, merge_key, time_s, settings_before, settings_after FROM nodes ORDER BY id",
         [&](sqlite3_stmt* s) {
-          json n = {{"id", sqlite3_column_int64(s, 0)}, {"parent", sqlite3_column_int64(s, 1)},
-                    {"command", text_at(s, 2)},        {"params", json::object()},
-                    {"objects", json::array()},        {"time", sqlite3_column_double(s, 5)}};
-          if (sqlite3_column_type(s, 3) != SQLITE_NULL) n["name"] = text_at(s, 3);
-          if (sqlite3_column_type(s, 4) != SQLITE_NULL) n["merge_key"] = text_at(s, 4);
+          HistoryNode n;
+          n.id = static_cast<NodeId>(sqlite3_column_int64(s, 0));
+          n.parent = static_cast<NodeId>(sqlite3_column_int64(s, 1));
+          n.command = text_at(s, 2);
+          n.params = json::object();
+          n.time_s = sqlite3_column_double(s, 5);
+          if (sqlite3_column_type(s, 3) != SQLITE_NULL) n.name = text_at(s, 3);
+          if (sqlite3_column_type(s, 4) != SQLITE_NULL) n.merge_key = text_at(s, 4);
           if (sqlite3_column_type(s, 6) != SQLITE_NULL) {
             try {
-              n["settings_before"] = json::parse(text_at(s, 6));
-              n["settings_after"] = json::parse(text_at(s, 7));
+              n.delta.settings_before = json::parse(text_at(s, 6));
+              n.delta.settings_after = json::parse(text_at(s, 7));
             } catch (const json::exception&) {
               if (failure.empty()) failure = "node " + std::to_string(sqlite3_column_int64(s, 0)) + "'s settings";
             }
@@ -910,45 +932,45 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
         });
   query("SELECT node, field, value FROM node_params", [&](sqlite3_stmt* s) {
     const auto n = node_index.find(sqlite3_column_int64(s, 0));
-    const auto v = values.find(sqlite3_column_int64(s, 2));
-    if (n == node_index.end() || v == values.end()) {
+    auto v = n == node_index.end() ? std::nullopt : take_value(sqlite3_column_int64(s, 2));
+    if (!v) {
       if (missing.empty()) missing = "a parameter of node " + std::to_string(sqlite3_column_int64(s, 0));
       return;
     }
     const std::string field = text_at(s, 1);
     if (field.empty()) {
-      nodes[n->second]["params"] = v->second;
+      nodes[n->second].params = std::move(*v);
     } else {
-      nodes[n->second]["params"][field] = v->second;
+      nodes[n->second].params[field] = std::move(*v);
     }
   });
+  values.clear();
   query("SELECT node, object, before, after FROM changes ORDER BY node, seq", [&](sqlite3_stmt* s) {
     const auto n = node_index.find(sqlite3_column_int64(s, 0));
-    auto state = [&](int k) -> json {
+    auto state = [&](int k) -> ObjectState {
       if (sqlite3_column_type(s, k) == SQLITE_NULL) return nullptr;
       const auto st = states.find(sqlite3_column_int64(s, k));
       if (st == states.end()) {
         if (missing.empty()) missing = "a change of node " + std::to_string(sqlite3_column_int64(s, 0));
         return nullptr;
       }
-      return st->second;
+      return ObjectState(std::shared_ptr<const json>(st->second));
     };
     if (n == node_index.end()) {
       if (missing.empty()) missing = "a change of node " + std::to_string(sqlite3_column_int64(s, 0)) + " (no such node)";
       return;
     }
-    nodes[n->second]["objects"].push_back(
-        {{"id", sqlite3_column_int64(s, 1)}, {"before", state(2)}, {"after", state(3)}});
+    nodes[n->second].delta.objects.push_back(
+        {static_cast<ObjectId>(sqlite3_column_int64(s, 1)), state(2), state(3)});
   });
   if (!failure.empty()) return broken(failure);
   if (bad_text) return broken("a name or text in it is not UTF-8");
   states.clear();
-  values.clear();
   if (!missing.empty()) {
     out.problems.push_back("the history is damaged (" + missing + "); the document is loaded without its history");
     history = History();
   } else {
-    auto h = History::from_json({{"current", current}, {"nodes", std::move(nodes)}});
+    auto h = History::from_nodes(std::move(nodes), current);
     if (h) {
       history = std::move(*h);
     } else {

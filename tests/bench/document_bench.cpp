@@ -287,9 +287,8 @@ void BM_Day_FileSize(benchmark::State& state) {
 }
 BENCHMARK(BM_Day_FileSize)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// Opening the day: load_document (read, parse, check, rebuild the ECS and the history).
-void BM_Day_Open(benchmark::State& state) {
-  const std::string& path = day().file;
+// Opening a file of the day with load_document (read, decode, check, rebuild the ECS and the history).
+void open_day(benchmark::State& state, const std::string& path) {
   for (auto _ : state) {
     auto reg = std::make_unique<ecs::Registry>();
     auto doc = std::make_unique<Document>(*reg);
@@ -304,26 +303,13 @@ void BM_Day_Open(benchmark::State& state) {
   }
   state.counters["file_MB"] = file_mb(path);
 }
+
+// The version 1 JSON file (parse, check, rebuild).
+void BM_Day_Open(benchmark::State& state) { open_day(state, day().file); }
 BENCHMARK(BM_Day_Open)->Unit(benchmark::kMillisecond);
 
-// Opening the day's database: load_document on the .ssk database (the store's open: every
-// value decoded once, the objects built, the history assembled).
-void BM_Day_OpenDatabase(benchmark::State& state) {
-  const std::string& path = day().db_file;
-  for (auto _ : state) {
-    auto reg = std::make_unique<ecs::Registry>();
-    auto doc = std::make_unique<Document>(*reg);
-    auto history = std::make_unique<History>();
-    if (!load_document(path, *doc, *history)) state.SkipWithError("load failed");
-    benchmark::DoNotOptimize(doc->size());
-    state.PauseTiming();
-    history.reset();
-    doc.reset();
-    reg.reset();
-    state.ResumeTiming();
-  }
-  state.counters["file_MB"] = file_mb(path);
-}
+// The .ssk database (every value decoded once, the objects built, the history assembled with shared states).
+void BM_Day_OpenDatabase(benchmark::State& state) { open_day(state, day().db_file); }
 BENCHMARK(BM_Day_OpenDatabase)->Unit(benchmark::kMillisecond);
 
 // Of which reading and parsing the file's JSON (core::parse_json_text), before any object is built.

@@ -124,6 +124,12 @@ std::int64_t as_signed(std::uint64_t h) {
   return v;
 }
 
+std::uint64_t as_unsigned(std::int64_t v) {
+  std::uint64_t h;
+  std::memcpy(&h, &v, 8);
+  return h;
+}
+
 std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
   for (int k = 0; k < 8; ++k) h = (h ^ ((v >> (8 * k)) & 0xff)) * 1099511628211ull;
   return h;
@@ -361,36 +367,29 @@ Status DocumentStore::collect(const std::vector<std::int64_t>& candidates) {
       f.i64(1, s);
       while (f.step() == SQLITE_ROW) values.insert(sqlite3_column_int64(f.s, 0));
     }
-    std::uint64_t h = 0;
     {
       Bound q{statement("SELECT hash FROM states WHERE id = ?")};
-      if (q.i64(1, s).step() == SQLITE_ROW) {
-        const std::int64_t v = sqlite3_column_int64(q.s, 0);
-        std::memcpy(&h, &v, 8);
-      }
+      if (q.i64(1, s).step() == SQLITE_ROW) std::erase(states_by_hash_[as_unsigned(sqlite3_column_int64(q.s, 0))], s);
     }
-    auto& same = states_by_hash_[h];
-    std::erase(same, s);
     Bound d1{statement("DELETE FROM state_fields WHERE state = ?")};
     Bound d2{statement("DELETE FROM states WHERE id = ?")};
     if (d1.i64(1, s).step() != SQLITE_DONE || d2.i64(1, s).step() != SQLITE_DONE)
       return make_error(sqlite_message(db_));
   }
+  return collect_values(values);
+}
+
+Status DocumentStore::collect_values(const std::set<std::int64_t>& values) {
   for (std::int64_t v : values) {
     Bound used{statement(
         "SELECT EXISTS(SELECT 1 FROM state_fields WHERE value = ?1) OR EXISTS(SELECT 1 FROM node_params WHERE value = "
         "?1)")};
     if (used.i64(1, v).step() != SQLITE_ROW) return make_error(sqlite_message(db_));
     if (sqlite3_column_int(used.s, 0) != 0) continue;
-    std::uint64_t h = 0;
     {
       Bound q{statement("SELECT hash FROM vals WHERE id = ?")};
-      if (q.i64(1, v).step() == SQLITE_ROW) {
-        const std::int64_t x = sqlite3_column_int64(q.s, 0);
-        std::memcpy(&h, &x, 8);
-      }
+      if (q.i64(1, v).step() == SQLITE_ROW) std::erase(values_by_hash_[as_unsigned(sqlite3_column_int64(q.s, 0))], v);
     }
-    std::erase(values_by_hash_[h], v);
     forget_value(v);
     Bound d{statement("DELETE FROM vals WHERE id = ?")};
     if (d.i64(1, v).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
@@ -487,26 +486,8 @@ Status DocumentStore::write_node(const HistoryNode& node, bool merged, bool appl
   current_ = node.id;
   if (Status s = write_document_meta(); !s) return s;
   if (Status s = collect(garbage); !s) return s;
-  if (!old_values.empty()) {  // a merged node's old parameters: values nothing else uses
-    for (std::int64_t v : old_values) {
-      Bound used{statement(
-          "SELECT EXISTS(SELECT 1 FROM state_fields WHERE value = ?1) OR EXISTS(SELECT 1 FROM node_params WHERE value "
-          "= ?1)")};
-      if (used.i64(1, v).step() != SQLITE_ROW) return make_error(sqlite_message(db_));
-      if (sqlite3_column_int(used.s, 0) != 0) continue;
-      Bound q{statement("SELECT hash FROM vals WHERE id = ?")};
-      std::uint64_t h = 0;
-      if (q.i64(1, v).step() == SQLITE_ROW) {
-        const std::int64_t x = sqlite3_column_int64(q.s, 0);
-        std::memcpy(&h, &x, 8);
-      }
-      std::erase(values_by_hash_[h], v);
-      forget_value(v);
-      Bound d{statement("DELETE FROM vals WHERE id = ?")};
-      if (d.i64(1, v).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
-    }
-  }
-  return {};
+  // A merged node's old parameters: the values nothing else uses any more.
+  return collect_values(std::set<std::int64_t>(old_values.begin(), old_values.end()));
 }
 
 bool DocumentStore::heal() {
@@ -815,10 +796,7 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
     const std::int64_t id = sqlite3_column_int64(s, 0);
     const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(s, 2));
     const std::span<const std::uint8_t> bytes(p, static_cast<std::size_t>(sqlite3_column_bytes(s, 2)));
-    std::int64_t h = sqlite3_column_int64(s, 1);
-    std::uint64_t uh;
-    std::memcpy(&uh, &h, 8);
-    store->values_by_hash_[uh].push_back(id);
+    store->values_by_hash_[as_unsigned(sqlite3_column_int64(s, 1))].push_back(id);
     if (!uses.contains(id)) return;  // not used (it will be collected): not decoded
     auto v = decode_value(bytes, "value " + std::to_string(id));
     if (!v) {
@@ -845,10 +823,7 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
     const std::int64_t id = sqlite3_column_int64(s, 0);
     states[id] = std::make_shared<json>(
         json{{"id", static_cast<ObjectId>(sqlite3_column_int64(s, 1))}, {"kind", text_at(s, 2)}});
-    std::int64_t h = sqlite3_column_int64(s, 3);
-    std::uint64_t uh;
-    std::memcpy(&uh, &h, 8);
-    store->states_by_hash_[uh].push_back(id);
+    store->states_by_hash_[as_unsigned(sqlite3_column_int64(s, 3))].push_back(id);
   });
   std::string missing;
   query("SELECT state, field, value FROM state_fields", [&](sqlite3_stmt* s) {

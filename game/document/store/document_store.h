@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <set>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -115,6 +116,7 @@ class DocumentStore final : public CommandObserver {
   Result<std::int64_t> put_value(const nlohmann::json& value);
   Status set_object(ObjectId id, std::int64_t state);  // state 0: erased
   Status collect(const std::vector<std::int64_t>& states);  // deletes those no longer referenced
+  Status collect_values(const std::set<std::int64_t>& values);  // likewise
   Status set_meta(const std::string& key, const std::string& value);
   Status write_document_meta();
   void fail(const std::string& what, const std::string& message);

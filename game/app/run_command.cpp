@@ -550,6 +550,7 @@ class RunCommand final : public cli::Subcommand {
       // Input to frame: the sources are read at the frame's start (the pen sample's age then,
       // nonzero for replays), and the frame is presented when render.frame returns.
       latency_ms.push_back(last_frame_ms + 1000.0 * std::max(0.0, t - resources.get<input::PenState>().sample_time_s));
+      if (store_) store_->tick(t);  // a drag's last frames, once the pen has stopped
       if (autosave_s_ > 0 && t - last_save >= autosave_s_) {  // the designer's choices (commands are saved as made)
         save(session, /*quiet=*/true);
         last_save = t;

@@ -121,11 +121,6 @@ std::vector<ObjectId> ids_param(const json& p, const char* key) {
   return out;
 }
 
-geom::Vec3 vec3_param(const json& v) {
-  if (!v.is_array() || v.size() != 3) throw json::type_error::create(302, "expected [x, y, z]", &v);
-  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
-}
-
 // The layer a new object goes on: the given one, else the active one, else a new "Layer 1".
 Result<ObjectId> target_layer(CommandContext& ctx) {
   ObjectId layer = ctx.params.contains("layer") ? id_param(ctx.params, "layer") : ObjectId{0};
@@ -426,54 +421,75 @@ Status curve_create(CommandContext& ctx) {
   return ctx.tx.put(*obj);
 }
 
+// The component C of object `id` (of kind `kind`), for commands that read typed
+// data rather than JSON; the error names the object and what it is.
+template <class C>
+Result<const C*> typed(CommandContext& ctx, ObjectId id, const char* kind) {
+  if (!ctx.doc.contains(id)) return make_error("no object " + std::to_string(id));
+  const ecs::Entity e = ctx.doc.entity(id);
+  if (const C* c = ctx.doc.registry().try_get<C>(e)) return c;
+  return make_error("object " + std::to_string(id) + " is a " + ctx.doc.registry().get<DocObject>(e).kind +
+                    ", not a " + kind);
+}
+
+// check_unlocked, from the object's components.
+Status check_unlocked(CommandContext& ctx, ObjectId id) {
+  const ecs::Registry& r = ctx.doc.registry();
+  const auto* ref = r.try_get<LayerRef>(ctx.doc.entity(id));
+  if (!ref || !ctx.doc.contains(ref->layer)) return {};
+  const auto* layer = r.try_get<Layer>(ctx.doc.entity(ref->layer));
+  if (layer && layer->locked)
+    return make_error("object " + std::to_string(id) + " is on the locked layer '" + layer->name + "'");
+  return {};
+}
+
+// A drag's frame: the curve component patched in place (no JSON round trip;
+// the entity stays), re-interpolated through its passage points.
 Status curve_move_point(CommandContext& ctx) {
   const ObjectId id = id_param(ctx.params, "curve");
-  auto obj = object(ctx, id, kCurve);
-  if (!obj) return obj.error();
-  if (Status s = check_unlocked(ctx, *obj); !s) return s;
+  auto curve = typed<Curve>(ctx, id, kCurve);
+  if (!curve) return curve.error();
+  if (Status s = check_unlocked(ctx, id); !s) return s;
   auto index_or = index_param(ctx.params, "index");
   if (!index_or) return index_or.error();
   const std::size_t index = *index_or;
-  json& passage = (*obj)["passage"];
-  if (index >= passage.size())
+  if (index >= (*curve)->passage.size())
     return make_error("curve " + std::to_string(id) + " has no passage point " + std::to_string(index));
   auto position = point_param(ctx.params.at("position"), "position");
   if (!position) return position.error();
-  const geom::Vec3 p = *position;
-  passage[index] = {p.x, p.y, p.z};
-  std::vector<geom::Vec3> pts;
-  for (const json& q : passage) pts.push_back(vec3_param(q));
-  auto c = geom::interpolate(pts, {.degree = obj->value("degree", 3)});
+  std::vector<geom::Vec3> pts = (*curve)->passage;
+  pts[index] = *position;
+  const json& extra = ctx.doc.registry().get<DocObject>(ctx.doc.entity(id)).extra;
+  const json degree = extra.value("degree", json(3));
+  auto c = geom::interpolate(pts, {.degree = degree.is_number_integer() ? degree.get<int>() : 3});
   if (!c) return c.error();
-  (*obj)["curve"] = curve_to_json(*c);
-  return ctx.tx.put(*obj);
+  return ctx.tx.patch<Curve>(id, [&](Curve& k) {
+    k.passage = std::move(pts);
+    k.curve = std::move(*c);
+  });
 }
 
 // Moves control point (i, j) of a surface. The surface becomes "edited": it
-// no longer follows the curves it was made from.
+// no longer follows the curves it was made from. Patched in place, as above.
 Status surface_move_point(CommandContext& ctx) {
   const ObjectId id = id_param(ctx.params, "surface");
-  auto obj = object(ctx, id, kSurface);
-  if (!obj) return obj.error();
-  if (Status s = check_unlocked(ctx, *obj); !s) return s;
-  auto surface = surface_from_json((*obj)["surface"], "surface " + std::to_string(id));
+  auto surface = typed<Surface>(ctx, id, kSurface);
   if (!surface) return surface.error();
+  if (Status s = check_unlocked(ctx, id); !s) return s;
+  const geom::NurbsSurface& ns = (*surface)->surface;
   auto i_param = index_param(ctx.params, "i"), j_param = index_param(ctx.params, "j");
   if (!i_param) return i_param.error();
   if (!j_param) return j_param.error();
-  if (*i_param >= static_cast<std::size_t>(surface->count_u) || *j_param >= static_cast<std::size_t>(surface->count_v))
+  if (*i_param >= static_cast<std::size_t>(ns.count_u) || *j_param >= static_cast<std::size_t>(ns.count_v))
     return make_error("surface " + std::to_string(id) + " has no control point (" + std::to_string(*i_param) + ", " +
                       std::to_string(*j_param) + ")");
   const int i = static_cast<int>(*i_param), j = static_cast<int>(*j_param);
-  if (i < 0 || j < 0 || i >= surface->count_u || j >= surface->count_v)
-    return make_error("surface " + std::to_string(id) + " has no control point (" + std::to_string(i) + ", " +
-                      std::to_string(j) + ")");
   auto position = point_param(ctx.params.at("position"), "position");
   if (!position) return position.error();
-  surface->point(i, j) = *position;
-  (*obj)["surface"] = surface_to_json(*surface);
-  (*obj)["construction"] = "edited";
-  return ctx.tx.put(*obj);
+  return ctx.tx.patch<Surface>(id, [&](Surface& k) {
+    k.surface.point(i, j) = *position;
+    k.construction = "edited";
+  });
 }
 
 // --- objects ----------------------------------------------------------------

@@ -159,7 +159,17 @@ ecs::Entity Document::entity(ObjectId id) const {
   return it == entities_.end() ? ecs::Entity{} : it->second;
 }
 
+ObjectState Document::state(ObjectId id) const {
+  if (const auto it = states_.find(id); it != states_.end()) return it->second;
+  auto j = get(id);
+  if (!j) return nullptr;
+  ObjectState s(std::move(*j));
+  states_.emplace(id, s);
+  return s;
+}
+
 void Document::erase(ObjectId id) {
+  states_.erase(id);
   auto it = entities_.find(id);
   if (it == entities_.end()) return;
   registry_.destroy(it->second);
@@ -169,6 +179,7 @@ void Document::erase(ObjectId id) {
 void Document::clear() {
   for (auto& [id, e] : entities_) registry_.destroy(e);
   entities_.clear();
+  states_.clear();
   settings_ = {};
   next_id_ = 1;
   damaged_.clear();
@@ -354,18 +365,27 @@ Status Document::put(const json& in) {
     return make_error(e.what());
   }
   obj.extra = std::move(rest);
-  erase(id);
-  const ecs::Entity e = registry_.create();
+  states_.erase(id);
+  // An existing object keeps its entity: its components are replaced, those it no longer has removed.
+  const auto found = entities_.find(id);
+  const ecs::Entity e = found != entities_.end() ? found->second : registry_.create();
+  auto set = [&](auto& component) {
+    using C = typename std::remove_reference_t<decltype(component)>::value_type;
+    if (component)
+      registry_.emplace<C>(e, std::move(*component));
+    else
+      registry_.remove<C>(e);
+  };
   registry_.emplace<DocObject>(e, std::move(obj));
-  if (layer) registry_.emplace<Layer>(e, std::move(*layer));
-  if (layer_ref) registry_.emplace<LayerRef>(e, *layer_ref);
-  if (style) registry_.emplace<Style>(e, *style);
-  if (twin) registry_.emplace<MirrorTwin>(e, *twin);
-  if (stroke) registry_.emplace<Stroke>(e, std::move(*stroke));
-  if (ribbon) registry_.emplace<Ribbon>(e, std::move(*ribbon));
-  if (curve) registry_.emplace<Curve>(e, std::move(*curve));
-  if (surface) registry_.emplace<Surface>(e, std::move(*surface));
-  if (guide) registry_.emplace<Guide>(e, std::move(*guide));
+  set(layer);
+  set(layer_ref);
+  set(style);
+  set(twin);
+  set(stroke);
+  set(ribbon);
+  set(curve);
+  set(surface);
+  set(guide);
   entities_[id] = e;
   note_id(id);
   return {};

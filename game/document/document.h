@@ -9,6 +9,11 @@
 // and object kinds this version does not know (from newer versions) are kept
 // verbatim and written back on save.
 //
+// An object keeps its entity for as long as it exists: put() on an existing
+// id replaces its components on the same entity, and patch() edits one
+// component in place, so whatever refers to the entity (its drawables, a
+// selection) stays valid across edits, undo and redo.
+//
 // Not thread-safe: the document is changed on the main thread, between frames
 // or in the interaction phase's command sync point.
 #include <array>
@@ -26,6 +31,7 @@
 #include "engine/ecs/registry.h"
 #include "engine/geom/nurbs_curve.h"
 #include "engine/geom/nurbs_surface.h"
+#include "game/document/object_state.h"
 
 namespace spatial::document {
 
@@ -190,6 +196,25 @@ class Document {
   // and "kind"). Unknown fields go to DocObject::extra; an unknown kind is kept
   // whole. Errors name the object and the field.
   Status put(const nlohmann::json& object);
+  // Edits component C of object `id` in place (the entity and its other
+  // components stay as they are): false if there is no such object or it has
+  // no C. For commands, through Transaction::patch (which records the change);
+  // the edit must leave C valid (what put() would accept).
+  template <class C, class F>
+  bool patch(ObjectId id, F&& edit) {
+    const auto it = entities_.find(id);
+    if (it == entities_.end()) return false;
+    C* component = registry_.try_get<C>(it->second);
+    if (!component) return false;
+    states_.erase(id);
+    edit(*component);
+    return true;
+  }
+  // The object's JSON (get()) as a shared immutable state, null if there is
+  // no such object. Made once per change of the object and kept until the
+  // next: a drag's frame finds its before-state made already (the last
+  // frame's after).
+  ObjectState state(ObjectId id) const;
   void erase(ObjectId id);
   bool contains(ObjectId id) const { return entities_.contains(id); }
   std::optional<nlohmann::json> get(ObjectId id) const;
@@ -220,6 +245,7 @@ class Document {
  private:
   ecs::Registry& registry_;
   std::unordered_map<ObjectId, ecs::Entity> entities_;
+  mutable std::unordered_map<ObjectId, ObjectState> states_;  // state()'s
   void note_id(ObjectId id);  // an id the document holds or made: next_id_, the used blocks
   std::uint64_t draw(std::uint64_t lo, std::uint64_t hi);  // uniform in [lo, hi]
   void open_block();

@@ -6,7 +6,7 @@ namespace spatial::document {
 
 namespace fs = std::filesystem;
 
-Status rotate_backups(const store::DocumentStore& store, int keep) {
+Status rotate_backups(store::DocumentStore& store, int keep) {
   std::error_code ec;
   const std::string base = store.path() + ".bak";
   for (int k = keep - 1; k >= 1; --k) {

@@ -54,6 +54,6 @@ Status write_database(const std::string& path, const Document& doc, const Histor
 
 // PATH.bak1 becomes a copy of the database now (SQLite's online backup); the
 // older ones shift to .bak2 and .bak3 (the oldest is dropped).
-Status rotate_backups(const store::DocumentStore& store, int keep = 3);
+Status rotate_backups(store::DocumentStore& store, int keep = 3);
 
 }  // namespace spatial::document

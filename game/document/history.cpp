@@ -11,7 +11,7 @@ ObjectChange& Transaction::change_for(ObjectId id) {
     if (c.id == id) return c;
   ObjectChange c;
   c.id = id;
-  if (auto j = doc_.get(id)) c.before = *j;
+  c.before = doc_.state(id);
   delta_.objects.push_back(std::move(c));
   return delta_.objects.back();
 }
@@ -22,7 +22,7 @@ Status Transaction::put(const json& object) {
   const ObjectId id = object["id"].get<ObjectId>();
   ObjectChange& c = change_for(id);
   if (Status s = doc_.put(object); !s) return s;
-  c.after = *doc_.get(id);
+  c.after = doc_.state(id);
   return {};
 }
 

@@ -27,37 +27,14 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "engine/core/result.h"
 #include "game/document/document.h"
+#include "game/document/object_state.h"
 
 namespace spatial::document {
-
-// An object's JSON at one moment, immutable and shared: the nodes of a
-// history that refer to one state (a node's after, the next node's before,
-// the states a document database loads once) hold one copy of it. Null: the
-// object does not exist.
-class ObjectState {
- public:
-  ObjectState() = default;
-  ObjectState(std::nullptr_t) {}  // NOLINT: "no object", as JSON null
-  ObjectState(nlohmann::json j)   // NOLINT: a state from its JSON
-      : p_(j.is_null() ? nullptr : std::make_shared<const nlohmann::json>(std::move(j))) {}
-  explicit ObjectState(std::shared_ptr<const nlohmann::json> shared) : p_(std::move(shared)) {
-    if (p_ && p_->is_null()) p_.reset();
-  }
-  [[nodiscard]] bool is_null() const { return !p_; }
-  [[nodiscard]] const nlohmann::json& json() const {
-    static const nlohmann::json null;
-    return p_ ? *p_ : null;
-  }
-  [[nodiscard]] const std::shared_ptr<const nlohmann::json>& shared() const { return p_; }
-  bool operator==(const ObjectState& o) const { return p_ == o.p_ || (p_ && o.p_ && *p_ == *o.p_); }
-
- private:
-  std::shared_ptr<const nlohmann::json> p_;
-};
 
 struct ObjectChange {
   ObjectId id = 0;
@@ -76,6 +53,19 @@ class Transaction {
   explicit Transaction(Document& doc) : doc_(doc) {}
   Document& document() { return doc_; }
   Status put(const nlohmann::json& object);
+  // Edits component C of object `id` in place (Document::patch: the entity
+  // stays, the view redraws that object only), recorded like put(). The
+  // error names the object when it does not exist or has no C.
+  template <class C, class F>
+  Status patch(ObjectId id, F&& edit) {
+    if (!doc_.contains(id)) return make_error("no object " + std::to_string(id));
+    if (!doc_.registry().has<C>(doc_.entity(id)))
+      return make_error("object " + std::to_string(id) + " has no " + std::string(C::kTypeName));
+    ObjectChange& c = change_for(id);
+    doc_.patch<C>(id, std::forward<F>(edit));
+    c.after = doc_.state(id);
+    return {};
+  }
   void erase(ObjectId id);
   Status set_settings(const nlohmann::json& settings);
   // What was recorded so far (an object written back unchanged has before == after).

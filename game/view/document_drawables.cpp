@@ -88,8 +88,23 @@ glm::vec3 to_screen(const glm::dmat4& workspace, const geom::Vec3& p) {
   return glm::vec3(workspace * glm::dvec4(p, 1.0));
 }
 
+// The drawables one attach() gave an entity: an object keeps its entity
+// across edits (document.h), so those it no longer has are removed.
+struct Given {
+  bool line = false, points = false, mesh = false;
+  void note(const render::LineDrawable*) { line = true; }
+  void note(const render::PointsDrawable*) { points = true; }
+  void note(const render::MeshDrawable*) { mesh = true; }
+  void drop_others(ecs::Registry& r, ecs::Entity e) const {
+    if (!line) r.remove<render::LineDrawable>(e);
+    if (!points) r.remove<render::PointsDrawable>(e);
+    if (!mesh) r.remove<render::MeshDrawable>(e);
+  }
+};
+
 template <class T>
-void put(ecs::Registry& registry, ecs::Entity e, T value) {
+void put(ecs::Registry& registry, ecs::Entity e, T value, Given& given) {
+  given.note(static_cast<const T*>(nullptr));
   if (T* existing = registry.try_get<T>(e)) {
     value.revision = existing->revision + 1;
     *existing = std::move(value);
@@ -199,6 +214,13 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
   {
     if (!doc.contains(id)) return false;
     const ecs::Entity e = doc.entity(id);
+    Given given;
+    struct DropOthers {  // on every way out of this block
+      const Given& given;
+      ecs::Registry& r;
+      ecs::Entity e;
+      ~DropOthers() { given.drop_others(r, e); }
+    } drop_others{given, r, e};
     glm::vec4 colour(0.1f, 0.1f, 0.1f, 1.0f);
     float width = 1.0f;
     if (const auto* s = r.try_get<document::Style>(e)) {
@@ -223,16 +245,16 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
         points = tessellated(stroke->curve, "stroke");
       else
         for (const auto& s : stroke->samples) points.push_back(s.position);
-      put(r, e, line_of(points));
+      put(r, e, line_of(points), given);
       count = true;
     } else if (const auto* curve = r.try_get<document::Curve>(e)) {
-      put(r, e, line_of(tessellated(curve->curve, "curve")));
+      put(r, e, line_of(tessellated(curve->curve, "curve")), given);
       render::PointsDrawable passage;
       for (const auto& p : curve->passage) passage.points_mm.push_back(to_screen(workspace, p));
       passage.color = {0.1f, 0.45f, 0.95f, 1.0f};
       passage.diameter_mm = std::max(3.0f * width * scale, 4.0f);
       passage.visible = visible;
-      put(r, e, passage);
+      put(r, e, passage, given);
       count = true;
     } else if (const auto* surface = r.try_get<document::Surface>(e)) {
       const geom::SurfaceMesh& tessellation = surface_mesh(caches_->surfaces[id], surface->surface, tolerance);
@@ -242,12 +264,12 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
       if (colour == glm::vec4(0.1f, 0.1f, 0.1f, 1.0f)) mesh.color = {0.62f, 0.66f, 0.72f, 1.0f};  // unstyled: clay grey
       transform(mesh, workspace);
       mesh.visible = visible;
-      put(r, e, std::move(mesh));
+      put(r, e, std::move(mesh), given);
       if (style.control_points) {  // where the surface is drawn (the workspace applied, as for the mesh)
         render::PointsDrawable points = render::control_points(surface->surface, {0.9f, 0.2f, 0.1f, 1.0f}, 4.0f);
         for (glm::vec3& p : points.points_mm) p = glm::vec3(workspace * glm::dvec4(glm::dvec3(p), 1.0));
         points.visible = visible;
-        put(r, e, std::move(points));
+        put(r, e, std::move(points), given);
       }
       count = true;
     } else if (const auto* ribbon = r.try_get<document::Ribbon>(e)) {
@@ -273,7 +295,7 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
       render::MeshDrawable mesh = render::surface_drawable(limit, colour);
       transform(mesh, workspace);
       mesh.visible = visible;
-      put(r, e, std::move(mesh));
+      put(r, e, std::move(mesh), given);
       count = true;
     } else if (const auto* guide = r.try_get<document::Guide>(e)) {
       glm::vec4 guide_colour = colour;
@@ -287,7 +309,7 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
         if (mesh.color == glm::vec4(0.1f, 0.1f, 0.1f, 0.45f)) mesh.color = {0.3f, 0.6f, 0.45f, 0.35f};
         mesh.layer = render::DrawLayer::Transparent;
         mesh.visible = visible;
-        put(r, e, std::move(mesh));
+        put(r, e, std::move(mesh), given);
       } else if (guide->shape == "box" && guide->points.size() >= 2) {
         const geom::Vec3 lo = glm::min(guide->points[0], guide->points[1]),
                          hi = glm::max(guide->points[0], guide->points[1]);
@@ -300,13 +322,13 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
         box.color = guide_colour;
         box.layer = render::DrawLayer::Transparent;
         box.visible = visible;
-        put(r, e, std::move(box));
+        put(r, e, std::move(box), given);
       } else {
         render::LineDrawable line = line_of(guide->points);
         line.color = guide_colour;
         line.flat = true;
         line.layer = render::DrawLayer::Transparent;
-        put(r, e, std::move(line));
+        put(r, e, std::move(line), given);
       }
       count = true;
     }

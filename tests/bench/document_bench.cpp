@@ -450,22 +450,33 @@ void BM_Day_StrokeDraw(benchmark::State& state) {
 // Arg (sink): 0 none, 1 the journal (today's run), 2 the .ssk database.
 BENCHMARK(BM_Day_StrokeDraw)->ArgName("sink")->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
 
-// One frame of a point drag on the day: one execute with the drag's merge key
-// (the frame's edit merges into the drag's undo step), the journal attached
-// (Arg 1) or not (Arg 0). The drag is undone at the end.
+// One frame of a point drag on the day, at the wall's 60 Hz: one execute with
+// the drag's merge key (the frame's edit merges into the drag's undo step) and
+// the frame's time, then the store's tick, with the journal attached (Arg 1),
+// the database (Arg 2) or neither (Arg 0). The database writes a drag's frames
+// at most every store::kDragWriteIntervalS (document_store.h): the mean is the
+// cost per frame, max_frame_us the dearest frame (one that writes). The drag is
+// undone at the end.
 void day_drag(benchmark::State& state, const char* command, json params, geom::Vec3 at) {
   DayFixture& d = day();
   d.attach(state.range(0));
   static int drags = 0;
   const std::string key = "bench-drag-" + std::to_string(drags++);
+  static double clock_s = 0.0;  // frame times, on across the benchmark's runs
   std::int64_t frame = 0;
+  double max_us = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     const double u = static_cast<double>(frame++ % 60) / 60.0;
     params["position"] = {at.x + 30.0 * u, at.y - 10.0 * u, at.z + 20.0 * u};
-    auto r = d.editor.execute(command, params, key);
+    clock_s += 1.0 / 60.0;
+    auto r = d.editor.execute(command, params, key, clock_s);
     if (!r) state.SkipWithError(r.error().message.c_str());
+    if (state.range(0) == 2) d.live->tick(clock_s);
     benchmark::DoNotOptimize(r);
+    max_us = std::max(max_us, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
   }
+  state.counters["max_frame_us"] = max_us;
   (void)d.editor.undo();
   d.editor.set_observer(nullptr);
   if (const std::string e = d.sink_error(); !e.empty()) state.SkipWithError(e.c_str());

@@ -12,6 +12,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include "game/document/store/value_codec.h"
 
@@ -181,6 +182,7 @@ DocumentStore::DocumentStore(sqlite3* db, std::string path, const Document& doc,
     : db_(db), path_(std::move(path)), doc_(doc), history_(history) {}
 
 DocumentStore::~DocumentStore() {
+  flush();
   for (auto& [sql, s] : statements_) sqlite3_finalize(s);
   if (db_) sqlite3_close(db_);
 }
@@ -499,6 +501,30 @@ bool DocumentStore::heal() {
 }
 
 void DocumentStore::executed(const HistoryNode& node, bool merged) {
+  // A drag's later frame soon after its last write waits (the top of document_store.h).
+  if (merged && node.id == drag_node_ && error_.empty() && node.time_s >= drag_written_s_ &&
+      node.time_s - drag_written_s_ < kDragWriteIntervalS) {
+    pending_ = node.id;
+    return;
+  }
+  if (pending_ != 0 && pending_ != node.id) flush();
+  pending_ = 0;
+  write_executed(node, merged);
+}
+
+void DocumentStore::flush() {
+  if (pending_ == 0) return;
+  const NodeId n = std::exchange(pending_, 0);
+  if (n <= history_.size()) write_executed(history_.node(n), /*merged=*/true);
+}
+
+void DocumentStore::tick(double time_s) {
+  if (pending_ != 0 && (time_s - drag_written_s_ >= kDragWriteIntervalS || time_s < drag_written_s_)) flush();
+}
+
+void DocumentStore::write_executed(const HistoryNode& node, bool merged) {
+  drag_node_ = node.id;
+  drag_written_s_ = node.time_s;
   if (heal()) return;
   // A drag's later frames are committed without waiting for the disk (synchronous=NORMAL:
   // the log is synced by the next command's commit, or a checkpoint): its first frame, a
@@ -560,6 +586,8 @@ Status DocumentStore::write_moved(NodeId from, NodeId to) {
 }
 
 void DocumentStore::moved(NodeId current) {
+  flush();
+  drag_node_ = 0;
   if (heal()) return;
   if (relaxed_) {
     sqlite3_exec(db_, "PRAGMA synchronous=FULL", nullptr, nullptr, nullptr);
@@ -572,6 +600,7 @@ void DocumentStore::moved(NodeId current) {
 }
 
 void DocumentStore::named(NodeId node, const std::string& name) {
+  flush();
   if (heal()) return;
   Bound b{statement("UPDATE nodes SET name = ? WHERE id = ?")};
   if (name.empty()) {
@@ -584,6 +613,7 @@ void DocumentStore::named(NodeId node, const std::string& name) {
 }
 
 Status DocumentStore::set_unknown_fields(const json& fields) {
+  flush();
   unknown_fields_ = fields.is_object() ? fields : json::object();
   if (Status s = set_meta("unknown_fields", (fields.is_object() ? fields : json::object()).dump()); !s)
     return make_error("'" + path_ + "': " + s.error().message);
@@ -591,6 +621,8 @@ Status DocumentStore::set_unknown_fields(const json& fields) {
 }
 
 Status DocumentStore::write_all(const json& unknown_fields) {
+  pending_ = 0;  // everything is written, the pending frame too
+  drag_node_ = 0;
   Tx tx(db_);
   if (!tx.began()) return make_error("'" + path_ + "': " + sqlite_message(db_));
   const char* clear =
@@ -636,6 +668,7 @@ Status DocumentStore::write_all(const json& unknown_fields) {
 Status DocumentStore::rewrite(const json& unknown_fields) { return write_all(unknown_fields); }
 
 Status DocumentStore::sync() {
+  flush();
   if (!error_.empty()) {
     if (Status s = write_all(unknown_fields_); !s) return s;
     error_.clear();
@@ -697,7 +730,8 @@ Result<DocumentStore::Stats> DocumentStore::stats() const {
   return st;
 }
 
-Status DocumentStore::backup(const std::string& to) const {
+Status DocumentStore::backup(const std::string& to) {
+  flush();
   const std::string tmp = to + ".tmp";
   std::filesystem::remove(tmp);
   sqlite3* dest = nullptr;

@@ -16,10 +16,18 @@
 // command (a new node, or a merged drag frame rewriting its own node), every
 // undo / redo / checkout and every name is one SQLite transaction, committed
 // (write-ahead log, synchronous=FULL) before the editor returns. A kill -9
-// loses nothing that was committed; a drag costs only its own node's rows,
-// and its frames after the first are committed without waiting for the disk
-// (the next command's commit syncs them), so a crash mid-drag can leave the
-// drag at an earlier frame, never half-written.
+// loses nothing that was committed; a drag costs only its own node's rows.
+//
+// A drag's frames (merged into one node: Editor::execute's merge key): the
+// first frame is a new node, committed and synced like any command. The later
+// ones are written at most once every kDragWriteIntervalS of the frames' own
+// time (HistoryNode::time_s) and without waiting for the disk; a frame that
+// comes sooner only marks the node as pending, and the pending frame is
+// written by the next write of any kind (the next command, undo, name, sync,
+// backup, the store's end) or by tick() once the interval has passed. So a
+// drag costs the frame thread a write every few frames, not every frame, and
+// a crash mid-drag leaves the drag at an earlier frame (at most the interval
+// and the disk's own delay behind), whole, never half-written.
 //
 // Not thread-safe: one store, one editor, the main thread.
 #include <cstdint>
@@ -43,6 +51,9 @@ struct sqlite3_stmt;
 namespace spatial::document::store {
 
 inline constexpr int kSchemaVersion = 1;
+// The longest a drag's frames go unwritten (see the top of this file): 0.2 s,
+// a dozen frames of the wall's 60 Hz.
+inline constexpr double kDragWriteIntervalS = 0.2;
 inline constexpr std::int32_t kApplicationId = 0x53534b31;  // "SSK1"
 
 // True when the file begins with SQLite's header (else: the JSON format of version 1, or not a document).
@@ -74,6 +85,15 @@ class DocumentStore final : public CommandObserver {
   void moved(NodeId current) override;
   void named(NodeId node, const std::string& name) override;
 
+  // Writes the pending drag frame (see the top of this file), if there is one, now.
+  void flush();
+  // Called once a frame with the frame's time: writes the pending drag frame
+  // once kDragWriteIntervalS has passed since its drag was last written (the
+  // drag's last frames, when the pen has stopped).
+  void tick(double time_s);
+  // Whether a drag frame is waiting to be written.
+  [[nodiscard]] bool pending() const { return pending_ != 0; }
+
   // The first write error since the file was last whole (the HUD shows it); the
   // document in memory is unaffected. While there is one, every command tries
   // to write the whole document again (a full disk that has room again: the
@@ -93,7 +113,8 @@ class DocumentStore final : public CommandObserver {
   Status sync();
   // A consistent copy of the database at `to` (SQLite's online backup API),
   // written to `to`.tmp, synced and renamed over `to`.
-  Status backup(const std::string& to) const;
+  // The pending drag frame is written first.
+  Status backup(const std::string& to);
 
   // The largest the file may grow, in pages (SQLite's max_page_count; 0: no
   // larger than now): for tests, a full disk without filling one.
@@ -141,8 +162,12 @@ class DocumentStore final : public CommandObserver {
   std::unordered_map<ObjectId, std::map<std::string, CachedField>> recent_;  // put_state's cache
   std::deque<ObjectId> recent_order_;
   void forget_value(std::int64_t value);
-  bool relaxed_ = false;
-  std::string written_header_;  // meta "document" as last written  // synchronous=NORMAL (a drag's frames) rather than FULL
+  bool relaxed_ = false;         // synchronous=NORMAL (a drag's frames) rather than FULL
+  std::string written_header_;  // meta "document" as last written
+  void write_executed(const HistoryNode& node, bool merged);
+  NodeId pending_ = 0;          // a merged node whose latest frame is not written yet
+  NodeId drag_node_ = 0;        // the node last written by executed()
+  double drag_written_s_ = 0.0;  // its time then
 };
 
 }  // namespace spatial::document::store

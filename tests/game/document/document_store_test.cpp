@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -109,8 +110,8 @@ struct Session {
   ecs::Registry reg;
   Document doc{reg};
   Editor editor{doc};
-  std::vector<ObjectId> exec(const char* id, json p, std::string key = {}) {
-    auto r = editor.execute(id, p, key);
+  std::vector<ObjectId> exec(const char* id, json p, std::string key = {}, double time_s = 0.0) {
+    auto r = editor.execute(id, p, key, time_s);
     EXPECT_TRUE(r) << id << ": " << (r ? "" : r.error().message);
     return r ? r->created : std::vector<ObjectId>{};
   }
@@ -176,16 +177,78 @@ TEST(DocumentStore, ADragIsOneNodeAndLeavesNoGarbage) {
   ASSERT_TRUE(store);
   s.editor.set_observer(store->get());
   const auto c = s.exec("curve.create", {{"points", {{0, 0, 0}, {10, 5, 0}, {20, 0, 3}}}});
-  s.exec("curve.move_point", {{"curve", c[0]}, {"index", 1}, {"position", {10, 6, 0}}}, "drag");
+  s.exec("curve.move_point", {{"curve", c[0]}, {"index", 1}, {"position", {10, 6, 0}}}, "drag", 1.0);
   const auto one = (*store)->stats();
   ASSERT_TRUE(one);
+  // 50 frames at 60 Hz: written every kDragWriteIntervalS, each write dropping the one before.
   for (int k = 0; k < 50; ++k)
-    s.exec("curve.move_point", {{"curve", c[0]}, {"index", 1}, {"position", {10, 6 + k, 0}}}, "drag");
+    s.exec("curve.move_point", {{"curve", c[0]}, {"index", 1}, {"position", {10, 6 + k, 0}}}, "drag", 1.0 + k / 60.0);
+  (*store)->flush();
   const auto many = (*store)->stats();
   ASSERT_TRUE(many);
   EXPECT_EQ(many->nodes, 2);
   EXPECT_EQ(many->states, one->states);  // the frames in between were dropped
   EXPECT_EQ(many->values, one->values);
+}
+
+// Whether the file (read by another connection, as after a kill -9) holds the
+// curve's passage point 1 at y.
+bool file_has_point_at(const std::string& path, ObjectId curve, double y) {
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  auto r = DocumentStore::open(path, doc, history);
+  EXPECT_TRUE(r) << r.error().message;
+  return r && doc.contains(curve) && (*doc.get(curve))["passage"][1][1].get<double>() == y;
+}
+
+// A drag's frames after the first are written at most every
+// kDragWriteIntervalS of the frames' time; the one waiting is written by the
+// next write of any kind, or by tick() once the interval has passed.
+TEST(DocumentStore, ADragsFramesAreWrittenAtMostEveryInterval) {
+  const std::string path = temp("store_drag_interval");
+  Session s;
+  auto store = DocumentStore::create(path, s.doc, s.editor.history());
+  ASSERT_TRUE(store);
+  DocumentStore& st = **store;
+  s.editor.set_observer(&st);
+  const ObjectId c = s.exec("curve.create", {{"points", {{0, 0, 0}, {10, 5, 0}, {20, 0, 3}}}})[0];
+  auto frame = [&](int k) {  // 60 Hz from t = 10 s; the point at y = 100 + k
+    s.exec("curve.move_point", {{"curve", c}, {"index", 1}, {"position", {10, 100.0 + k, 0}}}, "drag", 10.0 + k / 60.0);
+  };
+  frame(0);  // the first frame: a new node, written at once
+  EXPECT_FALSE(st.pending());
+  EXPECT_TRUE(file_has_point_at(path, c, 100.0));
+  frame(1);  // 17 ms later: waits
+  EXPECT_TRUE(st.pending());
+  EXPECT_TRUE(file_has_point_at(path, c, 100.0));
+  st.tick(10.0 + 5 / 60.0);  // 83 ms after the last write: still waits
+  EXPECT_TRUE(st.pending());
+  st.tick(10.001 + kDragWriteIntervalS);  // the pen has stopped: written
+  EXPECT_FALSE(st.pending());
+  EXPECT_TRUE(file_has_point_at(path, c, 101.0));
+  int writes = 0;  // frames 2..60 (a second): one written every 12 frames (0.2 s at 60 Hz), the rest wait
+  for (int k = 2; k <= 60; ++k) {
+    frame(k);
+    if (!st.pending()) ++writes;
+  }
+  EXPECT_GE(writes, 4);
+  EXPECT_LE(writes, 6);
+  // The next command writes the waiting frame first, then itself.
+  s.exec("object.set_style", {{"objects", c}, {"colour", {0.2, 0.6, 0.2, 1.0}}});
+  EXPECT_FALSE(st.pending());
+  EXPECT_TRUE(file_has_point_at(path, c, 160.0));
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  ASSERT_TRUE(DocumentStore::open(path, doc, history));
+  expect_same(s, doc, history);
+  // So do undo and the store's end.
+  frame(61);
+  frame(62);  // (a new drag node, then one waiting frame)
+  ASSERT_TRUE(st.pending());
+  store->reset();
+  EXPECT_TRUE(file_has_point_at(path, c, 162.0));
 }
 
 TEST(DocumentStore, EqualFieldsAreStoredOnce) {
@@ -376,8 +439,9 @@ bool scripted_step(Session& s, int k) {
 
 // kill -9 at 100 moments of a scripted session: the reopened file is always
 // the document as it was after the last step that had returned, or after the
-// one it was in (committed, not yet reported), never anything else; undo all
-// reaches the empty document.
+// one it was in (committed, not yet reported), or, in a drag, after an
+// earlier frame of that drag (document_store.h), never anything else; undo
+// all reaches the empty document.
 TEST(DocumentStore, AKilledSessionKeepsEveryCommittedCommand) {
   constexpr int kSteps = 120;
   constexpr std::uint64_t kSeed = 4242;
@@ -429,9 +493,16 @@ TEST(DocumentStore, AKilledSessionKeepsEveryCommittedCommand) {
     auto r = DocumentStore::open(path, doc, history);
     ASSERT_TRUE(r) << "trial " << trial << ": " << r.error().message;
     const std::size_t done = static_cast<std::size_t>(got + 1);  // steps that had returned
+    // A drag's later frames (steps 3 and 4 of 9) are written when the next step
+    // comes (the scripted frames have no time between them): after one, the
+    // file may still show the drag's first frame.
+    std::size_t first = done;
+    while (first > 0 && ((first - 1) % 9 == 3 || (first - 1) % 9 == 4)) --first;
     const std::uint64_t h = doc.hash();
-    EXPECT_TRUE(h == hashes[done] || (done + 1 < hashes.size() && h == hashes[done + 1]))
-        << "trial " << trial << ": the file is not the document after step " << done << " or " << done + 1;
+    bool prefix = false;
+    for (std::size_t m = first; m <= std::min(done + 1, hashes.size() - 1); ++m) prefix = prefix || h == hashes[m];
+    EXPECT_TRUE(prefix) << "trial " << trial << ": the file is not the document after step " << done << " or "
+                        << done + 1 << " (or an earlier frame of the drag it was in)";
     while (history.can_undo()) ASSERT_TRUE(history.undo(doc));
     EXPECT_EQ(doc.size(), 0u);
   }

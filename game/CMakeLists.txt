@@ -29,10 +29,11 @@ spatial_module(game_document
           document/document_file.cpp document/journal.cpp document/edit_script.cpp document/iges_export.cpp document/obj_export.cpp
           document/gltf_export.cpp document/guide_import.cpp
           document/store/value_codec.cpp document/store/document_store.cpp document/document_open.cpp
+          document/command_params.cpp document/compound_command.cpp
   DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json
   PRIVATE_DEPS TinyGLTF::TinyGLTF SQLite::SQLite3)
 spatial_module(game_document_cli
-  SOURCES document/document_commands.cpp document/history_command.cpp
+  SOURCES document/document_commands.cpp document/history_command.cpp document/commands_command.cpp
   DEPS engine_cli
   PRIVATE_DEPS CLI11::CLI11)
 # Whole-archive, so the self-registering commands come along.

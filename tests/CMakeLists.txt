@@ -136,6 +136,7 @@ spatial_test(game_document_test
           game/document/hostile_document_test.cpp
           game/document/builtin_commands_bounds_test.cpp game/document/export_budget_test.cpp
           game/document/history_alternatives_test.cpp game/document/document_store_test.cpp
+          game/document/history_compact_test.cpp game/document/command_params_test.cpp
   DEPS TinyGLTF::TinyGLTF SQLite::SQLite3
   WHOLE game_document
   TIMEOUT 300)

@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <glm/matrix.hpp>
 #include <limits>
+#include <optional>
+#include <tuple>
 
 #include "engine/core/format.h"
 #include "engine/geom/curve_edit.h"
@@ -22,74 +25,12 @@ using nlohmann::json;
 
 // The bounds of the commands' numbers. Every number is checked for NaN and
 // infinity too; a refusal names the field and the value.
-constexpr double kMaxCoordinateMm = 1e6;                           // |x|, |y|, |z| of a point or offset: a kilometre
+constexpr double kMaxCoordinateMm = param::kMaxCoordinateMm;       // |x|, |y|, |z| of a point or offset: a kilometre
 constexpr double kMinToleranceMm = 1e-3, kMaxToleranceMm = 100.0;  // stroke.draw's tolerance_mm (fit)
 constexpr double kMaxWidthMm = 1000.0;                             // width_mm, widths_mm in (0, 1000]
-constexpr std::size_t kMaxSamples = 100'000;                       // per stroke or ribbon: 14 minutes at 120 Hz
 constexpr std::size_t kMaxCurvePoints = 10'000;                    // passage points of a curve (and a sweep's path)
 constexpr double kMinAxisScale = 1e-3, kMaxAxisScale = 1e3;        // each axis of a matrix (object.move, workspace.set)
 constexpr double kMinAxisSine = 1e-3;  // |det| / (product of the axes' lengths): not (nearly) flat
-
-std::string text(const json& v) { return v.is_number() ? format_number(v.get<double>()) : v.dump(); }
-
-// A number parameter: the default when absent, else finite and in [lo, hi].
-Result<double> number_param(const json& p, const char* key, double fallback, double lo, double hi) {
-  if (!p.contains(key)) return fallback;
-  const json& v = p[key];
-  if (!v.is_number()) return make_error(std::string(key) + " must be a number, got " + v.dump());
-  const double x = v.get<double>();
-  if (!std::isfinite(x) || x < lo || x > hi)
-    return make_error(std::string(key) + " must be in [" + format_number(lo) + ", " + format_number(hi) + "], got " +
-                      format_number(x));
-  return x;
-}
-
-Result<int> int_param(const json& p, const char* key, int fallback, int lo, int hi) {
-  if (!p.contains(key)) return fallback;
-  const json& v = p[key];
-  if (!v.is_number_integer() || v.get<double>() < lo || v.get<double>() > hi)
-    return make_error(std::string(key) + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                      "], got " + text(v));
-  return v.get<int>();
-}
-
-// An index: a non-negative integer (a float, NaN included, is refused, not truncated).
-Result<std::size_t> index_param(const json& p, const char* key) {
-  const json& v = p.at(key);
-  if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
-    return make_error(std::string(key) + " must be a non-negative integer, got " + text(v));
-  return v.get<std::size_t>();
-}
-
-// A point [x, y, z]: finite, each coordinate within kMaxCoordinateMm. `what`
-// names it in a refusal ("points[3]").
-Result<geom::Vec3> point_param(const json& v, const std::string& what) {
-  if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
-    return make_error(what + " must be [x, y, z], got " + v.dump());
-  const geom::Vec3 p{v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
-  for (int k = 0; k < 3; ++k)
-    if (!std::isfinite(p[k]) || std::abs(p[k]) > kMaxCoordinateMm)
-      return make_error(what + " must have finite coordinates within +-" + format_number(kMaxCoordinateMm) +
-                        " mm, got [" + format_number(p.x) + ", " + format_number(p.y) + ", " + format_number(p.z) +
-                        "]");
-  return p;
-}
-
-Result<std::vector<geom::Vec3>> points_param(const json& p, const char* key, std::size_t max_count) {
-  const json& a = p.at(key);
-  if (!a.is_array()) return make_error(std::string(key) + " must be an array of [x, y, z], got " + text(a));
-  if (a.size() > max_count)
-    return make_error(std::string(key) + " has " + std::to_string(a.size()) + " points, more than the " +
-                      std::to_string(max_count) + " allowed");
-  std::vector<geom::Vec3> out;
-  out.reserve(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    auto q = point_param(a[i], std::string(key) + "[" + std::to_string(i) + "]");
-    if (!q) return q.error();
-    out.push_back(*q);
-  }
-  return out;
-}
 
 Result<json> object(CommandContext& ctx, ObjectId id, const char* expected_kind = nullptr) {
   auto j = ctx.doc.get(id);
@@ -100,30 +41,8 @@ Result<json> object(CommandContext& ctx, ObjectId id, const char* expected_kind 
   return *j;
 }
 
-// An object id: a non-negative integer (a float, NaN included, would be
-// truncated: refused, as a bad parameter).
-ObjectId checked_id(const json& x, const char* key) {
-  if (!x.is_number_unsigned() && !(x.is_number_integer() && x.get<std::int64_t>() >= 0))
-    throw json::type_error::create(
-        302, std::string(key) + " must be an object id (a non-negative integer), got " + x.dump(), &x);
-  return x.get<ObjectId>();
-}
-ObjectId id_param(const json& p, const char* key) { return checked_id(p.at(key), key); }
-
-std::vector<ObjectId> ids_param(const json& p, const char* key) {
-  std::vector<ObjectId> out;
-  auto id = [&](const json& x) { return checked_id(x, key); };
-  const json& v = p.at(key);
-  if (v.is_array())
-    for (const json& x : v) out.push_back(id(x));
-  else
-    out.push_back(id(v));
-  return out;
-}
-
 // The layer a new object goes on: the given one, else the active one, else a new "Layer 1".
-Result<ObjectId> target_layer(CommandContext& ctx) {
-  ObjectId layer = ctx.params.contains("layer") ? id_param(ctx.params, "layer") : ObjectId{0};
+Result<ObjectId> target_layer(CommandContext& ctx, ObjectId layer) {
   if (layer == 0) layer = ctx.doc.settings().active_layer;
   if (layer == 0) {
     layer = ctx.doc.allocate_id();
@@ -142,32 +61,6 @@ Result<ObjectId> target_layer(CommandContext& ctx) {
   return layer;
 }
 
-// colour [r, g, b, a] in [0, 1] and width_mm in (0, kMaxWidthMm], where given.
-Status check_style(const json& p) {
-  if (p.contains("colour")) {
-    const json& c = p["colour"];
-    bool ok = c.is_array() && c.size() == 4;
-    for (std::size_t k = 0; ok && k < 4; ++k)
-      ok = c[k].is_number() && std::isfinite(c[k].get<double>()) && c[k].get<double>() >= 0.0 &&
-           c[k].get<double>() <= 1.0;
-    if (!ok) return make_error("colour must be [r, g, b, a], each in [0, 1], got " + c.dump());
-  }
-  if (p.contains("width_mm")) {
-    const json& w = p["width_mm"];
-    if (!w.is_number() || !std::isfinite(w.get<double>()) || !(w.get<double>() > 0.0) || w.get<double>() > kMaxWidthMm)
-      return make_error("width_mm must be in (0, " + format_number(kMaxWidthMm) + "], got " + text(w));
-  }
-  return {};
-}
-
-Result<json> style_from(const json& p) {
-  if (Status st = check_style(p); !st) return st.error();
-  json s = {{"colour", {0.1, 0.1, 0.1, 1.0}}, {"width_mm", 1.0}};
-  if (p.contains("colour")) s["colour"] = p["colour"];
-  if (p.contains("width_mm")) s["width_mm"] = p["width_mm"];
-  return s;
-}
-
 Status check_unlocked(CommandContext& ctx, const json& obj) {
   if (!obj.contains("layer")) return {};
   auto l = ctx.doc.get(obj["layer"].get<ObjectId>());
@@ -177,18 +70,336 @@ Status check_unlocked(CommandContext& ctx, const json& obj) {
   return {};
 }
 
+// --- parameters (command_params.h): one struct per command ------------------
+
+using param::Rgba;
+
+// What a command that makes an object takes besides its geometry.
+struct NewObject {
+  std::optional<Rgba> colour;
+  std::optional<double> width_mm;
+  ObjectId layer = 0;  // 0: the active layer
+  static constexpr auto new_object_fields() {
+    return std::tuple{param::colour("colour", &NewObject::colour, "its colour (default near-black)"),
+                      param::number("width_mm", &NewObject::width_mm, "its width, mm (default 1)", 0.0, kMaxWidthMm,
+                                    /*above_lo=*/true),
+                      param::id("layer", &NewObject::layer,
+                                "the layer it goes on (default: the active layer, else a new 'Layer 1')")};
+  }
+};
+
+struct LayerCreate {
+  std::optional<std::string> name;
+  bool activate = true;
+  static constexpr auto fields() {
+    return std::tuple{param::text("name", &LayerCreate::name, "its name (default 'Layer N', N the count)"),
+                      param::flag("activate", &LayerCreate::activate, "make it the active layer (default true)")};
+  }
+};
+struct LayerVisible {
+  ObjectId layer = 0;
+  bool visible = true;
+  static constexpr auto fields() {
+    return std::tuple{param::id("layer", &LayerVisible::layer, "the layer").required(),
+                      param::flag("visible", &LayerVisible::visible, "shown or hidden").required()};
+  }
+};
+struct LayerLocked {
+  ObjectId layer = 0;
+  bool locked = false;
+  static constexpr auto fields() {
+    return std::tuple{param::id("layer", &LayerLocked::layer, "the layer").required(),
+                      param::flag("locked", &LayerLocked::locked, "locked (nothing on it can change) or not").required()};
+  }
+};
+struct LayerRename {
+  ObjectId layer = 0;
+  std::string name;
+  static constexpr auto fields() {
+    return std::tuple{param::id("layer", &LayerRename::layer, "the layer").required(),
+                      param::text("name", &LayerRename::name, "its new name").required()};
+  }
+};
+struct LayerActive {
+  ObjectId layer = 0;
+  static constexpr auto fields() {
+    return std::tuple{param::id("layer", &LayerActive::layer, "the layer new objects go on").required()};
+  }
+};
+
+struct StrokeDraw : NewObject {
+  std::vector<PenSample> samples;
+  double tolerance_mm = 0.5;
+  static constexpr auto fields() {
+    return std::tuple_cat(
+        std::tuple{param::samples("samples", &StrokeDraw::samples, "the pen's samples").required(),
+                   param::number("tolerance_mm", &StrokeDraw::tolerance_mm,
+                                 "how far the B-spline may stray from the samples, mm (default 0.5)", kMinToleranceMm,
+                                 kMaxToleranceMm)},
+        new_object_fields());
+  }
+};
+struct StrokeErase {
+  ObjectId stroke = 0;
+  std::size_t from = 0, to = 0;
+  static constexpr auto fields() {
+    return std::tuple{param::id("stroke", &StrokeErase::stroke, "the stroke").required(),
+                      param::index("from", &StrokeErase::from, "the first sample rubbed out").required(),
+                      param::index("to", &StrokeErase::to, "the last sample rubbed out").required()};
+  }
+};
+struct RibbonDraw : NewObject {
+  std::vector<PenSample> samples;
+  std::vector<double> widths_mm;
+  static constexpr auto fields() {
+    return std::tuple_cat(
+        std::tuple{param::samples("samples", &RibbonDraw::samples, "the pen's samples, with its orientations").required(),
+                   param::numbers("widths_mm", &RibbonDraw::widths_mm, "the ribbon's width at each sample, mm", 0.0,
+                                  kMaxWidthMm, /*above_lo=*/true, param::kMaxSamples)
+                       .required()},
+        new_object_fields());
+  }
+};
+struct RibbonErase {
+  ObjectId ribbon = 0;
+  std::size_t from = 0, to = 0;
+  static constexpr auto fields() {
+    return std::tuple{param::id("ribbon", &RibbonErase::ribbon, "the ribbon").required(),
+                      param::index("from", &RibbonErase::from, "the first sample rubbed out").required(),
+                      param::index("to", &RibbonErase::to, "the last sample rubbed out").required()};
+  }
+};
+struct CurveCreate : NewObject {
+  std::vector<geom::Vec3> points;
+  int degree = 3;
+  static constexpr auto fields() {
+    return std::tuple_cat(
+        std::tuple{param::points("points", &CurveCreate::points, "the points it passes through, mm", kMaxCurvePoints)
+                       .required(),
+                   param::integer("degree", &CurveCreate::degree, "its degree (default 3)", 1,
+                                  geom::kInterpolationMaxDegree)},
+        new_object_fields());
+  }
+};
+struct CurveMovePoint {
+  ObjectId curve = 0;
+  std::size_t index = 0;
+  geom::Vec3 position{0.0};
+  static constexpr auto fields() {
+    return std::tuple{param::id("curve", &CurveMovePoint::curve, "the curve").required(),
+                      param::index("index", &CurveMovePoint::index, "which passage point, from 0").required(),
+                      param::point("position", &CurveMovePoint::position, "where it goes, mm").required()};
+  }
+};
+struct SurfaceMovePoint {
+  ObjectId surface = 0;
+  std::size_t i = 0, j = 0;
+  geom::Vec3 position{0.0};
+  static constexpr auto fields() {
+    return std::tuple{param::id("surface", &SurfaceMovePoint::surface, "the surface").required(),
+                      param::index("i", &SurfaceMovePoint::i, "the control point's row (u), from 0").required(),
+                      param::index("j", &SurfaceMovePoint::j, "the control point's column (v), from 0").required(),
+                      param::point("position", &SurfaceMovePoint::position, "where it goes, mm").required()};
+  }
+};
+// An affine map given as an offset or a matrix (object.move, object.copy, workspace.set).
+struct Placement {
+  std::optional<geom::Vec3> offset;
+  std::optional<param::Matrix16> matrix;
+  static constexpr auto placement_fields(const char* offset_doc, const char* matrix_doc) {
+    return std::tuple{param::point("offset", &Placement::offset, offset_doc),
+                      param::matrix("matrix", &Placement::matrix, matrix_doc)};
+  }
+};
+struct ObjectsPlaced : Placement {
+  std::vector<ObjectId> objects;
+  static constexpr auto fields() {
+    return std::tuple_cat(std::tuple{param::ids("objects", &ObjectsPlaced::objects, "what it moves").required()},
+                          placement_fields("a translation, mm (this or matrix)",
+                                           "an affine map, 16 numbers, column-major (this or offset)"));
+  }
+};
+struct ObjectsCopied : Placement {
+  std::vector<ObjectId> objects;
+  static constexpr auto fields() {
+    return std::tuple_cat(std::tuple{param::ids("objects", &ObjectsCopied::objects, "what it copies").required()},
+                          placement_fields("where the copies go, mm (default: in place)",
+                                           "an affine map for the copies, 16 numbers, column-major"));
+  }
+};
+struct WorkspaceSet : Placement {
+  static constexpr auto fields() {
+    return placement_fields("a translation, mm (this or matrix)",
+                            "document -> screen frame, 16 numbers, column-major (this or offset)");
+  }
+};
+struct ObjectMirror {
+  ObjectId object = 0;
+  Rgba plane{};
+  bool link = true;
+  static constexpr auto fields() {
+    return std::tuple{param::id("object", &ObjectMirror::object, "what is mirrored").required(),
+                      param::plane("plane", &ObjectMirror::plane, "the mirror plane [nx, ny, nz, d], n.x = d").required(),
+                      param::flag("link", &ObjectMirror::link, "keep the two mirrored from now on (default true)")};
+  }
+};
+struct MirrorUpdate {
+  ObjectId object = 0;
+  std::optional<Rgba> plane;
+  static constexpr auto fields() {
+    return std::tuple{param::id("object", &MirrorUpdate::object, "the object whose twin is rewritten").required(),
+                      param::plane("plane", &MirrorUpdate::plane, "a new plane for the link (default: the link's)")};
+  }
+};
+struct Objects {
+  std::vector<ObjectId> objects;
+  static constexpr auto fields() {
+    return std::tuple{param::ids("objects", &Objects::objects, "the objects").required()};
+  }
+};
+struct SetStyle {
+  std::vector<ObjectId> objects;
+  std::optional<Rgba> colour;
+  std::optional<double> width_mm;
+  static constexpr auto fields() {
+    return std::tuple{param::ids("objects", &SetStyle::objects, "the objects").required(),
+                      param::colour("colour", &SetStyle::colour, "the colour (default: unchanged)"),
+                      param::number("width_mm", &SetStyle::width_mm, "width, mm (default: unchanged)", 0.0,
+                                    kMaxWidthMm, /*above_lo=*/true)};
+  }
+};
+struct SetLayer {
+  std::vector<ObjectId> objects;
+  ObjectId layer = 0;
+  static constexpr auto fields() {
+    return std::tuple{param::ids("objects", &SetLayer::objects, "the objects").required(),
+                      param::id("layer", &SetLayer::layer, "the layer they go to").required()};
+  }
+};
+// Every surface construction's parameters; each command lists those it takes.
+struct SurfaceCreate : NewObject {
+  std::vector<ObjectId> curves;
+  int degree_v = 3;
+  std::optional<std::vector<geom::Vec3>> path;
+  double crossing_tolerance_mm = 2.0, corner_tolerance_mm = 0.5;
+  geom::Vec3 offset{0.0};
+  static constexpr auto curves_field(const char* doc) {
+    return std::tuple{param::ids("curves", &SurfaceCreate::curves, doc).required()};
+  }
+};
+struct SurfaceRuled : SurfaceCreate {
+  static constexpr auto fields() { return std::tuple_cat(curves_field("[a, b]: the two curves it joins"), new_object_fields()); }
+};
+struct SurfaceLoft : SurfaceCreate {
+  static constexpr auto fields() {
+    return std::tuple_cat(curves_field("the sections, in order (two or more)"),
+                          std::tuple{param::integer("degree_v", &SurfaceCreate::degree_v,
+                                                    "the degree across the sections (default 3)", 1,
+                                                    geom::kInterpolationMaxDegree)},
+                          new_object_fields());
+  }
+};
+struct SurfaceSweep : SurfaceCreate {
+  static constexpr auto fields() {
+    return std::tuple_cat(
+        curves_field("[profile, path], or [profile] with path"),
+        std::tuple{param::points("path", &SurfaceCreate::path,
+                                 "the path as points (it becomes a curve too); with one curve", kMaxCurvePoints)},
+        new_object_fields());
+  }
+};
+struct SurfaceTType : SurfaceCreate {
+  static constexpr auto fields() {
+    return std::tuple_cat(curves_field("[profile, rail]"),
+                          std::tuple{param::number("crossing_tolerance_mm", &SurfaceCreate::crossing_tolerance_mm,
+                                                   "how far apart the curves may cross, mm (default 2)",
+                                                   kMinToleranceMm, kMaxCoordinateMm)},
+                          new_object_fields());
+  }
+};
+struct SurfaceCoons : SurfaceCreate {
+  static constexpr auto fields() {
+    return std::tuple_cat(curves_field("the four boundaries, in order around"),
+                          std::tuple{param::number("corner_tolerance_mm", &SurfaceCreate::corner_tolerance_mm,
+                                                   "how far apart the corners may be, mm (default 0.5)",
+                                                   kMinToleranceMm, kMaxCoordinateMm)},
+                          new_object_fields());
+  }
+};
+struct SurfaceExtrude : SurfaceCreate {
+  static constexpr auto fields() {
+    return std::tuple_cat(curves_field("[curve]"),
+                          std::tuple{param::point("offset", &SurfaceCreate::offset, "the extrusion, mm").required()},
+                          new_object_fields());
+  }
+};
+struct MirrorToggle {
+  std::optional<bool> on;
+  static constexpr auto fields() {
+    return std::tuple{param::flag("on", &MirrorToggle::on, "on or off (default: the other way)")};
+  }
+};
+struct GuideCreate {
+  std::vector<geom::Vec3> points;
+  std::string shape = "polyline";
+  ObjectId layer = 0;
+  static constexpr auto fields() {
+    return std::tuple{
+        param::points("points", &GuideCreate::points, "its points, mm (a box: two opposite corners)",
+                      std::numeric_limits<std::size_t>::max())
+            .required(),
+        param::text("shape", &GuideCreate::shape, "line, polyline, box or mesh (default polyline)"),
+        param::id("layer", &GuideCreate::layer, "the layer it goes on (default: the active layer)")};
+  }
+};
+
+// The style of a new object, as its JSON holds it.
+json style_json(const NewObject& p) {
+  const Rgba c = p.colour.value_or(Rgba{0.1, 0.1, 0.1, 1.0});
+  return {{"colour", {c[0], c[1], c[2], c[3]}}, {"width_mm", p.width_mm.value_or(1.0)}};
+}
+
+glm::dmat4 to_matrix(const param::Matrix16& a) {
+  glm::dmat4 m(1.0);
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) m[c][r] = a[static_cast<std::size_t>(4 * c + r)];
+  return m;
+}
+
+// The component C of object `id` (of kind `kind`), for commands that read typed
+// data rather than JSON; the error names the object and what it is.
+template <class C>
+Result<const C*> typed(CommandContext& ctx, ObjectId id, const char* kind) {
+  if (!ctx.doc.contains(id)) return make_error("no object " + std::to_string(id));
+  const ecs::Entity e = ctx.doc.entity(id);
+  if (const C* c = ctx.doc.registry().try_get<C>(e)) return c;
+  return make_error("object " + std::to_string(id) + " is a " + ctx.doc.registry().get<DocObject>(e).kind +
+                    ", not a " + kind);
+}
+
+// check_unlocked, from the object's components.
+Status check_unlocked(CommandContext& ctx, ObjectId id) {
+  const ecs::Registry& r = ctx.doc.registry();
+  const auto* ref = r.try_get<LayerRef>(ctx.doc.entity(id));
+  if (!ref || !ctx.doc.contains(ref->layer)) return {};
+  const auto* layer = r.try_get<Layer>(ctx.doc.entity(ref->layer));
+  if (layer && layer->locked)
+    return make_error("object " + std::to_string(id) + " is on the locked layer '" + layer->name + "'");
+  return {};
+}
+
 // --- layers -----------------------------------------------------------------
 
-Status layer_create(CommandContext& ctx) {
+Status layer_create(CommandContext& ctx, const LayerCreate& p) {
   const ObjectId id = ctx.doc.allocate_id();
   std::size_t layers = 0;  // unnamed: "Layer N", the document's Nth layer (ids are not counts)
   for (const ObjectId other : ctx.doc.ids())
     if (ctx.doc.registry().has<Layer>(ctx.doc.entity(other))) ++layers;
-  const std::string name = ctx.params.value("name", "Layer " + std::to_string(layers + 1));
+  const std::string name = p.name.value_or("Layer " + std::to_string(layers + 1));
   if (Status s = ctx.tx.put({{"id", id}, {"kind", kLayer}, {"name", name}, {"visible", true}, {"locked", false}}); !s)
     return s;
   ctx.created.push_back(id);
-  if (ctx.doc.settings().active_layer == 0 || ctx.params.value("activate", true)) {
+  if (ctx.doc.settings().active_layer == 0 || p.activate) {
     json settings = ctx.doc.settings_json();
     settings["active_layer"] = id;
     return ctx.tx.set_settings(settings);
@@ -196,58 +407,31 @@ Status layer_create(CommandContext& ctx) {
   return {};
 }
 
-Status layer_set(CommandContext& ctx, const char* field) {
-  auto l = object(ctx, id_param(ctx.params, "layer"), kLayer);
-  if (!l) return l.error();
-  json j = *l;
-  if (std::string(field) == "name") {
-    j["name"] = ctx.params.at("name").get<std::string>();
-  } else {
-    j[field] = ctx.params.at(field).get<bool>();
-  }
-  return ctx.tx.put(j);
+// A layer's component, patched in place.
+Status layer_patch(CommandContext& ctx, ObjectId layer, const std::function<void(Layer&)>& edit) {
+  if (auto l = typed<Layer>(ctx, layer, kLayer); !l) return l.error();
+  return ctx.tx.patch<Layer>(layer, edit);
 }
-Status layer_set_visible(CommandContext& ctx) { return layer_set(ctx, "visible"); }
-Status layer_set_locked(CommandContext& ctx) { return layer_set(ctx, "locked"); }
-Status layer_rename(CommandContext& ctx) { return layer_set(ctx, "name"); }
+Status layer_set_visible(CommandContext& ctx, const LayerVisible& p) {
+  return layer_patch(ctx, p.layer, [&](Layer& l) { l.visible = p.visible; });
+}
+Status layer_set_locked(CommandContext& ctx, const LayerLocked& p) {
+  return layer_patch(ctx, p.layer, [&](Layer& l) { l.locked = p.locked; });
+}
+Status layer_rename(CommandContext& ctx, const LayerRename& p) {
+  return layer_patch(ctx, p.layer, [&](Layer& l) { l.name = p.name; });
+}
 
-Status layer_set_active(CommandContext& ctx) {
-  const ObjectId id = id_param(ctx.params, "layer");
-  if (auto l = object(ctx, id, kLayer); !l) return l.error();
+Status layer_set_active(CommandContext& ctx, const LayerActive& p) {
+  if (auto l = typed<Layer>(ctx, p.layer, kLayer); !l) return l.error();
   json settings = ctx.doc.settings_json();
-  settings["active_layer"] = id;
+  settings["active_layer"] = p.layer;
   return ctx.tx.set_settings(settings);
 }
 
 // --- strokes ----------------------------------------------------------------
 
-Result<std::vector<PenSample>> samples_param(const json& p) {
-  const json& all = p.at("samples");
-  if (!all.is_array()) return make_error("samples must be an array, got " + text(all));
-  if (all.size() > kMaxSamples)
-    return make_error("samples has " + std::to_string(all.size()) + " samples, more than the " +
-                      std::to_string(kMaxSamples) + " allowed");
-  std::vector<PenSample> out;
-  out.reserve(all.size());
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    const json& r = all[i];
-    const std::string what = "samples[" + std::to_string(i) + "]";
-    if (!r.is_array() || (r.size() != 4 && r.size() != 8))
-      return make_error("each sample is [t, x, y, z] or [t, x, y, z, qw, qx, qy, qz]; " + what + " is " + r.dump());
-    for (const json& x : r)
-      if (!x.is_number() || !std::isfinite(x.get<double>()))
-        return make_error(what + " must be finite numbers, got " + r.dump());
-    auto position = point_param(json::array({r[1], r[2], r[3]}), what + "'s position");
-    if (!position) return position.error();
-    PenSample s{r[0].get<double>(), *position, {1, 0, 0, 0}};
-    if (r.size() == 8) {
-      s.orientation = glm::dquat(r[4].get<double>(), r[5].get<double>(), r[6].get<double>(), r[7].get<double>());
-      if (!(glm::length(s.orientation) > 0.0)) return make_error(what + "'s orientation is a zero quaternion");
-    }
-    out.push_back(s);
-  }
-  return out;
-}
+
 
 Result<json> stroke_object(ObjectId id, ObjectId layer, const json& style, const std::vector<PenSample>& samples,
                            double tolerance) {
@@ -265,17 +449,11 @@ Result<json> stroke_object(ObjectId id, ObjectId layer, const json& style, const
               {"fit_tolerance_mm", tolerance}};
 }
 
-Status stroke_draw(CommandContext& ctx) {
-  auto samples = samples_param(ctx.params);
-  if (!samples) return samples.error();
-  auto tolerance = number_param(ctx.params, "tolerance_mm", 0.5, kMinToleranceMm, kMaxToleranceMm);
-  if (!tolerance) return tolerance.error();
-  auto style = style_from(ctx.params);
-  if (!style) return style.error();
-  auto layer = target_layer(ctx);
+Status stroke_draw(CommandContext& ctx, const StrokeDraw& p) {
+  auto layer = target_layer(ctx, p.layer);
   if (!layer) return layer.error();
   const ObjectId id = ctx.doc.allocate_id();
-  auto obj = stroke_object(id, *layer, *style, *samples, *tolerance);
+  auto obj = stroke_object(id, *layer, style_json(p), p.samples, p.tolerance_mm);
   if (!obj) return obj.error();
   ctx.created.push_back(id);
   return ctx.tx.put(*obj);
@@ -292,15 +470,12 @@ std::vector<std::pair<std::size_t, std::size_t>> kept_pieces(std::size_t from, s
 
 // Erases the samples of a stroke between two of its sample indices (the part
 // the eraser rubbed), keeping the pieces before and after as new strokes.
-Status stroke_erase_part(CommandContext& ctx) {
-  const ObjectId id = id_param(ctx.params, "stroke");
+Status stroke_erase_part(CommandContext& ctx, const StrokeErase& p) {
+  const ObjectId id = p.stroke;
   auto obj = object(ctx, id, kStroke);
   if (!obj) return obj.error();
   if (Status s = check_unlocked(ctx, *obj); !s) return s;
-  auto from_param = index_param(ctx.params, "from"), to_param = index_param(ctx.params, "to");
-  if (!from_param) return from_param.error();
-  if (!to_param) return to_param.error();
-  const std::size_t from = *from_param, to = *to_param;
+  const std::size_t from = p.from, to = p.to;
   std::vector<PenSample> all;
   for (const json& r : (*obj)["samples"])
     all.push_back({r[0].get<double>(),
@@ -326,49 +501,38 @@ Status stroke_erase_part(CommandContext& ctx) {
 
 // --- ribbons ----------------------------------------------------------------
 
-Status ribbon_draw(CommandContext& ctx) {
-  auto samples = samples_param(ctx.params);
-  if (!samples) return samples.error();
-  const std::vector<double> widths = ctx.params.at("widths_mm").get<std::vector<double>>();
-  if (samples->size() < 2)
-    return make_error("a ribbon needs at least 2 samples, got " + std::to_string(samples->size()));
-  if (widths.size() != samples->size())
+Status ribbon_draw(CommandContext& ctx, const RibbonDraw& p) {
+  const std::vector<PenSample>& samples = p.samples;
+  const std::vector<double>& widths = p.widths_mm;
+  if (samples.size() < 2) return make_error("a ribbon needs at least 2 samples, got " + std::to_string(samples.size()));
+  if (widths.size() != samples.size())
     return make_error("widths_mm has " + std::to_string(widths.size()) + " values for " +
-                      std::to_string(samples->size()) + " samples");
-  for (std::size_t i = 0; i < widths.size(); ++i)
-    if (!std::isfinite(widths[i]) || widths[i] <= 0.0 || widths[i] > kMaxWidthMm)
-      return make_error("widths_mm[" + std::to_string(i) + "] must be in (0, " + format_number(kMaxWidthMm) +
-                        "], got " + format_number(widths[i]));
-  auto style = style_from(ctx.params);
-  if (!style) return style.error();
-  auto layer = target_layer(ctx);
+                      std::to_string(samples.size()) + " samples");
+  auto layer = target_layer(ctx, p.layer);
   if (!layer) return layer.error();
   const ObjectId id = ctx.doc.allocate_id();
   json cage = json::array();
-  for (const geom::Vec3& p : ribbon_cage(*samples, widths)) cage.push_back({p.x, p.y, p.z});
+  for (const geom::Vec3& q : ribbon_cage(samples, widths)) cage.push_back({q.x, q.y, q.z});
   ctx.created.push_back(id);
   return ctx.tx.put(json{{"id", id},
                          {"kind", kRibbon},
                          {"layer", *layer},
-                         {"style", *style},
-                         {"samples", samples_to_json(*samples)},
+                         {"style", style_json(p)},
+                         {"samples", samples_to_json(samples)},
                          {"widths_mm", widths},
                          {"cage", cage}});
 }
 
 // Erases samples from..to of a ribbon, keeping the pieces before and after.
-Status ribbon_erase_part(CommandContext& ctx) {
-  const ObjectId id = id_param(ctx.params, "ribbon");
+Status ribbon_erase_part(CommandContext& ctx, const RibbonErase& p) {
+  const ObjectId id = p.ribbon;
   auto obj = object(ctx, id, kRibbon);
   if (!obj) return obj.error();
   if (Status s = check_unlocked(ctx, *obj); !s) return s;
   const json& samples = (*obj)["samples"];
   const json& widths = (*obj)["widths_mm"];
   const std::size_t n = samples.size();
-  auto from_param = index_param(ctx.params, "from"), to_param = index_param(ctx.params, "to");
-  if (!from_param) return from_param.error();
-  if (!to_param) return to_param.error();
-  const std::size_t from = *from_param, to = *to_param;
+  const std::size_t from = p.from, to = p.to;
   if (from > to || to >= n)
     return make_error("erase range " + std::to_string(from) + ".." + std::to_string(to) + " is outside the ribbon's " +
                       std::to_string(n) + " samples");
@@ -403,62 +567,28 @@ Result<json> curve_object(ObjectId id, ObjectId layer, const json& style, const 
               {"degree", degree}};
 }
 
-Status curve_create(CommandContext& ctx) {
-  auto points = points_param(ctx.params, "points", kMaxCurvePoints);
-  if (!points) return points.error();
-  const std::vector<geom::Vec3>& pts = *points;
-  auto degree = int_param(ctx.params, "degree", 3, 1, geom::kInterpolationMaxDegree);
-  if (!degree) return degree.error();
-  auto style = style_from(ctx.params);
-  if (!style) return style.error();
-  auto layer = target_layer(ctx);
+Status curve_create(CommandContext& ctx, const CurveCreate& p) {
+  auto layer = target_layer(ctx, p.layer);
   if (!layer) return layer.error();
   const ObjectId id = ctx.doc.allocate_id();
-  auto obj = curve_object(id, *layer, *style, pts, *degree);
+  auto obj = curve_object(id, *layer, style_json(p), p.points, p.degree);
   if (!obj) return obj.error();
-  for (const geom::Vec3& p : pts) (*obj)["passage"].push_back({p.x, p.y, p.z});
+  for (const geom::Vec3& q : p.points) (*obj)["passage"].push_back({q.x, q.y, q.z});
   ctx.created.push_back(id);
   return ctx.tx.put(*obj);
 }
 
-// The component C of object `id` (of kind `kind`), for commands that read typed
-// data rather than JSON; the error names the object and what it is.
-template <class C>
-Result<const C*> typed(CommandContext& ctx, ObjectId id, const char* kind) {
-  if (!ctx.doc.contains(id)) return make_error("no object " + std::to_string(id));
-  const ecs::Entity e = ctx.doc.entity(id);
-  if (const C* c = ctx.doc.registry().try_get<C>(e)) return c;
-  return make_error("object " + std::to_string(id) + " is a " + ctx.doc.registry().get<DocObject>(e).kind +
-                    ", not a " + kind);
-}
-
-// check_unlocked, from the object's components.
-Status check_unlocked(CommandContext& ctx, ObjectId id) {
-  const ecs::Registry& r = ctx.doc.registry();
-  const auto* ref = r.try_get<LayerRef>(ctx.doc.entity(id));
-  if (!ref || !ctx.doc.contains(ref->layer)) return {};
-  const auto* layer = r.try_get<Layer>(ctx.doc.entity(ref->layer));
-  if (layer && layer->locked)
-    return make_error("object " + std::to_string(id) + " is on the locked layer '" + layer->name + "'");
-  return {};
-}
-
 // A drag's frame: the curve component patched in place (no JSON round trip;
 // the entity stays), re-interpolated through its passage points.
-Status curve_move_point(CommandContext& ctx) {
-  const ObjectId id = id_param(ctx.params, "curve");
+Status curve_move_point(CommandContext& ctx, const CurveMovePoint& p) {
+  const ObjectId id = p.curve;
   auto curve = typed<Curve>(ctx, id, kCurve);
   if (!curve) return curve.error();
   if (Status s = check_unlocked(ctx, id); !s) return s;
-  auto index_or = index_param(ctx.params, "index");
-  if (!index_or) return index_or.error();
-  const std::size_t index = *index_or;
-  if (index >= (*curve)->passage.size())
-    return make_error("curve " + std::to_string(id) + " has no passage point " + std::to_string(index));
-  auto position = point_param(ctx.params.at("position"), "position");
-  if (!position) return position.error();
+  if (p.index >= (*curve)->passage.size())
+    return make_error("curve " + std::to_string(id) + " has no passage point " + std::to_string(p.index));
   std::vector<geom::Vec3> pts = (*curve)->passage;
-  pts[index] = *position;
+  pts[p.index] = p.position;
   const json& extra = ctx.doc.registry().get<DocObject>(ctx.doc.entity(id)).extra;
   const json degree = extra.value("degree", json(3));
   auto c = geom::interpolate(pts, {.degree = degree.is_number_integer() ? degree.get<int>() : 3});
@@ -471,23 +601,18 @@ Status curve_move_point(CommandContext& ctx) {
 
 // Moves control point (i, j) of a surface. The surface becomes "edited": it
 // no longer follows the curves it was made from. Patched in place, as above.
-Status surface_move_point(CommandContext& ctx) {
-  const ObjectId id = id_param(ctx.params, "surface");
+Status surface_move_point(CommandContext& ctx, const SurfaceMovePoint& p) {
+  const ObjectId id = p.surface;
   auto surface = typed<Surface>(ctx, id, kSurface);
   if (!surface) return surface.error();
   if (Status s = check_unlocked(ctx, id); !s) return s;
   const geom::NurbsSurface& ns = (*surface)->surface;
-  auto i_param = index_param(ctx.params, "i"), j_param = index_param(ctx.params, "j");
-  if (!i_param) return i_param.error();
-  if (!j_param) return j_param.error();
-  if (*i_param >= static_cast<std::size_t>(ns.count_u) || *j_param >= static_cast<std::size_t>(ns.count_v))
-    return make_error("surface " + std::to_string(id) + " has no control point (" + std::to_string(*i_param) + ", " +
-                      std::to_string(*j_param) + ")");
-  const int i = static_cast<int>(*i_param), j = static_cast<int>(*j_param);
-  auto position = point_param(ctx.params.at("position"), "position");
-  if (!position) return position.error();
+  if (p.i >= static_cast<std::size_t>(ns.count_u) || p.j >= static_cast<std::size_t>(ns.count_v))
+    return make_error("surface " + std::to_string(id) + " has no control point (" + std::to_string(p.i) + ", " +
+                      std::to_string(p.j) + ")");
+  const int i = static_cast<int>(p.i), j = static_cast<int>(p.j);
   return ctx.tx.patch<Surface>(id, [&](Surface& k) {
-    k.surface.point(i, j) = *position;
+    k.surface.point(i, j) = p.position;
     k.construction = "edited";
   });
 }
@@ -569,22 +694,14 @@ Status check_matrix(const glm::dmat4& m) {
   return {};
 }
 
-Result<glm::dmat4> matrix_param(const json& p) {
+// The map a Placement gives: its offset, or its matrix (checked).
+Result<glm::dmat4> placement_matrix(const Placement& p) {
   glm::dmat4 m(1.0);
-  if (p.contains("offset")) {
-    auto t = point_param(p["offset"], "offset");
-    if (!t) return t.error();
-    m[3] = glm::dvec4(*t, 1.0);
-  } else if (p.contains("matrix")) {
-    const json& a = p["matrix"];
-    if (!a.is_array() || a.size() != 16) return make_error("matrix must be 16 numbers, column-major, got " + a.dump());
-    for (int c = 0; c < 4; ++c)
-      for (int r = 0; r < 4; ++r) {
-        const json& v = a[static_cast<std::size_t>(4 * c + r)];
-        if (!v.is_number())
-          return make_error("matrix[" + std::to_string(4 * c + r) + "] must be a number, got " + v.dump());
-        m[c][r] = v.get<double>();
-      }
+  if (p.offset && p.matrix) return make_error("give an \"offset\" or a \"matrix\", not both");
+  if (p.offset) {
+    m[3] = glm::dvec4(*p.offset, 1.0);
+  } else if (p.matrix) {
+    m = to_matrix(*p.matrix);
     if (Status s = check_matrix(m); !s) return s.error();
   } else {
     return make_error("needs an \"offset\" [x, y, z] or a \"matrix\" (16 numbers)");
@@ -592,10 +709,10 @@ Result<glm::dmat4> matrix_param(const json& p) {
   return m;
 }
 
-Status object_transform(CommandContext& ctx) {
-  auto m = matrix_param(ctx.params);
+Status object_transform(CommandContext& ctx, const ObjectsPlaced& p) {
+  auto m = placement_matrix(p);
   if (!m) return m.error();
-  for (ObjectId id : ids_param(ctx.params, "objects")) {
+  for (ObjectId id : p.objects) {
     auto obj = object(ctx, id);
     if (!obj) return obj.error();
     if ((*obj)["kind"] == kLayer) return make_error("object " + std::to_string(id) + " is a layer");
@@ -606,14 +723,14 @@ Status object_transform(CommandContext& ctx) {
   return {};
 }
 
-Status object_copy(CommandContext& ctx) {
+Status object_copy(CommandContext& ctx, const ObjectsCopied& p) {
   glm::dmat4 m(1.0);
-  if (ctx.params.contains("offset") || ctx.params.contains("matrix")) {
-    auto mm = matrix_param(ctx.params);
+  if (p.offset || p.matrix) {
+    auto mm = placement_matrix(p);
     if (!mm) return mm.error();
     m = *mm;
   }
-  for (ObjectId id : ids_param(ctx.params, "objects")) {
+  for (ObjectId id : p.objects) {
     auto obj = object(ctx, id);
     if (!obj) return obj.error();
     if ((*obj)["kind"] == kLayer) return make_error("object " + std::to_string(id) + " is a layer");
@@ -630,24 +747,25 @@ Status object_copy(CommandContext& ctx) {
 
 // --- mirror twins -------------------------------------------------------------
 
-Result<glm::dmat4> mirror_matrix(const json& plane) {
-  if (!plane.is_array() || plane.size() != 4) return make_error("plane must be [nx, ny, nz, d] (n.x = d)");
-  for (std::size_t k = 0; k < 4; ++k)
-    if (!plane[k].is_number() || !std::isfinite(plane[k].get<double>()))
-      return make_error("plane[" + std::to_string(k) + "] must be a finite number, got " + text(plane[k]));
-  glm::dvec3 n(plane[0].get<double>(), plane[1].get<double>(), plane[2].get<double>());
+Result<glm::dmat4> mirror_matrix(const Rgba& plane) {
+  glm::dvec3 n(plane[0], plane[1], plane[2]);
   const double len = glm::length(n);
   if (!(len > 0.0) || !std::isfinite(len)) return make_error("the mirror plane's normal is zero (or overflows)");
-  if (std::abs(plane[3].get<double>() / len) > kMaxCoordinateMm)
+  if (std::abs(plane[3] / len) > kMaxCoordinateMm)
     return make_error("the mirror plane is farther than " + format_number(kMaxCoordinateMm) +
-                      " mm from the origin: d = " + format_number(plane[3].get<double>() / len) + " mm");
-  const double d = plane[3].get<double>() / len;
+                      " mm from the origin: d = " + format_number(plane[3] / len) + " mm");
+  const double d = plane[3] / len;
   n /= len;
   glm::dmat4 m(1.0);
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) m[c][r] = (c == r ? 1.0 : 0.0) - 2.0 * n[c] * n[r];
   m[3] = glm::dvec4(2.0 * d * n, 1.0);
   return m;
+}
+
+// A plane as an object's JSON holds it ([nx, ny, nz, d]; Document::put checked it).
+Rgba plane_of(const json& j) {
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>(), j[3].get<double>()};
 }
 
 // A surface that reaches the mirror plane within kWeldMm has its control
@@ -673,10 +791,10 @@ void weld_to_plane(json& o, const json& plane) {
 }
 
 // A plane [nx, ny, nz, d] (checked by mirror_matrix) with a unit normal, as links keep it.
-json unit_plane(const json& plane) {
-  const glm::dvec3 n(plane[0].get<double>(), plane[1].get<double>(), plane[2].get<double>());
+json unit_plane(const Rgba& plane) {
+  const glm::dvec3 n(plane[0], plane[1], plane[2]);
   const double len = glm::length(n);
-  return {n.x / len, n.y / len, n.z / len, plane[3].get<double>() / len};
+  return {n.x / len, n.y / len, n.z / len, plane[3] / len};
 }
 
 // The plane of a link, as an object's JSON has it (none written: the default).
@@ -688,20 +806,20 @@ json link_plane(const json& obj) {
 // The mirror image of an object (drawn or edited on one side of the car's
 // centre plane), linked to it with the plane: editing either one later
 // updates the other, in the same transaction (keep_mirror_twins), until unlinked.
-Status object_mirror(CommandContext& ctx) {
-  const ObjectId id = id_param(ctx.params, "object");
+Status object_mirror(CommandContext& ctx, const ObjectMirror& p) {
+  const ObjectId id = p.object;
   auto obj = object(ctx, id);
   if (!obj) return obj.error();
   if ((*obj)["kind"] == kLayer) return make_error("object " + std::to_string(id) + " is a layer");
-  auto m = mirror_matrix(ctx.params.at("plane"));
+  auto m = mirror_matrix(p.plane);
   if (!m) return m.error();
-  const json plane = unit_plane(ctx.params.at("plane"));
+  const json plane = unit_plane(p.plane);
   weld_to_plane(*obj, plane);
   json twin = *obj;
   const ObjectId twin_id = ctx.doc.allocate_id();
   twin["id"] = twin_id;
   transform_object(twin, *m);
-  if (ctx.params.value("link", true)) {
+  if (p.link) {
     twin["mirror_twin"] = id;
     (*obj)["mirror_twin"] = twin_id;
     twin["mirror_plane"] = (*obj)["mirror_plane"] = plane;
@@ -716,8 +834,8 @@ Status object_mirror(CommandContext& ctx) {
 
 // Rewrites an object's linked twin as its mirror image, about the given plane
 // (which the link keeps from then on) or the link's own.
-Status object_mirror_update(CommandContext& ctx) {
-  const ObjectId id = id_param(ctx.params, "object");
+Status object_mirror_update(CommandContext& ctx, const MirrorUpdate& p) {
+  const ObjectId id = p.object;
   auto obj = object(ctx, id);
   if (!obj) return obj.error();
   if (!obj->contains("mirror_twin")) return make_error("object " + std::to_string(id) + " has no mirror twin");
@@ -725,10 +843,10 @@ Status object_mirror_update(CommandContext& ctx) {
   auto twin_now = object(ctx, twin_id);
   if (!twin_now)
     return make_error("object " + std::to_string(id) + "'s mirror twin " + std::to_string(twin_id) + " is gone");
-  const bool given = ctx.params.contains("plane");
-  auto m = mirror_matrix(given ? ctx.params["plane"] : link_plane(*obj));
+  const bool given = p.plane.has_value();
+  auto m = mirror_matrix(given ? *p.plane : plane_of(link_plane(*obj)));
   if (!m) return m.error();
-  const json plane = given ? unit_plane(ctx.params["plane"]) : link_plane(*obj);  // a link's is kept as it is
+  const json plane = given ? unit_plane(*p.plane) : link_plane(*obj);  // a link's is kept as it is
   json welded = *obj;
   weld_to_plane(welded, plane);
   if (given) welded["mirror_plane"] = plane;
@@ -742,8 +860,8 @@ Status object_mirror_update(CommandContext& ctx) {
   return ctx.tx.put(twin);
 }
 
-Status object_unlink_mirror(CommandContext& ctx) {
-  for (ObjectId id : ids_param(ctx.params, "objects")) {
+Status object_unlink_mirror(CommandContext& ctx, const Objects& p) {
+  for (ObjectId id : p.objects) {
     auto obj = object(ctx, id);
     if (!obj) return obj.error();
     if (!obj->contains("mirror_twin")) continue;
@@ -760,8 +878,8 @@ Status object_unlink_mirror(CommandContext& ctx) {
   return {};
 }
 
-Status object_delete(CommandContext& ctx) {
-  for (ObjectId id : ids_param(ctx.params, "objects")) {
+Status object_delete(CommandContext& ctx, const Objects& p) {
+  for (ObjectId id : p.objects) {
     auto obj = object(ctx, id);
     if (!obj) return obj.error();
     if ((*obj)["kind"] == kLayer) {
@@ -781,27 +899,33 @@ Status object_delete(CommandContext& ctx) {
   return {};
 }
 
-Status object_set_style(CommandContext& ctx) {
-  if (Status st = check_style(ctx.params); !st) return st;
-  for (ObjectId id : ids_param(ctx.params, "objects")) {
+Status object_set_style(CommandContext& ctx, const SetStyle& p) {
+  for (ObjectId id : p.objects) {
+    if (!ctx.doc.contains(id)) return make_error("no object " + std::to_string(id));
+    Style style;  // an object without a style gets the default one, then the change
+    if (const auto* s = ctx.doc.registry().try_get<Style>(ctx.doc.entity(id))) style = *s;
+    if (p.colour)
+      for (std::size_t k = 0; k < 4; ++k) style.colour[k] = static_cast<float>((*p.colour)[k]);
+    if (p.width_mm) style.width_mm = *p.width_mm;
+    if (ctx.doc.registry().has<Style>(ctx.doc.entity(id))) {
+      if (Status s = ctx.tx.patch<Style>(id, [&](Style& k) { k = style; }); !s) return s;
+      continue;
+    }
     auto obj = object(ctx, id);
     if (!obj) return obj.error();
-    json& style = (*obj)["style"];
-    if (style.is_null()) style = *style_from(json::object());
-    if (ctx.params.contains("colour")) style["colour"] = ctx.params["colour"];
-    if (ctx.params.contains("width_mm")) style["width_mm"] = ctx.params["width_mm"];
+    (*obj)["style"] = {{"colour", {style.colour[0], style.colour[1], style.colour[2], style.colour[3]}},
+                       {"width_mm", style.width_mm}};
     if (Status s = ctx.tx.put(*obj); !s) return s;
   }
   return {};
 }
 
-Status object_set_layer(CommandContext& ctx) {
-  const ObjectId layer = id_param(ctx.params, "layer");
-  if (auto l = object(ctx, layer, kLayer); !l) return l.error();
-  for (ObjectId id : ids_param(ctx.params, "objects")) {
+Status object_set_layer(CommandContext& ctx, const SetLayer& p) {
+  if (auto l = typed<Layer>(ctx, p.layer, kLayer); !l) return l.error();
+  for (ObjectId id : p.objects) {
     auto obj = object(ctx, id);
     if (!obj) return obj.error();
-    (*obj)["layer"] = layer;
+    (*obj)["layer"] = p.layer;
     if (Status s = ctx.tx.put(*obj); !s) return s;
   }
   return {};
@@ -817,10 +941,9 @@ Result<geom::NurbsCurve> curve_of(CommandContext& ctx, ObjectId id) {
   return curve_from_json((*obj)["curve"], "object " + std::to_string(id));
 }
 
-Status surface_create(CommandContext& ctx, const std::string& construction) {
-  auto style = style_from(ctx.params);
-  if (!style) return style.error();
-  std::vector<ObjectId> ids = ids_param(ctx.params, "curves");
+Status surface_create(CommandContext& ctx, const SurfaceCreate& p, const std::string& construction) {
+  const json style = style_json(p);
+  std::vector<ObjectId> ids = p.curves;
   std::vector<geom::NurbsCurve> curves;
   for (ObjectId id : ids) {
     auto c = curve_of(ctx, id);
@@ -837,23 +960,19 @@ Status surface_create(CommandContext& ctx, const std::string& construction) {
     if (Status st = need(2); !st) return st;
     s = geom::ruled_surface(curves[0], curves[1]);
   } else if (construction == "loft") {
-    auto degree_v = int_param(ctx.params, "degree_v", 3, 1, geom::kInterpolationMaxDegree);
-    if (!degree_v) return degree_v.error();
-    auto l = geom::loft(curves, {.degree_v = *degree_v});
+    auto l = geom::loft(curves, {.degree_v = p.degree_v});
     if (!l) return l.error();
     s = std::move(l->surface);
-  } else if (construction == "sweep" && ctx.params.contains("path")) {
+  } else if (construction == "sweep" && p.path) {
     // The paper's sweep: the basis curve dragged along a path; the path becomes a curve too.
     if (Status st = need(1); !st) return st;
-    auto path_points = points_param(ctx.params, "path", kMaxCurvePoints);
-    if (!path_points) return path_points.error();
-    const std::vector<geom::Vec3>& pts = *path_points;
-    auto layer = target_layer(ctx);
+    const std::vector<geom::Vec3>& pts = *p.path;
+    auto layer = target_layer(ctx, p.layer);
     if (!layer) return layer.error();
     const ObjectId path_id = ctx.doc.allocate_id();
-    auto path = curve_object(path_id, *layer, *style, pts, 3);
+    auto path = curve_object(path_id, *layer, style, pts, 3);
     if (!path) return make_error("the sweep's path: " + path.error().message);
-    for (const geom::Vec3& p : pts) (*path)["passage"].push_back({p.x, p.y, p.z});
+    for (const geom::Vec3& q : pts) (*path)["passage"].push_back({q.x, q.y, q.z});
     auto path_curve = curve_from_json((*path)["curve"], "the sweep's path");
     if (!path_curve) return path_curve.error();
     s = geom::sweep(curves[0], *path_curve);
@@ -866,54 +985,48 @@ Status surface_create(CommandContext& ctx, const std::string& construction) {
     s = geom::sweep(curves[0], curves[1]);
   } else if (construction == "t_type") {
     if (Status st = need(2); !st) return st;
-    auto tolerance = number_param(ctx.params, "crossing_tolerance_mm", 2.0, kMinToleranceMm, kMaxCoordinateMm);
-    if (!tolerance) return tolerance.error();
-    s = geom::t_type_surface(curves[0], curves[1], {.crossing_tolerance = *tolerance});
+    s = geom::t_type_surface(curves[0], curves[1], {.crossing_tolerance = p.crossing_tolerance_mm});
   } else if (construction == "coons") {
     if (Status st = need(4); !st) return st;
-    auto tolerance = number_param(ctx.params, "corner_tolerance_mm", 0.5, kMinToleranceMm, kMaxCoordinateMm);
-    if (!tolerance) return tolerance.error();
-    s = geom::coons_surface(curves, {.corner_tolerance = *tolerance});
+    s = geom::coons_surface(curves, {.corner_tolerance = p.corner_tolerance_mm});
   } else if (construction == "extrude") {
     if (Status st = need(1); !st) return st;
-    auto offset = point_param(ctx.params.at("offset"), "offset");
-    if (!offset) return offset.error();
-    s = geom::extrude(curves[0], *offset);
+    s = geom::extrude(curves[0], p.offset);
   }
   if (!s) return s.error();
-  auto layer = target_layer(ctx);
+  auto layer = target_layer(ctx, p.layer);
   if (!layer) return layer.error();
   const ObjectId id = ctx.doc.allocate_id();
   ctx.created.push_back(id);
-  json params = ctx.params;
+  json params = ctx.params.is_object() ? ctx.params : json::object();  // as given: what it was made with
   params.erase("curves");
   params.erase("path");
   return ctx.tx.put({{"id", id},
                      {"kind", kSurface},
                      {"layer", *layer},
-                     {"style", *style},
+                     {"style", style},
                      {"surface", surface_to_json(*s)},
                      {"construction", construction},
                      {"sources", ids},
                      {"parameters", params}});
 }
-Status surface_ruled(CommandContext& c) { return surface_create(c, "ruled"); }
-Status surface_loft(CommandContext& c) { return surface_create(c, "loft"); }
-Status surface_sweep(CommandContext& c) { return surface_create(c, "sweep"); }
-Status surface_t_type(CommandContext& c) { return surface_create(c, "t_type"); }
-Status surface_coons(CommandContext& c) { return surface_create(c, "coons"); }
-Status surface_extrude(CommandContext& c) { return surface_create(c, "extrude"); }
+Status surface_ruled(CommandContext& c, const SurfaceRuled& p) { return surface_create(c, p, "ruled"); }
+Status surface_loft(CommandContext& c, const SurfaceLoft& p) { return surface_create(c, p, "loft"); }
+Status surface_sweep(CommandContext& c, const SurfaceSweep& p) { return surface_create(c, p, "sweep"); }
+Status surface_t_type(CommandContext& c, const SurfaceTType& p) { return surface_create(c, p, "t_type"); }
+Status surface_coons(CommandContext& c, const SurfaceCoons& p) { return surface_create(c, p, "coons"); }
+Status surface_extrude(CommandContext& c, const SurfaceExtrude& p) { return surface_create(c, p, "extrude"); }
 
 // --- document state -----------------------------------------------------------
 
-Status mirror_toggle(CommandContext& ctx) {
+Status mirror_toggle(CommandContext& ctx, const MirrorToggle& p) {
   json settings = ctx.doc.settings_json();
-  settings["mirror"] = ctx.params.contains("on") ? ctx.params["on"].get<bool>() : !settings["mirror"].get<bool>();
+  settings["mirror"] = p.on.value_or(!ctx.doc.settings().mirror);
   return ctx.tx.set_settings(settings);
 }
 
-Status workspace_set(CommandContext& ctx) {
-  auto m = matrix_param(ctx.params);
+Status workspace_set(CommandContext& ctx, const WorkspaceSet& p) {
+  auto m = placement_matrix(p);
   if (!m) return m.error();
   json settings = ctx.doc.settings_json();
   json w = json::array();
@@ -923,21 +1036,15 @@ Status workspace_set(CommandContext& ctx) {
   return ctx.tx.set_settings(settings);
 }
 
-Status guide_create(CommandContext& ctx) {
-  auto points = points_param(ctx.params, "points", std::numeric_limits<std::size_t>::max());
-  if (!points) return points.error();
+Status guide_create(CommandContext& ctx, const GuideCreate& p) {
+  if (p.points.empty()) return make_error("a guide needs at least one point");
   json pts = json::array();
-  for (const geom::Vec3& v : *points) pts.push_back({v.x, v.y, v.z});
-  if (pts.empty()) return make_error("a guide needs at least one point");
-  auto layer = target_layer(ctx);
+  for (const geom::Vec3& v : p.points) pts.push_back({v.x, v.y, v.z});
+  auto layer = target_layer(ctx, p.layer);
   if (!layer) return layer.error();
   const ObjectId id = ctx.doc.allocate_id();
   ctx.created.push_back(id);
-  return ctx.tx.put({{"id", id},
-                     {"kind", kGuide},
-                     {"layer", *layer},
-                     {"shape", ctx.params.value("shape", "polyline")},
-                     {"points", pts}});
+  return ctx.tx.put({{"id", id}, {"kind", kGuide}, {"layer", *layer}, {"shape", p.shape}, {"points", pts}});
 }
 
 }  // namespace
@@ -953,7 +1060,7 @@ Status keep_mirror_twins(Document& doc, Transaction& tx, std::vector<ObjectId>& 
     if (c.after.is_null() && c.before.json().is_object()) erased.push_back(c.before.json());
   }
   const auto was_changed = [&](ObjectId id) { return std::find(changed.begin(), changed.end(), id) != changed.end(); };
-  const auto run = [&](Status (*command)(CommandContext&), const json& params, std::vector<ObjectId>* made) {
+  const auto run = [&](Status (*command)(CommandContext&), const json& params, std::vector<ObjectId>* made) {  // typed entries
     CommandContext ctx{doc, tx, params, {}};
     Status s = command(ctx);
     if (s && made) made->insert(made->end(), ctx.created.begin(), ctx.created.end());
@@ -965,7 +1072,7 @@ Status keep_mirror_twins(Document& doc, Transaction& tx, std::vector<ObjectId>& 
     const auto* link = doc.registry().try_get<MirrorTwin>(doc.entity(id));
     const ObjectId twin = link ? link->twin : 0;
     if (twin == 0 || !doc.contains(twin) || was_changed(twin)) continue;
-    if (Status s = run(object_mirror_update, {{"object", id}}, nullptr); !s)
+    if (Status s = run(&run_typed<MirrorUpdate, object_mirror_update>, {{"object", id}}, nullptr); !s)
       return make_error("object " + std::to_string(id) + "'s mirror twin " + std::to_string(twin) + ": " +
                         s.error().message);
   }
@@ -988,7 +1095,7 @@ Status keep_mirror_twins(Document& doc, Transaction& tx, std::vector<ObjectId>& 
   const std::vector<ObjectId> made = created;
   for (const ObjectId id : made)
     if (const auto o = doc.get(id); o && (*o)["kind"] != kLayer)
-      if (Status s = run(object_mirror, {{"object", id}, {"plane", plane}}, &created); !s)
+      if (Status s = run(&run_typed<ObjectMirror, object_mirror>, {{"object", id}, {"plane", plane}}, &created); !s)
         return make_error("the mirror image of object " + std::to_string(id) + ": " + s.error().message);
   return {};
 }
@@ -996,46 +1103,32 @@ Status keep_mirror_twins(Document& doc, Transaction& tx, std::vector<ObjectId>& 
 }  // namespace spatial::document
 
 using namespace spatial::document;
-SPATIAL_REGISTER_COMMAND("layer.create", "Create a layer {name, activate}", layer_create)
-SPATIAL_REGISTER_COMMAND("layer.set_visible", "Show or hide a layer {layer, visible}", layer_set_visible)
-SPATIAL_REGISTER_COMMAND("layer.set_locked", "Lock or unlock a layer {layer, locked}", layer_set_locked)
-SPATIAL_REGISTER_COMMAND("layer.rename", "Rename a layer {layer, name}", layer_rename)
-SPATIAL_REGISTER_COMMAND("layer.set_active", "Choose the active layer {layer}", layer_set_active)
-SPATIAL_REGISTER_COMMAND("stroke.draw",
-                         "A rough-sketch line {samples (at most 100000), colour, width_mm (0, 1000], layer, "
-                         "tolerance_mm [0.001, 100]}",
-                         stroke_draw)
-SPATIAL_REGISTER_COMMAND("stroke.erase_part",
-                         "Rub out samples from..to of a stroke, keeping the rest {stroke, from, to}", stroke_erase_part)
-SPATIAL_REGISTER_COMMAND("ribbon.draw",
-                         "A surface-sketch ribbon {samples (with orientations), widths_mm, colour, layer}", ribbon_draw)
-SPATIAL_REGISTER_COMMAND("ribbon.erase_part",
-                         "Rub out samples from..to of a ribbon, keeping the rest {ribbon, from, to}", ribbon_erase_part)
-SPATIAL_REGISTER_COMMAND(
-    "curve.create", "An interpolating NURBS curve {points (at most 10000), degree [1, 15], colour, width_mm, layer}",
-    curve_create)
-SPATIAL_REGISTER_COMMAND("curve.move_point", "Move a passage point {curve, index, position}", curve_move_point)
-SPATIAL_REGISTER_COMMAND("surface.move_point", "Move a control point {surface, i, j, position}", surface_move_point)
-SPATIAL_REGISTER_COMMAND("object.move", "Move or transform objects {objects, offset | matrix}", object_transform)
-SPATIAL_REGISTER_COMMAND("object.copy", "Copy objects {objects, offset | matrix}", object_copy)
-SPATIAL_REGISTER_COMMAND("object.mirror",
-                         "The mirror image of an object, linked {object, plane: [nx, ny, nz, d], link}", object_mirror)
-SPATIAL_REGISTER_COMMAND("object.mirror_update",
-                         "Rewrite an object's linked twin as its mirror image {object, plane (default: the link's)}",
-                         object_mirror_update)
-SPATIAL_REGISTER_COMMAND("object.unlink_mirror", "Unlink mirror twins {objects}", object_unlink_mirror)
-SPATIAL_REGISTER_COMMAND("object.delete", "Delete objects (a layer with its contents) {objects}", object_delete)
-SPATIAL_REGISTER_COMMAND("object.set_style", "Colour and width {objects, colour, width_mm}", object_set_style)
-SPATIAL_REGISTER_COMMAND("object.set_layer", "Move objects to a layer {objects, layer}", object_set_layer)
-SPATIAL_REGISTER_COMMAND("surface.create_ruled", "Ruled surface {curves: [a, b]}", surface_ruled)
-SPATIAL_REGISTER_COMMAND("surface.create_loft", "Lofted surface {curves: [...], degree_v}", surface_loft)
-SPATIAL_REGISTER_COMMAND("surface.create_sweep",
-                         "Swept surface {curves: [profile, path]} or {curves: [profile], path: [points]} (the path "
-                         "made a curve too)",
-                         surface_sweep)
-SPATIAL_REGISTER_COMMAND("surface.create_t_type", "T-type surface {curves: [profile, rail]}", surface_t_type)
-SPATIAL_REGISTER_COMMAND("surface.create_coons", "Coons surface {curves: [4 boundaries]}", surface_coons)
-SPATIAL_REGISTER_COMMAND("surface.create_extrude", "Extrusion {curves: [curve], offset}", surface_extrude)
-SPATIAL_REGISTER_COMMAND("mirror.toggle", "Mirror drawing on or off {on}", mirror_toggle)
-SPATIAL_REGISTER_COMMAND("workspace.set", "The workspace transform {matrix}", workspace_set)
-SPATIAL_REGISTER_COMMAND("guide.create", "A guide line or structure {shape, points}", guide_create)
+SPATIAL_REGISTER_TYPED_COMMAND("layer.create", "Create a layer", LayerCreate, layer_create)
+SPATIAL_REGISTER_TYPED_COMMAND("layer.set_visible", "Show or hide a layer", LayerVisible, layer_set_visible)
+SPATIAL_REGISTER_TYPED_COMMAND("layer.set_locked", "Lock or unlock a layer", LayerLocked, layer_set_locked)
+SPATIAL_REGISTER_TYPED_COMMAND("layer.rename", "Rename a layer", LayerRename, layer_rename)
+SPATIAL_REGISTER_TYPED_COMMAND("layer.set_active", "Choose the layer new objects go on", LayerActive, layer_set_active)
+SPATIAL_REGISTER_TYPED_COMMAND("stroke.draw", "A rough-sketch line: the pen's samples, fitted by a B-spline", StrokeDraw, stroke_draw)
+SPATIAL_REGISTER_TYPED_COMMAND("stroke.erase_part", "Rub out samples from..to of a stroke, keeping the rest as strokes", StrokeErase, stroke_erase_part)
+SPATIAL_REGISTER_TYPED_COMMAND("ribbon.draw", "A surface-sketch ribbon: samples with orientations and a width at each", RibbonDraw, ribbon_draw)
+SPATIAL_REGISTER_TYPED_COMMAND("ribbon.erase_part", "Rub out samples from..to of a ribbon, keeping the rest as ribbons", RibbonErase, ribbon_erase_part)
+SPATIAL_REGISTER_TYPED_COMMAND("curve.create", "A NURBS curve through clicked points", CurveCreate, curve_create)
+SPATIAL_REGISTER_TYPED_COMMAND("curve.move_point", "Move a curve's passage point (the curve is re-interpolated)", CurveMovePoint, curve_move_point)
+SPATIAL_REGISTER_TYPED_COMMAND("surface.move_point", "Move a surface's control point (it no longer follows its curves)", SurfaceMovePoint, surface_move_point)
+SPATIAL_REGISTER_TYPED_COMMAND("object.move", "Move or transform objects by an offset or an affine matrix", ObjectsPlaced, object_transform)
+SPATIAL_REGISTER_TYPED_COMMAND("object.copy", "Copy objects, placed by an offset or an affine matrix", ObjectsCopied, object_copy)
+SPATIAL_REGISTER_TYPED_COMMAND("object.mirror", "The mirror image of an object, linked to it", ObjectMirror, object_mirror)
+SPATIAL_REGISTER_TYPED_COMMAND("object.mirror_update", "Rewrite an object's linked twin as its mirror image", MirrorUpdate, object_mirror_update)
+SPATIAL_REGISTER_TYPED_COMMAND("object.unlink_mirror", "Unlink mirror twins", Objects, object_unlink_mirror)
+SPATIAL_REGISTER_TYPED_COMMAND("object.delete", "Delete objects (a layer with everything on it)", Objects, object_delete)
+SPATIAL_REGISTER_TYPED_COMMAND("object.set_style", "Set objects' colour and width", SetStyle, object_set_style)
+SPATIAL_REGISTER_TYPED_COMMAND("object.set_layer", "Move objects to a layer", SetLayer, object_set_layer)
+SPATIAL_REGISTER_TYPED_COMMAND("surface.create_ruled", "A ruled surface between two curves", SurfaceRuled, surface_ruled)
+SPATIAL_REGISTER_TYPED_COMMAND("surface.create_loft", "A surface lofted through two or more sections", SurfaceLoft, surface_loft)
+SPATIAL_REGISTER_TYPED_COMMAND("surface.create_sweep", "A profile swept along a path (a curve, or points that become one)", SurfaceSweep, surface_sweep)
+SPATIAL_REGISTER_TYPED_COMMAND("surface.create_t_type", "A T-type surface: a profile moved along a rail it crosses", SurfaceTType, surface_t_type)
+SPATIAL_REGISTER_TYPED_COMMAND("surface.create_coons", "A Coons patch from four boundary curves", SurfaceCoons, surface_coons)
+SPATIAL_REGISTER_TYPED_COMMAND("surface.create_extrude", "A curve extruded along an offset", SurfaceExtrude, surface_extrude)
+SPATIAL_REGISTER_TYPED_COMMAND("mirror.toggle", "Mirror drawing on or off", MirrorToggle, mirror_toggle)
+SPATIAL_REGISTER_TYPED_COMMAND("workspace.set", "The workspace transform (document -> screen frame)", WorkspaceSet, workspace_set)
+SPATIAL_REGISTER_TYPED_COMMAND("guide.create", "A guide line or a known structure", GuideCreate, guide_create)

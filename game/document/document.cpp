@@ -1,4 +1,5 @@
 #include "game/document/document.h"
+#include "game/document/packed_doubles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -46,7 +47,33 @@ bool is_id(const json& j) {
   return j.is_number_integer() && j.get<std::int64_t>() >= 0 && j.get<std::int64_t>() <= std::int64_t(kMaxObjectId);
 }
 
+// Packed arrays (packed_doubles.h: the database loader's), read straight into
+// their components with the same checks as the JSON readers below.
+void check_finite(double v, const std::string& what, std::size_t i) {
+  if (!std::isfinite(v)) throw ReadError(what + "[" + std::to_string(i) + "] is not finite");
+}
+void check_bounded(double v, const std::string& what, std::size_t i) {
+  check_finite(v, what, i);
+  if (!(std::abs(v) <= kMaxFileValue))
+    throw ReadError(what + "[" + std::to_string(i) + "] holds " + std::to_string(v) + ", beyond the +-1e9 a document may hold");
+}
+const PackedDoubles& rows_of(const std::optional<PackedDoubles>& p, std::uint32_t columns, const std::string& what,
+                             const char* shape) {
+  if (p->columns != columns) throw ReadError(what + " must be an array of " + shape);
+  return *p;
+}
+
 std::vector<geom::Vec3> vec3s(const json& j, const std::string& what) {
+  if (const auto packed = packed_doubles(j)) {
+    const PackedDoubles& p = rows_of(packed, 3, what, "[x, y, z]");
+    std::vector<geom::Vec3> out(p.rows());
+    for (std::size_t r = 0; r < out.size(); ++r)
+      for (int c = 0; c < 3; ++c) {
+        out[r][c] = p.at(3 * r + static_cast<std::size_t>(c));
+        check_bounded(out[r][c], what, r);
+      }
+    return out;
+  }
   if (!j.is_array()) throw ReadError(what + " must be an array");
   std::vector<geom::Vec3> out;
   out.reserve(j.size());
@@ -62,6 +89,20 @@ json vec3s_json(const std::vector<geom::Vec3>& v) {
 
 
 std::vector<PenSample> samples(const json& j, const std::string& what) {
+  if (const auto packed = packed_doubles(j)) {
+    const PackedDoubles& p = rows_of(packed, 8, what, "[t, x, y, z, qw, qx, qy, qz]");
+    std::vector<PenSample> out(p.rows());
+    for (std::size_t r = 0; r < out.size(); ++r) {
+      double v[8];
+      for (std::size_t c = 0; c < 8; ++c) {
+        v[c] = p.at(8 * r + c);
+        if (c >= 1 && c <= 3) check_bounded(v[c], what, r);
+        else check_finite(v[c], what, r);
+      }
+      out[r] = {v[0], {v[1], v[2], v[3]}, glm::dquat(v[4], v[5], v[6], v[7])};
+    }
+    return out;
+  }
   if (!j.is_array()) throw ReadError(what + " must be an array");
   std::vector<PenSample> out;
   out.reserve(j.size());
@@ -77,6 +118,12 @@ std::vector<PenSample> samples(const json& j, const std::string& what) {
 }
 
 std::vector<double> doubles(const json& j, const std::string& what) {
+  if (const auto packed = packed_doubles(j)) {
+    const PackedDoubles& p = rows_of(packed, 0, what, "numbers");
+    std::vector<double> out(p.count);
+    for (std::size_t k = 0; k < out.size(); ++k) check_bounded(out[k] = p.at(k), what, k);
+    return out;
+  }
   if (!j.is_array()) throw ReadError(what + " must be an array");
   std::vector<double> out;
   for (std::size_t i = 0; i < j.size(); ++i) out.push_back(bounded(j[i], what + "[" + std::to_string(i) + "]"));
@@ -364,6 +411,8 @@ Status Document::put(const json& in) {
   } catch (const ReadError& e) {
     return make_error(e.what());
   }
+  // What is kept as JSON is plain JSON (a packed array from the loader in an unknown field: made plain).
+  if (!unpack_doubles(rest)) return make_error(what + ": holds bytes that are not numbers");
   obj.extra = std::move(rest);
   states_.erase(id);
   // An existing object keeps its entity: its components are replaced, those it no longer has removed.
@@ -523,18 +572,8 @@ Status Document::from_json(const json& j, std::vector<std::string>* problems) {
           note_id(id);
           continue;
         }
-        if (o.value("kind", json()) == kLayer)
-          for (const char* key : {"name", "visible", "locked"})
-            if (auto f = o.find(key); f != o.end() && (key[0] == 'n' ? !f->is_string() : !f->is_boolean()))
-              problem(where + " (layer " + std::to_string(id) + "): \"" + key + "\" must be " +
-                      (key[0] == 'n' ? "a string" : "true or false") + ", not " + f->dump() + "; " +
-                      (key[0] == 'n' ? "the layer is unnamed" : key[0] == 'v' ? "the layer is shown" : "the layer is unlocked"));
       }
-      if (Status s = put(o); !s) {
-        problem(where + ": " + s.error().message);
-        damaged_.push_back(o);
-        if (o.is_object() && o.contains("id") && is_id(o["id"])) note_id(o["id"].get<ObjectId>());  // never made again
-      }
+      put_loaded(o, where, problems);
     }
   }
   if (auto it = j.find("next_id"); it != j.end()) {
@@ -545,6 +584,37 @@ Status Document::from_json(const json& j, std::vector<std::string>* problems) {
               std::to_string(next_id_));
   }
   return {};
+}
+
+void Document::put_loaded(const json& o, const std::string& where, std::vector<std::string>* problems) {
+  const auto problem = [&](std::string text) {
+    if (problems) problems->push_back(std::move(text));
+  };
+  if (o.is_object() && o.contains("id") && is_id(o["id"]) && o.value("kind", json()) == kLayer)
+    for (const char* key : {"name", "visible", "locked"})
+      if (auto f = o.find(key); f != o.end() && (key[0] == 'n' ? !f->is_string() : !f->is_boolean()))
+        problem(where + " (layer " + std::to_string(o["id"].get<ObjectId>()) + "): \"" + key + "\" must be " +
+                (key[0] == 'n' ? "a string" : "true or false") + ", not " + f->dump() + "; " +
+                (key[0] == 'n' ? "the layer is unnamed" : key[0] == 'v' ? "the layer is shown" : "the layer is unlocked"));
+  if (Status s = put(o); !s) {
+    problem(where + ": " + s.error().message);
+    json kept = o;  // as it came, in plain JSON
+    (void)unpack_doubles(kept);
+    damaged_.push_back(std::move(kept));
+    if (o.is_object() && o.contains("id") && is_id(o["id"])) note_id(o["id"].get<ObjectId>());  // never made again
+  }
+}
+
+void Document::load_object(const json& o, const std::string& where, std::vector<std::string>* problems) {
+  if (o.is_object() && o.contains("id") && is_id(o["id"]) && contains(o["id"].get<ObjectId>())) {
+    if (problems)
+      problems->push_back(where + ": id " + std::to_string(o["id"].get<ObjectId>()) +
+                          " is already loaded; this one is kept aside unchanged (not shown) and written back at the "
+                          "next save");
+    damaged_.push_back(o);
+    return;
+  }
+  put_loaded(o, where, problems);
 }
 
 std::uint64_t Document::hash() const {

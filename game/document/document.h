@@ -233,6 +233,11 @@ class Document {
   // Replaces everything. Damaged objects are skipped and reported in
   // `problems` (their raw JSON is kept aside so a re-save does not lose them).
   Status from_json(const nlohmann::json& j, std::vector<std::string>* problems = nullptr);
+  // One more object of a load, for loaders that read objects one at a time
+  // (the document database): put, or, when it cannot be read or its id is
+  // taken, kept aside as damaged (written back as it came) with a problem in
+  // `problems` that `where` names.
+  void load_object(const nlohmann::json& object, const std::string& where, std::vector<std::string>* problems);
   void clear();
 
   // FNV-1a of the canonical JSON (keys sorted, next_id, site and id_blocks
@@ -247,6 +252,7 @@ class Document {
   std::unordered_map<ObjectId, ecs::Entity> entities_;
   mutable std::unordered_map<ObjectId, ObjectState> states_;  // state()'s
   void note_id(ObjectId id);  // an id the document holds or made: next_id_, the used blocks
+  void put_loaded(const nlohmann::json& object, const std::string& where, std::vector<std::string>* problems);
   std::uint64_t draw(std::uint64_t lo, std::uint64_t hi);  // uniform in [lo, hi]
   void open_block();
   Settings settings_;

@@ -1,10 +1,13 @@
 #pragma once
 // Commands and the editor. Every change to the document goes through a
-// command: a stable string id ("stroke.draw"), JSON parameters, and a
-// function that changes the document through a Transaction (which records
-// the delta for undo). Commands register themselves (SPATIAL_REGISTER_COMMAND)
-// from the module that owns them; game/document/builtin_commands.cpp holds the
-// document's own.
+// command: a stable string id ("stroke.draw"), parameters, and a function
+// that changes the document through a Transaction (which records the delta
+// for undo). A command's parameters are a typed struct (command_params.h):
+// the JSON it is called with (by tools, edit scripts, the history) is decoded
+// and checked before it runs, with refusals that name the field, and the
+// struct's field list is its schema (`spatial-sketch commands`). Commands
+// register themselves (SPATIAL_REGISTER_TYPED_COMMAND) from the module that
+// owns them; game/document/builtin_commands.cpp holds the document's own.
 //
 //   Editor editor(doc);
 //   editor.execute("layer.create", {{"name", "body"}});
@@ -30,6 +33,7 @@
 #include <string_view>
 
 #include "engine/core/static_registry.h"
+#include "game/document/command_params.h"
 #include "game/document/document.h"
 #include "game/document/history.h"
 
@@ -46,9 +50,21 @@ struct CommandInfo {
   std::string_view id;
   std::string_view summary;
   Status (*run)(CommandContext&);
+  // The JSON Schema of its parameters (command_params.h), for commands
+  // registered with SPATIAL_REGISTER_TYPED_COMMAND; null for one that reads
+  // its JSON itself.
+  nlohmann::json (*schema)() = nullptr;
 };
 using CommandRegistry = core::StaticRegistry<CommandInfo>;
 const CommandInfo* find_command(std::string_view id);
+
+// A typed command's entry: decodes ctx.params into P, then runs F on it.
+template <class P, Status (*F)(CommandContext&, const P&)>
+Status run_typed(CommandContext& ctx) {
+  auto p = param::decode_params<P>(ctx.params);
+  if (!p) return p.error();
+  return F(ctx, *p);
+}
 
 // Appends every executed command to a journal (see journal.h).
 class CommandObserver {
@@ -116,4 +132,13 @@ Status keep_mirror_twins(Document& doc, Transaction& tx, std::vector<ObjectId>& 
   [[maybe_unused]] const bool SPATIAL_DOC_CONCAT(spatial_command_registered_,                                        \
                                                  __LINE__) = ::spatial::document::CommandRegistry::add({id, summary, \
                                                                                                         fn});        \
+  }
+
+// A command whose parameters are the struct `params_type` (command_params.h);
+// fn is Status fn(CommandContext&, const params_type&).
+#define SPATIAL_REGISTER_TYPED_COMMAND(id, summary, params_type, fn)                                           \
+  namespace {                                                                                                  \
+  [[maybe_unused]] const bool SPATIAL_DOC_CONCAT(spatial_command_registered_, __LINE__) =                      \
+      ::spatial::document::CommandRegistry::add({id, summary, &::spatial::document::run_typed<params_type, fn>, \
+                                                 &::spatial::document::param::params_schema<params_type>});    \
   }

@@ -1,6 +1,8 @@
 #include "game/document/guide_import.h"
 
 #include <algorithm>
+#include <optional>
+#include <tuple>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -464,37 +466,33 @@ namespace {
 // scaled by 1e-6 .. 1e6.
 constexpr double kMaxGuideMm = 1e6;
 
-Status guide_import_obj(CommandContext& ctx) {
-  const nlohmann::json& p = ctx.params;
-  const auto shown = [](const nlohmann::json& v) { return v.dump().substr(0, 60); };
-  if (!p.contains("file") || !p["file"].is_string()) return make_error("\"file\" must be a path");
-  geom::Vec3 offset(0.0);
-  if (auto it = p.find("offset"); it != p.end()) {
-    const bool ok = it->is_array() && it->size() == 3 &&
-                    std::all_of(it->begin(), it->end(), [](const nlohmann::json& v) {
-                      return v.is_number() && std::isfinite(v.get<double>()) && std::abs(v.get<double>()) <= kMaxGuideMm;
-                    });
-    if (!ok) return make_error("offset must be [x, y, z] in mm within +-1e6, got " + shown(*it));
-    offset = {(*it)[0].get<double>(), (*it)[1].get<double>(), (*it)[2].get<double>()};
-  }
+struct GuideImport {
+  std::string file;
+  geom::Vec3 offset{0.0};
   double scale = 1.0;
-  if (auto it = p.find("scale"); it != p.end()) {
-    if (!it->is_number() || !(it->get<double>() >= 1e-6 && it->get<double>() <= 1e6))
-      return make_error("scale must be in [1e-6, 1e6], got " + shown(*it));
-    scale = it->get<double>();
+  std::optional<std::string> name;
+  std::optional<ObjectId> layer;
+  static constexpr auto fields() {
+    using P = GuideImport;
+    return std::tuple{param::text("file", &P::file, "the OBJ file (triangles, mm)").required(),
+                      param::point("offset", &P::offset, "where its origin goes, mm (default [0, 0, 0])"),
+                      param::number("scale", &P::scale, "its scale (default 1)", 1e-6, 1e6),
+                      param::text("name", &P::name, "its name, kept with the guide"),
+                      param::id("layer", &P::layer, "the layer it goes on (default: the active layer)")};
   }
-  if (auto it = p.find("name"); it != p.end() && !it->is_string())
-    return make_error("name must be a string, got " + shown(*it));
+};
+
+Status guide_import_obj(CommandContext& ctx, const GuideImport& p) {
+  const geom::Vec3 offset = p.offset;
+  const double scale = p.scale;
   ObjectId layer = ctx.doc.settings().active_layer;
-  if (auto it = p.find("layer"); it != p.end()) {
-    if (!it->is_number_integer() || it->get<std::int64_t>() < 0)
-      return make_error("layer must be a layer's id, got " + shown(*it));
-    layer = it->get<ObjectId>();
+  if (p.layer) {
+    layer = *p.layer;
     const auto obj = ctx.doc.get(layer);
     if (!obj || (*obj)["kind"] != kLayer)
       return make_error("layer " + std::to_string(layer) + " is not a layer of this document");
   }
-  auto triangles = read_obj_triangles(p["file"].get<std::string>());
+  auto triangles = read_obj_triangles(p.file);
   if (!triangles) return triangles.error();
   nlohmann::json points = nlohmann::json::array();
   points.get_ref<nlohmann::json::array_t&>().reserve(triangles->size());
@@ -509,12 +507,12 @@ Status guide_import_obj(CommandContext& ctx) {
   ctx.created.push_back(id);
   nlohmann::json obj = {
       {"id", id}, {"kind", kGuide}, {"layer", layer}, {"shape", "mesh"}, {"points", std::move(points)}};
-  if (ctx.params.contains("name")) obj["name"] = ctx.params["name"];
+  if (p.name) obj["name"] = *p.name;
   return ctx.tx.put(obj);
 }
 
 }  // namespace
 }  // namespace spatial::document
 
-SPATIAL_REGISTER_COMMAND("guide.import_obj", "A known structure from an OBJ file {file, offset, scale, name}",
-                         spatial::document::guide_import_obj)
+SPATIAL_REGISTER_TYPED_COMMAND("guide.import_obj", "A known structure (a package, a hard point) from an OBJ file",
+                               spatial::document::GuideImport, spatial::document::guide_import_obj)

@@ -1,6 +1,7 @@
 #include "game/document/history.h"
 
 #include <algorithm>
+#include <map>
 
 namespace spatial::document {
 
@@ -49,24 +50,33 @@ Delta Transaction::take() {
 }
 
 Status apply_delta(Document& doc, const Delta& d, bool forward) {
-  auto apply = [&](const ObjectChange& c) -> Status {
-    const json& state = (forward ? c.after : c.before).json();
-    if (state.is_null()) {
-      doc.erase(c.id);
-      return {};
+  auto apply = [&](const ObjectChange& c, bool ahead) -> Status {
+    try {
+      const json& state = (ahead ? c.after : c.before).json();  // a stored state is read now
+      if (state.is_null()) {
+        doc.erase(c.id);
+        return {};
+      }
+      return doc.put(state);
+    } catch (const UnreadableState& e) {
+      return make_error(e.what());
     }
-    return doc.put(state);
   };
-  if (forward) {
-    for (const ObjectChange& c : d.objects)
-      if (Status s = apply(c); !s) return s;
-  } else {
-    for (auto it = d.objects.rbegin(); it != d.objects.rend(); ++it)
-      if (Status s = apply(*it); !s) return s;
-  }
+  // All or nothing: forward in order, backward in reverse; when a state cannot
+  // be put (a damaged one), what was applied is put back as it was.
+  std::vector<const ObjectChange*> order;
+  order.reserve(d.objects.size());
+  for (const ObjectChange& c : d.objects) order.push_back(&c);
+  if (!forward) std::reverse(order.begin(), order.end());
+  auto roll_back = [&](std::size_t done, const Status& why) -> Status {
+    for (std::size_t k = done; k-- > 0;) (void)apply(*order[k], !forward);
+    return make_error(why.error().message + " (nothing was changed)");
+  };
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (Status s = apply(*order[k], forward); !s) return roll_back(k, s);
   const json& settings = forward ? d.settings_after : d.settings_before;
   if (!settings.is_null())
-    if (Status s = doc.set_settings(settings); !s) return s;
+    if (Status s = doc.set_settings(settings); !s) return roll_back(order.size(), s);
   return {};
 }
 
@@ -145,10 +155,25 @@ Status History::checkout(Document& doc, NodeId target) {
   const std::vector<NodeId> here = path_to(current_), there = path_to(target);
   std::size_t common = 0;
   while (common < here.size() && common < there.size() && here[common] == there[common]) ++common;
+  // All or nothing: a step that cannot be applied takes the document back to where it was.
+  const NodeId start = current_;
+  auto back = [&](const Status& why) -> Status {
+    // The way it came, back: up to where this node's path meets the start's, then down to the start
+    // (steps that were just applied, so they apply again; a failure stops where it is).
+    const std::vector<NodeId> from_start = path_to(start), here = path_to(current_);
+    std::size_t meet = 0;
+    while (meet < here.size() && meet < from_start.size() && here[meet] == from_start[meet]) ++meet;
+    bool ok = true;
+    while (ok && path_to(current_).size() > meet) ok = bool(undo(doc));
+    for (std::size_t k = meet; ok && k < from_start.size(); ++k) ok = bool(redo(doc, from_start[k]));
+    merge_open_ = 0;
+    return make_error("checking out step " + std::to_string(target) + ": " + why.error().message +
+                      "; the document is back at step " + std::to_string(current_));
+  };
   while (path_to(current_).size() > common)
-    if (Status s = undo(doc); !s) return s;
+    if (Status s = undo(doc); !s) return back(s);
   for (std::size_t k = common; k < there.size(); ++k)
-    if (Status s = redo(doc, there[k]); !s) return s;
+    if (Status s = redo(doc, there[k]); !s) return back(s);
   return {};
 }
 
@@ -267,7 +292,7 @@ json History::node_to_json(const HistoryNode& n) {
   for (const ObjectChange& c : n.delta.objects)
     objects.push_back({{"id", c.id}, {"before", c.before.json()}, {"after", c.after.json()}});
   json j = {{"id", n.id},         {"parent", n.parent}, {"command", n.command},
-            {"params", n.params}, {"objects", objects}, {"time", n.time_s}};
+            {"params", n.params.json()}, {"objects", objects}, {"time", n.time_s}};
   if (!n.delta.settings_before.is_null())
     j["settings_before"] = n.delta.settings_before, j["settings_after"] = n.delta.settings_after;
   if (!n.name.empty()) j["name"] = n.name;
@@ -363,6 +388,194 @@ Result<History> History::from_json(const json& j) {
     return make_error(std::string("history: ") + e.what());
   }
   return h;
+}
+
+// --- Compacting (history.h: see the top of it) ---
+
+namespace {
+
+// A document's objects and settings as the deltas give them: enough to follow
+// the tree without a Document (apply_delta's rules, on states).
+struct States {
+  std::map<ObjectId, ObjectState> objects;
+  json settings;
+
+  void apply(const Delta& d, bool forward) {
+    auto one = [&](const ObjectChange& c) {
+      const ObjectState& state = forward ? c.after : c.before;
+      if (state.is_null())
+        objects.erase(c.id);
+      else
+        objects[c.id] = state;
+    };
+    if (forward) {
+      for (const ObjectChange& c : d.objects) one(c);
+    } else {
+      for (auto it = d.objects.rbegin(); it != d.objects.rend(); ++it) one(*it);
+    }
+    const json& st = forward ? d.settings_after : d.settings_before;
+    if (!st.is_null()) settings = st;
+  }
+  bool operator==(const States& o) const { return objects == o.objects && settings == o.settings; }
+};
+
+States states_of(const Document& doc) {
+  States s;
+  for (ObjectId id : doc.ids()) s.objects.emplace(id, doc.state(id));
+  s.settings = doc.settings_json();
+  return s;
+}
+
+// From the states at `node` back to the root's (undo all the way).
+States undone_to_root(const History& h, NodeId node, States s) {
+  const std::vector<NodeId> path = h.path_to(node);
+  for (auto it = path.rbegin(); it != path.rend(); ++it) s.apply(h.node(*it).delta, false);
+  return s;
+}
+
+// From the root's states on to `node` (redo along its path).
+States redone_to(const History& h, NodeId node, States s) {
+  for (NodeId n : h.path_to(node)) s.apply(h.node(n).delta, true);
+  return s;
+}
+
+// What turns `from` into `to`, object by object (in id order) and the settings.
+Delta delta_between(const States& from, const States& to) {
+  Delta d;
+  auto a = from.objects.begin(), b = to.objects.begin();
+  while (a != from.objects.end() || b != to.objects.end()) {
+    if (b == to.objects.end() || (a != from.objects.end() && a->first < b->first)) {
+      d.objects.push_back({a->first, a->second, nullptr});
+      ++a;
+    } else if (a == from.objects.end() || b->first < a->first) {
+      d.objects.push_back({b->first, nullptr, b->second});
+      ++b;
+    } else {
+      if (!(a->second == b->second)) d.objects.push_back({a->first, a->second, b->second});
+      ++a, ++b;
+    }
+  }
+  if (from.settings != to.settings) d.settings_before = from.settings, d.settings_after = to.settings;
+  return d;
+}
+
+std::string step_label(const History& h, NodeId id) {
+  std::string text = "step " + std::to_string(id);
+  if (!h.node(id).name.empty()) text += " \"" + h.node(id).name + "\"";
+  return text;
+}
+
+}  // namespace
+
+Result<CompactRequest> parse_compact_request(const History& history, std::string_view what) {
+  if (what == "branches") return CompactRequest{CompactKind::kBranches, 0};
+  if (what == "all") return CompactRequest{CompactKind::kAll, 0};
+  constexpr std::string_view kBefore = "before:";
+  if (what.substr(0, kBefore.size()) == kBefore) {
+    auto node = history.resolve(what.substr(kBefore.size()));
+    if (!node) return make_error("cannot compact " + std::string(what) + ": " + node.error().message);
+    return CompactRequest{CompactKind::kBefore, *node};
+  }
+  return make_error("cannot compact '" + std::string(what) +
+                    "': say before:NODE (a step number or a name), branches or all");
+}
+
+Result<CompactedHistory> compacted(const History& h, const Document& doc, const CompactRequest& request) {
+  const std::size_t count = h.size() + 1;  // the nodes, the root included
+  const NodeId current = h.current();
+  // The fold point: the old step whose state the new history's first step is
+  // (0: nothing is folded); keep: the other old steps that stay.
+  NodeId fold = 0;
+  std::vector<char> keep(count, 0);
+  switch (request.kind) {
+    case CompactKind::kBefore: {
+      fold = request.node;
+      if (fold >= count)
+        return make_error("there is no step " + std::to_string(fold) + " in the history (it has steps 0 to " +
+                          std::to_string(count - 1) + ")");
+      NodeId n = current;
+      while (n != fold && n != 0) n = h.node(n).parent;
+      if (n != fold)
+        return make_error("compacting before " + step_label(h, fold) + " would drop the current " +
+                          step_label(h, current) + ", which is not step " + std::to_string(fold) +
+                          " or a step after it: check out step " + std::to_string(fold) +
+                          " or a step after it first, then compact");
+      for (NodeId k = fold + 1; k < count; ++k) {  // its descendants (a parent comes before its children)
+        const NodeId parent = h.node(k).parent;
+        keep[k] = parent == fold || keep[parent];
+      }
+      break;
+    }
+    case CompactKind::kBranches: {
+      NodeId tip = current;  // the alternative the current step is on: where redo leads
+      while (!h.node(tip).children.empty()) tip = h.node(tip).children.back();
+      for (NodeId k : h.path_to(tip)) keep[k] = 1;
+      break;
+    }
+    case CompactKind::kAll:
+      fold = current;
+      break;
+  }
+  const std::vector<NodeId> fold_path = h.path_to(fold);
+  if (fold_path.size() == 1) keep[fold] = 1;  // a first step already holds its state: kept as it is
+
+  const States now = states_of(doc);
+  const States root = undone_to_root(h, current, now);
+
+  CompactedHistory out;
+  out.new_id.assign(count, kDroppedNode);
+  out.new_id[0] = 0;
+  std::vector<HistoryNode> nodes;
+  if (fold_path.size() >= 2) {
+    HistoryNode c;
+    c.id = 1;
+    c.parent = 0;
+    c.command = kCompactedCommand;
+    c.params = json{{"steps", fold_path.size()}};
+    c.delta = delta_between(root, redone_to(h, fold, root));
+    c.name = h.node(fold).name;
+    c.time_s = h.node(fold).time_s;
+    nodes.push_back(std::move(c));
+    out.new_id[fold] = 1;
+    out.folded_into = fold;
+    out.folded = fold_path.size();
+  }
+  for (NodeId k = 1; k < count; ++k) {
+    if (!keep[k]) continue;
+    HistoryNode copy = h.node(k);
+    copy.parent = out.new_id[copy.parent];
+    if (copy.parent == kDroppedNode)
+      return make_error("compacting: step " + std::to_string(k) + " would lose its parent (a damaged history?)");
+    copy.id = nodes.size() + 1;
+    copy.children.clear();
+    out.new_id[k] = copy.id;
+    nodes.push_back(std::move(copy));
+  }
+  if (out.new_id[current] == kDroppedNode)
+    return make_error("compacting would drop the current step " + std::to_string(current));
+
+  for (NodeId k = 1; k < count; ++k) {
+    if (out.new_id[k] != kDroppedNode) continue;
+    if (std::find(fold_path.begin(), fold_path.end(), k) == fold_path.end()) ++out.dropped;
+    if (!h.node(k).name.empty()) out.dropped_names.push_back(k);
+  }
+  const std::vector<Alternative> alternatives = h.alternatives();
+  for (std::size_t k = 0; k < alternatives.size(); ++k)
+    if (out.new_id[alternatives[k].tip] == kDroppedNode) out.dropped_alternatives.push_back(k);
+  out.changed = nodes.size() != h.size();
+  if (!out.changed) {
+    out.history = h;
+    return out;
+  }
+
+  auto built = History::from_nodes(std::move(nodes), out.new_id[current]);
+  if (!built) return make_error("compacting: " + built.error().message);
+  out.history = std::move(*built);
+  // The document is unchanged, and undoing all of it still reaches the root's state.
+  const NodeId at = out.history.current();
+  if (!(redone_to(out.history, at, root) == now) || !(undone_to_root(out.history, at, now) == root))
+    return make_error("compacting would change the document (the history does not replay to it: a damaged file?)");
+  return out;
 }
 
 }  // namespace spatial::document

@@ -21,6 +21,28 @@
 //     short of its tip;
 //   - stepping to the next / previous alternative checks out its tip, and
 //     wraps around at either end.
+//
+// Compacting (compacted() below; `spatial-sketch history DOC --compact`), so a
+// long history does not swamp the file: the root (node 0) stays the empty
+// document in every history, compacted or not, so every file loads with the
+// same loader and the whole history stays undoable to empty. What compacting
+// drops:
+//   - before:NODE: the steps from the root to NODE (NODE included) become one
+//     step, node 1, "history.compacted" (params {"steps": how many it stands
+//     for}), whose delta creates the objects as they were at NODE (and sets
+//     NODE's settings); it keeps NODE's name. NODE's descendants follow it
+//     unchanged; every branch that does not pass through NODE is dropped.
+//     Undoing step 1 empties the document: it is the only step left between
+//     the empty document and NODE's state. When NODE is already a first step
+//     (its parent is the root) it is kept as it is, with its own command.
+//   - branches: only the path from the root to the tip of the alternative the
+//     current step is on (where redo leads) is kept, every step of it.
+//   - all: before the current step, and its redo steps dropped too: one step
+//     (or none, at the root) that is the document as it is.
+// The current step must survive (a request that would drop it is refused and
+// changes nothing); names on surviving steps stay, the others go with their
+// steps. The nodes left are renumbered 1..n in their old order (a node's id is
+// its index), so their children keep their order and redo leads where it led.
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -111,7 +133,7 @@ std::string history_name_problem(std::string_view name);
 struct HistoryNode {
   NodeId id = 0, parent = 0;
   std::string command;  // stable command id, e.g. "stroke.draw"
-  nlohmann::json params;
+  StoredJson params;    // as the command was given them (a database's are read when first used)
   Delta delta;
   std::vector<NodeId> children;  // in creation order
   std::string name;              // a design alternative's name, if given
@@ -190,5 +212,44 @@ class History {
   NodeId current_ = 0;
   NodeId merge_open_ = 0;  // the node record() made or merged last, until undo/redo/checkout/adopt (0: none)
 };
+
+// Compacting a history (see the top of this file).
+inline constexpr const char* kCompactedCommand = "history.compacted";
+inline constexpr NodeId kDroppedNode = ~NodeId{0};
+
+enum class CompactKind { kBefore, kBranches, kAll };
+
+struct CompactRequest {
+  CompactKind kind = CompactKind::kBranches;
+  NodeId node = 0;  // kBefore: the step the compacted history starts at
+};
+
+// "before:NODE" (NODE a step number or a name, as History::resolve takes it),
+// "branches" or "all"; the error says what is wrong and what is taken.
+Result<CompactRequest> parse_compact_request(const History& history, std::string_view what);
+
+struct CompactedHistory {
+  History history;               // the nodes left, renumbered 1..n in their old order
+  bool changed = false;          // false: there was nothing to drop (`history` is the old one)
+  NodeId folded_into = 0;        // the old step whose state the new step 1 ("history.compacted") holds; 0: none
+  std::size_t folded = 0;        // old steps that step 1 stands for (the path from the root to folded_into)
+  std::size_t dropped = 0;       // the other old steps left out (branches, redo steps past the current one)
+  std::vector<std::size_t> dropped_alternatives;  // indices into the old history's alternatives(): their tips are gone
+  std::vector<NodeId> dropped_names;              // old steps that had a name and are gone (folded or dropped)
+  std::vector<NodeId> new_id;                     // by old id: its new id, or kDroppedNode
+  // The new id of an old step (kDroppedNode: it is gone). A folded step's
+  // state survives only as step 1's when it is folded_into.
+  [[nodiscard]] NodeId renumbered(NodeId old) const { return old < new_id.size() ? new_id[old] : kDroppedNode; }
+  // How many steps fewer the compacted history has.
+  [[nodiscard]] std::size_t removed() const { return dropped + (folded > 0 ? folded - 1 : 0); }
+};
+
+// `history` compacted as `request` asks; `doc` is the document at
+// history.current() (its objects and settings give the states along the tree),
+// and is the document at the compacted history's current step too: compacting
+// never changes the document. Refused, with what to do first, when the current
+// step would be dropped. Checked before it returns: replaying the compacted
+// history from the root to its current step gives `doc`'s objects and settings.
+Result<CompactedHistory> compacted(const History& history, const Document& doc, const CompactRequest& request);
 
 }  // namespace spatial::document

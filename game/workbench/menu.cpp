@@ -171,8 +171,11 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
     return true;
   }
   if (icon.action == "guides.car") {
+    // One undo step, all or nothing (the document's "compound" command).
+    nlohmann::json steps = nlohmann::json::array();
     for (nlohmann::json params : car_package_guides(CarPackage{}))
-      outbox.push("guide.create", std::move(params), "guides.car");
+      steps.push_back({{"command", "guide.create"}, {"params", std::move(params)}});
+    outbox.push("compound", {{"name", "car package guides"}, {"steps", std::move(steps)}});
     return true;
   }
   if (icon.action == "mirror.unlink" || icon.action == "object.to_layer") return true;  // select acts on its selection

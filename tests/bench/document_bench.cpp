@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -302,13 +303,23 @@ void open_day(benchmark::State& state, const std::string& path) {
     state.ResumeTiming();
   }
   state.counters["file_MB"] = file_mb(path);
+  // Not timed: what was opened is the day, document and whole history (every
+  // state the database reads only when used, read here).
+  DayFixture& d = day();
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  if (!load_document(path, doc, history) || doc.hash() != d.doc.hash() ||
+      history.to_json() != d.editor.history().to_json())
+    state.SkipWithError("the opened document or history differs from the day's");
 }
 
 // The version 1 JSON file (parse, check, rebuild).
 void BM_Day_Open(benchmark::State& state) { open_day(state, day().file); }
 BENCHMARK(BM_Day_Open)->Unit(benchmark::kMillisecond);
 
-// The .ssk database (every value decoded once, the objects built, the history assembled with shared states).
+// The .ssk database: the current objects read and built (their arrays straight from the packed
+// values), the history's states and parameters left in the file until used.
 void BM_Day_OpenDatabase(benchmark::State& state) { open_day(state, day().db_file); }
 BENCHMARK(BM_Day_OpenDatabase)->Unit(benchmark::kMillisecond);
 
@@ -511,6 +522,82 @@ void BM_Day_DragFrame_SurfaceControlPoint(benchmark::State& state) {
   state.counters["control_points"] = static_cast<double>(s.points.size());
 }
 BENCHMARK(BM_Day_DragFrame_SurfaceControlPoint)->ArgName("sink")->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// Ten minutes at the wall on the day's document, the document side of each
+// frame at 60 Hz with the database attached: every 3 s a stroke (200 samples,
+// drawn over 1.7 s) is committed; every 10 s a curve's passage point is
+// dragged for 1 s (60 frames, one undo step), every 20 s a surface's control
+// point likewise; every 30 s an undo, and a redo 2 s later. Each frame's cost
+// is what Editor::execute and DocumentStore::tick take on the frame thread
+// (the command and its storage; frames without a command cost the tick).
+// Counters: the dearest frame, the 99.9th percentile of frames with a
+// command, and how many frames took more than 2 ms.
+void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
+  DayFixture& d = day();
+  d.attach(2);
+  ObjectId curve = 0, surface = 0;
+  for (ObjectId id : d.doc.ids()) {
+    const ecs::Entity e = d.doc.entity(id);
+    if (d.reg.has<Curve>(e)) curve = id;
+    if (const Surface* s = d.reg.try_get<Surface>(e); s && s->surface.count_u >= 3 && s->surface.count_v >= 3)
+      surface = id;
+  }
+  std::vector<double> command_ms;
+  double worst_ms = 0.0;
+  std::size_t over_2ms = 0, frames = 0, commands = 0;
+  for (auto _ : state) {
+    constexpr int kFrames = 10 * 60 * 60;
+    const double t0 = 100000.0;  // after the day's own times
+    int drags = 0;
+    for (int f = 0; f < kFrames; ++f) {
+      const double t = t0 + f / 60.0;
+      const auto start = std::chrono::steady_clock::now();
+      Result<Editor::Executed> r = Editor::Executed{};
+      bool command = true;
+      if (f % 180 == 100) {
+        r = d.editor.execute("stroke.draw", bench::make_day_stroke(50000 + static_cast<std::uint64_t>(f), 200, t), {},
+                             t);
+      } else if (f % 600 >= 300 && f % 600 < 360 && curve != 0) {
+        const Curve& c = d.reg.get<Curve>(d.doc.entity(curve));
+        const geom::Vec3 p = c.passage[1] + geom::Vec3(0.2, 0.1, 0.0);
+        if (f % 600 == 300) ++drags;
+        r = d.editor.execute("curve.move_point", {{"curve", curve}, {"index", 1}, {"position", {p.x, p.y, p.z}}},
+                             "ten-minutes-curve-" + std::to_string(drags), t);
+      } else if (f % 1200 >= 900 && f % 1200 < 960 && surface != 0) {
+        const geom::NurbsSurface& s = d.reg.get<Surface>(d.doc.entity(surface)).surface;
+        const geom::Vec3 p = s.points[static_cast<std::size_t>(1 * s.count_v + 1)] + geom::Vec3(0.0, 0.0, 0.1);
+        if (f % 1200 == 900) ++drags;
+        r = d.editor.execute("surface.move_point",
+                             {{"surface", surface}, {"i", 1}, {"j", 1}, {"position", {p.x, p.y, p.z}}},
+                             "ten-minutes-surface-" + std::to_string(drags), t);
+      } else if (f % 1800 == 1500) {
+        r = d.editor.undo() ? Result<Editor::Executed>(Editor::Executed{}) : make_error("undo failed");
+      } else if (f % 1800 == 1620) {
+        r = d.editor.redo() ? Result<Editor::Executed>(Editor::Executed{}) : make_error("redo failed");
+      } else {
+        command = false;
+      }
+      d.live->tick(t);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      if (!r) state.SkipWithError(r.error().message.c_str());
+      ++frames;
+      worst_ms = std::max(worst_ms, ms);
+      if (ms > 2.0) ++over_2ms;
+      if (command) command_ms.push_back(ms), ++commands;
+    }
+  }
+  std::sort(command_ms.begin(), command_ms.end());
+  auto pct = [&](double q) { return command_ms.empty() ? 0.0 : command_ms[std::size_t(q * double(command_ms.size() - 1))]; };
+  state.counters["frames"] = static_cast<double>(frames);
+  state.counters["frames_with_a_command"] = static_cast<double>(commands);
+  state.counters["worst_frame_ms"] = worst_ms;
+  state.counters["command_p50_ms"] = pct(0.5);
+  state.counters["command_p999_ms"] = pct(0.999);
+  state.counters["frames_over_2ms"] = static_cast<double>(over_2ms);
+  d.editor.set_observer(nullptr);
+  if (const std::string e = d.sink_error(); !e.empty()) state.SkipWithError(e.c_str());
+}
+BENCHMARK(BM_Day_TenMinutesOfEditing)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

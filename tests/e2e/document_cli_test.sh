@@ -84,4 +84,19 @@ python3 -c "print('[' * 100000 + ']' * 100000)" >"$work/deep.json"
 [ $? -eq 1 ] && grep -q "deeper than 64 levels" "$work/err.txt" || fail "deep script: $(cat "$work/err.txt")"
 
 if [ "$failures" -ne 0 ]; then echo "$failures check(s) failed"; exit 1; fi
+# The commands and their parameters: listed from the schemas, and a typo refused by name.
+"$sketch" commands >"$work/commands.txt" 2>&1 || fail "commands failed"
+grep -q "^stroke.draw$" "$work/commands.txt" && grep -q "tolerance_mm .*a number in \[0.001, 100\]" "$work/commands.txt" ||
+  fail "commands listing: $(head -20 "$work/commands.txt")"
+"$sketch" commands curve.move_point --json >"$work/commands.json" 2>&1 || fail "commands --json failed"
+python3 -c "import json,sys; c=json.load(open(sys.argv[1]))['commands'][0]; assert c['id']=='curve.move_point'; assert c['parameters']['required']==['curve','index','position'], c" "$work/commands.json" ||
+  fail "commands --json: $(cat "$work/commands.json")"
+"$sketch" commands curve.nope >/dev/null 2>"$work/err.txt"
+[ $? -eq 1 ] && grep -q "there is no command 'curve.nope'" "$work/err.txt" || fail "unknown command: $(cat "$work/err.txt")"
+echo '[{"command": "curve.create", "params": {"points": [[0,0,0],[10,0,0]], "colur": [1,0,0,1]}}]' >"$work/typo.json"
+"$sketch" edit "$doc" --commands "$work/typo.json" >/dev/null 2>"$work/err.txt"
+[ $? -eq 1 ] && grep -q "unknown parameter 'colur' (it takes: points, degree, colour, width_mm, layer)" "$work/err.txt" ||
+  fail "a parameter typo: $(cat "$work/err.txt")"
+cmp -s "$doc" "$work/before.ssk" || fail "a refused typo changed the document"
+
 echo "document commands: all checks passed"

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # End-to-end checks of `spatial-sketch history DOC [--list | --checkout NODE |
-# --name NODE NAME]`: a document with two alternatives made by `edit`
-# scripts (an undo, then a new command), listed, named, checked out by name
-# and number (checked with `info`), and clear errors for bad input; a
-# document of version 1 (JSON) is migrated to a database when it is changed.
+# --name NODE NAME | --compact WHAT]`: a document with two alternatives made
+# by `edit` scripts (an undo, then a new command), listed, named, checked out
+# by name and number (checked with `info`), and clear errors for bad input; a
+# document of version 1 (JSON) is migrated to a database when it is changed;
+# compacted before a named step (a refusal first, when it would drop the
+# current step), backed up, and still undoable to the empty document.
 # Usage: history_cli_test.sh SPATIAL_SKETCH WORK_DIR
 set -u
 sketch="$1"; work="$2"
@@ -88,6 +90,41 @@ echo '[{"command": "layer.create", "params": {"name": "later"}}]' >"$work/one.js
 "$sketch" history "$work/v1.ssk" --name 2 "first" >"$work/out.txt" 2>&1 || fail "naming on version 1: $(cat "$work/out.txt")"
 grep -q "it is now a database" "$work/out.txt" && [ -s "$work/v1.ssk.v1.json" ] || fail "migration: $(cat "$work/out.txt"; ls "$work")"
 "$sketch" history "$work/v1.ssk" | grep -q 'first' || fail "the name after migration: $("$sketch" history "$work/v1.ssk")"
+
+# --compact. The tree now: 1 body, 2 roof "version A" (current), 3 door "version B", 4 later (on B).
+# Compacting before version B would drop the current step: refused, nothing changed, no backup.
+cp "$doc" "$work/before.ssk"
+"$sketch" history "$doc" --compact "before:version B" >/dev/null 2>"$work/err.txt" &&
+  fail "compacting away the current step should be refused"
+grep -q "would drop the current step 2" "$work/err.txt" && grep -q -- "--checkout 3" "$work/err.txt" &&
+  grep -q "nothing was changed" "$work/err.txt" || fail "compact refusal: $(cat "$work/err.txt")"
+cmp -s "$doc" "$work/before.ssk" || fail "a refused compaction changed the document"
+[ ! -e "$doc.bak1" ] || fail "a refused compaction made a backup"
+expect 2 "before:NODE" "$doc" --compact everything
+expect 1 "no step is named 'version C'" "$doc" --compact "before:version C"
+expect 2 "excludes" "$doc" --compact all --checkout 2
+# On version B's tip, compacted before version B: steps 1 and 3 become one, version A goes.
+"$sketch" history "$doc" --checkout 4 >/dev/null 2>&1 || fail "checkout 4"
+"$sketch" history "$doc" --compact "before:version B" >"$work/out.txt" 2>&1 || fail "compact: $(cat "$work/out.txt")"
+grep -q "compacted before step 3 \"version B\"" "$work/out.txt" &&
+  grep -q "the 2 steps from the empty document to step 3 are now step 1, history.compacted" "$work/out.txt" &&
+  grep -q "dropped 1 step on 1 alternative that does not pass through step 3: version A (tip at step 2)" "$work/out.txt" &&
+  grep -q 'names gone with their steps: "version A" (step 2)' "$work/out.txt" &&
+  grep -q '^    3 -> 1 history.compacted "version B"$' "$work/out.txt" &&
+  grep -q '^    4 -> 2 layer.create  \[current, tip of alternative 1: version B\]$' "$work/out.txt" &&
+  grep -q "4 steps -> 2 (2 fewer), 2 alternatives -> 1; [0-9]* -> [0-9]* bytes; the previous file is kept as $doc.bak1; saved" \
+    "$work/out.txt" || fail "compact message: $(cat "$work/out.txt")"
+"$sketch" history "$doc.bak1" | grep -q "4 steps in the history, 2 alternatives" || fail "the backup: $("$sketch" history "$doc.bak1")"
+"$sketch" history "$doc" | grep -q "2 steps in the history, 1 alternative, at step 2" || fail "after compact: $("$sketch" history "$doc")"
+"$sketch" info "$doc" >"$work/info.txt"
+grep -q "body" "$work/info.txt" && grep -q "door" "$work/info.txt" && grep -q "later" "$work/info.txt" &&
+  ! grep -q "roof" "$work/info.txt" || fail "the document changed: $(cat "$work/info.txt")"
+# Undo past the compacted step reaches the empty document; step 1 is version B as it was.
+"$sketch" history "$doc" --checkout 1 >/dev/null 2>&1 || fail "checkout 1"
+"$sketch" info "$doc" >"$work/info.txt"
+grep -q "door" "$work/info.txt" && ! grep -q "later" "$work/info.txt" || fail "step 1: $(cat "$work/info.txt")"
+"$sketch" history "$doc" --checkout 0 >/dev/null 2>&1 || fail "checkout 0"
+"$sketch" info "$doc" | grep -q "door" && fail "step 0 is not empty: $("$sketch" info "$doc")"
 
 if [ "$failures" -ne 0 ]; then echo "$failures failure(s)"; exit 1; fi
 echo "history cli: all checks passed"

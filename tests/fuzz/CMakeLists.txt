@@ -49,7 +49,8 @@ spatial_fuzz_library(fuzz_document
   SOURCES game/document/document.cpp game/document/history.cpp game/document/document_file.cpp
           game/document/journal.cpp game/document/edit_script.cpp game/document/editor.cpp game/document/builtin_commands.cpp
           game/document/ribbon_cage.cpp game/document/document_open.cpp game/document/store/value_codec.cpp
-          game/document/store/document_store.cpp
+          game/document/store/document_store.cpp game/document/command_params.cpp
+          game/document/compound_command.cpp
   LIBS fuzz_geom SQLite::SQLite3)
 
 # spatial_fuzzer(NAME SOURCES ... [LIBS ...]): NAME_fuzz.cpp in this folder plus SOURCES.

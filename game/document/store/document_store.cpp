@@ -448,10 +448,10 @@ Status DocumentStore::write_node(const HistoryNode& node, bool merged, bool appl
     if (b.i64(1, nid).text(2, field).i64(3, *id).step() != SQLITE_DONE) return make_error(sqlite_message(db_));
     return {};
   };
-  if (node.params.is_object()) {
-    for (auto it = node.params.begin(); it != node.params.end(); ++it)
+  if (const json& params = node.params.json(); params.is_object()) {
+    for (auto it = params.begin(); it != params.end(); ++it)
       if (Status s = put_param(it.key(), it.value()); !s) return s;
-  } else if (Status s = put_param("", node.params); !s) {
+  } else if (Status s = put_param("", params); !s) {
     return s;
   }
   std::int64_t seq = 0;
@@ -623,6 +623,17 @@ Status DocumentStore::set_unknown_fields(const json& fields) {
 Status DocumentStore::write_all(const json& unknown_fields) {
   pending_ = 0;  // everything is written, the pending frame too
   drag_node_ = 0;
+  // What is still only in a file (states and parameters read when first used) is read
+  // first: the rows are about to be written anew, under new ids.
+  try {
+    for (NodeId n = 1; n <= history_.size(); ++n) {
+      const HistoryNode& node = history_.node(n);
+      (void)node.params.json();
+      for (const ObjectChange& c : node.delta.objects) (void)c.before.json(), (void)c.after.json();
+    }
+  } catch (const UnreadableState& e) {
+    return make_error("'" + path_ + "': the history cannot be written: " + e.what());
+  }
   Tx tx(db_);
   if (!tx.began()) return make_error("'" + path_ + "': " + sqlite_message(db_));
   const char* clear =
@@ -763,6 +774,101 @@ Status DocumentStore::backup(const std::string& to) {
   return {};
 }
 
+// The history's states and parameters, read from the file when first used
+// (ObjectState::stored): its own read-only connection, so a read sees the file
+// as last committed, whatever the store is writing. Keys: a state's id (> 0),
+// or params_key(node) for a node's parameters.
+class StoreSource final : public JsonSource {
+ public:
+  static constexpr std::int64_t params_key(std::int64_t node) { return -node; }
+  static Result<std::shared_ptr<StoreSource>> open(const std::string& path) {
+    sqlite3* db = nullptr;
+    if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK) {
+      const std::string m = sqlite_message(db);
+      sqlite3_close(db);
+      return make_error(m);
+    }
+    sqlite3_busy_timeout(db, 2000);
+    auto source = std::shared_ptr<StoreSource>(new StoreSource(db, path));
+    const std::pair<const char*, sqlite3_stmt**> statements[] = {
+        {"SELECT object, kind FROM states WHERE id = ?", &source->state_},
+        {"SELECT f.field, v.data FROM state_fields f LEFT JOIN vals v ON v.id = f.value WHERE f.state = ?",
+         &source->fields_},
+        {"SELECT p.field, v.data FROM node_params p LEFT JOIN vals v ON v.id = p.value WHERE p.node = ?",
+         &source->params_}};
+    for (const auto& [sql, out] : statements)
+      if (sqlite3_prepare_v3(db, sql, -1, SQLITE_PREPARE_PERSISTENT, out, nullptr) != SQLITE_OK)
+        return make_error(sqlite_message(db));
+    return source;
+  }
+  ~StoreSource() override {
+    for (sqlite3_stmt* s : {state_, fields_, params_}) sqlite3_finalize(s);
+    sqlite3_close(db_);
+  }
+  Result<json> read(std::int64_t key) const override { return read(key, false); }
+  // A state as the loader puts it into the document: its big arrays (samples,
+  // points, knots...) still packed (packed_doubles.h), read by Document::put directly.
+  Result<json> read_for_document(std::int64_t state) const { return read(state, true); }
+
+ private:
+  Result<json> read(std::int64_t key, bool packed) const {
+    const std::string what = key < 0 ? "node " + std::to_string(-key) + "'s parameters" : "state " + std::to_string(key);
+    auto fail = [&](const std::string& why) -> Result<json> {
+      return make_error("'" + path_ + "': " + what + " cannot be read (" + why + ")");
+    };
+    json out = json::object();
+    if (key > 0) {
+      Bound q{state_};
+      q.i64(1, key);
+      if (q.step() != SQLITE_ROW) return fail("no such state");
+      const auto* kind = reinterpret_cast<const char*>(sqlite3_column_text(state_, 1));
+      const std::string kind_text =
+          kind ? std::string(kind, static_cast<std::size_t>(sqlite3_column_bytes(state_, 1))) : std::string();
+      if (!is_utf8(kind_text)) return fail("its kind is not UTF-8");
+      out["id"] = static_cast<ObjectId>(sqlite3_column_int64(state_, 0));
+      out["kind"] = kind_text;
+    }
+    Bound q{key > 0 ? fields_ : params_};
+    q.i64(1, key > 0 ? key : -key);
+    int rc;
+    bool whole = false;  // a node's parameters that are not an object ('' field)
+    while ((rc = q.step()) == SQLITE_ROW) {
+      const auto* f = reinterpret_cast<const char*>(sqlite3_column_text(q.s, 0));
+      const std::string field = f ? std::string(f, static_cast<std::size_t>(sqlite3_column_bytes(q.s, 0))) : "";
+      if (!is_utf8(field)) return fail("a field name is not UTF-8");
+      if (sqlite3_column_type(q.s, 1) == SQLITE_NULL) return fail("field '" + field + "' has no value");
+      const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(q.s, 1));
+      const bool keep_packed = packed && (field == "samples" || field == "cage" || field == "passage" ||
+                                          field == "points" || field == "widths_mm" || field == "curve" ||
+                                          field == "surface");
+      auto v = decode_value(std::span<const std::uint8_t>(p, static_cast<std::size_t>(sqlite3_column_bytes(q.s, 1))),
+                            what + " field '" + field + "'", keep_packed);
+      if (!v) return fail(v.error().message);
+      if (key < 0 && field.empty()) {
+        out = std::move(*v);
+        whole = true;
+      } else if (!whole) {
+        out[field] = std::move(*v);
+      }
+    }
+    if (rc != SQLITE_DONE) return fail(sqlite_message(db_));
+    return out;
+  }
+
+ public:
+  // One read transaction around many reads (the loader's), rather than one a statement.
+  void begin_reading() const { sqlite3_exec(db_, "BEGIN", nullptr, nullptr, nullptr); }
+  void end_reading() const { sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr); }
+
+ private:
+  StoreSource(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
+  sqlite3* db_;
+  std::string path_;
+  sqlite3_stmt* state_ = nullptr;
+  sqlite3_stmt* fields_ = nullptr;
+  sqlite3_stmt* params_ = nullptr;
+};
+
 Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& path, Document& doc, History& history,
                                                            StoreLoad* load) {
   if (!std::filesystem::exists(path)) return make_error("'" + path + "' does not exist");
@@ -819,85 +925,35 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
   if (!failure.empty()) return broken(failure);
   if (meta["format"] != "spatial-sketch-document") return broken("its meta table does not say it is a document");
 
-  // Values decoded once each; a value is moved into the last state or node that
-  // uses it, copied into the others.
-  std::unordered_map<std::int64_t, json> values;
-  std::unordered_map<std::int64_t, int> uses;
-  query("SELECT value FROM state_fields UNION ALL SELECT value FROM node_params",
-        [&](sqlite3_stmt* s) { ++uses[sqlite3_column_int64(s, 0)]; });
-  std::string bad_value;
-  query("SELECT id, hash, data FROM vals", [&](sqlite3_stmt* s) {
-    const std::int64_t id = sqlite3_column_int64(s, 0);
-    const auto* p = static_cast<const std::uint8_t*>(sqlite3_column_blob(s, 2));
-    const std::span<const std::uint8_t> bytes(p, static_cast<std::size_t>(sqlite3_column_bytes(s, 2)));
-    store->values_by_hash_[as_unsigned(sqlite3_column_int64(s, 1))].push_back(id);
-    if (!uses.contains(id)) return;  // not used (it will be collected): not decoded
-    auto v = decode_value(bytes, "value " + std::to_string(id));
-    if (!v) {
-      if (bad_value.empty()) bad_value = v.error().message;
-      return;
-    }
-    values.emplace(id, std::move(*v));
+  // The hashes that find equal values and states when new ones are written (no data read).
+  query("SELECT id, hash FROM vals", [&](sqlite3_stmt* s) {
+    store->values_by_hash_[as_unsigned(sqlite3_column_int64(s, 1))].push_back(sqlite3_column_int64(s, 0));
+  });
+  query("SELECT id, hash FROM states", [&](sqlite3_stmt* s) {
+    store->states_by_hash_[as_unsigned(sqlite3_column_int64(s, 1))].push_back(sqlite3_column_int64(s, 0));
   });
   if (!failure.empty()) return broken(failure);
-  if (!bad_value.empty()) return broken(bad_value);
-  auto take_value = [&](std::int64_t id) -> std::optional<json> {
-    const auto v = values.find(id);
-    if (v == values.end()) return std::nullopt;
-    if (--uses[id] <= 0) {
-      json out = std::move(v->second);
-      values.erase(v);
-      return out;
-    }
-    return v->second;
+  // Rows that refer to nothing, found now (by the indexes) rather than when the history is used.
+  auto count = [&](const char* sql) {
+    std::int64_t n = 0;
+    query(sql, [&](sqlite3_stmt* s) { n = sqlite3_column_int64(s, 0); });
+    return n;
   };
-  // States: each one JSON, shared by every node (and the document) that refers to it.
-  std::unordered_map<std::int64_t, std::shared_ptr<json>> states;
-  query("SELECT id, object, kind, hash FROM states", [&](sqlite3_stmt* s) {
-    const std::int64_t id = sqlite3_column_int64(s, 0);
-    states[id] = std::make_shared<json>(
-        json{{"id", static_cast<ObjectId>(sqlite3_column_int64(s, 1))}, {"kind", text_at(s, 2)}});
-    store->states_by_hash_[as_unsigned(sqlite3_column_int64(s, 3))].push_back(id);
-  });
-  std::string missing;
-  query("SELECT state, field, value FROM state_fields", [&](sqlite3_stmt* s) {
-    const auto st = states.find(sqlite3_column_int64(s, 0));
-    auto v = st == states.end() ? std::nullopt : take_value(sqlite3_column_int64(s, 2));
-    if (!v) {
-      if (missing.empty())
-        missing = "state " + std::to_string(sqlite3_column_int64(s, 0)) + " field '" + text_at(s, 1) +
-                  "' refers to a value or state that does not exist";
-      return;
-    }
-    (*st->second)[text_at(s, 1)] = std::move(*v);
-  });
+  if (count("SELECT count(*) FROM state_fields f LEFT JOIN vals v ON v.id = f.value WHERE v.id IS NULL") > 0)
+    return broken("a state's field refers to a value that does not exist");
+  const bool history_dangles =
+      count("SELECT count(*) FROM node_params p LEFT JOIN vals v ON v.id = p.value WHERE v.id IS NULL") > 0 ||
+      count("SELECT count(*) FROM changes c LEFT JOIN states s ON s.id = c.before "
+            "WHERE c.before IS NOT NULL AND s.id IS NULL") > 0 ||
+      count("SELECT count(*) FROM changes c LEFT JOIN states s ON s.id = c.after "
+            "WHERE c.after IS NOT NULL AND s.id IS NULL") > 0;
   if (!failure.empty()) return broken(failure);
-  if (!missing.empty()) return broken(missing);
+  // What the history's states and parameters are read from when first used (its own connection).
+  auto source = StoreSource::open(path);
+  if (!source) return broken(source.error().message);
 
-  // The document.
-  json objects = json::array();
-  query("SELECT id, state FROM objects ORDER BY id", [&](sqlite3_stmt* s) {
-    const auto st = states.find(sqlite3_column_int64(s, 1));
-    if (st == states.end()) {
-      out.problems.push_back("object " + std::to_string(sqlite3_column_int64(s, 0)) +
-                             " refers to a state that does not exist; it is left out");
-      return;
-    }
-    if ((*st->second)["id"].get<std::int64_t>() != sqlite3_column_int64(s, 0)) {
-      out.problems.push_back("object " + std::to_string(sqlite3_column_int64(s, 0)) +
-                             " refers to another object's state; it is left out");
-      return;
-    }
-    objects.push_back(*st->second);
-  });
-  query("SELECT json FROM damaged ORDER BY seq", [&](sqlite3_stmt* s) {
-    try {
-      objects.push_back(json::parse(text_at(s, 0)));
-    } catch (const json::exception&) {
-      out.problems.push_back("a damaged object's text is not JSON; it is dropped");
-    }
-  });
-  if (!failure.empty()) return broken(failure);
+  // The document: its settings and ids, the objects kept aside as damaged, then
+  // each object's state read and put, one at a time.
   json header = json::object();
   std::uint64_t current = 0;
   try {
@@ -910,21 +966,51 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
   } catch (const std::exception& e) {
     return broken(std::string("its meta table: ") + e.what());
   }
-  header["objects"] = std::move(objects);
+  json damaged_objects = json::array();
+  query("SELECT json FROM damaged ORDER BY seq", [&](sqlite3_stmt* s) {
+    try {
+      damaged_objects.push_back(json::parse(text_at(s, 0)));
+    } catch (const json::exception&) {
+      out.problems.push_back("a damaged object's text is not JSON; it is dropped");
+    }
+  });
+  if (!failure.empty()) return broken(failure);
+  header["objects"] = std::move(damaged_objects);
   if (Status s = doc.from_json(header, &out.problems); !s)
     return make_error("'" + path + "': " + s.error().message);
-  header = json();  // the objects' JSON, built into the document
+  std::vector<std::pair<ObjectId, std::int64_t>> object_rows;
+  query("SELECT id, state FROM objects ORDER BY id", [&](sqlite3_stmt* s) {
+    object_rows.emplace_back(static_cast<ObjectId>(sqlite3_column_int64(s, 0)), sqlite3_column_int64(s, 1));
+  });
+  if (!failure.empty()) return broken(failure);
+  (*source)->begin_reading();
+  for (const auto& [id, state] : object_rows) {
+    auto object = (*source)->read_for_document(state);
+    const std::string what = "object " + std::to_string(id);
+    if (!object) {
+      out.problems.push_back(what + ": " + object.error().message + "; it is left out");
+      continue;
+    }
+    if (!(*object)["id"].is_number_unsigned() || (*object)["id"].get<ObjectId>() != id) {
+      out.problems.push_back(what + " refers to another object's state; it is left out");
+      continue;
+    }
+    doc.load_object(*object, what, &out.problems);
+  }
+  (*source)->end_reading();
 
-  // The history: nodes in id order with their parameters and deltas (states shared).
+  // The history: nodes in id order; their parameters and states stay in the
+  // file until used (ObjectState::stored), each state shared by the nodes that refer to it.
   std::vector<HistoryNode> nodes;
   std::unordered_map<std::int64_t, std::size_t> node_index;
+  const std::shared_ptr<const JsonSource> shared_source = *source;
   query("SELECT id, parent, command, name, merge_key, time_s, settings_before, settings_after FROM nodes ORDER BY id",
         [&](sqlite3_stmt* s) {
           HistoryNode n;
           n.id = static_cast<NodeId>(sqlite3_column_int64(s, 0));
           n.parent = static_cast<NodeId>(sqlite3_column_int64(s, 1));
           n.command = text_at(s, 2);
-          n.params = json::object();
+          n.params = StoredJson::stored(shared_source, StoreSource::params_key(sqlite3_column_int64(s, 0)));
           n.time_s = sqlite3_column_double(s, 5);
           if (sqlite3_column_type(s, 3) != SQLITE_NULL) n.name = text_at(s, 3);
           if (sqlite3_column_type(s, 4) != SQLITE_NULL) n.merge_key = text_at(s, 4);
@@ -939,31 +1025,14 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
           node_index[sqlite3_column_int64(s, 0)] = nodes.size();
           nodes.push_back(std::move(n));
         });
-  query("SELECT node, field, value FROM node_params", [&](sqlite3_stmt* s) {
-    const auto n = node_index.find(sqlite3_column_int64(s, 0));
-    auto v = n == node_index.end() ? std::nullopt : take_value(sqlite3_column_int64(s, 2));
-    if (!v) {
-      if (missing.empty()) missing = "a parameter of node " + std::to_string(sqlite3_column_int64(s, 0));
-      return;
-    }
-    const std::string field = text_at(s, 1);
-    if (field.empty()) {
-      nodes[n->second].params = std::move(*v);
-    } else {
-      nodes[n->second].params[field] = std::move(*v);
-    }
-  });
-  values.clear();
+  std::string missing = history_dangles ? "a parameter or a change refers to nothing" : "";
+  std::unordered_map<std::int64_t, ObjectState> states;
   query("SELECT node, object, before, after FROM changes ORDER BY node, seq", [&](sqlite3_stmt* s) {
     const auto n = node_index.find(sqlite3_column_int64(s, 0));
     auto state = [&](int k) -> ObjectState {
       if (sqlite3_column_type(s, k) == SQLITE_NULL) return nullptr;
-      const auto st = states.find(sqlite3_column_int64(s, k));
-      if (st == states.end()) {
-        if (missing.empty()) missing = "a change of node " + std::to_string(sqlite3_column_int64(s, 0));
-        return nullptr;
-      }
-      return ObjectState(std::shared_ptr<const json>(st->second));
+      const std::int64_t id = sqlite3_column_int64(s, k);
+      return states.try_emplace(id, ObjectState::stored(shared_source, id)).first->second;
     };
     if (n == node_index.end()) {
       if (missing.empty()) missing = "a change of node " + std::to_string(sqlite3_column_int64(s, 0)) + " (no such node)";

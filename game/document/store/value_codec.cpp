@@ -63,14 +63,14 @@ json pack(const json& v) {
   return out;
 }
 
-Result<json> unpack(const json& v, const std::string& what) {
+Result<json> unpack(const json& v, const std::string& what, bool keep_packed) {
   if (v.is_string() && !is_utf8(v.get_ref<const std::string&>()))
     return make_error(what + ": a text that is not UTF-8");
   if (v.is_object()) {
     json out = json::object();
     for (auto it = v.begin(); it != v.end(); ++it) {
       if (!is_utf8(it.key())) return make_error(what + ": a field name that is not UTF-8");
-      auto x = unpack(it.value(), what);
+      auto x = unpack(it.value(), what, keep_packed);
       if (!x) return x.error();
       out[it.key()] = std::move(*x);
     }
@@ -79,7 +79,7 @@ Result<json> unpack(const json& v, const std::string& what) {
   if (v.is_array()) {
     json out = json::array();
     for (const json& x : v) {
-      auto y = unpack(x, what);
+      auto y = unpack(x, what, keep_packed);
       if (!y) return y.error();
       out.push_back(std::move(*y));
     }
@@ -98,6 +98,7 @@ Result<json> unpack(const json& v, const std::string& what) {
   if (cols > 0 && count % cols != 0)
     return make_error(what + ": " + std::to_string(count) + " packed numbers do not fill rows of " +
                       std::to_string(cols));
+  if (keep_packed) return v;  // checked; read by Document::put as it is (packed_doubles.h)
   json out = json::array();
   const std::uint8_t* p = b.data() + 4;
   auto next = [&] {
@@ -122,14 +123,14 @@ Result<json> unpack(const json& v, const std::string& what) {
 
 std::vector<std::uint8_t> encode_value(const json& value) { return json::to_cbor(pack(value)); }
 
-Result<json> decode_value(std::span<const std::uint8_t> bytes, const std::string& what) {
+Result<json> decode_value(std::span<const std::uint8_t> bytes, const std::string& what, bool keep_packed) {
   json raw;
   try {
     raw = json::from_cbor(bytes.begin(), bytes.end(), true, true, json::cbor_tag_handler_t::store);
   } catch (const json::exception& e) {
     return make_error(what + ": not a stored value (" + std::string(e.what()) + ")");
   }
-  return unpack(raw, what);
+  return unpack(raw, what, keep_packed);
 }
 
 bool is_utf8(std::string_view s) {

@@ -20,14 +20,18 @@
 #include <vector>
 
 #include "engine/core/result.h"
+#include "game/document/packed_doubles.h"
 
 namespace spatial::document::store {
 
-inline constexpr std::uint8_t kPackedDoublesTag = 68;  // 'D'
+inline constexpr std::uint8_t kPackedDoublesTag = document::kPackedDoublesTag;  // 'D'
 
 std::vector<std::uint8_t> encode_value(const nlohmann::json& value);
-// An error (naming `what`) for bytes that are not such a value.
-Result<nlohmann::json> decode_value(std::span<const std::uint8_t> bytes, const std::string& what);
+// An error (naming `what`) for bytes that are not such a value. keep_packed:
+// the packed arrays stay packed (json::binary, packed_doubles.h), for
+// Document::put to read directly.
+Result<nlohmann::json> decode_value(std::span<const std::uint8_t> bytes, const std::string& what,
+                                    bool keep_packed = false);
 
 // Whether `text` is well-formed UTF-8 (what JSON text must be: a document's
 // strings are dumped as JSON, so a stored string of any other bytes is damage).

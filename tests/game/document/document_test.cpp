@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -472,7 +473,7 @@ TEST(MergeKeys, ADragIsStillOneNodeAndItsKeyCarriesTheSessionsPrefix) {
   EXPECT_EQ(w.editor.history().size(), 2u);
   const HistoryNode& drag = w.editor.history().node(w.editor.history().current());
   EXPECT_EQ(drag.merge_key, w.editor.merge_key_prefix() + "drag");
-  EXPECT_EQ(drag.params["position"][1], 5);
+  EXPECT_EQ(drag.params.json()["position"][1], 5);
   World other;
   EXPECT_NE(other.editor.merge_key_prefix(), w.editor.merge_key_prefix());
 }
@@ -546,9 +547,9 @@ TEST(MergeKeys, ADifferentCommandWithTheSameKeyIsANewNode) {
   ASSERT_EQ(w.editor.history().size(), 3u);
   const HistoryNode& style = w.editor.history().node(3);
   EXPECT_EQ(style.command, "object.set_style");
-  EXPECT_EQ(style.params["width_mm"], 3.0);
+  EXPECT_EQ(style.params.json()["width_mm"], 3.0);
   EXPECT_EQ(w.editor.history().node(2).command, "curve.move_point");
-  EXPECT_EQ(w.editor.history().node(2).params["position"][1], 6);
+  EXPECT_EQ(w.editor.history().node(2).params.json()["position"][1], 6);
   ASSERT_TRUE(w.editor.undo());  // the style only
   EXPECT_EQ((*w.doc.get(curve))["passage"][1][1], 6);
 }
@@ -646,6 +647,107 @@ TEST(MirrorTwins, ALinkKeepsItsOwnPlaneAndOldLinksTheCentrePlane) {
   ASSERT_TRUE(w.doc.put(old_a) && w.doc.put(old_b));
   ASSERT_TRUE(w.editor.execute("curve.move_point", {{"curve", a}, {"index", 0}, {"position", {4, 2, 3}}}));
   EXPECT_EQ(point_at(*w.doc.get(b), 0), json({2 * kPlaneX - 4, 2, 3}));
+}
+
+// --- compound edits and all-or-nothing undo ---------------------------------
+
+TEST(Compound, SeveralCommandsAreOneUndoStepAllOrNothing) {
+  World w;
+  const json steps = {{{"command", "layer.create"}, {"params", {{"name", "package"}}}},
+                      {{"command", "guide.create"}, {"params", {{"shape", "line"}, {"points", {{0, 0, 0}, {100, 0, 0}}}}}},
+                      {{"command", "guide.create"}, {"params", {{"points", {{0, 0, 0}, {0, 100, 0}, {0, 100, 50}}}}}},
+                      {{"command", "mirror.toggle"}, {"params", {{"on", true}}}}};
+  auto done = w.editor.execute("compound", {{"name", "package guides"}, {"steps", steps}});
+  ASSERT_TRUE(done) << done.error().message;
+  EXPECT_EQ(done->created.size(), 3u) << "what every step made";
+  EXPECT_EQ(w.doc.size(), 3u);
+  EXPECT_TRUE(w.doc.settings().mirror);
+  EXPECT_EQ(w.editor.history().size(), 1u) << "one undo step";
+  EXPECT_EQ(w.editor.history().node(1).command, "compound");
+  const std::uint64_t after = w.doc.hash();
+  ASSERT_TRUE(w.editor.undo());
+  EXPECT_EQ(w.doc.size(), 0u);
+  EXPECT_FALSE(w.doc.settings().mirror);
+  ASSERT_TRUE(w.editor.redo());
+  EXPECT_EQ(w.doc.hash(), after);
+
+  // A refused step refuses the whole compound, naming the step; nothing changes.
+  json bad = steps;
+  bad[2]["params"]["points"][1] = {0, std::numeric_limits<double>::infinity(), 0};
+  auto refused = w.editor.execute("compound", {{"name", "broken"}, {"steps", bad}});
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().message.find("steps[2] (guide.create): points[1] must have finite coordinates"),
+            std::string::npos)
+      << refused.error().message;
+  EXPECT_EQ(w.doc.hash(), after);
+  EXPECT_EQ(w.editor.history().size(), 1u);
+  for (const auto& [steps_json, expected] : std::vector<std::pair<json, std::string>>{
+           {json::array(), "steps must be a non-empty list"},
+           {json::array({{{"command", "no.such"}}}), "steps[0]: unknown command 'no.such'"},
+           {json::array({{{"command", "mirror.toggle"}, {"parms", json::object()}}}), "steps[0] has 'parms'"},
+           {json::array({{{"command", "layer.create"}, {"params", {{"nmae", "x"}}}}}),
+            "steps[0] (layer.create): unknown parameter 'nmae'"}}) {
+    auto r = w.editor.execute("compound", {{"name", "x"}, {"steps", steps_json}});
+    ASSERT_FALSE(r) << steps_json.dump();
+    EXPECT_NE(r.error().message.find(expected), std::string::npos) << r.error().message;
+  }
+  EXPECT_EQ(w.doc.hash(), after);
+  // Compounds nest, to a limit.
+  json nested = {{"name", "n0"}, {"steps", {{{"command", "mirror.toggle"}, {"params", {{"on", false}}}}}}};
+  for (int k = 1; k <= 3; ++k) nested = {{"name", "n" + std::to_string(k)}, {"steps", {{{"command", "compound"}, {"params", nested}}}}};
+  EXPECT_TRUE(w.editor.execute("compound", nested));
+  EXPECT_FALSE(w.doc.settings().mirror);
+  nested = {{"name", "n4"}, {"steps", {{{"command", "compound"}, {"params", nested}}}}};
+  auto deep = w.editor.execute("compound", nested);
+  ASSERT_FALSE(deep);
+  EXPECT_NE(deep.error().message.find("nest at most 4 deep"), std::string::npos) << deep.error().message;
+}
+
+// Mirror drawing gives every object a compound makes a linked twin, in its one step.
+TEST(Compound, MirrorTwinsOfWhatItMakesAreInTheSameStep) {
+  World w;
+  const json steps = {{{"command", "curve.create"}, {"params", {{"points", {{10, 0, 0}, {20, 5, 0}, {30, 0, 3}}}}}},
+                      {{"command", "curve.create"}, {"params", {{"points", {{10, 0, 9}, {20, 5, 9}}}}}}};
+  auto done = w.editor.execute("compound", {{"name", "two curves"}, {"steps", steps}}, {}, 0.0,
+                               json::array({1.0, 0.0, 0.0, 0.0}));
+  ASSERT_TRUE(done) << done.error().message;
+  EXPECT_EQ(done->created.size(), 4u) << "two curves and their twins";
+  EXPECT_EQ(w.editor.history().size(), 1u);
+  ASSERT_TRUE(w.editor.undo());
+  EXPECT_EQ(w.doc.size(), 0u);
+}
+
+// Undo, redo and checkout are all or nothing: a state that cannot be put
+// (damaged in the file) leaves the document exactly where it was.
+TEST(Compound, UndoRedoAndCheckoutCannotFailHalfway) {
+  World w;
+  auto a = w.editor.execute("curve.create", {{"points", {{0, 0, 0}, {10, 5, 0}, {20, 0, 3}}}});
+  auto b = w.editor.execute("curve.create", {{"points", {{0, 0, 9}, {10, 5, 9}, {20, 0, 9}}}});
+  ASSERT_TRUE(a && b);
+  auto both = w.editor.execute("object.move", {{"objects", {a->created[0], b->created[0]}}, {"offset", {0, 0, 5}}});
+  ASSERT_TRUE(both);
+  const std::uint64_t moved = w.doc.hash();
+  // Damage the move's second before-state, as a hand-edited file might.
+  History history = w.editor.history();
+  std::vector<HistoryNode> nodes;
+  for (NodeId n = 1; n <= history.size(); ++n) nodes.push_back(history.node(n));
+  ASSERT_EQ(nodes[2].delta.objects.size(), 2u);
+  json damaged = nodes[2].delta.objects[0].before.json();
+  damaged["passage"] = "not points";
+  nodes[2].delta.objects[0].before = ObjectState(damaged);
+  auto broken = History::from_nodes(nodes, 3);
+  ASSERT_TRUE(broken) << broken.error().message;
+  History h = std::move(*broken);
+  auto undo = h.undo(w.doc);
+  ASSERT_FALSE(undo);
+  EXPECT_NE(undo.error().message.find("nothing was changed"), std::string::npos) << undo.error().message;
+  EXPECT_EQ(w.doc.hash(), moved) << "the object undone before the damaged one is put back";
+  EXPECT_EQ(h.current(), 3u);
+  auto checkout = h.checkout(w.doc, 1);
+  ASSERT_FALSE(checkout);
+  EXPECT_NE(checkout.error().message.find("back at step 3"), std::string::npos) << checkout.error().message;
+  EXPECT_EQ(w.doc.hash(), moved);
+  EXPECT_EQ(h.current(), 3u);
 }
 
 }  // namespace

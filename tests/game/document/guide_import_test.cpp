@@ -251,9 +251,9 @@ TEST(ObjGuide, TheImportCommandRefusesPlacementsBeyondTheBounds) {
   const std::vector<std::pair<nlohmann::json, std::string>> cases = {
       {{{"layer", 999}}, "layer 999 is not a layer"},
       {{{"layer", curve->created[0]}}, "is not a layer"},
-      {{{"offset", {1e300, 0, 0}}}, "offset must be [x, y, z] in mm within +-1e6"},
+      {{{"offset", {1e300, 0, 0}}}, "offset must have finite coordinates within +-1e+06 mm"},
       {{{"offset", {0, 0}}}, "offset must be"},
-      {{{"scale", 1e300}}, "scale must be in [1e-6, 1e6]"},
+      {{{"scale", 1e300}}, "scale must be in [1e-06, 1e+06]"},
       {{{"scale", -1}}, "scale must be in"},
       {{{"scale", 1e6}, {"offset", {9e5, 0, 0}}}, "beyond +-1e6 mm"},
       {{{"name", {{"a", 1}}}}, "name must be a string"},

@@ -70,7 +70,7 @@ TEST(SessionMirror, AMirroredRequestIsOneStepOfItsOwnCommandAndTwinsFollowWithou
   const document::History& history = session.editor().history();
   ASSERT_EQ(history.size(), 1u);
   EXPECT_EQ(history.node(1).command, "curve.create");
-  EXPECT_EQ(history.node(1).params["points"], points);  // its own parameters, not object.mirror's
+  EXPECT_EQ(history.node(1).params.json()["points"], points);  // its own parameters, not object.mirror's
   // A drag through the Session and one straight through the editor: the twin follows both.
   const document::ObjectId a = made.created[0], b = made.created[1];
   for (int k = 1; k <= 3; ++k)

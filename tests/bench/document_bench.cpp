@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -527,7 +528,7 @@ BENCHMARK(BM_Day_DragFrame_SurfaceControlPoint)->ArgName("sink")->Arg(1)->Arg(0)
 // frame at 60 Hz with the database attached: every 3 s a stroke (200 samples,
 // drawn over 1.7 s) is committed; every 10 s a curve's passage point is
 // dragged for 1 s (60 frames, one undo step), every 20 s a surface's control
-// point likewise; every 30 s an undo, and a redo 2 s later. Each frame's cost
+// point likewise; every 30 s an undo, and a redo 1/6 s later. Each frame's cost
 // is what Editor::execute and DocumentStore::tick take on the frame thread
 // (the command and its storage; frames without a command cost the tick).
 // Counters: the dearest frame, the 99.9th percentile of frames with a
@@ -545,6 +546,7 @@ void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
   std::vector<double> command_ms;
   double worst_ms = 0.0;
   std::size_t over_2ms = 0, frames = 0, commands = 0;
+  std::map<std::string, std::size_t> over_by_kind;  // which frames: stroke, drag, undo/redo, tick
   for (auto _ : state) {
     constexpr int kFrames = 10 * 60 * 60;
     const double t0 = 100000.0;  // after the day's own times
@@ -554,25 +556,31 @@ void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
       const auto start = std::chrono::steady_clock::now();
       Result<Editor::Executed> r = Editor::Executed{};
       bool command = true;
+      const char* kind = "tick";
       if (f % 180 == 100) {
+        kind = "stroke";
         r = d.editor.execute("stroke.draw", bench::make_day_stroke(50000 + static_cast<std::uint64_t>(f), 200, t), {},
                              t);
       } else if (f % 600 >= 300 && f % 600 < 360 && curve != 0) {
         const Curve& c = d.reg.get<Curve>(d.doc.entity(curve));
         const geom::Vec3 p = c.passage[1] + geom::Vec3(0.2, 0.1, 0.0);
         if (f % 600 == 300) ++drags;
+        kind = f % 600 == 300 ? "drag_first_frame" : "drag_frame";
         r = d.editor.execute("curve.move_point", {{"curve", curve}, {"index", 1}, {"position", {p.x, p.y, p.z}}},
                              "ten-minutes-curve-" + std::to_string(drags), t);
       } else if (f % 1200 >= 900 && f % 1200 < 960 && surface != 0) {
         const geom::NurbsSurface& s = d.reg.get<Surface>(d.doc.entity(surface)).surface;
         const geom::Vec3 p = s.points[static_cast<std::size_t>(1 * s.count_v + 1)] + geom::Vec3(0.0, 0.0, 0.1);
         if (f % 1200 == 900) ++drags;
+        kind = f % 1200 == 900 ? "drag_first_frame" : "drag_frame";
         r = d.editor.execute("surface.move_point",
                              {{"surface", surface}, {"i", 1}, {"j", 1}, {"position", {p.x, p.y, p.z}}},
                              "ten-minutes-surface-" + std::to_string(drags), t);
-      } else if (f % 1800 == 1500) {
+      } else if (f % 1800 == 1700) {
+        kind = "undo_redo";
         r = d.editor.undo() ? Result<Editor::Executed>(Editor::Executed{}) : make_error("undo failed");
-      } else if (f % 1800 == 1620) {
+      } else if (f % 1800 == 1710) {
+        kind = "undo_redo";
         r = d.editor.redo() ? Result<Editor::Executed>(Editor::Executed{}) : make_error("redo failed");
       } else {
         command = false;
@@ -582,7 +590,7 @@ void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
       if (!r) state.SkipWithError(r.error().message.c_str());
       ++frames;
       worst_ms = std::max(worst_ms, ms);
-      if (ms > 2.0) ++over_2ms;
+      if (ms > 2.0) ++over_2ms, ++over_by_kind[kind];
       if (command) command_ms.push_back(ms), ++commands;
     }
   }
@@ -594,6 +602,7 @@ void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
   state.counters["command_p50_ms"] = pct(0.5);
   state.counters["command_p999_ms"] = pct(0.999);
   state.counters["frames_over_2ms"] = static_cast<double>(over_2ms);
+  for (const auto& [kind, n] : over_by_kind) state.counters["over_2ms_" + kind] = static_cast<double>(n);
   d.editor.set_observer(nullptr);
   if (const std::string e = d.sink_error(); !e.empty()) state.SkipWithError(e.c_str());
 }

@@ -61,14 +61,9 @@ Result<ObjectId> target_layer(CommandContext& ctx, ObjectId layer) {
   return layer;
 }
 
-Status check_unlocked(CommandContext& ctx, const json& obj) {
-  if (!obj.contains("layer")) return {};
-  auto l = ctx.doc.get(obj["layer"].get<ObjectId>());
-  if (l && (*l).value("locked", false))
-    return make_error("object " + std::to_string(obj["id"].get<ObjectId>()) + " is on the locked layer '" +
-                      (*l)["name"].get<std::string>() + "'");
-  return {};
-}
+Status check_unlocked(CommandContext& ctx, ObjectId id);  // below, from the object's components
+// The same, for an object of the document as its JSON (get()) has it.
+Status check_unlocked(CommandContext& ctx, const json& obj) { return check_unlocked(ctx, obj["id"].get<ObjectId>()); }
 
 // --- parameters (command_params.h): one struct per command ------------------
 
@@ -377,7 +372,7 @@ Result<const C*> typed(CommandContext& ctx, ObjectId id, const char* kind) {
                     ", not a " + kind);
 }
 
-// check_unlocked, from the object's components.
+// Refused when the object is on a locked layer.
 Status check_unlocked(CommandContext& ctx, ObjectId id) {
   const ecs::Registry& r = ctx.doc.registry();
   const auto* ref = r.try_get<LayerRef>(ctx.doc.entity(id));

@@ -25,10 +25,10 @@ spatial_module(game_switching
 # The design document: model, commands, history, files (docs/ARCHITECTURE.md).
 # Its commands register themselves: link it with spatial_link_whole.
 spatial_module(game_document
-  SOURCES document/document.cpp document/history.cpp document/editor.cpp document/builtin_commands.cpp document/ribbon_cage.cpp
+  SOURCES document/document.cpp document/object_fields.cpp document/object_kind.cpp document/builtin_kinds.cpp document/history.cpp document/editor.cpp document/builtin_commands.cpp document/ribbon_cage.cpp
           document/document_file.cpp document/journal.cpp document/edit_script.cpp document/iges_export.cpp document/obj_export.cpp
           document/gltf_export.cpp document/guide_import.cpp
-          document/store/value_codec.cpp document/store/document_store.cpp document/document_open.cpp
+          document/store/value_codec.cpp document/store/document_store.cpp document/store/wal_syncer.cpp document/document_open.cpp
           document/command_params.cpp document/compound_command.cpp
   DEPS engine_ecs engine_geom nlohmann_json::nlohmann_json
   PRIVATE_DEPS TinyGLTF::TinyGLTF SQLite::SQLite3)
@@ -41,7 +41,7 @@ target_link_libraries(game_document_cli PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,gam
 
 # How the document looks: drawables for its objects, and `spatial-sketch render`.
 spatial_module(game_view
-  SOURCES view/document_drawables.cpp view/framing.cpp view/floor_grid.cpp
+  SOURCES view/document_drawables.cpp view/builtin_drawables.cpp view/framing.cpp view/floor_grid.cpp
   DEPS engine_render)
 target_link_libraries(game_view PUBLIC "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_document>")
 spatial_module(game_view_cli

@@ -16,6 +16,7 @@
 #include "engine/geom/fit.h"
 #include "engine/geom/surface_construct.h"
 #include "game/document/editor.h"
+#include "game/document/object_kind.h"
 #include "game/document/ribbon_cage.h"
 
 namespace spatial::document {
@@ -614,45 +615,17 @@ Status surface_move_point(CommandContext& ctx, const SurfaceMovePoint& p) {
 
 // --- objects ----------------------------------------------------------------
 
-// Applies an affine map to every point-like field of an object's JSON.
-void transform_object(json& o, const glm::dmat4& m) {
-  auto point = [&](json& p) {
-    const glm::dvec4 v = m * glm::dvec4(p[0].get<double>(), p[1].get<double>(), p[2].get<double>(), 1.0);
-    p = {v.x, v.y, v.z};
-  };
-  // The rotation part, for pen orientations: without the scale, and for a
-  // mirror (det < 0) the half turn about the mirror's normal that -M is.
-  glm::dmat3 linear(m);
-  const double det = glm::determinant(linear);
-  if (det < 0.0) linear = -linear;
-  if (std::abs(det) > 0.0) linear /= std::cbrt(std::abs(det));
-  const glm::dquat rot = glm::quat_cast(linear);
-  if (o.contains("samples"))
-    for (json& s : o["samples"]) {
-      const glm::dvec4 v = m * glm::dvec4(s[1].get<double>(), s[2].get<double>(), s[3].get<double>(), 1.0);
-      const glm::dquat q = glm::normalize(
-          rot * glm::dquat(s[4].get<double>(), s[5].get<double>(), s[6].get<double>(), s[7].get<double>()));
-      s = {s[0], v.x, v.y, v.z, q.w, q.x, q.y, q.z};
-    }
-  for (const char* key : {"passage", "cage", "points"})
-    if (o.contains(key) && o[key].is_array())
-      for (json& p : o[key]) point(p);
-  // The same for a ribbon's two-row cage: swapping its rows keeps its front the front.
-  if (det < 0.0 && o.contains("cage") && o["cage"].is_array() && o["cage"].size() % 2 == 0) {
-    json& cage = o["cage"];
-    const std::size_t n = cage.size() / 2;
-    for (std::size_t i = 0; i < n; ++i) std::swap(cage[i], cage[n + i]);
-  }
-  if (o.contains("curve"))
-    for (json& p : o["curve"]["points"]) point(p);
-  if (o.contains("surface")) {
-    for (json& p : o["surface"]["points"]) point(p);
-    // A mirror turns Su x Sv inside out: reversing u keeps the twin's normal
-    // the mirror image of the original's (its front stays the front).
-    if (det < 0.0)
-      if (auto surface = surface_from_json(o["surface"], "surface"); surface)
-        o["surface"] = surface_to_json(geom::reverse(*surface, geom::Direction::U));
-  }
+// Applies an affine map to an object's geometry: its kind's transform
+// (object_kind.h). A kind that has none (an unknown kind kept whole, a kind
+// without geometry) is refused, never silently left where it was.
+Status transform_object(json& o, const glm::dmat4& m) {
+  const std::string kind = o.value("kind", std::string());
+  const ObjectKind* k = ObjectKinds::find(kind);
+  if (!k || !k->transform)
+    return make_error("object " + o.value("id", json()).dump() + " is a " + (kind.empty() ? "thing" : "'" + kind + "'") +
+                      (k ? ", which has nothing to move" : ", a kind this version does not know, so it cannot be moved"));
+  k->transform(o, AffineMap(m));
+  return {};
 }
 
 // An affine map that keeps the geometry drawable and undoable: finite, the
@@ -712,7 +685,7 @@ Status object_transform(CommandContext& ctx, const ObjectsPlaced& p) {
     if (!obj) return obj.error();
     if ((*obj)["kind"] == kLayer) return make_error("object " + std::to_string(id) + " is a layer");
     if (Status s = check_unlocked(ctx, *obj); !s) return s;
-    transform_object(*obj, *m);
+    if (Status s = transform_object(*obj, *m); !s) return s;
     if (Status s = ctx.tx.put(*obj); !s) return s;
   }
   return {};
@@ -733,7 +706,7 @@ Status object_copy(CommandContext& ctx, const ObjectsCopied& p) {
     copy["id"] = ctx.doc.allocate_id();
     copy.erase("mirror_twin");
     copy.erase("mirror_plane");
-    transform_object(copy, m);
+    if (Status s = transform_object(copy, m); !s) return s;
     if (Status s = ctx.tx.put(copy); !s) return s;
     ctx.created.push_back(copy["id"].get<ObjectId>());
   }
@@ -813,7 +786,7 @@ Status object_mirror(CommandContext& ctx, const ObjectMirror& p) {
   json twin = *obj;
   const ObjectId twin_id = ctx.doc.allocate_id();
   twin["id"] = twin_id;
-  transform_object(twin, *m);
+  if (Status s = transform_object(twin, *m); !s) return s;
   if (p.link) {
     twin["mirror_twin"] = id;
     (*obj)["mirror_twin"] = twin_id;
@@ -851,7 +824,7 @@ Status object_mirror_update(CommandContext& ctx, const MirrorUpdate& p) {
   twin["id"] = twin_id;
   twin["mirror_twin"] = id;
   twin["mirror_plane"] = plane;
-  transform_object(twin, *m);
+  if (Status s = transform_object(twin, *m); !s) return s;
   return ctx.tx.put(twin);
 }
 
@@ -1044,6 +1017,14 @@ Status guide_create(CommandContext& ctx, const GuideCreate& p) {
 
 }  // namespace
 
+namespace {
+// Whether objects of the kind have geometry that maps (object_kind.h): what mirror drawing mirrors.
+bool movable(const std::string& kind) {
+  const ObjectKind* k = ObjectKinds::find(kind);
+  return k && k->transform;
+}
+}  // namespace
+
 // editor.h: mirror twins follow whatever a command did to their objects, in its transaction.
 Status keep_mirror_twins(Document& doc, Transaction& tx, std::vector<ObjectId>& created, const json& mirror_plane) {
   // What the command did (an object written back unchanged is no change), before the twins add to it.
@@ -1089,7 +1070,7 @@ Status keep_mirror_twins(Document& doc, Transaction& tx, std::vector<ObjectId>& 
   const json& plane = mirror_plane.is_null() ? replaced_plane : mirror_plane;
   const std::vector<ObjectId> made = created;
   for (const ObjectId id : made)
-    if (const auto o = doc.get(id); o && (*o)["kind"] != kLayer)
+    if (const auto o = doc.get(id); o && movable(o->value("kind", std::string())))  // not a layer
       if (Status s = run(&run_typed<ObjectMirror, object_mirror>, {{"object", id}, {"plane", plane}}, &created); !s)
         return make_error("the mirror image of object " + std::to_string(id) + ": " + s.error().message);
   return {};

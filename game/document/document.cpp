@@ -1,147 +1,17 @@
 #include "game/document/document.h"
-#include "game/document/packed_doubles.h"
 
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
+#include "game/document/object_fields.h"
+#include "game/document/object_kind.h"
+#include "game/document/packed_doubles.h"
+
 namespace spatial::document {
 
 using nlohmann::json;
-
-namespace {
-
-struct ReadError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-double num(const json& j, const std::string& what) {
-  if (!j.is_number()) throw ReadError(what + " must be a number");
-  const double v = j.get<double>();
-  if (!std::isfinite(v)) throw ReadError(what + " is not finite");
-  return v;
-}
-
-// Coordinates (mm), knots, weights and widths from a file: finite and within
-// 1e9 (1000 km), so no later sum, difference or product of them overflows to
-// inf or NaN (the commands themselves stay within 1e6 mm).
-constexpr double kMaxFileValue = 1e9;
-double bounded(const json& j, const std::string& what) {
-  const double v = num(j, what);
-  if (!(std::abs(v) <= kMaxFileValue))
-    throw ReadError(what + " is " + j.dump() + ", beyond the +-1e9 a document may hold");
-  return v;
-}
-
-geom::Vec3 vec3(const json& j, const std::string& what) {
-  if (!j.is_array() || j.size() != 3) throw ReadError(what + " must be [x, y, z]");
-  return {bounded(j[0], what), bounded(j[1], what), bounded(j[2], what)};
-}
-
-json vec3_json(const geom::Vec3& v) { return json::array({v.x, v.y, v.z}); }
-
-// An object id: a non-negative integer (JSON written by hand or by other
-// tools may store it signed).
-bool is_id(const json& j) {
-  if (j.is_number_unsigned()) return j.get<std::uint64_t>() <= kMaxObjectId;
-  return j.is_number_integer() && j.get<std::int64_t>() >= 0 && j.get<std::int64_t>() <= std::int64_t(kMaxObjectId);
-}
-
-// Packed arrays (packed_doubles.h: the database loader's), read straight into
-// their components with the same checks as the JSON readers below.
-void check_finite(double v, const std::string& what, std::size_t i) {
-  if (!std::isfinite(v)) throw ReadError(what + "[" + std::to_string(i) + "] is not finite");
-}
-void check_bounded(double v, const std::string& what, std::size_t i) {
-  check_finite(v, what, i);
-  if (!(std::abs(v) <= kMaxFileValue))
-    throw ReadError(what + "[" + std::to_string(i) + "] holds " + std::to_string(v) + ", beyond the +-1e9 a document may hold");
-}
-const PackedDoubles& rows_of(const std::optional<PackedDoubles>& p, std::uint32_t columns, const std::string& what,
-                             const char* shape) {
-  if (p->columns != columns) throw ReadError(what + " must be an array of " + shape);
-  return *p;
-}
-
-std::vector<geom::Vec3> vec3s(const json& j, const std::string& what) {
-  if (const auto packed = packed_doubles(j)) {
-    const PackedDoubles& p = rows_of(packed, 3, what, "[x, y, z]");
-    std::vector<geom::Vec3> out(p.rows());
-    for (std::size_t r = 0; r < out.size(); ++r)
-      for (int c = 0; c < 3; ++c) {
-        out[r][c] = p.at(3 * r + static_cast<std::size_t>(c));
-        check_bounded(out[r][c], what, r);
-      }
-    return out;
-  }
-  if (!j.is_array()) throw ReadError(what + " must be an array");
-  std::vector<geom::Vec3> out;
-  out.reserve(j.size());
-  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(vec3(j[i], what + "[" + std::to_string(i) + "]"));
-  return out;
-}
-
-json vec3s_json(const std::vector<geom::Vec3>& v) {
-  json a = json::array();
-  for (const geom::Vec3& p : v) a.push_back(vec3_json(p));
-  return a;
-}
-
-
-std::vector<PenSample> samples(const json& j, const std::string& what) {
-  if (const auto packed = packed_doubles(j)) {
-    const PackedDoubles& p = rows_of(packed, 8, what, "[t, x, y, z, qw, qx, qy, qz]");
-    std::vector<PenSample> out(p.rows());
-    for (std::size_t r = 0; r < out.size(); ++r) {
-      double v[8];
-      for (std::size_t c = 0; c < 8; ++c) {
-        v[c] = p.at(8 * r + c);
-        if (c >= 1 && c <= 3) check_bounded(v[c], what, r);
-        else check_finite(v[c], what, r);
-      }
-      out[r] = {v[0], {v[1], v[2], v[3]}, glm::dquat(v[4], v[5], v[6], v[7])};
-    }
-    return out;
-  }
-  if (!j.is_array()) throw ReadError(what + " must be an array");
-  std::vector<PenSample> out;
-  out.reserve(j.size());
-  for (std::size_t i = 0; i < j.size(); ++i) {
-    const json& r = j[i];
-    const std::string w = what + "[" + std::to_string(i) + "]";
-    if (!r.is_array() || r.size() != 8) throw ReadError(w + " must be [t, x, y, z, qw, qx, qy, qz]");
-    out.push_back({num(r[0], w),
-                   {bounded(r[1], w), bounded(r[2], w), bounded(r[3], w)},
-                   glm::dquat(num(r[4], w), num(r[5], w), num(r[6], w), num(r[7], w))});
-  }
-  return out;
-}
-
-std::vector<double> doubles(const json& j, const std::string& what) {
-  if (const auto packed = packed_doubles(j)) {
-    const PackedDoubles& p = rows_of(packed, 0, what, "numbers");
-    std::vector<double> out(p.count);
-    for (std::size_t k = 0; k < out.size(); ++k) check_bounded(out[k] = p.at(k), what, k);
-    return out;
-  }
-  if (!j.is_array()) throw ReadError(what + " must be an array");
-  std::vector<double> out;
-  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(bounded(j[i], what + "[" + std::to_string(i) + "]"));
-  return out;
-}
-
-template <class T>
-T take(json& rest, const char* key, const std::string& what, T (*read)(const json&, const std::string&)) {
-  auto it = rest.find(key);
-  if (it == rest.end()) throw ReadError(what + ": missing \"" + key + "\"");
-  T v = read(*it, what + "." + key);
-  rest.erase(it);
-  return v;
-}
-
-const std::vector<std::string> kKnownKinds = {kLayer, kStroke, kRibbon, kCurve, kSurface, kGuide};
-
-}  // namespace
+using namespace fields;
 
 json samples_to_json(const std::vector<PenSample>& s) {
   json a = json::array();
@@ -309,16 +179,12 @@ Status Document::put(const json& in) {
   rest.erase("kind");
   // Parse everything first, so a damaged object changes nothing.
   DocObject obj{id, kind, json::object()};
-  std::optional<Layer> layer;
   std::optional<LayerRef> layer_ref;
   std::optional<Style> style;
   std::optional<MirrorTwin> twin;
-  std::optional<Stroke> stroke;
-  std::optional<Ribbon> ribbon;
-  std::optional<Curve> curve;
-  std::optional<Surface> surface;
-  std::optional<Guide> guide;
-  const bool known = std::find(kKnownKinds.begin(), kKnownKinds.end(), kind) != kKnownKinds.end();
+  PutComponents put_kind;
+  // A registered kind (object_kind.h) reads the common fields, then its own; another is kept whole.
+  const ObjectKind* known = ObjectKinds::find(kind);
   try {
     if (known) {
       if (auto it = rest.find("layer"); it != rest.end()) {
@@ -348,65 +214,7 @@ Status Document::put(const json& in) {
           rest.erase(p);
         }
       }
-      if (kind == kLayer) {
-        Layer l;
-        if (auto it = rest.find("name"); it != rest.end() && it->is_string()) l.name = *it, rest.erase(it);
-        if (auto it = rest.find("visible"); it != rest.end() && it->is_boolean()) l.visible = *it, rest.erase(it);
-        if (auto it = rest.find("locked"); it != rest.end() && it->is_boolean()) l.locked = *it, rest.erase(it);
-        layer = l;
-      } else if (kind == kStroke) {
-        Stroke s;
-        s.samples = take<std::vector<PenSample>>(rest, "samples", what, samples);
-        auto c = curve_from_json(rest.value("curve", json()), what + ".curve");
-        if (!c) throw ReadError(c.error().message);
-        s.curve = std::move(*c);
-        rest.erase("curve");
-        stroke = std::move(s);
-      } else if (kind == kRibbon) {
-        Ribbon r;
-        r.samples = take<std::vector<PenSample>>(rest, "samples", what, samples);
-        r.widths_mm = take<std::vector<double>>(rest, "widths_mm", what, doubles);
-        r.cage = take<std::vector<geom::Vec3>>(rest, "cage", what, vec3s);
-        if (r.samples.size() < 2) throw ReadError(what + " needs at least 2 samples, has " + std::to_string(r.samples.size()));
-        if (r.widths_mm.size() != r.samples.size())
-          throw ReadError(what + ".widths_mm has " + std::to_string(r.widths_mm.size()) + " widths for " +
-                          std::to_string(r.samples.size()) + " samples");
-        if (r.cage.size() != 2 * r.samples.size())
-          throw ReadError(what + ".cage has " + std::to_string(r.cage.size()) + " points; a ribbon of " +
-                          std::to_string(r.samples.size()) + " samples has 2 x " + std::to_string(r.samples.size()));
-        ribbon = std::move(r);
-      } else if (kind == kCurve) {
-        Curve c;
-        c.passage = take<std::vector<geom::Vec3>>(rest, "passage", what, vec3s);
-        auto nc = curve_from_json(rest.value("curve", json()), what + ".curve");
-        if (!nc) throw ReadError(nc.error().message);
-        c.curve = std::move(*nc);
-        rest.erase("curve");
-        curve = std::move(c);
-      } else if (kind == kSurface) {
-        Surface s;
-        auto ns = surface_from_json(rest.value("surface", json()), what + ".surface");
-        if (!ns) throw ReadError(ns.error().message);
-        s.surface = std::move(*ns);
-        rest.erase("surface");
-        if (auto it = rest.find("construction"); it != rest.end() && it->is_string())
-          s.construction = *it, rest.erase(it);
-        if (auto it = rest.find("sources"); it != rest.end()) {
-          if (!it->is_array()) throw ReadError(what + ".sources must be an array of ids");
-          for (const json& v : *it) {
-            if (!is_id(v)) throw ReadError(what + ".sources must be an array of ids");
-            s.sources.push_back(v.get<ObjectId>());
-          }
-          rest.erase(it);
-        }
-        if (auto it = rest.find("parameters"); it != rest.end()) s.parameters = *it, rest.erase(it);
-        surface = std::move(s);
-      } else if (kind == kGuide) {
-        Guide g;
-        if (auto it = rest.find("shape"); it != rest.end() && it->is_string()) g.shape = *it, rest.erase(it);
-        g.points = take<std::vector<geom::Vec3>>(rest, "points", what, vec3s);
-        guide = std::move(g);
-      }
+      put_kind = known->read(rest, what);
     }
   } catch (const ReadError& e) {
     return make_error(e.what());
@@ -418,6 +226,9 @@ Status Document::put(const json& in) {
   // An existing object keeps its entity: its components are replaced, those it no longer has removed.
   const auto found = entities_.find(id);
   const ecs::Entity e = found != entities_.end() ? found->second : registry_.create();
+  if (found != entities_.end())  // another kind than it was: the old kind's components go
+    if (const std::string& was = registry_.get<DocObject>(e).kind; was != kind)
+      if (const ObjectKind* before = ObjectKinds::find(was)) before->remove(registry_, e);
   auto set = [&](auto& component) {
     using C = typename std::remove_reference_t<decltype(component)>::value_type;
     if (component)
@@ -426,15 +237,10 @@ Status Document::put(const json& in) {
       registry_.remove<C>(e);
   };
   registry_.emplace<DocObject>(e, std::move(obj));
-  set(layer);
   set(layer_ref);
   set(style);
   set(twin);
-  set(stroke);
-  set(ribbon);
-  set(curve);
-  set(surface);
-  set(guide);
+  if (put_kind) put_kind(registry_, e);
   entities_[id] = e;
   note_id(id);
   return {};
@@ -455,21 +261,7 @@ std::optional<json> Document::get(ObjectId id) const {
     // Only a plane other than the default is written: links of the centre plane read as before.
     if (t->plane != kDefaultMirrorPlane) j["mirror_plane"] = {t->plane[0], t->plane[1], t->plane[2], t->plane[3]};
   }
-  if (const auto* l = registry_.try_get<Layer>(e))
-    j["name"] = l->name, j["visible"] = l->visible, j["locked"] = l->locked;
-  if (const auto* s = registry_.try_get<Stroke>(e))
-    j["samples"] = samples_to_json(s->samples), j["curve"] = curve_to_json(s->curve);
-  if (const auto* r = registry_.try_get<Ribbon>(e))
-    j["samples"] = samples_to_json(r->samples), j["widths_mm"] = r->widths_mm, j["cage"] = vec3s_json(r->cage);
-  if (const auto* c = registry_.try_get<Curve>(e))
-    j["passage"] = vec3s_json(c->passage), j["curve"] = curve_to_json(c->curve);
-  if (const auto* s = registry_.try_get<Surface>(e)) {
-    j["surface"] = surface_to_json(s->surface);
-    j["construction"] = s->construction;
-    j["sources"] = s->sources;
-    j["parameters"] = s->parameters;
-  }
-  if (const auto* g = registry_.try_get<Guide>(e)) j["shape"] = g->shape, j["points"] = vec3s_json(g->points);
+  if (const ObjectKind* kind = ObjectKinds::find(obj.kind)) kind->write(registry_, e, j);
   return j;
 }
 

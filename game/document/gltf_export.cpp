@@ -7,6 +7,7 @@
 
 #include "engine/geom/tessellate.h"
 #include "game/document/obj_export.h"
+#include "game/document/object_kind.h"
 
 namespace spatial::document {
 
@@ -103,22 +104,17 @@ Status export_gltf(const Document& doc, const std::string& path, double tol, con
   std::vector<nlohmann::json> styles;
   std::vector<geom::Shape> shapes;
   for (ObjectId id : doc.ids()) {
-    const nlohmann::json o = *doc.get(id);
-    const std::string kind = o["kind"];
-    const std::string name = kind + " " + std::to_string(id);
-    if (kind == kSurface) {
-      auto s = surface_from_json(o["surface"], name);
-      if (!s) return make_error("glTF export refused: " + s.error().message);
-      shapes.emplace_back(std::move(*s));
-    } else if (kind == kStroke || kind == kCurve) {
-      auto c = curve_from_json(o["curve"], name);
-      if (!c) return make_error("glTF export refused: " + c.error().message);
-      shapes.emplace_back(std::move(*c));
-    } else {
-      continue;
+    std::vector<geom::Shape> own = export_shapes(doc, id);  // its kind's (object_kind.h)
+    if (own.empty()) continue;
+    const nlohmann::json style = doc.get(id)->value("style", nlohmann::json());
+    const std::string name = kind_of(doc, id)->name + " " + std::to_string(id);
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      names.push_back(own.size() > 1 ? name + "." + std::to_string(k) : name);
+      if (Status valid = std::visit([&](const auto& g) { return geom::validate(g, names.back()); }, own[k]); !valid)
+        return make_error("glTF export refused: " + valid.error().message);
+      styles.push_back(style);
+      shapes.push_back(std::move(own[k]));
     }
-    names.push_back(name);
-    styles.push_back(o.value("style", nlohmann::json()));
   }
   const std::vector<geom::Tessellated> parts = geom::tessellate_all(shapes, {.chord = tol}, budget);
   std::vector<std::string> messages;

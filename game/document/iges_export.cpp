@@ -1,9 +1,14 @@
 #include "game/document/iges_export.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <map>
+#include <variant>
+
+#include "game/document/object_kind.h"
 
 namespace spatial::document {
 
@@ -126,52 +131,59 @@ Result<std::string> export_iges(const Document& doc, const IgesOptions& options)
     if ((*doc.get(id))["kind"] == kLayer) level_of[id] = next_level++;
 
   for (ObjectId id : doc.ids()) {
+    const std::vector<geom::Shape> shapes = export_shapes(doc, id);  // its kind's (object_kind.h)
+    if (shapes.empty()) continue;
+    const ObjectKind& kind = *kind_of(doc, id);
     const json o = *doc.get(id);
-    const std::string kind = o["kind"];
-    if (kind != kStroke && kind != kCurve && kind != kSurface) continue;
-    const std::string what = kind + " " + std::to_string(id);
-    Entity e;
-    if (kind == kSurface) {
-      auto s = surface_from_json(o["surface"], what);
-      if (!s) return make_error("IGES export refused: " + s.error().message);
-      add_surface_params(e, *s);
-      for (const geom::Vec3& p : s->points)
-        max_coordinate = std::max({max_coordinate, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    } else {
-      auto c = curve_from_json(o["curve"], what);
-      if (!c) return make_error("IGES export refused: " + c.error().message);
-      add_curve_params(e, *c);
-      for (const geom::Vec3& p : c->points)
-        max_coordinate = std::max({max_coordinate, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    }
-    e.type = kind == kSurface ? 128 : 126;
-    e.level =
-        o.contains("layer") && level_of.contains(o["layer"].get<ObjectId>()) ? level_of[o["layer"].get<ObjectId>()] : 0;
-    e.label = (kind == kSurface ? "SURF" : kind == kStroke ? "STRK" : "CURV") + std::to_string(id % 10000);
-    // Colour: one 314 per distinct colour.
-    if (o.contains("style")) {
-      const json& c = o["style"]["colour"];
-      const std::array<int, 3> rgb = {static_cast<int>(std::lround(100.0 * c[0].get<double>())),
-                                      static_cast<int>(std::lround(100.0 * c[1].get<double>())),
-                                      static_cast<int>(std::lround(100.0 * c[2].get<double>()))};
-      auto it = colour_entity.find(rgb);
-      if (it == colour_entity.end()) {
-        Entity col;
-        col.type = 314;
-        col.params = {"314", real(rgb[0]), real(rgb[1]), real(rgb[2])};
-        entities.push_back(col);
-        it = colour_entity.emplace(rgb, static_cast<int>(entities.size()) - 1).first;
+    std::string label = kind.iges_label;
+    if (label.empty())
+      for (char c : kind.name.substr(0, 4)) label += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
+      const std::string what = kind.name + " " + std::to_string(id) + (shapes.size() > 1 ? "." + std::to_string(k) : "");
+      // A component edited in place (Document::patch) is checked again here: CAD gets valid NURBS or nothing.
+      if (Status valid = std::visit([&](const auto& g) { return geom::validate(g, what); }, shapes[k]); !valid)
+        return make_error("IGES export refused: " + valid.error().message);
+      Entity e;
+      if (const auto* s = std::get_if<geom::NurbsSurface>(&shapes[k])) {
+        add_surface_params(e, *s);
+        for (const geom::Vec3& p : s->points)
+          max_coordinate = std::max({max_coordinate, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+        e.type = 128;
+      } else {
+        const auto& c = std::get<geom::NurbsCurve>(shapes[k]);
+        add_curve_params(e, c);
+        for (const geom::Vec3& p : c.points)
+          max_coordinate = std::max({max_coordinate, std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+        e.type = 126;
       }
-      e.colour = -(it->second + 1);  // resolved to a DE pointer below
+      e.level =
+          o.contains("layer") && level_of.contains(o["layer"].get<ObjectId>()) ? level_of[o["layer"].get<ObjectId>()] : 0;
+      e.label = label + std::to_string(id % 10000);
+      // Colour: one 314 per distinct colour.
+      if (o.contains("style")) {
+        const json& c = o["style"]["colour"];
+        const std::array<int, 3> rgb = {static_cast<int>(std::lround(100.0 * c[0].get<double>())),
+                                        static_cast<int>(std::lround(100.0 * c[1].get<double>())),
+                                        static_cast<int>(std::lround(100.0 * c[2].get<double>()))};
+        auto it = colour_entity.find(rgb);
+        if (it == colour_entity.end()) {
+          Entity col;
+          col.type = 314;
+          col.params = {"314", real(rgb[0]), real(rgb[1]), real(rgb[2])};
+          entities.push_back(col);
+          it = colour_entity.emplace(rgb, static_cast<int>(entities.size()) - 1).first;
+        }
+        e.colour = -(it->second + 1);  // resolved to a DE pointer below
+      }
+      // Name: a 406 form 15 property.
+      Entity name;
+      name.type = 406;
+      name.form = 15;
+      name.params = {"406", "1", hollerith(o.value("name", what))};
+      entities.push_back(name);
+      e.properties.push_back(static_cast<int>(entities.size()) - 1);
+      entities.push_back(std::move(e));
     }
-    // Name: a 406 form 15 property.
-    Entity name;
-    name.type = 406;
-    name.form = 15;
-    name.params = {"406", "1", hollerith(o.value("name", what))};
-    entities.push_back(name);
-    e.properties.push_back(static_cast<int>(entities.size()) - 1);
-    entities.push_back(std::move(e));
   }
 
   // DE sequence number of entity k is 2k + 1.

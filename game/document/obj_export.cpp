@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "game/document/object_kind.h"
+
 namespace spatial::document {
 
 void report_tessellation_warnings(const std::vector<std::string>& messages, std::vector<std::string>* warnings) {
@@ -18,22 +20,17 @@ Result<std::string> export_obj(const Document& doc, double tol, const geom::Tess
   std::vector<std::string> names, whats;
   std::vector<geom::Shape> shapes;
   for (ObjectId id : doc.ids()) {
-    const nlohmann::json o = *doc.get(id);
-    const std::string kind = o["kind"];
-    const std::string what = kind + " " + std::to_string(id);
-    if (kind == kSurface) {
-      auto s = surface_from_json(o["surface"], what);
-      if (!s) return make_error("OBJ export refused: " + s.error().message);
-      shapes.emplace_back(std::move(*s));
-    } else if (kind == kStroke || kind == kCurve) {
-      auto c = curve_from_json(o["curve"], what);
-      if (!c) return make_error("OBJ export refused: " + c.error().message);
-      shapes.emplace_back(std::move(*c));
-    } else {
-      continue;
+    std::vector<geom::Shape> own = export_shapes(doc, id);  // its kind's (object_kind.h)
+    if (own.empty()) continue;
+    const std::string kind = kind_of(doc, id)->name;
+    for (std::size_t k = 0; k < own.size(); ++k) {
+      const std::string suffix = own.size() > 1 ? "_" + std::to_string(k) : "";
+      names.push_back(kind + "_" + std::to_string(id) + suffix);
+      whats.push_back(kind + " " + std::to_string(id) + suffix);
+      if (Status valid = std::visit([&](const auto& g) { return geom::validate(g, whats.back()); }, own[k]); !valid)
+        return make_error("OBJ export refused: " + valid.error().message);
+      shapes.push_back(std::move(own[k]));
     }
-    names.push_back(kind + "_" + std::to_string(id));
-    whats.push_back(what);
   }
   const std::vector<geom::Tessellated> parts = geom::tessellate_all(shapes, {.chord = tol}, budget);
   std::vector<std::string> messages;

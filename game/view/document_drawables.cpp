@@ -11,8 +11,14 @@
 #include "engine/geom/tessellate.h"
 #include "engine/render/drawables.h"
 #include "engine/render/geom_drawables.h"
+#include "engine/core/assert.h"
+#include "game/view/object_drawables.h"
 
 namespace spatial::view {
+
+namespace detail {
+void add_builtin_drawables();  // builtin_drawables.cpp
+}
 
 struct SurfaceTessellationCache {
   std::unique_ptr<geom::SurfaceTessellator> tessellator;
@@ -121,6 +127,106 @@ void transform(render::MeshDrawable& m, const glm::dmat4& workspace) {
 
 }  // namespace
 
+struct DrawableBuilder::Sink {
+  std::unordered_map<document::ObjectId, SurfaceTessellationCache>* surfaces;  // the view's, by object
+  Given given;
+  std::size_t vertices = 0;
+  std::string warning;
+};
+
+DrawableBuilder::DrawableBuilder(const document::Document& doc, ecs::Registry& registry, ecs::Entity entity,
+                                 document::ObjectId id, const ViewStyle& style, const glm::dmat4& workspace,
+                                 std::size_t allowance, Sink& sink)
+    : doc(doc),
+      registry(registry),
+      entity(entity),
+      id(id),
+      style(style),
+      workspace(workspace),
+      // Widths are document mm: drawn at the workspace's (and a picture's framing) scale.
+      scale(static_cast<float>(std::cbrt(std::abs(glm::determinant(glm::dmat3(workspace)))))),
+      allowance(allowance),
+      tolerance{.chord = style.chord_mm, .max_vertices = allowance},
+      sink_(sink) {
+  if (const auto* s = registry.try_get<document::Style>(entity)) {
+    colour = glm::vec4(s->colour[0], s->colour[1], s->colour[2], s->colour[3]);
+    width_mm = static_cast<float>(s->width_mm);
+  }
+  if (const auto* ref = registry.try_get<document::LayerRef>(entity); ref && doc.contains(ref->layer))
+    if (const auto* layer = registry.try_get<document::Layer>(doc.entity(ref->layer))) visible = layer->visible;
+}
+
+glm::vec3 DrawableBuilder::to_screen(const geom::Vec3& p) const { return view::to_screen(workspace, p); }
+
+void DrawableBuilder::count(std::size_t vertices) { sink_.vertices += vertices; }
+
+void DrawableBuilder::warn(std::string message) { sink_.warning = std::move(message); }
+
+std::vector<geom::Vec3> DrawableBuilder::tessellate(const geom::NurbsCurve& curve, const char* kind) {
+  geom::Polyline line = geom::tessellate(curve, tolerance);
+  count(line.report.vertices);
+  if (line.report.coarsened) warn(geom::coarsening_message(std::string(kind) + " " + std::to_string(id), line.report));
+  return std::move(line.points);
+}
+
+const geom::SurfaceMesh& DrawableBuilder::surface_mesh(const geom::NurbsSurface& surface, const char* kind) {
+  const geom::SurfaceMesh& mesh = view::surface_mesh((*sink_.surfaces)[id], surface, tolerance);
+  count(mesh.report.vertices);
+  if (mesh.report.coarsened) warn(geom::coarsening_message(std::string(kind) + " " + std::to_string(id), mesh.report));
+  return mesh;
+}
+
+render::LineDrawable DrawableBuilder::line(const std::vector<geom::Vec3>& points) const {
+  render::LineDrawable out;
+  for (const auto& p : points) out.points_mm.push_back(to_screen(p));
+  out.color = colour;
+  out.width_mm = width_mm * scale;
+  out.visible = visible;
+  return out;
+}
+
+void DrawableBuilder::to_screen(render::MeshDrawable& mesh) const { transform(mesh, workspace); }
+
+void DrawableBuilder::put(render::LineDrawable line) { view::put(registry, entity, std::move(line), sink_.given); }
+void DrawableBuilder::put(render::PointsDrawable points) { view::put(registry, entity, std::move(points), sink_.given); }
+void DrawableBuilder::put(render::MeshDrawable mesh) { view::put(registry, entity, std::move(mesh), sink_.given); }
+
+namespace {
+
+struct BuilderRegistry {
+  std::map<std::string, BuildDrawables, std::less<>> builders;
+  bool builtins_added = false;
+};
+
+BuilderRegistry& builders() {
+  static BuilderRegistry r;
+  return r;
+}
+
+void ensure_builtin_drawables() {
+  BuilderRegistry& r = builders();
+  if (r.builtins_added) return;
+  r.builtins_added = true;
+  detail::add_builtin_drawables();
+}
+
+}  // namespace
+
+bool ObjectDrawables::add(std::string kind, BuildDrawables build) {
+  ensure_builtin_drawables();
+  SPATIAL_ASSERT(!kind.empty() && build, "object drawables need a kind and a builder");
+  SPATIAL_ASSERT(!builders().builders.contains(kind), "two drawable builders for one object kind");
+  builders().builders.emplace(std::move(kind), std::move(build));
+  return true;
+}
+
+const BuildDrawables* ObjectDrawables::find(std::string_view kind) {
+  ensure_builtin_drawables();
+  const auto& b = builders().builders;
+  const auto it = b.find(kind);
+  return it == b.end() ? nullptr : &it->second;
+}
+
 DocumentView::DocumentView(ViewStyle style) : style_(style), caches_(std::make_unique<Caches>()) {}
 DocumentView::~DocumentView() = default;
 DocumentView::DocumentView(DocumentView&&) noexcept = default;
@@ -185,8 +291,6 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
     return false;
   }
   const glm::dmat4 workspace = style.frame * doc.settings().workspace;
-  // Widths are document mm: drawn at the workspace's (and a picture's framing) scale.
-  const float scale = static_cast<float>(std::cbrt(std::abs(glm::determinant(glm::dmat3(workspace)))));
   // This object's budget: the object budget, its cap from attach_all, and
   // (after attach_all) what the rest of the document leaves of its budget.
   std::size_t allowance = style.object_vertices;
@@ -198,141 +302,29 @@ bool DocumentView::attach(document::Document& doc, document::ObjectId id) {
     allowance =
         std::min(allowance, std::max(style.document_vertices > others ? style.document_vertices - others : 0, kFloor));
   }
-  const geom::TessellationTolerance tolerance{.chord = style.chord_mm, .max_vertices = allowance};
-  std::size_t vertices = 0;
-  std::string warning;
-  auto note = [&](const geom::TessellationReport& report, const char* kind) {
-    vertices += report.vertices;
-    if (report.coarsened) warning = geom::coarsening_message(std::string(kind) + " " + std::to_string(id), report);
-  };
-  auto tessellated = [&](const geom::NurbsCurve& c, const char* kind) {
-    geom::Polyline line = geom::tessellate(c, tolerance);
-    note(line.report, kind);
-    return std::move(line.points);
-  };
+  DrawableBuilder::Sink sink{&caches_->surfaces, {}, 0, {}};
   bool count = false;
   {
-    if (!doc.contains(id)) return false;
     const ecs::Entity e = doc.entity(id);
-    Given given;
     struct DropOthers {  // on every way out of this block
       const Given& given;
       ecs::Registry& r;
       ecs::Entity e;
       ~DropOthers() { given.drop_others(r, e); }
-    } drop_others{given, r, e};
-    glm::vec4 colour(0.1f, 0.1f, 0.1f, 1.0f);
-    float width = 1.0f;
-    if (const auto* s = r.try_get<document::Style>(e)) {
-      colour = glm::vec4(s->colour[0], s->colour[1], s->colour[2], s->colour[3]);
-      width = static_cast<float>(s->width_mm);
-    }
-    bool visible = true;
-    if (const auto* ref = r.try_get<document::LayerRef>(e); ref && doc.contains(ref->layer))
-      if (const auto* layer = r.try_get<document::Layer>(doc.entity(ref->layer))) visible = layer->visible;
-
-    auto line_of = [&](std::vector<geom::Vec3> points) {
-      render::LineDrawable line;
-      for (const auto& p : points) line.points_mm.push_back(to_screen(workspace, p));
-      line.color = colour;
-      line.width_mm = width * scale;
-      line.visible = visible;
-      return line;
-    };
-    if (const auto* stroke = r.try_get<document::Stroke>(e)) {
-      std::vector<geom::Vec3> points;
-      if (stroke->curve.count() > stroke->curve.degree)
-        points = tessellated(stroke->curve, "stroke");
-      else
-        for (const auto& s : stroke->samples) points.push_back(s.position);
-      put(r, e, line_of(points), given);
-      count = true;
-    } else if (const auto* curve = r.try_get<document::Curve>(e)) {
-      put(r, e, line_of(tessellated(curve->curve, "curve")), given);
-      render::PointsDrawable passage;
-      for (const auto& p : curve->passage) passage.points_mm.push_back(to_screen(workspace, p));
-      passage.color = {0.1f, 0.45f, 0.95f, 1.0f};
-      passage.diameter_mm = std::max(3.0f * width * scale, 4.0f);
-      passage.visible = visible;
-      put(r, e, passage, given);
-      count = true;
-    } else if (const auto* surface = r.try_get<document::Surface>(e)) {
-      const geom::SurfaceMesh& tessellation = surface_mesh(caches_->surfaces[id], surface->surface, tolerance);
-      note(tessellation.report, "surface");
-      render::MeshDrawable mesh = render::surface_drawable(
-          tessellation, colour, style.zebra ? render::Material::Zebra : render::Material::Shaded);
-      if (colour == glm::vec4(0.1f, 0.1f, 0.1f, 1.0f)) mesh.color = {0.62f, 0.66f, 0.72f, 1.0f};  // unstyled: clay grey
-      transform(mesh, workspace);
-      mesh.visible = visible;
-      put(r, e, std::move(mesh), given);
-      if (style.control_points) {  // where the surface is drawn (the workspace applied, as for the mesh)
-        render::PointsDrawable points = render::control_points(surface->surface, {0.9f, 0.2f, 0.1f, 1.0f}, 4.0f);
-        for (glm::vec3& p : points.points_mm) p = glm::vec3(workspace * glm::dvec4(glm::dvec3(p), 1.0));
-        points.visible = visible;
-        put(r, e, std::move(points), given);
-      }
-      count = true;
-    } else if (const auto* ribbon = r.try_get<document::Ribbon>(e)) {
-      const int columns = static_cast<int>(ribbon->cage.size() / 2);
-      auto sub = columns < 2 ? Result<geom::SubdivisionSurface>(make_error("no cage"))
-                             : geom::SubdivisionSurface::create(geom::grid_cage(2, columns, ribbon->cage));
-      if (!sub) {  // a damaged cage: nothing to draw (the document keeps it)
-        caches_->forget(id);
-        return false;
-      }
-      // 4 x 4 cells per face, fewer when that is over the budget.
-      int segments = 4;
-      auto ribbon_vertices = [&](int n) {
-        return static_cast<std::size_t>(columns - 1) * std::size_t(n + 1) * std::size_t(n + 1);
-      };
-      while (segments > 1 && ribbon_vertices(segments) > allowance) segments /= 2;
-      const geom::SurfaceMesh limit = sub->tessellate(segments);
-      vertices += limit.positions.size();
-      if (segments < 4)
-        warning = "ribbon " + std::to_string(id) + ": drawn with " + std::to_string(segments) +
-                  " segment(s) per face instead of 4 (" + std::to_string(limit.positions.size()) +
-                  " vertices; the budget is " + std::to_string(allowance) + ")";
-      render::MeshDrawable mesh = render::surface_drawable(limit, colour);
-      transform(mesh, workspace);
-      mesh.visible = visible;
-      put(r, e, std::move(mesh), given);
-      count = true;
-    } else if (const auto* guide = r.try_get<document::Guide>(e)) {
-      glm::vec4 guide_colour = colour;
-      guide_colour.a = std::min(guide_colour.a, 0.45f);
-      if (guide->shape == "mesh" && guide->points.size() >= 3) {
-        render::MeshDrawable mesh;
-        for (const auto& p : guide->points) mesh.positions_mm.push_back(to_screen(workspace, p));
-        for (std::uint32_t i = 0; i + 2 < mesh.positions_mm.size(); i += 3)
-          for (std::uint32_t k : {i, i + 1, i + 2}) mesh.indices.push_back(k);
-        mesh.color = guide_colour;
-        if (mesh.color == glm::vec4(0.1f, 0.1f, 0.1f, 0.45f)) mesh.color = {0.3f, 0.6f, 0.45f, 0.35f};
-        mesh.layer = render::DrawLayer::Transparent;
-        mesh.visible = visible;
-        put(r, e, std::move(mesh), given);
-      } else if (guide->shape == "box" && guide->points.size() >= 2) {
-        const geom::Vec3 lo = glm::min(guide->points[0], guide->points[1]),
-                         hi = glm::max(guide->points[0], guide->points[1]);
-        render::MeshDrawable box;
-        for (int k = 0; k < 8; ++k)
-          box.positions_mm.push_back(
-              to_screen(workspace, {k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z}));
-        box.indices = {0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5, 0, 4, 5, 0, 5, 1,
-                       2, 3, 7, 2, 7, 6, 0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3};
-        box.color = guide_colour;
-        box.layer = render::DrawLayer::Transparent;
-        box.visible = visible;
-        put(r, e, std::move(box), given);
-      } else {
-        render::LineDrawable line = line_of(guide->points);
-        line.color = guide_colour;
-        line.flat = true;
-        line.layer = render::DrawLayer::Transparent;
-        put(r, e, std::move(line), given);
-      }
-      count = true;
+    } drop_others{sink.given, r, e};
+    // The kind's builder (object_drawables.h); none: not drawn (layers, unknown kinds).
+    const auto* object = r.try_get<document::DocObject>(e);
+    if (const BuildDrawables* build = object ? ObjectDrawables::find(object->kind) : nullptr) {
+      DrawableBuilder builder(doc, r, e, id, style, workspace, allowance, sink);
+      count = (*build)(builder);
     }
   }
+  if (!count) {  // nothing to draw (a damaged ribbon's cage: the document keeps it)
+    caches_->forget(id);
+    return false;
+  }
+  const std::size_t vertices = sink.vertices;
+  const std::string& warning = sink.warning;
   caches_->set_vertices(id, vertices);
   if (warning.empty()) {
     caches_->warnings.erase(id);

@@ -3,12 +3,8 @@
 // document's objects, in the screen frame (the document's workspace
 // transform applied).
 //
-//   stroke   -> LineDrawable (its B-spline, tessellated; the samples if it has none)
-//   ribbon   -> MeshDrawable (the limit surface of its subdivision cage, smooth-shaded)
-//   curve    -> LineDrawable + PointsDrawable (its passage points)
-//   surface  -> MeshDrawable (shaded, or zebra when ViewStyle::zebra)
-//   guide    -> LineDrawable (line / polyline, semi-transparent) or a
-//               semi-transparent MeshDrawable (box: two opposite corners)
+// Each object kind's look is its own builder (object_drawables.h; the
+// built-in kinds': builtin_drawables.cpp), found by the object's kind.
 // Colour and width come from the object's Style; objects on hidden layers get
 // visible = false. Each call bumps every drawable's revision, so it suits a
 // document that changed as a whole (loading, undo); tools that change one

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <thread>
 #include <map>
 #include <cmath>
 #include <cstdio>
@@ -532,7 +533,8 @@ BENCHMARK(BM_Day_DragFrame_SurfaceControlPoint)->ArgName("sink")->Arg(1)->Arg(0)
 // is what Editor::execute and DocumentStore::tick take on the frame thread
 // (the command and its storage; frames without a command cost the tick).
 // Counters: the dearest frame, the 99.9th percentile of frames with a
-// command, and how many frames took more than 2 ms.
+// command, and how many frames took more than 2 ms; and the syncer thread's
+// syncs, checkpoints and the longest a commit waited for the disk.
 void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
   DayFixture& d = day();
   d.attach(2);
@@ -547,12 +549,17 @@ void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
   double worst_ms = 0.0;
   std::size_t over_2ms = 0, frames = 0, commands = 0;
   std::map<std::string, std::size_t> over_by_kind;  // which frames: stroke, drag, undo/redo, tick
+  const bool paced = state.range(0) != 0;
+  const int kFrames = paced ? 60 * 60 : 10 * 60 * 60;
+  static double t0 = 100000.0;  // after the day's own times (and the previous run's)
   for (auto _ : state) {
-    constexpr int kFrames = 10 * 60 * 60;
-    const double t0 = 100000.0;  // after the day's own times
     int drags = 0;
+    const auto begin = std::chrono::steady_clock::now();
     for (int f = 0; f < kFrames; ++f) {
       const double t = t0 + f / 60.0;
+      if (paced)  // the wall's rate: the frame starts at its time, as in a run
+        std::this_thread::sleep_until(begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                  std::chrono::duration<double>(f / 60.0)));
       const auto start = std::chrono::steady_clock::now();
       Result<Editor::Executed> r = Editor::Executed{};
       bool command = true;
@@ -593,6 +600,7 @@ void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
       if (ms > 2.0) ++over_2ms, ++over_by_kind[kind];
       if (command) command_ms.push_back(ms), ++commands;
     }
+    t0 += kFrames / 60.0 + 1.0;
   }
   std::sort(command_ms.begin(), command_ms.end());
   auto pct = [&](double q) { return command_ms.empty() ? 0.0 : command_ms[std::size_t(q * double(command_ms.size() - 1))]; };
@@ -603,10 +611,19 @@ void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
   state.counters["command_p999_ms"] = pct(0.999);
   state.counters["frames_over_2ms"] = static_cast<double>(over_2ms);
   for (const auto& [kind, n] : over_by_kind) state.counters["over_2ms_" + kind] = static_cast<double>(n);
+  // The syncer thread (wal_syncer.h): how long a commit waited for the disk, at most.
+  if (Status w = d.live->wait_durable(); !w) state.SkipWithError(w.error().message.c_str());
+  const store::WalSyncer::Stats durable = d.live->durability();
+  state.counters["syncs"] = static_cast<double>(durable.syncs);
+  state.counters["checkpoints"] = static_cast<double>(durable.checkpoints);
+  state.counters["on_disk_within_ms"] = durable.max_lag_ms;
   d.editor.set_observer(nullptr);
   if (const std::string e = d.sink_error(); !e.empty()) state.SkipWithError(e.c_str());
 }
-BENCHMARK(BM_Day_TenMinutesOfEditing)->Iterations(1)->Unit(benchmark::kMillisecond);
+// Arg paced:0 runs the ten minutes' 36,000 frames back to back (the storage
+// of ten minutes in half a second: the syncer never idles); paced:1 runs one
+// minute (3,600 frames) at the wall's 60 Hz, each frame starting at its time.
+BENCHMARK(BM_Day_TenMinutesOfEditing)->ArgName("paced")->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

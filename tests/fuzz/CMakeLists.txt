@@ -46,10 +46,10 @@ spatial_fuzz_library(fuzz_geom
           engine/geom/surface_construct.cpp engine/geom/surface_grid.cpp engine/geom/tessellate.cpp
   LIBS fuzz_base Eigen3::Eigen)
 spatial_fuzz_library(fuzz_document
-  SOURCES game/document/document.cpp game/document/history.cpp game/document/document_file.cpp
+  SOURCES game/document/document.cpp game/document/object_fields.cpp game/document/object_kind.cpp game/document/builtin_kinds.cpp game/document/history.cpp game/document/document_file.cpp
           game/document/journal.cpp game/document/edit_script.cpp game/document/editor.cpp game/document/builtin_commands.cpp
           game/document/ribbon_cage.cpp game/document/document_open.cpp game/document/store/value_codec.cpp
-          game/document/store/document_store.cpp game/document/command_params.cpp
+          game/document/store/document_store.cpp game/document/store/wal_syncer.cpp game/document/command_params.cpp
           game/document/compound_command.cpp
   LIBS fuzz_geom SQLite::SQLite3)
 

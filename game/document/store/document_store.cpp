@@ -183,6 +183,7 @@ DocumentStore::DocumentStore(sqlite3* db, std::string path, const Document& doc,
 
 DocumentStore::~DocumentStore() {
   flush();
+  syncer_.reset();  // what is committed is on the disk
   for (auto& [sql, s] : statements_) sqlite3_finalize(s);
   if (db_) sqlite3_close(db_);
 }
@@ -218,8 +219,9 @@ Result<sqlite3*> open_db(const std::string& path, bool create) {
   }
   sqlite3_extended_result_codes(db, 1);
   sqlite3_busy_timeout(db, 2000);
-  // Durable when a command returns: the write-ahead log, synced at every commit.
-  const char* pragmas = "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL; PRAGMA foreign_keys=OFF;";
+  // The write-ahead log; a commit waits for the disk only where no syncer
+  // thread does it (start_syncer, wal_syncer.h).
+  const char* pragmas = "PRAGMA journal_mode=WAL; PRAGMA synchronous=NORMAL; PRAGMA foreign_keys=OFF;";
   char* err = nullptr;
   if (sqlite3_exec(db, pragmas, nullptr, nullptr, &err) != SQLITE_OK) {
     const std::string m = err ? err : sqlite_message(db);
@@ -239,6 +241,7 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::create(const std::string& 
   if (!db) return make_error("'" + path + "' cannot be written as a document database: " + db.error().message);
   std::unique_ptr<DocumentStore> store(new DocumentStore(*db, path, doc, history));
   if (Status s = store->init_schema(); !s) return s.error();
+  store->start_syncer();
   if (Status s = store->write_all(unknown_fields); !s) return s.error();
   return store;
 }
@@ -520,19 +523,38 @@ void DocumentStore::flush() {
 
 void DocumentStore::tick(double time_s) {
   if (pending_ != 0 && (time_s - drag_written_s_ >= kDragWriteIntervalS || time_s < drag_written_s_)) flush();
+  if (syncer_)
+    if (const std::string e = syncer_->take_error(); !e.empty()) fail("writing to the disk", e);
 }
+
+void DocumentStore::start_syncer() {
+  auto s = WalSyncer::start(db_, path_);
+  if (s) {
+    syncer_ = std::move(*s);
+    return;
+  }
+  // No second connection: every commit waits for the disk itself.
+  sqlite3_exec(db_, "PRAGMA synchronous=FULL", nullptr, nullptr, nullptr);
+}
+
+Status DocumentStore::wait_durable() {
+  flush();
+  if (syncer_)
+    if (Status s = syncer_->wait(); !s) {
+      fail("writing to the disk", s.error().message);
+      (void)syncer_->take_error();
+      return make_error(error_);
+    }
+  if (!error_.empty()) return make_error(error_);
+  return {};
+}
+
+WalSyncer::Stats DocumentStore::durability() const { return syncer_ ? syncer_->stats() : WalSyncer::Stats{}; }
 
 void DocumentStore::write_executed(const HistoryNode& node, bool merged) {
   drag_node_ = node.id;
   drag_written_s_ = node.time_s;
   if (heal()) return;
-  // A drag's later frames are committed without waiting for the disk (synchronous=NORMAL:
-  // the log is synced by the next command's commit, or a checkpoint): its first frame, a
-  // new node, was synced, so a crash mid-drag leaves the drag at an earlier frame, whole.
-  if (merged != relaxed_) {
-    sqlite3_exec(db_, merged ? "PRAGMA synchronous=NORMAL" : "PRAGMA synchronous=FULL", nullptr, nullptr, nullptr);
-    relaxed_ = merged;
-  }
   Tx tx(db_);
   if (!tx.began()) return fail("saving '" + node.command + "'", sqlite_message(db_));
   if (Status s = write_node(node, merged); !s) return fail("saving '" + node.command + "'", s.error().message);
@@ -589,10 +611,6 @@ void DocumentStore::moved(NodeId current) {
   flush();
   drag_node_ = 0;
   if (heal()) return;
-  if (relaxed_) {
-    sqlite3_exec(db_, "PRAGMA synchronous=FULL", nullptr, nullptr, nullptr);
-    relaxed_ = false;
-  }
   Tx tx(db_);
   if (!tx.began()) return fail("saving an undo or redo", sqlite_message(db_));
   if (Status s = write_moved(current_, current); !s) return fail("saving an undo or redo", s.error().message);
@@ -684,10 +702,6 @@ Status DocumentStore::sync() {
     if (Status s = write_all(unknown_fields_); !s) return s;
     error_.clear();
     return {};
-  }
-  if (relaxed_) {
-    sqlite3_exec(db_, "PRAGMA synchronous=FULL", nullptr, nullptr, nullptr);
-    relaxed_ = false;
   }
   Tx tx(db_);
   if (!tx.began()) return make_error("'" + path_ + "': " + sqlite_message(db_));
@@ -1059,6 +1073,7 @@ Result<std::unique_ptr<DocumentStore>> DocumentStore::open(const std::string& pa
   store->parents_.assign(history.size() + 1, 0);
   for (NodeId n = 1; n <= history.size(); ++n) store->parents_[n] = history.node(n).parent;
   store->current_ = history.current();
+  store->start_syncer();
   return store;
 }
 

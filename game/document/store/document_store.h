@@ -15,8 +15,13 @@
 // Durable per command: the store is the editor's observer, and every executed
 // command (a new node, or a merged drag frame rewriting its own node), every
 // undo / redo / checkout and every name is one SQLite transaction, committed
-// (write-ahead log, synchronous=FULL) before the editor returns. A kill -9
-// loses nothing that was committed; a drag costs only its own node's rows.
+// to the write-ahead log before the editor returns. A kill -9 (or any crash of
+// the application) loses nothing that was committed; a drag costs only its
+// own node's rows. The commit does not wait for the disk: the store's syncer
+// thread (wal_syncer.h) fdatasync()s the log a few milliseconds later and runs
+// the checkpoints, so the frame thread never waits for the disk, and a power
+// cut loses at most the commands of those milliseconds (the file stays
+// consistent). wait_durable() waits for the disk where a caller must.
 //
 // A drag's frames (merged into one node: Editor::execute's merge key): the
 // first frame is a new node, committed and synced like any command. The later
@@ -29,7 +34,8 @@
 // a crash mid-drag leaves the drag at an earlier frame (at most the interval
 // and the disk's own delay behind), whole, never half-written.
 //
-// Not thread-safe: one store, one editor, the main thread.
+// Not thread-safe: one store, one editor, the main thread (the syncer's
+// thread touches only its own connection and the log file).
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -44,6 +50,7 @@
 #include "game/document/document.h"
 #include "game/document/editor.h"
 #include "game/document/history.h"
+#include "game/document/store/wal_syncer.h"
 
 struct sqlite3;
 struct sqlite3_stmt;
@@ -89,8 +96,14 @@ class DocumentStore final : public CommandObserver {
   void flush();
   // Called once a frame with the frame's time: writes the pending drag frame
   // once kDragWriteIntervalS has passed since its drag was last written (the
-  // drag's last frames, when the pen has stopped).
+  // drag's last frames, when the pen has stopped), and takes up an error the
+  // syncer met (error()).
   void tick(double time_s);
+  // Writes the pending drag frame and waits until everything committed is on
+  // the disk (the syncer's fdatasync); the store's error() if it is not.
+  Status wait_durable();
+  // The syncer's counts (commits, syncs, checkpoints, the longest wait for the disk).
+  WalSyncer::Stats durability() const;
   // Whether a drag frame is waiting to be written.
   [[nodiscard]] bool pending() const { return pending_ != 0; }
 
@@ -162,7 +175,8 @@ class DocumentStore final : public CommandObserver {
   std::unordered_map<ObjectId, std::map<std::string, CachedField>> recent_;  // put_state's cache
   std::deque<ObjectId> recent_order_;
   void forget_value(std::int64_t value);
-  bool relaxed_ = false;         // synchronous=NORMAL (a drag's frames) rather than FULL
+  void start_syncer();  // else every commit syncs itself (synchronous=FULL)
+  std::unique_ptr<WalSyncer> syncer_;
   std::string written_header_;  // meta "document" as last written
   void write_executed(const HistoryNode& node, bool merged);
   NodeId pending_ = 0;          // a merged node whose latest frame is not written yet

@@ -251,6 +251,37 @@ TEST(DocumentStore, ADragsFramesAreWrittenAtMostEveryInterval) {
   EXPECT_TRUE(file_has_point_at(path, c, 162.0));
 }
 
+// Commits do not wait for the disk: the store's syncer thread syncs the log
+// after them (wait_durable() waits for it) and runs the checkpoints, so the
+// log's pages reach the database file while the document is open.
+TEST(DocumentStore, TheSyncerPutsEveryCommitOnTheDiskAndCheckpointsTheLog) {
+  const std::string path = temp("store_syncer");
+  Session s;
+  auto store = DocumentStore::create(path, s.doc, s.editor.history());
+  ASSERT_TRUE(store);
+  DocumentStore& st = **store;
+  s.editor.set_observer(&st);
+  ASSERT_TRUE(st.wait_durable());
+  const std::uintmax_t empty_size = std::filesystem::file_size(path);
+  constexpr int kStrokes = 100;  // 1,000 samples each: over 1,000 pages of log
+  for (int k = 0; k < kStrokes; ++k) s.exec("stroke.draw", {{"samples", stroke_samples(1000, 5.0 * k)}});
+  ASSERT_TRUE(st.wait_durable()) << st.error();
+  const WalSyncer::Stats d = st.durability();
+  EXPECT_GE(d.commits, std::uint64_t{kStrokes});
+  EXPECT_GE(d.syncs, std::uint64_t{1});
+  EXPECT_LE(d.syncs, d.commits);
+  EXPECT_GE(d.checkpoints, std::uint64_t{1});
+  // Checkpointed into the database file itself, with the document still open.
+  EXPECT_GT(std::filesystem::file_size(path), empty_size + 1'000'000u);
+  EXPECT_TRUE(st.error().empty()) << st.error();
+  // And what another reader sees is the document.
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  ASSERT_TRUE(DocumentStore::open(path, doc, history));
+  expect_same(s, doc, history);
+}
+
 TEST(DocumentStore, EqualFieldsAreStoredOnce) {
   const std::string path = temp("store_shared");
   Session s;

@@ -1,0 +1,212 @@
+// The object kinds this version knows (object_kind.h): layer, stroke, ribbon,
+// curve, surface, guide. A new kind goes in its own file, registered with
+// SPATIAL_REGISTER_OBJECT_KIND; these are added by the registry itself, so
+// they come along wherever the document is linked.
+#include <utility>
+
+#include "game/document/document.h"
+#include "game/document/object_fields.h"
+#include "game/document/object_kind.h"
+
+namespace spatial::document {
+
+using nlohmann::json;
+using namespace fields;
+
+namespace {
+
+// The kind's components come and go together: read() returns a closure that
+// emplaces them, remove() removes them all.
+template <class... C>
+void remove_all(ecs::Registry& r, ecs::Entity e) {
+  (r.remove<C>(e), ...);
+}
+
+template <class C>
+PutComponents emplace(C component) {
+  return [c = std::move(component)](ecs::Registry& r, ecs::Entity e) mutable { r.emplace<C>(e, std::move(c)); };
+}
+
+geom::NurbsCurve read_curve(json& rest, const std::string& what) {
+  auto c = curve_from_json(rest.value("curve", json()), what + ".curve");
+  if (!c) throw ReadError(c.error().message);
+  rest.erase("curve");
+  return std::move(*c);
+}
+
+ObjectKind layer_kind() {
+  ObjectKind k;
+  k.name = kLayer;
+  k.read = [](json& rest, const std::string&) {
+    Layer l;
+    if (auto it = rest.find("name"); it != rest.end() && it->is_string()) l.name = *it, rest.erase(it);
+    if (auto it = rest.find("visible"); it != rest.end() && it->is_boolean()) l.visible = *it, rest.erase(it);
+    if (auto it = rest.find("locked"); it != rest.end() && it->is_boolean()) l.locked = *it, rest.erase(it);
+    return emplace(std::move(l));
+  };
+  k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
+    if (const auto* l = r.try_get<Layer>(e)) j["name"] = l->name, j["visible"] = l->visible, j["locked"] = l->locked;
+  };
+  k.remove = remove_all<Layer>;
+  return k;  // not moved, not exported (IGES takes layers as levels itself)
+}
+
+ObjectKind stroke_kind() {
+  ObjectKind k;
+  k.name = kStroke;
+  k.iges_label = "STRK";
+  k.read = [](json& rest, const std::string& what) {
+    Stroke s;
+    s.samples = take<std::vector<PenSample>>(rest, "samples", what, samples);
+    s.curve = read_curve(rest, what);
+    return emplace(std::move(s));
+  };
+  k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
+    if (const auto* s = r.try_get<Stroke>(e)) j["samples"] = samples_to_json(s->samples), j["curve"] = curve_to_json(s->curve);
+  };
+  k.remove = remove_all<Stroke>;
+  k.transform = [](json& o, const AffineMap& m) {
+    if (o.contains("samples")) m.map_samples(o["samples"]);
+    if (o.contains("curve")) m.map_curve(o["curve"]);
+  };
+  k.export_shapes = [](const ecs::Registry& r, ecs::Entity e) {
+    std::vector<geom::Shape> out;
+    if (const auto* s = r.try_get<Stroke>(e)) out.emplace_back(s->curve);
+    return out;
+  };
+  return k;
+}
+
+ObjectKind ribbon_kind() {
+  ObjectKind k;
+  k.name = kRibbon;
+  k.read = [](json& rest, const std::string& what) {
+    Ribbon r;
+    r.samples = take<std::vector<PenSample>>(rest, "samples", what, samples);
+    r.widths_mm = take<std::vector<double>>(rest, "widths_mm", what, doubles);
+    r.cage = take<std::vector<geom::Vec3>>(rest, "cage", what, vec3s);
+    if (r.samples.size() < 2) throw ReadError(what + " needs at least 2 samples, has " + std::to_string(r.samples.size()));
+    if (r.widths_mm.size() != r.samples.size())
+      throw ReadError(what + ".widths_mm has " + std::to_string(r.widths_mm.size()) + " widths for " +
+                      std::to_string(r.samples.size()) + " samples");
+    if (r.cage.size() != 2 * r.samples.size())
+      throw ReadError(what + ".cage has " + std::to_string(r.cage.size()) + " points; a ribbon of " +
+                      std::to_string(r.samples.size()) + " samples has 2 x " + std::to_string(r.samples.size()));
+    return emplace(std::move(r));
+  };
+  k.write = [](const ecs::Registry& reg, ecs::Entity e, json& j) {
+    if (const auto* r = reg.try_get<Ribbon>(e))
+      j["samples"] = samples_to_json(r->samples), j["widths_mm"] = r->widths_mm, j["cage"] = vec3s_json(r->cage);
+  };
+  k.remove = remove_all<Ribbon>;
+  k.transform = [](json& o, const AffineMap& m) {
+    if (o.contains("samples")) m.map_samples(o["samples"]);
+    if (!o.contains("cage") || !o["cage"].is_array()) return;
+    json& cage = o["cage"];
+    m.map_points(cage);
+    // A mirror: swapping the cage's two rows keeps the ribbon's front the front.
+    if (m.determinant < 0.0 && cage.size() % 2 == 0) {
+      const std::size_t n = cage.size() / 2;
+      for (std::size_t i = 0; i < n; ++i) std::swap(cage[i], cage[n + i]);
+    }
+  };
+  return k;  // a subdivision surface: not in the NURBS exports
+}
+
+ObjectKind curve_kind() {
+  ObjectKind k;
+  k.name = kCurve;
+  k.iges_label = "CURV";
+  k.read = [](json& rest, const std::string& what) {
+    Curve c;
+    c.passage = take<std::vector<geom::Vec3>>(rest, "passage", what, vec3s);
+    c.curve = read_curve(rest, what);
+    return emplace(std::move(c));
+  };
+  k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
+    if (const auto* c = r.try_get<Curve>(e)) j["passage"] = vec3s_json(c->passage), j["curve"] = curve_to_json(c->curve);
+  };
+  k.remove = remove_all<Curve>;
+  k.transform = [](json& o, const AffineMap& m) {
+    if (o.contains("passage")) m.map_points(o["passage"]);
+    if (o.contains("curve")) m.map_curve(o["curve"]);
+  };
+  k.export_shapes = [](const ecs::Registry& r, ecs::Entity e) {
+    std::vector<geom::Shape> out;
+    if (const auto* c = r.try_get<Curve>(e)) out.emplace_back(c->curve);
+    return out;
+  };
+  return k;
+}
+
+ObjectKind surface_kind() {
+  ObjectKind k;
+  k.name = kSurface;
+  k.iges_label = "SURF";
+  k.read = [](json& rest, const std::string& what) {
+    Surface s;
+    auto ns = surface_from_json(rest.value("surface", json()), what + ".surface");
+    if (!ns) throw ReadError(ns.error().message);
+    s.surface = std::move(*ns);
+    rest.erase("surface");
+    if (auto it = rest.find("construction"); it != rest.end() && it->is_string()) s.construction = *it, rest.erase(it);
+    if (auto it = rest.find("sources"); it != rest.end()) {
+      if (!it->is_array()) throw ReadError(what + ".sources must be an array of ids");
+      for (const json& v : *it) {
+        if (!is_id(v)) throw ReadError(what + ".sources must be an array of ids");
+        s.sources.push_back(v.get<ObjectId>());
+      }
+      rest.erase(it);
+    }
+    if (auto it = rest.find("parameters"); it != rest.end()) s.parameters = *it, rest.erase(it);
+    return emplace(std::move(s));
+  };
+  k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
+    if (const auto* s = r.try_get<Surface>(e)) {
+      j["surface"] = surface_to_json(s->surface);
+      j["construction"] = s->construction;
+      j["sources"] = s->sources;
+      j["parameters"] = s->parameters;
+    }
+  };
+  k.remove = remove_all<Surface>;
+  k.transform = [](json& o, const AffineMap& m) {
+    if (o.contains("surface")) m.map_surface(o["surface"]);
+  };
+  k.export_shapes = [](const ecs::Registry& r, ecs::Entity e) {
+    std::vector<geom::Shape> out;
+    if (const auto* s = r.try_get<Surface>(e)) out.emplace_back(s->surface);
+    return out;
+  };
+  return k;
+}
+
+ObjectKind guide_kind() {
+  ObjectKind k;
+  k.name = kGuide;
+  k.read = [](json& rest, const std::string& what) {
+    Guide g;
+    if (auto it = rest.find("shape"); it != rest.end() && it->is_string()) g.shape = *it, rest.erase(it);
+    g.points = take<std::vector<geom::Vec3>>(rest, "points", what, vec3s);
+    return emplace(std::move(g));
+  };
+  k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
+    if (const auto* g = r.try_get<Guide>(e)) j["shape"] = g->shape, j["points"] = vec3s_json(g->points);
+  };
+  k.remove = remove_all<Guide>;
+  k.transform = [](json& o, const AffineMap& m) {
+    if (o.contains("points")) m.map_points(o["points"]);
+  };
+  return k;  // a reference, not design geometry: not exported
+}
+
+}  // namespace
+
+namespace detail {
+void add_builtin_kinds() {
+  for (ObjectKind (*make)() : {layer_kind, stroke_kind, ribbon_kind, curve_kind, surface_kind, guide_kind})
+    ObjectKinds::add(make());
+}
+}  // namespace detail
+
+}  // namespace spatial::document

@@ -278,6 +278,12 @@ spatial_test(game_view_document_drawables_test
   DEPS game_view
   WHOLE game_document)
 
+# A new object kind from one file: stored, moved, exported, drawn (object_kind.h, object_drawables.h).
+spatial_test(game_object_kind_test
+  SOURCES game/view/object_kind_test.cpp
+  DEPS game_view SQLite::SQLite3
+  WHOLE game_document)
+
 # The Clean Up tools: command switching, curves by clicks, select and drag gestures.
 spatial_test(game_tools_clean_up_test
   SOURCES game/tools/clean_up/clean_up_tools_test.cpp game/tools/history_session_test.cpp

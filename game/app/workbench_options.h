@@ -86,8 +86,7 @@ struct WorkbenchOptions {
       const std::string name = std::filesystem::path(g).stem().string();
       bool present = false;
       for (const document::ObjectId id : doc.ids())
-        if (const auto* o = doc.registry().try_get<document::DocObject>(doc.entity(id));
-            o && o->kind == "guide" && o->extra.value("name", std::string()) == name)
+        if (const auto* o = doc.registry().try_get<document::Guide>(doc.entity(id)); o && o->name == name)
           present = true;
       if (present) continue;
       queue.push("guide.import_obj", {{"file", g}, {"name", name}, {"scale", guide_scale}, {"offset", at}}, "guides");

@@ -585,9 +585,7 @@ Status curve_move_point(CommandContext& ctx, const CurveMovePoint& p) {
     return make_error("curve " + std::to_string(id) + " has no passage point " + std::to_string(p.index));
   std::vector<geom::Vec3> pts = (*curve)->passage;
   pts[p.index] = p.position;
-  const json& extra = ctx.doc.registry().get<DocObject>(ctx.doc.entity(id)).extra;
-  const json degree = extra.value("degree", json(3));
-  auto c = geom::interpolate(pts, {.degree = degree.is_number_integer() ? degree.get<int>() : 3});
+  auto c = geom::interpolate(pts, {.degree = (*curve)->degree.value_or(3)});
   if (!c) return c.error();
   return ctx.tx.patch<Curve>(id, [&](Curve& k) {
     k.passage = std::move(pts);

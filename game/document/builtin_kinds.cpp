@@ -4,6 +4,7 @@
 // they come along wherever the document is linked.
 #include <utility>
 
+#include "engine/geom/fit.h"
 #include "game/document/document.h"
 #include "game/document/object_fields.h"
 #include "game/document/object_kind.h"
@@ -59,10 +60,18 @@ ObjectKind stroke_kind() {
     Stroke s;
     s.samples = take<std::vector<PenSample>>(rest, "samples", what, samples);
     s.curve = read_curve(rest, what);
+    if (auto it = rest.find("fit_tolerance_mm"); it != rest.end()) {
+      s.fit_tolerance_mm = bounded(*it, what + ".fit_tolerance_mm");
+      if (!(*s.fit_tolerance_mm > 0.0)) throw ReadError(what + ".fit_tolerance_mm must be above 0, is " + it->dump());
+      rest.erase(it);
+    }
     return emplace(std::move(s));
   };
   k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
-    if (const auto* s = r.try_get<Stroke>(e)) j["samples"] = samples_to_json(s->samples), j["curve"] = curve_to_json(s->curve);
+    if (const auto* s = r.try_get<Stroke>(e)) {
+      j["samples"] = samples_to_json(s->samples), j["curve"] = curve_to_json(s->curve);
+      if (s->fit_tolerance_mm) j["fit_tolerance_mm"] = *s->fit_tolerance_mm;
+    }
   };
   k.remove = remove_all<Stroke>;
   k.transform = [](json& o, const AffineMap& m) {
@@ -121,10 +130,20 @@ ObjectKind curve_kind() {
     Curve c;
     c.passage = take<std::vector<geom::Vec3>>(rest, "passage", what, vec3s);
     c.curve = read_curve(rest, what);
+    if (auto it = rest.find("degree"); it != rest.end()) {
+      if (!it->is_number_integer() || it->get<std::int64_t>() < 1 || it->get<std::int64_t>() > geom::kInterpolationMaxDegree)
+        throw ReadError(what + ".degree must be an integer in [1, " + std::to_string(geom::kInterpolationMaxDegree) +
+                        "], is " + it->dump());
+      c.degree = it->get<int>();
+      rest.erase(it);
+    }
     return emplace(std::move(c));
   };
   k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
-    if (const auto* c = r.try_get<Curve>(e)) j["passage"] = vec3s_json(c->passage), j["curve"] = curve_to_json(c->curve);
+    if (const auto* c = r.try_get<Curve>(e)) {
+      j["passage"] = vec3s_json(c->passage), j["curve"] = curve_to_json(c->curve);
+      if (c->degree) j["degree"] = *c->degree;
+    }
   };
   k.remove = remove_all<Curve>;
   k.transform = [](json& o, const AffineMap& m) {
@@ -188,10 +207,14 @@ ObjectKind guide_kind() {
     Guide g;
     if (auto it = rest.find("shape"); it != rest.end() && it->is_string()) g.shape = *it, rest.erase(it);
     g.points = take<std::vector<geom::Vec3>>(rest, "points", what, vec3s);
+    if (auto it = rest.find("name"); it != rest.end() && it->is_string()) g.name = it->get<std::string>(), rest.erase(it);
     return emplace(std::move(g));
   };
   k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
-    if (const auto* g = r.try_get<Guide>(e)) j["shape"] = g->shape, j["points"] = vec3s_json(g->points);
+    if (const auto* g = r.try_get<Guide>(e)) {
+      j["shape"] = g->shape, j["points"] = vec3s_json(g->points);
+      if (g->name) j["name"] = *g->name;
+    }
   };
   k.remove = remove_all<Guide>;
   k.transform = [](json& o, const AffineMap& m) {

@@ -121,6 +121,10 @@ struct Stroke {
   static constexpr std::string_view kTypeName = "document.Stroke";
   std::vector<PenSample> samples;
   geom::NurbsCurve curve;
+  // How far the B-spline may stray from the samples (JSON "fit_tolerance_mm";
+  // what the pieces the eraser leaves are fitted with). Absent in documents
+  // from before it was kept: 0.5 mm.
+  std::optional<double> fit_tolerance_mm;
 };
 
 // A surface-sketch ribbon: samples, the width at each, and its subdivision cage.
@@ -136,6 +140,10 @@ struct Curve {
   static constexpr std::string_view kTypeName = "document.Curve";
   std::vector<geom::Vec3> passage;
   geom::NurbsCurve curve;
+  // The degree asked of the interpolation (JSON "degree"; a drag of a passage
+  // point interpolates again with it): the curve's own is lower while it has
+  // fewer points. Absent in older documents: 3.
+  std::optional<int> degree;
 };
 
 // A surface with how it was made, so it can be rebuilt when its curves change.
@@ -152,6 +160,7 @@ struct Guide {
   static constexpr std::string_view kTypeName = "document.Guide";
   std::string shape;  // "line", "polyline", "box", ...
   std::vector<geom::Vec3> points;
+  std::optional<std::string> name;  // an imported structure's (its file's name: guide.import_obj)
 };
 
 // A mirrored twin: the object drawn on the other side of the car's centre

@@ -1202,10 +1202,10 @@ TEST(Guides, SnappingOntoTheSurfacesOfKnownStructures) {
   EXPECT_EQ(closest_on_triangle({50, -9, 3}, a, b, c), glm::dvec3(50, 0, 0));                        // beside an edge
   EXPECT_EQ(closest_on_triangle({-5, -5, 1}, a, b, c), a);                                           // past a corner
   EXPECT_LT(glm::distance(closest_on_triangle({80, 80, 0}, a, b, c), glm::dvec3(50, 50, 0)), 1e-9);  // the long edge
-  document::Guide box{"box", {{0, 0, 0}, {100, 50, 40}}};
+  document::Guide box{"box", {{0, 0, 0}, {100, 50, 40}}, {}};
   EXPECT_EQ(workbench::closest_on_guide(box, {50, 25, 45}), glm::dvec3(50, 25, 40));  // above the top face
   EXPECT_EQ(workbench::closest_on_guide(box, {50, 3, 20}), glm::dvec3(50, 0, 20));    // inside: the nearest face
-  document::Guide mesh{"mesh", {a, b, c}};
+  document::Guide mesh{"mesh", {a, b, c}, {}};
   // A point drawn 6 mm above the middle of a face snaps onto the face, not onto an edge 20+ mm away.
   EXPECT_EQ(workbench::snap_to_guides(glm::dvec3(25, 25, 6), 10.0, OneGuide{mesh}), glm::dvec3(25, 25, 0));
   EXPECT_EQ(workbench::snap_to_guides(glm::dvec3(25, 25, 16), 10.0, OneGuide{mesh}),

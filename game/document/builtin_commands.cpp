@@ -798,9 +798,67 @@ Status object_mirror(CommandContext& ctx, const ObjectMirror& p) {
   return ctx.tx.put(twin);
 }
 
+// object_mirror_update without JSON, for an object and twin of one kind that
+// maps its components (ObjectKind::map_onto): the twin's components become the
+// object's (its layer, style, unknown fields) with the kind's mapped, and the
+// link; the same result as the JSON path below. nullopt: not that case.
+std::optional<Status> mirror_update_typed(CommandContext& ctx, const MirrorUpdate& p) {
+  Document& doc = ctx.doc;
+  if (!doc.contains(p.object)) return std::nullopt;
+  ecs::Registry& r = doc.registry();
+  const ecs::Entity e = doc.entity(p.object);
+  const auto* link = r.try_get<MirrorTwin>(e);
+  if (!link || !doc.contains(link->twin)) return std::nullopt;
+  const ObjectId twin_id = link->twin;
+  const std::string kind_name = r.get<DocObject>(e).kind;
+  const ObjectKind* kind = ObjectKinds::find(kind_name);
+  if (!kind || !kind->map_onto || r.get<DocObject>(doc.entity(twin_id)).kind != kind_name) return std::nullopt;
+  const bool given = p.plane.has_value();
+  auto m = mirror_matrix(given ? *p.plane : link->plane);
+  if (!m) return m.error();
+  const json unit = given ? unit_plane(*p.plane) : json(link->plane);
+  const std::array<double, 4> plane{unit[0].get<double>(), unit[1].get<double>(), unit[2].get<double>(),
+                                    unit[3].get<double>()};
+  // The weld (weld_to_plane) on the surface's control points, typed.
+  if (const Surface* s = r.try_get<Surface>(e)) {
+    const glm::dvec3 n(plane[0], plane[1], plane[2]);
+    geom::NurbsSurface welded = s->surface;
+    bool moved = false;
+    for (geom::Vec3& q : welded.points) {
+      const double off = glm::dot(n, q) - plane[3];
+      if (off != 0.0 && std::abs(off) <= kWeldMm) q -= off * n, moved = true;
+    }
+    if (moved)
+      if (Status st = ctx.tx.patch<Surface>(p.object, [&](Surface& k) { k.surface = std::move(welded); }); !st) return st;
+  }
+  if (given)
+    if (Status st = ctx.tx.patch<MirrorTwin>(p.object, [&](MirrorTwin& t) { t.plane = plane; }); !st) return st;
+  const AffineMap map(*m);
+  return ctx.tx.patch_entity(twin_id, [&](ecs::Registry& reg, ecs::Entity te) {
+    DocObject o = reg.get<DocObject>(e);  // copies first: emplacing may move a pool
+    o.id = twin_id;
+    reg.emplace<DocObject>(te, std::move(o));
+    if (const auto* l = reg.try_get<LayerRef>(e)) {
+      const LayerRef copy = *l;
+      reg.emplace<LayerRef>(te, copy);
+    } else {
+      reg.remove<LayerRef>(te);
+    }
+    if (const auto* st = reg.try_get<Style>(e)) {
+      const Style copy = *st;
+      reg.emplace<Style>(te, copy);
+    } else {
+      reg.remove<Style>(te);
+    }
+    kind->map_onto(reg, e, te, map);
+    reg.emplace<MirrorTwin>(te, MirrorTwin{p.object, plane});
+  });
+}
+
 // Rewrites an object's linked twin as its mirror image, about the given plane
 // (which the link keeps from then on) or the link's own.
 Status object_mirror_update(CommandContext& ctx, const MirrorUpdate& p) {
+  if (std::optional<Status> typed = mirror_update_typed(ctx, p)) return *typed;
   const ObjectId id = p.object;
   auto obj = object(ctx, id);
   if (!obj) return obj.error();

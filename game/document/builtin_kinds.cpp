@@ -28,6 +28,16 @@ PutComponents emplace(C component) {
   return [c = std::move(component)](ecs::Registry& r, ecs::Entity e) mutable { r.emplace<C>(e, std::move(c)); };
 }
 
+// map_onto for a kind of one component C: `to` gets `from`'s C, mapped by map(c, m).
+template <class C, class F>
+auto map_component(F map) {
+  return [map](ecs::Registry& r, ecs::Entity from, ecs::Entity to, const AffineMap& m) {
+    C c = r.get<C>(from);  // a copy first: emplacing may move the pool
+    map(c, m);
+    r.emplace<C>(to, std::move(c));
+  };
+}
+
 geom::NurbsCurve read_curve(json& rest, const std::string& what) {
   auto c = curve_from_json(rest.value("curve", json()), what + ".curve");
   if (!c) throw ReadError(c.error().message);
@@ -74,6 +84,10 @@ ObjectKind stroke_kind() {
     }
   };
   k.remove = remove_all<Stroke>;
+  k.map_onto = map_component<Stroke>([](Stroke& s, const AffineMap& m) {
+    m.map(s.samples);
+    m.map(s.curve);
+  });
   k.transform = [](json& o, const AffineMap& m) {
     if (o.contains("samples")) m.map_samples(o["samples"]);
     if (o.contains("curve")) m.map_curve(o["curve"]);
@@ -108,6 +122,14 @@ ObjectKind ribbon_kind() {
       j["samples"] = samples_to_json(r->samples), j["widths_mm"] = r->widths_mm, j["cage"] = vec3s_json(r->cage);
   };
   k.remove = remove_all<Ribbon>;
+  k.map_onto = map_component<Ribbon>([](Ribbon& r, const AffineMap& m) {
+    m.map(r.samples);
+    m.map(r.cage);
+    if (m.determinant < 0.0 && r.cage.size() % 2 == 0) {  // as transform: the rows swapped
+      const std::size_t n = r.cage.size() / 2;
+      for (std::size_t i = 0; i < n; ++i) std::swap(r.cage[i], r.cage[n + i]);
+    }
+  });
   k.transform = [](json& o, const AffineMap& m) {
     if (o.contains("samples")) m.map_samples(o["samples"]);
     if (!o.contains("cage") || !o["cage"].is_array()) return;
@@ -146,6 +168,10 @@ ObjectKind curve_kind() {
     }
   };
   k.remove = remove_all<Curve>;
+  k.map_onto = map_component<Curve>([](Curve& c, const AffineMap& m) {
+    m.map(c.passage);
+    m.map(c.curve);
+  });
   k.transform = [](json& o, const AffineMap& m) {
     if (o.contains("passage")) m.map_points(o["passage"]);
     if (o.contains("curve")) m.map_curve(o["curve"]);
@@ -189,6 +215,7 @@ ObjectKind surface_kind() {
     }
   };
   k.remove = remove_all<Surface>;
+  k.map_onto = map_component<Surface>([](Surface& s, const AffineMap& m) { m.map(s.surface); });
   k.transform = [](json& o, const AffineMap& m) {
     if (o.contains("surface")) m.map_surface(o["surface"]);
   };
@@ -217,6 +244,7 @@ ObjectKind guide_kind() {
     }
   };
   k.remove = remove_all<Guide>;
+  k.map_onto = map_component<Guide>([](Guide& g, const AffineMap& m) { m.map(g.points); });
   k.transform = [](json& o, const AffineMap& m) {
     if (o.contains("points")) m.map_points(o["points"]);
   };

@@ -219,6 +219,17 @@ class Document {
     edit(*component);
     return true;
   }
+  // Edits object `id`'s components through `edit(registry, entity)` (any of
+  // them: a mirror twin rewritten typed); false if there is no such object.
+  // The edit must leave the object valid (what put() would accept).
+  template <class F>
+  bool patch_entity(ObjectId id, F&& edit) {
+    const auto it = entities_.find(id);
+    if (it == entities_.end()) return false;
+    states_.erase(id);
+    edit(registry_, it->second);
+    return true;
+  }
   // The object's JSON (get()) as a shared immutable state, null if there is
   // no such object. Made once per change of the object and kept until the
   // next: a drag's frame finds its before-state made already (the last

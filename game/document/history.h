@@ -88,6 +88,15 @@ class Transaction {
     c.after = doc_.state(id);
     return {};
   }
+  // Edits any of object `id`'s components in place (Document::patch_entity), recorded like put().
+  template <class F>
+  Status patch_entity(ObjectId id, F&& edit) {
+    if (!doc_.contains(id)) return make_error("no object " + std::to_string(id));
+    ObjectChange& c = change_for(id);
+    doc_.patch_entity(id, std::forward<F>(edit));
+    c.after = doc_.state(id);
+    return {};
+  }
   void erase(ObjectId id);
   Status set_settings(const nlohmann::json& settings);
   // What was recorded so far (an object written back unchanged has before == after).

@@ -62,6 +62,24 @@ void AffineMap::map_surface(json& surface) const {
     if (auto s = surface_from_json(surface, "surface"); s) surface = surface_to_json(geom::reverse(*s, geom::Direction::U));
 }
 
+void AffineMap::map(std::vector<geom::Vec3>& points) const {
+  for (geom::Vec3& p : points) p = point(p);
+}
+
+void AffineMap::map(std::vector<PenSample>& samples) const {
+  for (PenSample& s : samples) {
+    s.position = point(s.position);
+    s.orientation = glm::normalize(rotation * s.orientation);
+  }
+}
+
+void AffineMap::map(geom::NurbsCurve& curve) const { map(curve.points); }
+
+void AffineMap::map(geom::NurbsSurface& surface) const {
+  map(surface.points);
+  if (determinant < 0.0) surface = geom::reverse(surface, geom::Direction::U);  // as map_surface
+}
+
 namespace {
 
 struct Registry {

@@ -37,6 +37,7 @@
 
 #include "engine/ecs/registry.h"
 #include "engine/geom/tessellate.h"
+#include "game/document/document.h"
 
 namespace spatial::document {
 
@@ -53,6 +54,11 @@ struct AffineMap {
   void map_samples(nlohmann::json& samples) const;
   void map_curve(nlohmann::json& curve) const;      // a curve_to_json's control points
   void map_surface(nlohmann::json& surface) const;  // a surface_to_json's, u reversed by a mirror
+  // The same on the components' types (map_onto).
+  void map(std::vector<geom::Vec3>& points) const;
+  void map(std::vector<PenSample>& samples) const;
+  void map(geom::NurbsCurve& curve) const;
+  void map(geom::NurbsSurface& surface) const;  // u reversed by a mirror
 };
 
 // What puts a kind's components on an entity (read()'s result).
@@ -66,10 +72,13 @@ struct ObjectKind {
   std::function<void(const ecs::Registry&, ecs::Entity, nlohmann::json& object)> write;
   std::function<void(ecs::Registry&, ecs::Entity)> remove;
   std::function<void(nlohmann::json& object, const AffineMap& m)> transform;
+  // Optional, the typed transform: sets `to`'s kind components to `from`'s
+  // mapped by m (both of this kind, in one registry): what keeps a mirror
+  // twin following its object without a JSON round trip (a drag frame of a
+  // mirrored surface). Unset: the twin is rewritten through `transform`.
+  std::function<void(ecs::Registry&, ecs::Entity from, ecs::Entity to, const AffineMap& m)> map_onto;
   std::function<std::vector<geom::Shape>(const ecs::Registry&, ecs::Entity)> export_shapes;
 };
-
-class Document;
 
 class ObjectKinds {
  public:

@@ -17,7 +17,7 @@ include(${PROJECT_SOURCE_DIR}/tests/reference/occt.cmake)
 spatial_benchmark(bench_geom SOURCES geom_bench.cpp DEPS engine_geom spatial::reference_occt third_party::opensubdiv Eigen3::Eigen)
 spatial_benchmark(bench_calib SOURCES calib_bench.cpp DEPS calib)
 spatial_benchmark(bench_input SOURCES input_bench.cpp DEPS engine_input game_gesture)
-spatial_benchmark(bench_document SOURCES document_bench.cpp day_document.cpp)
+spatial_benchmark(bench_document SOURCES document_bench.cpp day_document.cpp studio_document.cpp)
 spatial_link_whole(bench_document game_document)
 spatial_benchmark(bench_render SOURCES render_bench.cpp ${PROJECT_SOURCE_DIR}/tests/engine/render/test_scenes.cpp
                   DEPS engine_render)

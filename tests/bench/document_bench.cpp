@@ -26,6 +26,7 @@
 #include "game/document/document_open.h"
 #include "game/document/editor.h"
 #include "game/document/journal.h"
+#include "tests/bench/studio_document.h"
 #include "game/document/ribbon_cage.h"
 #include "engine/geom/subdivision_surface.h"
 #include "tests/bench/day_document.h"
@@ -374,41 +375,52 @@ int open_child(const char* path) {
   std::_Exit(0);  // the peak is taken; tearing the document down is not part of it
 }
 
+// Opens `path` in a fresh process (open_child): its peak and starting
+// resident memory (kB) and the open's time (ms); false if it failed.
+struct ChildOpen {
+  double hwm_kb = 0, before_kb = 0, ms = 0;
+};
+std::optional<ChildOpen> open_in_child(const std::string& path) {
+  int fds[2];
+  if (::pipe(fds) != 0) return std::nullopt;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  std::string exe = "/proc/self/exe", flag(kOpenChildFlag), file = path;
+  char* argv[] = {exe.data(), flag.data(), file.data(), nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  std::string out;
+  char buf[256];
+  for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  if (spawned == 0) ::waitpid(pid, &status, 0);
+  ChildOpen c;
+  std::size_t objects = 0;
+  if (spawned != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
+      std::sscanf(out.c_str(), "%lf %lf %lf %zu", &c.hwm_kb, &c.before_kb, &c.ms, &objects) != 4)
+    return std::nullopt;
+  return c;
+}
+
 void BM_Day_OpenPeakResident(benchmark::State& state) {
   const std::string& path = state.range(0) == 0 ? day().file : day().db_file;
-  double hwm_kb = 0, before_kb = 0, ms = 0;
+  ChildOpen c;
   for (auto _ : state) {
-    int fds[2];
-    if (::pipe(fds) != 0) {
-      state.SkipWithError("pipe failed");
-      break;
-    }
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-    posix_spawn_file_actions_addclose(&actions, fds[0]);
-    std::string exe = "/proc/self/exe", flag(kOpenChildFlag), file = path;
-    char* argv[] = {exe.data(), flag.data(), file.data(), nullptr};
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, exe.c_str(), &actions, nullptr, argv, environ);
-    posix_spawn_file_actions_destroy(&actions);
-    ::close(fds[1]);
-    std::string out;
-    char buf[256];
-    for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
-    ::close(fds[0]);
-    int status = 0;
-    if (spawned == 0) ::waitpid(pid, &status, 0);
-    std::size_t objects = 0;
-    if (spawned != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
-        std::sscanf(out.c_str(), "%lf %lf %lf %zu", &hwm_kb, &before_kb, &ms, &objects) != 4) {
+    auto opened = open_in_child(path);
+    if (!opened) {
       state.SkipWithError("the child could not open the day");
       break;
     }
+    c = *opened;
   }
-  state.counters["peak_resident_MB"] = hwm_kb * 1024.0 / 1e6;
-  state.counters["resident_before_open_MB"] = before_kb * 1024.0 / 1e6;
-  state.counters["child_open_ms"] = ms;
+  state.counters["peak_resident_MB"] = c.hwm_kb * 1024.0 / 1e6;
+  state.counters["resident_before_open_MB"] = c.before_kb * 1024.0 / 1e6;
+  state.counters["child_open_ms"] = c.ms;
 }
 BENCHMARK(BM_Day_OpenPeakResident)->ArgName("database")->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
 
@@ -535,9 +547,32 @@ BENCHMARK(BM_Day_DragFrame_SurfaceControlPoint)->ArgName("sink")->Arg(1)->Arg(0)
 // Counters: the dearest frame, the 99.9th percentile of frames with a
 // command, and how many frames took more than 2 ms; and the syncer thread's
 // syncs, checkpoints and the longest a commit waited for the disk.
+// The store as the editor's observer, timed: what storage costs each frame.
+struct TimedStore final : CommandObserver {
+  store::DocumentStore& store;
+  double spent_ms = 0.0;
+  explicit TimedStore(store::DocumentStore& s) : store(s) {}
+  template <class F>
+  void timed(F&& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    spent_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  void executed(const HistoryNode& node, bool merged) override { timed([&] { store.executed(node, merged); }); }
+  void moved(NodeId current) override { timed([&] { store.moved(current); }); }
+  void named(NodeId node, const std::string& name) override { timed([&] { store.named(node, name); }); }
+};
+
 void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
   DayFixture& d = day();
   d.attach(2);
+  TimedStore timed(*d.live);
+  d.editor.set_observer(&timed);
+  (void)d.live->wait_durable();
+  d.live->reset_durability_max_lag();
+  const store::WalSyncer::Stats durable_before = d.live->durability();
+  std::size_t storage_over_2ms = 0;
+  double storage_worst_ms = 0.0;
   ObjectId curve = 0, surface = 0;
   for (ObjectId id : d.doc.ids()) {
     const ecs::Entity e = d.doc.entity(id);
@@ -561,6 +596,7 @@ void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
         std::this_thread::sleep_until(begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                   std::chrono::duration<double>(f / 60.0)));
       const auto start = std::chrono::steady_clock::now();
+      timed.spent_ms = 0.0;
       Result<Editor::Executed> r = Editor::Executed{};
       bool command = true;
       const char* kind = "tick";
@@ -592,8 +628,10 @@ void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
       } else {
         command = false;
       }
-      d.live->tick(t);
+      timed.timed([&] { d.live->tick(t); });
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      storage_worst_ms = std::max(storage_worst_ms, timed.spent_ms);
+      if (timed.spent_ms > 2.0) ++storage_over_2ms;
       if (!r) state.SkipWithError(r.error().message.c_str());
       ++frames;
       worst_ms = std::max(worst_ms, ms);
@@ -614,8 +652,10 @@ void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
   // The syncer thread (wal_syncer.h): how long a commit waited for the disk, at most.
   if (Status w = d.live->wait_durable(); !w) state.SkipWithError(w.error().message.c_str());
   const store::WalSyncer::Stats durable = d.live->durability();
-  state.counters["syncs"] = static_cast<double>(durable.syncs);
-  state.counters["checkpoints"] = static_cast<double>(durable.checkpoints);
+  state.counters["syncs"] = static_cast<double>(durable.syncs - durable_before.syncs);
+  state.counters["checkpoints"] = static_cast<double>(durable.checkpoints - durable_before.checkpoints);
+  state.counters["storage_over_2ms"] = static_cast<double>(storage_over_2ms);
+  state.counters["storage_worst_ms"] = storage_worst_ms;
   state.counters["on_disk_within_ms"] = durable.max_lag_ms;
   d.editor.set_observer(nullptr);
   if (const std::string e = d.sink_error(); !e.empty()) state.SkipWithError(e.c_str());
@@ -624,6 +664,159 @@ void BM_Day_TenMinutesOfEditing(benchmark::State& state) {
 // of ten minutes in half a second: the syncer never idles); paced:1 runs one
 // minute (3,600 frames) at the wall's 60 Hz, each frame starting at its time.
 BENCHMARK(BM_Day_TenMinutesOfEditing)->ArgName("paced")->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// --- the studio: a second day, made differently (studio_document.h) ----------
+
+struct StudioFixture {
+  ecs::Registry reg;
+  Document doc{reg};
+  Editor editor{doc};
+  bench::StudioCounts counts;
+  double build_s = 0.0, write_s = 0.0;
+  std::string file = day_path("studio.ssk"), live_file = day_path("studio_live.ssk");
+  std::unique_ptr<store::DocumentStore> live;
+  StudioFixture() {
+    const auto t0 = std::chrono::steady_clock::now();
+    bench::make_studio_document(editor);
+    build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    counts = bench::count_studio(doc, editor.history());
+    const auto t1 = std::chrono::steady_clock::now();
+    if (Status s = write_database(file, doc, editor.history()); !s)
+      std::fprintf(stderr, "could not write %s: %s\n", file.c_str(), s.error().message.c_str());
+    write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  }
+  ~StudioFixture() {
+    editor.set_observer(nullptr);
+    live.reset();
+    std::error_code ec;
+    for (const std::string& f : {file, live_file, live_file + "-wal", live_file + "-shm"}) std::filesystem::remove(f, ec);
+  }
+  store::DocumentStore& attach() {
+    if (!live) {
+      std::error_code ec;
+      for (const char* s : {"", "-wal", "-shm"}) std::filesystem::remove(live_file + s, ec);
+      auto st = store::DocumentStore::create(live_file, doc, editor.history());
+      if (!st) std::fprintf(stderr, "database: %s\n", st.error().message.c_str());
+      live = std::move(*st);
+    }
+    editor.set_observer(live.get());
+    return *live;
+  }
+};
+StudioFixture& studio() {
+  static StudioFixture s;
+  return s;
+}
+
+void BM_Studio_FileSize(benchmark::State& state) {
+  StudioFixture& s = studio();
+  for (auto _ : state) benchmark::DoNotOptimize(file_mb(s.file));
+  const bench::StudioCounts& c = s.counts;
+  state.counters["database_MB"] = file_mb(s.file);
+  state.counters["objects"] = static_cast<double>(s.doc.size());
+  state.counters["strokes"] = static_cast<double>(c.strokes);
+  state.counters["ribbons"] = static_cast<double>(c.ribbons);
+  state.counters["curves"] = static_cast<double>(c.curves);
+  state.counters["surfaces"] = static_cast<double>(c.surfaces);
+  state.counters["mirror_twins"] = static_cast<double>(c.twins);
+  state.counters["samples"] = static_cast<double>(c.samples);
+  state.counters["history_nodes"] = static_cast<double>(c.history_nodes);
+  state.counters["largest_surface_points"] = static_cast<double>(c.largest_surface_points);
+  state.counters["build_s"] = s.build_s;
+  state.counters["database_write_s"] = s.write_s;
+}
+BENCHMARK(BM_Studio_FileSize)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_Studio_OpenDatabase(benchmark::State& state) {
+  StudioFixture& s = studio();
+  for (auto _ : state) {
+    auto reg = std::make_unique<ecs::Registry>();
+    auto doc = std::make_unique<Document>(*reg);
+    auto history = std::make_unique<History>();
+    if (!load_document(s.file, *doc, *history)) state.SkipWithError("the studio could not be opened");
+    benchmark::DoNotOptimize(doc->size());
+    state.PauseTiming();
+    history.reset();
+    doc.reset();
+    reg.reset();
+    state.ResumeTiming();
+  }
+  ecs::Registry reg;
+  Document doc(reg);
+  History history;
+  if (!load_document(s.file, doc, history) || doc.hash() != s.doc.hash() ||
+      history.to_json() != s.editor.history().to_json())
+    state.SkipWithError("the opened studio document or history differs");
+}
+BENCHMARK(BM_Studio_OpenDatabase)->Unit(benchmark::kMillisecond);
+
+void BM_Studio_OpenPeakResident(benchmark::State& state) {
+  ChildOpen c;
+  for (auto _ : state) {
+    auto opened = open_in_child(studio().file);
+    if (!opened) {
+      state.SkipWithError("the child could not open the studio");
+      break;
+    }
+    c = *opened;
+  }
+  state.counters["peak_resident_MB"] = c.hwm_kb * 1024.0 / 1e6;
+  state.counters["child_open_ms"] = c.ms;
+}
+BENCHMARK(BM_Studio_OpenPeakResident)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// stroke.draw (200 samples) and a drag frame of the largest surface's middle
+// control point, with the database attached, as on the day.
+void BM_Studio_StrokeDraw(benchmark::State& state) {
+  StudioFixture& s = studio();
+  s.attach();
+  std::vector<json> strokes;
+  for (std::uint64_t k = 0; k < 16; ++k) strokes.push_back(bench::make_day_stroke(7000 + k, 200, 90000.0 + 10.0 * k));
+  std::size_t k = 0;
+  for (auto _ : state) {
+    auto r = s.editor.execute("stroke.draw", strokes[k++ % strokes.size()]);
+    if (!r) state.SkipWithError(r.error().message.c_str());
+    state.PauseTiming();
+    (void)s.editor.undo();
+    state.ResumeTiming();
+  }
+  s.editor.set_observer(nullptr);
+}
+BENCHMARK(BM_Studio_StrokeDraw)->Unit(benchmark::kMicrosecond);
+
+void BM_Studio_DragFrame_LargestSurface(benchmark::State& state) {
+  StudioFixture& s = studio();
+  store::DocumentStore& live = s.attach();
+  ObjectId surface = 0;
+  std::size_t most = 0;
+  const bool twinned = state.range(0) != 0;  // the largest with a mirror twin, or without
+  for (ObjectId id : s.doc.ids())
+    if (const Surface* f = s.reg.try_get<Surface>(s.doc.entity(id));
+        f && f->surface.points.size() > most && s.reg.has<MirrorTwin>(s.doc.entity(id)) == twinned)
+      surface = id, most = f->surface.points.size();
+  const geom::NurbsSurface& ns = s.reg.get<Surface>(s.doc.entity(surface)).surface;
+  const int i = ns.count_u / 2, j = ns.count_v / 2;
+  const geom::Vec3 at = ns.points[static_cast<std::size_t>(i * ns.count_v + j)];
+  static double clock_s = 200000.0;
+  std::int64_t frame = 0;
+  double max_us = 0.0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const double u = static_cast<double>(frame++ % 60) / 60.0;
+    clock_s += 1.0 / 60.0;
+    auto r = s.editor.execute("surface.move_point",
+                              {{"surface", surface}, {"i", i}, {"j", j}, {"position", {at.x + 30 * u, at.y, at.z}}},
+                              "studio-bench-drag", clock_s);
+    if (!r) state.SkipWithError(r.error().message.c_str());
+    live.tick(clock_s);
+    max_us = std::max(max_us, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+  }
+  state.counters["control_points"] = static_cast<double>(most);
+  state.counters["max_frame_us"] = max_us;
+  (void)s.editor.undo();
+  s.editor.set_observer(nullptr);
+}
+BENCHMARK(BM_Studio_DragFrame_LargestSurface)->ArgName("twinned")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -104,6 +104,9 @@ class DocumentStore final : public CommandObserver {
   Status wait_durable();
   // The syncer's counts (commits, syncs, checkpoints, the longest wait for the disk).
   WalSyncer::Stats durability() const;
+  void reset_durability_max_lag() {
+    if (syncer_) syncer_->reset_max_lag();
+  }
   // Whether a drag frame is waiting to be written.
   [[nodiscard]] bool pending() const { return pending_ != 0; }
 

@@ -106,6 +106,11 @@ std::string WalSyncer::take_error() {
   return std::exchange(error_, std::string());
 }
 
+void WalSyncer::reset_max_lag() {
+  std::lock_guard lock(mutex_);
+  stats_.max_lag_ms = 0.0;
+}
+
 WalSyncer::Stats WalSyncer::stats() const {
   std::lock_guard lock(mutex_);
   return stats_;

@@ -54,6 +54,7 @@ class WalSyncer {
     double max_lag_ms = 0.0;  // the longest a commit waited for its sync
   };
   Stats stats() const;
+  void reset_max_lag();  // max_lag_ms from now on (a benchmark's runs)
 
  private:
   WalSyncer(sqlite3* db, sqlite3* own, std::string path);

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <glm/gtc/quaternion.hpp>
 
 #include "engine/render/drawables.h"
 #include "game/document/command_params.h"
@@ -201,6 +202,56 @@ TEST(ObjectKind, TheBuiltInKindsKeepTheirFieldsInTheirComponents) {
   EXPECT_EQ(w.registry.get<document::Curve>(w.doc.entity(curve)).curve.degree, 2);
   EXPECT_FALSE(w.doc.put({{"id", 5}, {"kind", "curve"}, {"passage", json::array()}, {"degree", 0},
                           {"curve", {{"degree", 1}, {"knots", {0, 0, 1, 1}}, {"points", {{0, 0, 0}, {1, 1, 1}}}}}}));
+}
+
+// Equal but for rounding (1e-9 mm): the same keys, arrays and strings.
+bool near(const json& a, const json& b) {
+  if (a.is_number() && b.is_number()) return std::abs(a.get<double>() - b.get<double>()) <= 1e-9;
+  if (a.type() != b.type() || a.size() != b.size()) return false;
+  if (a.is_object()) {
+    for (auto it = a.begin(); it != a.end(); ++it)
+      if (!b.contains(it.key()) || !near(it.value(), b[it.key()])) return false;
+    return true;
+  }
+  if (a.is_array()) {
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (!near(a[k], b[k])) return false;
+    return true;
+  }
+  return a == b;
+}
+
+// object.mirror makes the twin through the kinds' JSON transform, a later
+// update through their typed map_onto: from the same object both give the
+// same twin, for every built-in kind, about a slanted plane (but for the
+// rounding of the plane, which object.mirror takes as given and the link
+// keeps as a unit normal).
+TEST(ObjectKind, TheTypedMirrorUpdateGivesTheTwinTheJsonTransformGives) {
+  World w;
+  json samples = json::array();
+  json widths = json::array();
+  for (int k = 0; k < 24; ++k) {
+    const glm::dquat q = glm::normalize(glm::dquat(1.0, 0.1 * k, 0.05, -0.02 * k));
+    samples.push_back({k / 60.0, 40.0 + 3.0 * k, 10.0 * std::sin(0.3 * k), 5.0 + k, q.w, q.x, q.y, q.z});
+    widths.push_back(4.0 + 0.2 * k);
+  }
+  std::vector<ObjectId> objects;
+  objects.push_back(w.run("stroke.draw", {{"samples", samples}})[0]);
+  objects.push_back(w.run("ribbon.draw", {{"samples", samples}, {"widths_mm", widths}})[0]);
+  json a = json::array(), b = json::array();
+  for (int i = 0; i < 5; ++i) a.push_back({50.0 + 20 * i, 1.5, 10.0 * std::sin(i)}), b.push_back({50.0 + 20 * i, 60.0, 5.0 * i});
+  const ObjectId ca = w.run("curve.create", {{"points", a}})[0], cb = w.run("curve.create", {{"points", b}})[0];
+  objects.push_back(ca);
+  objects.push_back(w.run("surface.create_ruled", {{"curves", {ca, cb}}})[0]);
+  objects.push_back(w.run("guide.create", {{"points", {{60, 0, 0}, {90, 30, 10}}}, {"shape", "line"}})[0]);
+  const json plane = {1.0, 0.3, 0.1, 5.0};
+  for (ObjectId id : objects) {
+    const ObjectId twin = w.run("object.mirror", {{"object", id}, {"plane", plane}}).at(0);
+    const json by_json = *w.doc.get(twin);
+    w.run("object.mirror_update", {{"object", id}});  // the typed path
+    EXPECT_TRUE(near(*w.doc.get(twin), by_json)) << by_json["kind"];
+    EXPECT_NE(*w.doc.get(twin), json(nullptr));
+  }
 }
 
 TEST(ObjectKind, AnUnknownKindIsKeptWholeAndRefusedByMovesNotLeftBehind) {

@@ -2,6 +2,7 @@
 // curve, surface, guide. A new kind goes in its own file, registered with
 // SPATIAL_REGISTER_OBJECT_KIND; these are added by the registry itself, so
 // they come along wherever the document is linked.
+#include <memory>
 #include <utility>
 
 #include "engine/geom/fit.h"
@@ -38,6 +39,24 @@ auto map_component(F map) {
   };
 }
 
+// write and capture for a kind of one component C, from how C is written and hashed.
+template <class C>
+struct OneComponent {
+  void (*write)(const C&, json&);
+  void (*hash)(const C&, Fingerprint&);
+  void install(ObjectKind& k) const {
+    k.write = [w = write](const ecs::Registry& r, ecs::Entity e, json& j) {
+      if (const C* c = r.try_get<C>(e)) w(*c, j);
+    };
+    k.capture = [w = write, h = hash](const ecs::Registry& r, ecs::Entity e) {
+      auto copy = std::make_shared<const C>(r.get<C>(e));
+      Fingerprint f;
+      h(*copy, f);
+      return CapturedFields{[w, copy](json& j) { w(*copy, j); }, f.value()};
+    };
+  }
+};
+
 geom::NurbsCurve read_curve(json& rest, const std::string& what) {
   auto c = curve_from_json(rest.value("curve", json()), what + ".curve");
   if (!c) throw ReadError(c.error().message);
@@ -55,9 +74,11 @@ ObjectKind layer_kind() {
     if (auto it = rest.find("locked"); it != rest.end() && it->is_boolean()) l.locked = *it, rest.erase(it);
     return emplace(std::move(l));
   };
-  k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
-    if (const auto* l = r.try_get<Layer>(e)) j["name"] = l->name, j["visible"] = l->visible, j["locked"] = l->locked;
-  };
+  OneComponent<Layer>{[](const Layer& l, json& j) { j["name"] = l.name, j["visible"] = l.visible, j["locked"] = l.locked; },
+                      [](const Layer& l, Fingerprint& f) {
+                        f.add(std::string_view(l.name)).add(std::uint64_t{l.visible}).add(std::uint64_t{l.locked});
+                      }}
+      .install(k);
   k.remove = remove_all<Layer>;
   return k;  // not moved, not exported (IGES takes layers as levels itself)
 }
@@ -77,12 +98,15 @@ ObjectKind stroke_kind() {
     }
     return emplace(std::move(s));
   };
-  k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
-    if (const auto* s = r.try_get<Stroke>(e)) {
-      j["samples"] = samples_to_json(s->samples), j["curve"] = curve_to_json(s->curve);
-      if (s->fit_tolerance_mm) j["fit_tolerance_mm"] = *s->fit_tolerance_mm;
-    }
-  };
+  OneComponent<Stroke>{[](const Stroke& s, json& j) {
+                         j["samples"] = samples_to_json(s.samples), j["curve"] = curve_to_json(s.curve);
+                         if (s.fit_tolerance_mm) j["fit_tolerance_mm"] = *s.fit_tolerance_mm;
+                       },
+                       [](const Stroke& s, Fingerprint& f) {
+                         f.add(s.samples).add(s.curve).add(std::uint64_t{s.fit_tolerance_mm.has_value()});
+                         if (s.fit_tolerance_mm) f.add(*s.fit_tolerance_mm);
+                       }}
+      .install(k);
   k.remove = remove_all<Stroke>;
   k.map_onto = map_component<Stroke>([](Stroke& s, const AffineMap& m) {
     m.map(s.samples);
@@ -117,10 +141,12 @@ ObjectKind ribbon_kind() {
                       std::to_string(r.samples.size()) + " samples has 2 x " + std::to_string(r.samples.size()));
     return emplace(std::move(r));
   };
-  k.write = [](const ecs::Registry& reg, ecs::Entity e, json& j) {
-    if (const auto* r = reg.try_get<Ribbon>(e))
-      j["samples"] = samples_to_json(r->samples), j["widths_mm"] = r->widths_mm, j["cage"] = vec3s_json(r->cage);
-  };
+  OneComponent<Ribbon>{[](const Ribbon& r, json& j) {
+                         j["samples"] = samples_to_json(r.samples), j["widths_mm"] = r.widths_mm,
+                         j["cage"] = vec3s_json(r.cage);
+                       },
+                       [](const Ribbon& r, Fingerprint& f) { f.add(r.samples).add(r.widths_mm).add(r.cage); }}
+      .install(k);
   k.remove = remove_all<Ribbon>;
   k.map_onto = map_component<Ribbon>([](Ribbon& r, const AffineMap& m) {
     m.map(r.samples);
@@ -161,12 +187,14 @@ ObjectKind curve_kind() {
     }
     return emplace(std::move(c));
   };
-  k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
-    if (const auto* c = r.try_get<Curve>(e)) {
-      j["passage"] = vec3s_json(c->passage), j["curve"] = curve_to_json(c->curve);
-      if (c->degree) j["degree"] = *c->degree;
-    }
-  };
+  OneComponent<Curve>{[](const Curve& c, json& j) {
+                        j["passage"] = vec3s_json(c.passage), j["curve"] = curve_to_json(c.curve);
+                        if (c.degree) j["degree"] = *c.degree;
+                      },
+                      [](const Curve& c, Fingerprint& f) {
+                        f.add(c.passage).add(c.curve).add(static_cast<std::uint64_t>(c.degree.value_or(-1)));
+                      }}
+      .install(k);
   k.remove = remove_all<Curve>;
   k.map_onto = map_component<Curve>([](Curve& c, const AffineMap& m) {
     m.map(c.passage);
@@ -206,14 +234,18 @@ ObjectKind surface_kind() {
     if (auto it = rest.find("parameters"); it != rest.end()) s.parameters = *it, rest.erase(it);
     return emplace(std::move(s));
   };
-  k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
-    if (const auto* s = r.try_get<Surface>(e)) {
-      j["surface"] = surface_to_json(s->surface);
-      j["construction"] = s->construction;
-      j["sources"] = s->sources;
-      j["parameters"] = s->parameters;
-    }
-  };
+  OneComponent<Surface>{[](const Surface& s, json& j) {
+                          j["surface"] = surface_to_json(s.surface);
+                          j["construction"] = s.construction;
+                          j["sources"] = s.sources;
+                          j["parameters"] = s.parameters;
+                        },
+                        [](const Surface& s, Fingerprint& f) {
+                          f.add(s.surface).add(std::string_view(s.construction)).add(s.parameters);
+                          f.add(static_cast<std::uint64_t>(s.sources.size()));
+                          for (ObjectId id : s.sources) f.add(std::uint64_t{id});
+                        }}
+      .install(k);
   k.remove = remove_all<Surface>;
   k.map_onto = map_component<Surface>([](Surface& s, const AffineMap& m) { m.map(s.surface); });
   k.transform = [](json& o, const AffineMap& m) {
@@ -237,12 +269,14 @@ ObjectKind guide_kind() {
     if (auto it = rest.find("name"); it != rest.end() && it->is_string()) g.name = it->get<std::string>(), rest.erase(it);
     return emplace(std::move(g));
   };
-  k.write = [](const ecs::Registry& r, ecs::Entity e, json& j) {
-    if (const auto* g = r.try_get<Guide>(e)) {
-      j["shape"] = g->shape, j["points"] = vec3s_json(g->points);
-      if (g->name) j["name"] = *g->name;
-    }
-  };
+  OneComponent<Guide>{[](const Guide& g, json& j) {
+                        j["shape"] = g.shape, j["points"] = vec3s_json(g.points);
+                        if (g.name) j["name"] = *g.name;
+                      },
+                      [](const Guide& g, Fingerprint& f) {
+                        f.add(std::string_view(g.shape)).add(g.points).add(std::string_view(g.name.value_or("\x01")));
+                      }}
+      .install(k);
   k.remove = remove_all<Guide>;
   k.map_onto = map_component<Guide>([](Guide& g, const AffineMap& m) { m.map(g.points); });
   k.transform = [](json& o, const AffineMap& m) {

@@ -14,10 +14,13 @@ using nlohmann::json;
 using namespace fields;
 
 json samples_to_json(const std::vector<PenSample>& s) {
-  json a = json::array();
+  json out(json::value_t::array);
+  auto& a = out.get_ref<json::array_t&>();
+  a.reserve(s.size());
   for (const PenSample& p : s)
-    a.push_back({p.t, p.position.x, p.position.y, p.position.z, p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z});
-  return a;
+    a.push_back(number_row({p.t, p.position.x, p.position.y, p.position.z, p.orientation.w, p.orientation.x,
+                            p.orientation.y, p.orientation.z}));
+  return out;
 }
 
 json curve_to_json(const geom::NurbsCurve& c) {
@@ -76,11 +79,78 @@ ecs::Entity Document::entity(ObjectId id) const {
   return it == entities_.end() ? ecs::Entity{} : it->second;
 }
 
+namespace {
+
+// The fields every kind shares, as Document::get writes them.
+json common_json(const DocObject& obj, const LayerRef* layer, const Style* style, const MirrorTwin* twin) {
+  json j = obj.extra;
+  j["id"] = obj.id;
+  j["kind"] = obj.kind;
+  if (layer) j["layer"] = layer->layer;
+  if (style)
+    j["style"] = {{"colour", {style->colour[0], style->colour[1], style->colour[2], style->colour[3]}},
+                  {"width_mm", style->width_mm}};
+  if (twin) {
+    j["mirror_twin"] = twin->twin;
+    // Only a plane other than the default is written: links of the centre plane read as before.
+    if (twin->plane != kDefaultMirrorPlane) j["mirror_plane"] = {twin->plane[0], twin->plane[1], twin->plane[2], twin->plane[3]};
+  }
+  return j;
+}
+
+// An object as it was when Document::state captured it: its JSON made when
+// first read (ObjectState::stored), compared by fingerprint before that.
+class CapturedObject final : public JsonSource {
+ public:
+  CapturedObject(const ecs::Registry& r, ecs::Entity e, const ObjectKind& kind)
+      : obj_(r.get<DocObject>(e)), fields_(kind.capture(r, e)) {
+    if (const auto* l = r.try_get<LayerRef>(e)) layer_ = *l;
+    if (const auto* s = r.try_get<Style>(e)) style_ = *s;
+    if (const auto* t = r.try_get<MirrorTwin>(e)) twin_ = *t;
+    Fingerprint f;
+    f.add(std::uint64_t{obj_.id}).add(std::string_view(obj_.kind)).add(fields_.fingerprint);
+    if (!obj_.extra.empty()) f.add(obj_.extra);
+    f.add(std::uint64_t{layer_ ? layer_->layer + 1 : 0});
+    if (style_) {
+      for (float c : style_->colour) f.add(static_cast<double>(c));
+      f.add(style_->width_mm);
+    }
+    if (twin_) {
+      f.add(std::uint64_t{twin_->twin});
+      for (double p : twin_->plane) f.add(p);
+    }
+    fingerprint_ = f.value();
+  }
+  Result<json> read(std::int64_t) const override {
+    json j = common_json(obj_, layer_ ? &*layer_ : nullptr, style_ ? &*style_ : nullptr, twin_ ? &*twin_ : nullptr);
+    fields_.write(j);
+    return j;
+  }
+  std::optional<std::uint64_t> fingerprint(std::int64_t) const override { return fingerprint_; }
+  bool dropped_once_read() const override { return true; }
+
+ private:
+  DocObject obj_;
+  std::optional<LayerRef> layer_;
+  std::optional<Style> style_;
+  std::optional<MirrorTwin> twin_;
+  CapturedFields fields_;
+  std::uint64_t fingerprint_ = 0;
+};
+
+}  // namespace
+
 ObjectState Document::state(ObjectId id) const {
   if (const auto it = states_.find(id); it != states_.end()) return it->second;
-  auto j = get(id);
-  if (!j) return nullptr;
-  ObjectState s(std::move(*j));
+  const ecs::Entity e = entity(id);
+  if (!registry_.valid(e)) return nullptr;
+  // A kind that can copy its components: the JSON is made only if it is needed (a
+  // drag's frames that are written, undo, the file); otherwise it is made now.
+  ObjectState s;
+  if (const ObjectKind* kind = ObjectKinds::find(registry_.get<DocObject>(e).kind); kind && kind->capture)
+    s = ObjectState::stored(std::make_shared<CapturedObject>(registry_, e, *kind), 0);
+  else
+    s = ObjectState(*get(id));
   states_.emplace(id, s);
   return s;
 }
@@ -250,17 +320,7 @@ std::optional<json> Document::get(ObjectId id) const {
   const ecs::Entity e = entity(id);
   if (!registry_.valid(e)) return std::nullopt;
   const DocObject& obj = registry_.get<DocObject>(e);
-  json j = obj.extra;
-  j["id"] = obj.id;
-  j["kind"] = obj.kind;
-  if (const auto* l = registry_.try_get<LayerRef>(e)) j["layer"] = l->layer;
-  if (const auto* s = registry_.try_get<Style>(e))
-    j["style"] = {{"colour", {s->colour[0], s->colour[1], s->colour[2], s->colour[3]}}, {"width_mm", s->width_mm}};
-  if (const auto* t = registry_.try_get<MirrorTwin>(e)) {
-    j["mirror_twin"] = t->twin;
-    // Only a plane other than the default is written: links of the centre plane read as before.
-    if (t->plane != kDefaultMirrorPlane) j["mirror_plane"] = {t->plane[0], t->plane[1], t->plane[2], t->plane[3]};
-  }
+  json j = common_json(obj, registry_.try_get<LayerRef>(e), registry_.try_get<Style>(e), registry_.try_get<MirrorTwin>(e));
   if (const ObjectKind* kind = ObjectKinds::find(obj.kind)) kind->write(registry_, e, j);
   return j;
 }

@@ -28,7 +28,17 @@ geom::Vec3 vec3(const json& j, const std::string& what) {
   return {bounded(j[0], what), bounded(j[1], what), bounded(j[2], what)};
 }
 
-json vec3_json(const geom::Vec3& v) { return json::array({v.x, v.y, v.z}); }
+// Rows of numbers built in place (no initializer lists, the arrays reserved):
+// a big object's state is made every frame of a drag (Document::state).
+json number_row(std::initializer_list<double> values) {
+  json row(json::value_t::array);
+  auto& a = row.get_ref<json::array_t&>();
+  a.reserve(values.size());
+  for (double v : values) a.emplace_back(v);
+  return row;
+}
+
+json vec3_json(const geom::Vec3& v) { return number_row({v.x, v.y, v.z}); }
 
 // An object id: a non-negative integer (JSON written by hand or by other
 // tools may store it signed).
@@ -76,9 +86,11 @@ std::vector<geom::Vec3> vec3s(const json& j, const std::string& what) {
 }
 
 json vec3s_json(const std::vector<geom::Vec3>& v) {
-  json a = json::array();
+  json out(json::value_t::array);
+  auto& a = out.get_ref<json::array_t&>();
+  a.reserve(v.size());
   for (const geom::Vec3& p : v) a.push_back(vec3_json(p));
-  return a;
+  return out;
 }
 
 

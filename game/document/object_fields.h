@@ -27,6 +27,7 @@ double num(const nlohmann::json& j, const std::string& what);      // a finite n
 double bounded(const nlohmann::json& j, const std::string& what);  // and within kMaxFileValue
 geom::Vec3 vec3(const nlohmann::json& j, const std::string& what);
 nlohmann::json vec3_json(const geom::Vec3& v);
+nlohmann::json number_row(std::initializer_list<double> values);  // [a, b, ...], built in place
 // An object id: a non-negative integer up to 2^53 (JSON written by hand or by
 // other tools may store it signed).
 bool is_id(const nlohmann::json& j);

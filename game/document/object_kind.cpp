@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <glm/mat3x3.hpp>
 #include <map>
 
@@ -79,6 +80,51 @@ void AffineMap::map(geom::NurbsSurface& surface) const {
   map(surface.points);
   if (determinant < 0.0) surface = geom::reverse(surface, geom::Direction::U);  // as map_surface
 }
+
+Fingerprint& Fingerprint::add(double v) {
+  if (v == 0.0) v = 0.0;  // -0.0 as 0.0
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, 8);
+  return add(bits);
+}
+
+Fingerprint& Fingerprint::add(std::string_view s) {
+  add(static_cast<std::uint64_t>(s.size()));
+  for (unsigned char c : s) h_ = (h_ ^ c) * 1099511628211ull;
+  return *this;
+}
+
+Fingerprint& Fingerprint::add(const std::vector<double>& v) {
+  add(static_cast<std::uint64_t>(v.size()));
+  for (double d : v) add(d);
+  return *this;
+}
+
+Fingerprint& Fingerprint::add(const std::vector<geom::Vec3>& v) {
+  add(static_cast<std::uint64_t>(v.size()));
+  for (const geom::Vec3& p : v) add(p.x).add(p.y).add(p.z);
+  return *this;
+}
+
+Fingerprint& Fingerprint::add(const std::vector<PenSample>& v) {
+  add(static_cast<std::uint64_t>(v.size()));
+  for (const PenSample& s : v)
+    add(s.t).add(s.position.x).add(s.position.y).add(s.position.z).add(s.orientation.w).add(s.orientation.x)
+        .add(s.orientation.y).add(s.orientation.z);
+  return *this;
+}
+
+Fingerprint& Fingerprint::add(const geom::NurbsCurve& c) {
+  return add(static_cast<std::uint64_t>(c.degree)).add(c.knots).add(c.points).add(c.weights);
+}
+
+Fingerprint& Fingerprint::add(const geom::NurbsSurface& s) {
+  add(static_cast<std::uint64_t>(s.degree_u)).add(static_cast<std::uint64_t>(s.degree_v));
+  add(static_cast<std::uint64_t>(s.count_u)).add(static_cast<std::uint64_t>(s.count_v));
+  return add(s.knots_u).add(s.knots_v).add(s.points).add(s.weights);
+}
+
+Fingerprint& Fingerprint::add(const nlohmann::json& j) { return add(std::string_view(j.dump())); }
 
 namespace {
 

@@ -64,6 +64,37 @@ struct AffineMap {
 // What puts a kind's components on an entity (read()'s result).
 using PutComponents = std::function<void(ecs::Registry&, ecs::Entity)>;
 
+// A hash of components' values, for CapturedFields: equal values hash equal
+// (-0.0 as 0.0, as JSON compares them); FNV-1a over 64-bit words.
+class Fingerprint {
+ public:
+  Fingerprint& add(std::uint64_t v) {
+    h_ = (h_ ^ v) * 1099511628211ull;
+    h_ ^= h_ >> 29;
+    return *this;
+  }
+  Fingerprint& add(double v);
+  Fingerprint& add(std::string_view s);
+  Fingerprint& add(const std::vector<double>& v);
+  Fingerprint& add(const std::vector<geom::Vec3>& v);
+  Fingerprint& add(const std::vector<PenSample>& v);
+  Fingerprint& add(const geom::NurbsCurve& c);
+  Fingerprint& add(const geom::NurbsSurface& s);
+  Fingerprint& add(const nlohmann::json& j);  // its text
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 1469598103934665603ull;
+};
+
+// A copy of a kind's components, to write the object's JSON later (a drag's
+// frames: the history's states are made only for the frames written), and
+// their fingerprint.
+struct CapturedFields {
+  std::function<void(nlohmann::json& object)> write;  // as ObjectKind::write would have, then
+  std::uint64_t fingerprint = 0;
+};
+
 struct ObjectKind {
   std::string name;
   // IGES entity labels of its exported shapes: up to 4 letters ("STRK").
@@ -78,6 +109,10 @@ struct ObjectKind {
   // mirrored surface). Unset: the twin is rewritten through `transform`.
   std::function<void(ecs::Registry&, ecs::Entity from, ecs::Entity to, const AffineMap& m)> map_onto;
   std::function<std::vector<geom::Shape>(const ecs::Registry&, ecs::Entity)> export_shapes;
+  // Optional: a copy of the kind's components (CapturedFields), so that
+  // Document::state defers the object's JSON until it is needed. Unset: the
+  // state's JSON is made at once.
+  std::function<CapturedFields(const ecs::Registry&, ecs::Entity)> capture;
 };
 
 class ObjectKinds {

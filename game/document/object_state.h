@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -23,6 +24,13 @@ class JsonSource {
   // source's own numbering); an error when it cannot be read any more (the
   // file damaged since it was opened).
   virtual Result<nlohmann::json> read(std::int64_t key) const = 0;
+  // A hash of what read(key) gives, if the source knows one without reading
+  // (Document::state's captured objects): two states whose fingerprints
+  // differ are different, without making either's JSON.
+  virtual std::optional<std::uint64_t> fingerprint(std::int64_t) const { return std::nullopt; }
+  // Whether a state lets go of its source once read (a captured copy of
+  // components: the JSON replaces it), rather than keep it (a file).
+  virtual bool dropped_once_read() const { return false; }
 };
 
 // What ObjectState::json() throws when its source cannot read it: the callers
@@ -50,7 +58,8 @@ class ObjectState {
   // A state still in `source` under `key`, read when first used.
   static ObjectState stored(std::shared_ptr<const JsonSource> source, std::int64_t key) {
     ObjectState s;
-    s.lazy_ = std::make_shared<Lazy>(Lazy{std::move(source), key, nullptr});
+    const std::optional<std::uint64_t> fingerprint = source->fingerprint(key);
+    s.lazy_ = std::make_shared<Lazy>(Lazy{std::move(source), key, nullptr, fingerprint});
     return s;
   }
   [[nodiscard]] bool is_null() const { return !p_ && !lazy_; }
@@ -76,7 +85,11 @@ class ObjectState {
   bool operator==(const ObjectState& o) const {
     if (p_ == o.p_ && lazy_ == o.lazy_) return true;
     if (is_null() || o.is_null()) return is_null() == o.is_null();
-    if (lazy_ && o.lazy_ && lazy_->source == o.lazy_->source && lazy_->key == o.lazy_->key) return true;
+    if (lazy_ && o.lazy_ && lazy_->source && lazy_->source == o.lazy_->source && lazy_->key == o.lazy_->key)
+      return true;
+    if (lazy_ && o.lazy_ && lazy_->fingerprint && o.lazy_->fingerprint &&
+        *lazy_->fingerprint != *o.lazy_->fingerprint)  // by fingerprints first (a drag's frames)
+      return false;
     return json() == o.json();
   }
 
@@ -85,12 +98,14 @@ class ObjectState {
     std::shared_ptr<const JsonSource> source;
     std::int64_t key = 0;
     std::shared_ptr<const nlohmann::json> value;  // once read
+    std::optional<std::uint64_t> fingerprint;     // the source's, kept after it is let go
   };
   const std::shared_ptr<const nlohmann::json>& resolve() const {
     if (!lazy_->value) {
       auto v = lazy_->source->read(lazy_->key);
       if (!v) throw UnreadableState(v.error().message);
       lazy_->value = std::make_shared<const nlohmann::json>(std::move(*v));
+      if (lazy_->source->dropped_once_read()) lazy_->source.reset();
     }
     return lazy_->value;
   }

@@ -254,6 +254,34 @@ TEST(ObjectKind, TheTypedMirrorUpdateGivesTheTwinTheJsonTransformGives) {
   }
 }
 
+// Document::state copies a kind's components (ObjectKind::capture) and makes
+// the JSON only when it is read; a drag's frames compare by fingerprint
+// without making it, and what is read is what Document::get says.
+TEST(ObjectKind, StatesAreMadeWhenReadAndComparedByFingerprintUntilThen) {
+  World w;
+  json a = json::array();
+  for (int i = 0; i < 6; ++i) a.push_back({20.0 * i, 3.0 * i, 1.0});
+  const ObjectId curve = w.run("curve.create", {{"points", a}})[0];
+  const document::ObjectState before = w.doc.state(curve);
+  EXPECT_TRUE(before.unread());
+  w.run("curve.move_point", {{"curve", curve}, {"index", 2}, {"position", {40, 9, 2}}});
+  const document::ObjectState moved = w.doc.state(curve);
+  EXPECT_FALSE(before == moved);  // different, and neither made
+  EXPECT_TRUE(before.unread());
+  EXPECT_TRUE(moved.unread());
+  EXPECT_EQ(moved.json(), *w.doc.get(curve));  // made now: the object as it is
+  w.run("curve.move_point", {{"curve", curve}, {"index", 2}, {"position", {40, 6, 1}}});  // back where it was
+  const document::ObjectState back = w.doc.state(curve);
+  EXPECT_TRUE(before == back);  // equal fingerprints: compared as JSON, equal
+  EXPECT_EQ(before.json(), *w.doc.get(curve));
+  EXPECT_FALSE(moved == back);  // one read, one not: still told apart
+  // Undo and redo go through them (each reads the state it puts).
+  ASSERT_TRUE(w.editor.undo());
+  EXPECT_EQ(*w.doc.get(curve), moved.json());
+  ASSERT_TRUE(w.editor.redo());
+  EXPECT_EQ(*w.doc.get(curve), before.json());
+}
+
 TEST(ObjectKind, AnUnknownKindIsKeptWholeAndRefusedByMovesNotLeftBehind) {
   World w;
   const json future = {{"id", 11}, {"kind", "hologram"}, {"at", {1, 2, 3}}, {"glow", 0.5}};

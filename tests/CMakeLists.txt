@@ -261,6 +261,7 @@ spatial_link_all_tools(game_tools_menu_test)
 spatial_test(game_workbench_state_test
   SOURCES game/workbench/workbench_state_test.cpp
   DEPS game_workbench)
+spatial_link_all_tools(game_workbench_state_test)  # the pen tools a saved "tool" may name
 
 # The application's HUD (plain functions).
 spatial_test(game_app_hud_test

@@ -67,7 +67,7 @@ std::vector<std::string> HudMessages::shown(double now_s) {
 
 std::vector<std::string> hud_lines(const HudInputs& in, std::vector<std::string> messages) {
   const workbench::Workbench& bench = *in.bench;
-  std::string mode = std::string(workbench::to_string(bench.mode)) + "  " + workbench::to_string(bench.tool) +
+  std::string mode = std::string(workbench::to_string(bench.mode)) + "  " + upper(bench.tool) +
                      (bench.mirror ? "  MIRROR" : "") + (bench.snapping ? "  SNAP" : "");
   if (!in.armed_function.empty()) mode += "  " + upper(in.armed_function) + ": PICK CURVES";
   std::string layer = "LAYER -";

@@ -106,6 +106,7 @@ class ReplayCommand final : public cli::Subcommand {
     input::install_tracker_input(builder, resources, source);
     install_registration(builder, resources);
     install_drag_gesture(builder, resources);
+    if (const auto problems = workbench::check_pen_tools(); !problems.empty()) return fail("the pen tools: " + problems.front());
     workbench::install_workbench(builder, resources);
     install_all_tools(builder, resources);
     render::install_render_prep(builder, resources);

@@ -15,8 +15,9 @@
 // choices are saved every --autosave-s seconds and on quit; at the end of a
 // session the file is copied to DOC.bak1 (.bak2, .bak3 the older). Keys: Ctrl+Z
 // undo, Ctrl+Y redo, [ / ] the previous / next alternative of the undo tree,
-// Ctrl+S save, Tab Rough Sketch / Clean Up, 1-4 line / ribbon / eraser /
-// select, M mirror, R turn the desktop pen's nib 45 degrees, Z zebra on/off,
+// Ctrl+S save, Tab Rough Sketch / Clean Up, the digits choose the pen tools
+// (each tool's descriptor names its key: 1 line, 2 ribbon, 3 eraser, 4 select,
+// 5 tape; workbench/pen_tools.h), M mirror, R turn the desktop pen's nib 45 degrees, Z zebra on/off,
 // Shift+Z zebra stripe density, G the floor grid, F frame all (also when a
 // document opens out of view), Home reset view (the home view: 1:1 at the
 // wall, 1:2 with the car package in view at the desktop), arrows /
@@ -361,6 +362,7 @@ class RunCommand final : public cli::Subcommand {
     input::install_tracker_input(builder, resources, source, nav);
     install_registration(builder, resources);
     install_drag_gesture(builder, resources);
+    if (const auto problems = workbench::check_pen_tools(); !problems.empty()) return fail("the pen tools: " + problems.front());
     workbench::install_workbench(builder, resources);
     install_all_tools(builder, resources);
     render::install_renderer(builder, resources, sink);
@@ -455,14 +457,13 @@ class RunCommand final : public cli::Subcommand {
         else if (ctrl && k.key == GLFW_KEY_S)
           save(session);
         else if (k.key == GLFW_KEY_TAB) {
-          bench.mode =
+          const auto mode =
               bench.mode == workbench::Mode::RoughSketch ? workbench::Mode::CleanUp : workbench::Mode::RoughSketch;
-          bench.tool = bench.mode == workbench::Mode::CleanUp ? workbench::Tool::Select : workbench::Tool::Line;
-        } else if (k.key >= GLFW_KEY_1 && k.key <= GLFW_KEY_4) {
-          const workbench::Tool tools[] = {workbench::Tool::Line, workbench::Tool::Ribbon, workbench::Tool::Eraser,
-                                           workbench::Tool::Select};
-          bench.tool = tools[k.key - GLFW_KEY_1];
-          bench.mode = bench.tool == workbench::Tool::Select ? workbench::Mode::CleanUp : workbench::Mode::RoughSketch;
+          if (const auto* tool = workbench::default_pen_tool(mode)) workbench::choose_tool(bench, tool->id);
+          bench.mode = mode;
+        } else if (const auto* tool = (ctrl || (k.mods & GLFW_MOD_SHIFT) != 0) ? nullptr
+                                                                               : workbench::pen_tool_for_key(k.key)) {
+          workbench::choose_tool(bench, tool->id);  // each pen tool's own key (its descriptor's)
         } else if (k.key == GLFW_KEY_R) {
           nib_roll_deg_ = std::fmod(nib_roll_deg_ + 45.0, 180.0);  // the desktop pen's nib, for ribbons
           log_.line("pen nib turned to " + std::to_string(int(nib_roll_deg_)) + " degrees");

@@ -75,21 +75,6 @@ bool custom_colour(const std::string& action, double value, Workbench& bench) {
   return true;
 }
 
-bool tool_from(const std::string& name, Workbench& bench) {
-  if (name == "line")
-    bench.tool = Tool::Line;
-  else if (name == "ribbon")
-    bench.tool = Tool::Ribbon;
-  else if (name == "eraser")
-    bench.tool = Tool::Eraser;
-  else if (name == "select")
-    bench.tool = Tool::Select;
-  else
-    return false;
-  bench.mode = bench.tool == Tool::Select ? Mode::CleanUp : Mode::RoughSketch;
-  return true;
-}
-
 // The view cue a "view.*" toggle icon switches, or null.
 template <class Cues>
 auto view_toggle(const std::string& action, Cues& view) -> decltype(&view.floor_grid) {
@@ -118,7 +103,7 @@ glm::dmat4 rescaled_workspace(const Workspace& ws, double scale, const glm::dvec
 bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& outbox, const LayerState& layers,
                        const Workspace& workspace, const glm::dvec2& place) {
   const auto& v = icon.value;
-  if (icon.action == "tool") return v.is_string() && tool_from(v.get<std::string>(), bench);
+  if (icon.action == "tool") return v.is_string() && choose_tool(bench, v.get<std::string>());
   if (icon.action.starts_with("colour.")) return custom_colour(icon.action, strip_value(place.x), bench);
   if (icon.action == "history.previous" || icon.action == "history.next") {
     outbox.push("history.alternative", {{"step", icon.action == "history.next" ? 1 : -1}});
@@ -205,8 +190,8 @@ bool apply_menu_action(const MenuIcon& icon, Workbench& bench, CommandOutbox& ou
     if (!v.is_string()) return false;
     for (const char* f : kFunctions)
       if (v.get<std::string>() == f) {
+        if (const PenToolDescriptor* select = default_pen_tool(Mode::CleanUp)) choose_tool(bench, select->id);
         bench.mode = Mode::CleanUp;
-        bench.tool = Tool::Select;
         return true;  // the surface_build tool arms itself from the PenClick
       }
     return false;
@@ -223,9 +208,7 @@ bool icon_is_current(const MenuIcon& icon, const Workbench& bench, const LayerSt
   }
   const auto& v = icon.value;
   if (icon.action == "tool" && v.is_string()) {
-    const std::string t = v.get<std::string>();
-    return (t == "line" && bench.tool == Tool::Line) || (t == "ribbon" && bench.tool == Tool::Ribbon) ||
-           (t == "eraser" && bench.tool == Tool::Eraser) || (t == "select" && bench.tool == Tool::Select);
+    return v.get<std::string>() == bench.tool;
   }
   if (icon.action == "colour" && v.is_array() && v.size() == 4)
     return std::abs(v[0].get<float>() - bench.colour.r) < 1e-3f &&

@@ -5,7 +5,8 @@
 // the workbench (or queues a document command) and reports it in PenClick.
 //
 // Actions (MenuIcon::action, MenuIcon::value):
-//   "tool"      "line" | "ribbon" | "eraser" | "select"  (also sets the mode)
+//   "tool"      a pen tool's id ("line", "ribbon", "eraser", "select", "tape", ...: pen_tools.h)
+//               chooses it, and its mode
 //   "colour"    [r, g, b, a]
 //   "colour.hue" | "colour.lightness" | "colour.saturation"  -
 //               the custom colour, with the pen only: each is a strip across its

@@ -9,18 +9,12 @@
 namespace spatial::workbench {
 
 const char* to_string(Mode mode) { return mode == Mode::RoughSketch ? "ROUGH SKETCH" : "CLEAN UP"; }
-const char* to_string(Tool tool) {
-  switch (tool) {
-    case Tool::Line:
-      return "LINE";
-    case Tool::Ribbon:
-      return "RIBBON";
-    case Tool::Eraser:
-      return "ERASER";
-    case Tool::Select:
-      return "SELECT";
-  }
-  return "?";
+bool choose_tool(Workbench& bench, std::string_view id) {
+  const PenToolDescriptor* tool = find_pen_tool(id);
+  if (!tool) return false;
+  bench.tool = std::string(tool->id);
+  bench.mode = tool->mode;
+  return true;
 }
 
 void Workspace::set(const glm::dmat4& m) {

@@ -41,18 +41,17 @@
 #include "game/document/editor.h"
 #include "game/view/document_drawables.h"
 #include "game/workbench/car_package.h"
+#include "game/workbench/pen_tools.h"
 
 namespace spatial::workbench {
 
-enum class Mode : std::uint8_t { RoughSketch, CleanUp };
-enum class Tool : std::uint8_t { Line, Ribbon, Eraser, Select };
-const char* to_string(Mode mode);
-const char* to_string(Tool tool);
+// The chosen pen tool: a PenToolDescriptor's id (pen_tools.h).
+using ToolId = std::string;
 
 struct Workbench {
   static constexpr std::string_view kTypeName = "workbench.Workbench";
   Mode mode = Mode::RoughSketch;
-  Tool tool = Tool::Line;
+  ToolId tool = "line";
   glm::vec4 colour{0.1f, 0.1f, 0.1f, 1.0f};
   double width_mm = 2.0;
   document::ObjectId layer = 0;  // 0: the document's active layer
@@ -167,12 +166,20 @@ struct LayerState {
 // layer). docs/ARCHITECTURE.md, "Layers".
 std::string drawing_refusal(const Workbench& bench, const LayerState& layers);
 
-// The pen draws with `tool`: Rough Sketch with that tool chosen, the primary
-// button held on a tracked pen, and the press not taken by a command.
-[[nodiscard]] inline bool drawing_with(const Workbench& bench, Tool tool, const input::PenState& pen) {
+// The pen draws with `tool`: that tool chosen (in Rough Sketch), the primary
+// button held on a tracked pen, and the press not taken by the menu or a
+// command (pen_tools.h: who gets a press).
+[[nodiscard]] inline bool drawing_with(const Workbench& bench, std::string_view tool, const input::PenState& pen) {
   return bench.mode == Mode::RoughSketch && bench.tool == tool && pen.tracked && pen.pressed(input::kPenPrimary) &&
          !bench.pen_consumed;
 }
+// Whether `tool` is the chosen one, in the mode the workbench is in.
+[[nodiscard]] inline bool tool_chosen(const Workbench& bench, std::string_view tool, Mode mode = Mode::RoughSketch) {
+  return bench.mode == mode && bench.tool == tool;
+}
+// Chooses a pen tool: the workbench's tool and its mode. False (nothing
+// changed) for an id no tool registered.
+bool choose_tool(Workbench& bench, std::string_view id);
 
 struct CommandRequest {
   std::string command;

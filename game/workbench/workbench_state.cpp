@@ -6,19 +6,6 @@ namespace spatial::workbench {
 namespace {
 
 const char* mode_name(Mode m) { return m == Mode::RoughSketch ? "rough_sketch" : "clean_up"; }
-const char* tool_name(Tool t) {
-  switch (t) {
-    case Tool::Line:
-      return "line";
-    case Tool::Ribbon:
-      return "ribbon";
-    case Tool::Eraser:
-      return "eraser";
-    case Tool::Select:
-      return "select";
-  }
-  return "line";
-}
 
 bool finite_in(const nlohmann::json& v, double lo, double hi) {
   return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() >= lo && v.get<double>() <= hi;
@@ -28,7 +15,7 @@ bool finite_in(const nlohmann::json& v, double lo, double hi) {
 
 nlohmann::json workbench_state_json(const Workbench& bench) {
   return {{"mode", mode_name(bench.mode)},
-          {"tool", tool_name(bench.tool)},
+          {"tool", bench.tool},
           {"colour", {bench.colour.r, bench.colour.g, bench.colour.b, bench.colour.a}},
           {"width_mm", bench.width_mm},
           {"snapping", bench.snapping},
@@ -55,16 +42,11 @@ std::vector<std::string> restore_workbench_state(const nlohmann::json& state, Wo
       bad("mode", *it, "rough_sketch or clean_up");
   }
   if (auto it = state.find("tool"); it != state.end()) {
-    bool found = false;
-    for (const Tool t : {Tool::Line, Tool::Ribbon, Tool::Eraser, Tool::Select})
-      if (*it == tool_name(t)) {
-        bench.tool = t;
-        found = true;
-      }
-    if (!found) bad("tool", *it, "line, ribbon, eraser or select");
+    if (!it->is_string() || !choose_tool(bench, it->get<std::string>()))
+      bad("tool", *it, ("a pen tool of this build (" + pen_tool_ids_text() + ")").c_str());
   }
-  // The mode follows the tool (Select is Clean Up's), as the menu and the keys set them.
-  bench.mode = bench.tool == Tool::Select ? Mode::CleanUp : Mode::RoughSketch;
+  // The mode follows the tool (its descriptor's), as the menu and the keys set them.
+  if (const PenToolDescriptor* tool = find_pen_tool(bench.tool)) bench.mode = tool->mode;
   if (auto it = state.find("colour"); it != state.end()) {
     bool ok = it->is_array() && it->size() == 4;
     for (std::size_t k = 0; ok && k < 4; ++k) ok = finite_in((*it)[k], 0.0, 1.0);

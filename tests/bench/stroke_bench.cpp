@@ -64,32 +64,35 @@ struct HeldStroke {
   }
 };
 
-void draw(benchmark::State& state, HeldStroke& world, workbench::Tool tool) {
-  world.resources.get<workbench::Workbench>().tool = tool;
+// The drawing tool a benchmark holds the pen with.
+enum class Tool { Line, Ribbon };
+
+void draw(benchmark::State& state, HeldStroke& world, Tool tool) {
+  world.resources.get<workbench::Workbench>().tool = tool == Tool::Line ? "line" : "ribbon";
   const auto length = static_cast<std::uint64_t>(state.range(0));
   while (world.frame < length) world.step();
   for (auto _ : state) world.step();
   state.counters["samples_at_start"] = static_cast<double>(length);
 }
 
-template <workbench::Tool kTool>
+template <Tool kTool>
 void BM_FrameWhileDrawing(benchmark::State& state) {
   HeldStroke world;
   draw(state, world, kTool);
 }
 
-template <workbench::Tool kTool>
+template <Tool kTool>
 void BM_ToolFrameWhileDrawing(benchmark::State& state) {
-  HeldStroke world(kTool == workbench::Tool::Line ? tools::line_sketch::install_line_sketch
+  HeldStroke world(kTool == Tool::Line ? tools::line_sketch::install_line_sketch
                                                   : tools::ribbon_sketch::install_ribbon_sketch);
   draw(state, world, kTool);
 }
 
 #define SPATIAL_STROKE_LENGTHS \
   ->Arg(1000)->Arg(2000)->Arg(5000)->Arg(10000)->Arg(20000)->Iterations(300)->Unit(benchmark::kMicrosecond)
-BENCHMARK_TEMPLATE(BM_ToolFrameWhileDrawing, workbench::Tool::Line) SPATIAL_STROKE_LENGTHS;
-BENCHMARK_TEMPLATE(BM_FrameWhileDrawing, workbench::Tool::Line) SPATIAL_STROKE_LENGTHS;
-BENCHMARK_TEMPLATE(BM_ToolFrameWhileDrawing, workbench::Tool::Ribbon) SPATIAL_STROKE_LENGTHS;
-BENCHMARK_TEMPLATE(BM_FrameWhileDrawing, workbench::Tool::Ribbon) SPATIAL_STROKE_LENGTHS;
+BENCHMARK_TEMPLATE(BM_ToolFrameWhileDrawing, Tool::Line) SPATIAL_STROKE_LENGTHS;
+BENCHMARK_TEMPLATE(BM_FrameWhileDrawing, Tool::Line) SPATIAL_STROKE_LENGTHS;
+BENCHMARK_TEMPLATE(BM_ToolFrameWhileDrawing, Tool::Ribbon) SPATIAL_STROKE_LENGTHS;
+BENCHMARK_TEMPLATE(BM_FrameWhileDrawing, Tool::Ribbon) SPATIAL_STROKE_LENGTHS;
 
 }  // namespace

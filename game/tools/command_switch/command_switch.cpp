@@ -26,7 +26,9 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   workbench::PenClick& click = ctx.resource<workbench::PenClick>();
   click = workbench::PenClick{};
   switcher.set_handedness(bench.left_handed ? game::Handedness::Left : game::Handedness::Right);
-  if (bench.tool == workbench::Tool::Line || bench.tool == workbench::Tool::Ribbon) last_sketch_tool_ = bench.tool;
+  if (const auto* tool = workbench::find_pen_tool(bench.tool);
+      tool && tool->role == workbench::PenRole::Draws && tool->mode == workbench::Mode::RoughSketch)
+    last_sketch_tool_ = bench.tool;
   const bool aux_down = pen.pressed(input::kAuxPrimary) && (pen.aux_tracked || pen.tracked);
   if (aux_down && !aux_was_down_) aux_click(ctx, pen, bench, click);
   aux_was_down_ = aux_down;
@@ -100,11 +102,16 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   const game::SwitchAction action =
       switcher.pen_click(pen.position_mm, pen.sample_time_s, ctx.resource<const input::EyePoints>(), hits);
   bench.mode = switcher.mode() == game::Mode::CleanUp ? workbench::Mode::CleanUp : workbench::Mode::RoughSketch;
-  if (action == game::SwitchAction::ToggledMode && bench.mode == workbench::Mode::CleanUp)
-    bench.tool = workbench::Tool::Select;
-  if (action == game::SwitchAction::ToggledMode && bench.mode == workbench::Mode::RoughSketch &&
-      bench.tool == workbench::Tool::Select)
-    bench.tool = workbench::Tool::Line;
+  // A mode switch chooses the mode's tool: Clean Up's Selects tool; back in Rough Sketch the last drawing tool.
+  if (action == game::SwitchAction::ToggledMode) {
+    const auto* chosen = workbench::find_pen_tool(bench.tool);
+    if (!chosen || chosen->mode != bench.mode) {
+      if (bench.mode == workbench::Mode::RoughSketch)
+        bench.tool = last_sketch_tool_;
+      else if (const auto* tool = workbench::default_pen_tool(bench.mode))
+        bench.tool = std::string(tool->id);
+    }
+  }
   bench.pen_consumed = action != game::SwitchAction::Draw;
   click.action = action;
   click.position_mm = ws.document_point(pen.position_mm);
@@ -126,7 +133,8 @@ void CommandSwitchSystem::aux_click(frame::Context<CommandSwitchSystem>& ctx, co
       switcher.set_mode(game::Mode::RoughSketch);
       click.action = game::SwitchAction::ToggledMode;
     } else {
-      bench.tool = bench.tool == workbench::Tool::Eraser ? last_sketch_tool_ : workbench::Tool::Eraser;
+      const auto* eraser = workbench::pen_tool_with_role(workbench::PenRole::Erases);
+      bench.tool = !eraser || bench.tool == eraser->id ? last_sketch_tool_ : std::string(eraser->id);
       click.action = game::SwitchAction::ToggledTool;
     }
     return;

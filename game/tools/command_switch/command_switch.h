@@ -60,7 +60,7 @@ struct CommandSwitchSystem {
   void aux_click(frame::Context<CommandSwitchSystem>& ctx, const input::PenState& pen, workbench::Workbench& bench,
                  workbench::PenClick& click);
   bool was_down_ = false, aux_was_down_ = false;
-  workbench::Tool last_sketch_tool_ = workbench::Tool::Line;
+  workbench::ToolId last_sketch_tool_ = "line";  // the last Draws tool (pen_tools.h) chosen
 };
 
 void install_command_switch(frame::FrameGraphBuilder& graph, frame::Resources& resources);

@@ -33,7 +33,7 @@ void EraserSystem::run(frame::Context<EraserSystem>& ctx) {
   const input::PenState& pen = ctx.resource<const input::PenState>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
   // The cursor shows whenever the eraser is chosen and the pen tracked.
-  const bool shown = bench.mode == workbench::Mode::RoughSketch && bench.tool == workbench::Tool::Eraser && pen.tracked;
+  const bool shown = workbench::tool_chosen(bench, "eraser") && pen.tracked;
   if (!cursor_made_) {
     ctx.emplace(ctx.create(), EraserCursor{});
     cursor_made_ = true;
@@ -43,7 +43,7 @@ void EraserSystem::run(frame::Context<EraserSystem>& ctx) {
     c.position_mm = glm::vec3(pen.position_mm);
     c.radius_mm = static_cast<float>(bench.eraser_radius_mm);
   });
-  const bool down = workbench::drawing_with(bench, workbench::Tool::Eraser, pen);
+  const bool down = workbench::drawing_with(bench, "eraser", pen);
   if (!down) {
     rubbing_ = false;
     return;
@@ -98,3 +98,11 @@ void install_eraser(frame::FrameGraphBuilder& graph, frame::Resources& resources
 SPATIAL_REGISTER_TOOL("eraser", "Rough Sketch: rub out the touched part of strokes", spatial::tools::eraser::install_eraser)
 SPATIAL_REGISTER_OUTBOX("eraser", spatial::tools::eraser::Outbox)
 SPATIAL_REGISTER_PREVIEW("eraser", spatial::tools::eraser::EraserCursor, spatial::tools::eraser::show_cursor)
+SPATIAL_REGISTER_PEN_TOOL({.id = "eraser",
+                           .label = "ERASE",
+                           .summary = "rubs out the part of strokes and ribbons it touches",
+                           .mode = spatial::workbench::Mode::RoughSketch,
+                           .role = spatial::workbench::PenRole::Erases,
+                           .menu_order = 30,
+                           .key = '3',
+                           .glyph = {}})  // the menu's own glyph (tools/menu/menu_glyphs.cpp)

@@ -67,7 +67,7 @@ std::vector<glm::vec3> LineSketchSystem::update_preview(frame::Context<LineSketc
 void LineSketchSystem::run(frame::Context<LineSketchSystem>& ctx) {
   const input::PenState& pen = ctx.resource<const input::PenState>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
-  const bool down = workbench::drawing_with(bench, workbench::Tool::Line, pen);
+  const bool down = workbench::drawing_with(bench, "line", pen);
   if (!down) {
     if (drawing_) finish(ctx, bench);
     refused_press_ = false;
@@ -181,3 +181,11 @@ SPATIAL_REGISTER_PREVIEW("line_sketch", spatial::tools::line_sketch::LiveStroke,
                          spatial::tools::line_sketch::show_live_stroke)
 SPATIAL_REGISTER_PREVIEW("line_sketch.parts", spatial::tools::line_sketch::LiveStrokePart,
                          spatial::tools::line_sketch::show_live_stroke_parts)
+SPATIAL_REGISTER_PEN_TOOL({.id = "line",
+                           .label = "LINE",
+                           .summary = "free 3D lines: tracker samples interpolated by B-splines",
+                           .mode = spatial::workbench::Mode::RoughSketch,
+                           .role = spatial::workbench::PenRole::Draws,
+                           .menu_order = 10,
+                           .key = '1',
+                           .glyph = {}})  // the menu's own glyph (tools/menu/menu_glyphs.cpp)

@@ -18,9 +18,12 @@ std::vector<std::vector<workbench::MenuIcon>> default_icons() {
     i.colour = kPalette.panel;
     return i;
   };
+  // The first row: every pen tool, as its descriptor says (workbench/pen_tools.h).
+  std::vector<MenuIcon> tools;
+  for (const workbench::PenToolDescriptor* tool : workbench::pen_tools())
+    tools.push_back(icon("tool", std::string(tool->id), std::string(tool->label)));
   return {
-      {icon("tool", "line", "LINE"), icon("tool", "ribbon", "RIBBON"), icon("tool", "eraser", "ERASE"),
-       icon("tool", "select", "CLEAN")},
+      std::move(tools),
       {icon("colour", {0.1, 0.1, 0.1, 1.0}, "BLACK"), icon("colour", {0.85, 0.15, 0.1, 1.0}, "RED"),
        icon("colour", {0.1, 0.35, 0.85, 1.0}, "BLUE"), icon("colour", {0.1, 0.6, 0.2, 1.0}, "GREEN"),
        icon("colour", {0.5, 0.5, 0.5, 1.0}, "GREY"), icon("colour", {0.95, 0.95, 0.95, 1.0}, "WHITE")},

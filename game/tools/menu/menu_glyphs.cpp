@@ -637,12 +637,24 @@ constexpr GlyphEntry kGlyphs[] = {
     {"colour.saturation", "", saturation_strip},
 };
 
+// A pen tool's own drawing (PenToolDescriptor::glyph): its lines in ink, its dots in the accent.
+Glyph described_tool(const workbench::MenuIcon& icon, const GlyphBox& box) {
+  const auto* tool = workbench::find_pen_tool(icon.value.get<std::string>());
+  Sketch s(box);
+  for (const auto& line : tool->glyph.lines)
+    if (line.size() >= 2) s.line(Curve(line.begin(), line.end()));
+  if (!tool->glyph.dots.empty()) s.dots(tool->glyph.dots, 0.12f, kPalette.accent);
+  return s.done(kLine);
+}
+
 }  // namespace
 
 GlyphFunction glyph_function(const workbench::MenuIcon& icon) {
   const std::string value = icon.value.is_string() ? icon.value.get<std::string>() : std::string();
   for (const GlyphEntry& g : kGlyphs)
     if (g.action == icon.action && (g.value.empty() || g.value == value)) return g.draw;
+  if (icon.action == "tool")
+    if (const auto* tool = workbench::find_pen_tool(value); tool && !tool->glyph.empty()) return described_tool;
   return nullptr;
 }
 

@@ -14,7 +14,7 @@ void PenCursorSystem::run(frame::Context<PenCursorSystem>& ctx) {
   }
   const input::PenState& pen = ctx.resource<const input::PenState>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
-  const bool erasing = bench.mode == workbench::Mode::RoughSketch && bench.tool == workbench::Tool::Eraser;
+  const bool erasing = workbench::tool_chosen(bench, "eraser");
   ctx.view<PenCursor>().each([&](PenCursor& c) {
     c.visible = pen.tracked && !erasing;
     c.position_mm = glm::vec3(pen.position_mm);

@@ -124,7 +124,7 @@ void RibbonSketchSystem::update_preview(frame::Context<RibbonSketchSystem>& ctx,
 void RibbonSketchSystem::run(frame::Context<RibbonSketchSystem>& ctx) {
   const input::PenState& pen = ctx.resource<const input::PenState>();
   const workbench::Workbench& bench = ctx.resource<const workbench::Workbench>();
-  const bool down = workbench::drawing_with(bench, workbench::Tool::Ribbon, pen);
+  const bool down = workbench::drawing_with(bench, "ribbon", pen);
   if (!down) {
     if (drawing_) finish(ctx, bench);
     refused_press_ = false;
@@ -232,3 +232,11 @@ SPATIAL_REGISTER_PREVIEW("ribbon_sketch", spatial::tools::ribbon_sketch::LiveRib
                          spatial::tools::ribbon_sketch::show_live_ribbon)
 SPATIAL_REGISTER_PREVIEW("ribbon_sketch.parts", spatial::tools::ribbon_sketch::LiveRibbonPart,
                          spatial::tools::ribbon_sketch::show_live_ribbon_parts)
+SPATIAL_REGISTER_PEN_TOOL({.id = "ribbon",
+                           .label = "RIBBON",
+                           .summary = "surface-sketch ribbons: direction from the pen, width from its speed",
+                           .mode = spatial::workbench::Mode::RoughSketch,
+                           .role = spatial::workbench::PenRole::Draws,
+                           .menu_order = 20,
+                           .key = '2',
+                           .glyph = {}})  // the menu's own glyph (tools/menu/menu_glyphs.cpp)

@@ -599,3 +599,11 @@ SPATIAL_REGISTER_PREVIEW("select", spatial::tools::select::SelectionMarker, spat
 SPATIAL_REGISTER_PREVIEW("select.highlight", spatial::tools::select::SelectionHighlight,
                          spatial::tools::select::show_highlight)
 SPATIAL_REGISTER_PREVIEW("select.handles", spatial::workbench::HandleKnob, spatial::tools::select::show_handle)
+SPATIAL_REGISTER_PEN_TOOL({.id = "select",
+                           .label = "CLEAN",
+                           .summary = "Clean Up: select, drag points, move / copy / delete by gesture",
+                           .mode = spatial::workbench::Mode::CleanUp,
+                           .role = spatial::workbench::PenRole::Selects,
+                           .menu_order = 90,
+                           .key = '4',
+                           .glyph = {}})  // the menu's own glyph (tools/menu/menu_glyphs.cpp)

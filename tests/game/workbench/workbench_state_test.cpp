@@ -10,7 +10,7 @@ namespace {
 
 TEST(WorkbenchState, RoundTripsTheToolColourWidthModeAndViewCues) {
   Workbench chosen;
-  chosen.tool = Tool::Select;
+  chosen.tool = "select";
   chosen.mode = Mode::CleanUp;
   chosen.colour = {0.8f, 0.1f, 0.1f, 1.0f};
   chosen.width_mm = 4.0;
@@ -22,7 +22,7 @@ TEST(WorkbenchState, RoundTripsTheToolColourWidthModeAndViewCues) {
   const nlohmann::json state = nlohmann::json::parse(workbench_state_json(chosen).dump());
   Workbench reopened;
   EXPECT_TRUE(restore_workbench_state(state, reopened).empty());
-  EXPECT_EQ(reopened.tool, Tool::Select);
+  EXPECT_EQ(reopened.tool, "select");
   EXPECT_EQ(reopened.mode, Mode::CleanUp);
   EXPECT_EQ(reopened.colour, chosen.colour);
   EXPECT_DOUBLE_EQ(reopened.width_mm, 4.0);
@@ -44,7 +44,7 @@ TEST(WorkbenchState, MalformedFieldsAreNamedAndTheRestIsRestored) {
   EXPECT_NE(problems[1].find("workbench.colour"), std::string::npos) << problems[1];
   EXPECT_NE(problems[2].find("workbench.width_mm -1"), std::string::npos) << problems[2];
   EXPECT_NE(problems[3].find("workbench.view.grid"), std::string::npos) << problems[3];
-  EXPECT_EQ(bench.tool, Tool::Line);         // the default kept
+  EXPECT_EQ(bench.tool, "line");         // the default kept
   EXPECT_EQ(bench.mode, Mode::RoughSketch);  // the mode follows the tool
   EXPECT_DOUBLE_EQ(bench.width_mm, Workbench{}.width_mm);
   EXPECT_TRUE(bench.snapping);

@@ -37,7 +37,7 @@ struct World : test::ToolWorld {
   // Tab at the keyboard: the application switches the mode between frames.
   void tab() {
     bench().mode = bench().mode == Mode::RoughSketch ? Mode::CleanUp : Mode::RoughSketch;
-    bench().tool = bench().mode == Mode::CleanUp ? workbench::Tool::Select : workbench::Tool::Line;
+    bench().tool = bench().mode == Mode::CleanUp ? "select" : "line";
     pen(resources.get<input::PenState>().position_mm, false);
   }
   void click(glm::dvec3 p) {
@@ -105,7 +105,7 @@ TEST(CommandSwitch, AShoulderClickTogglesTheModeAndDrawsNothing) {
   EXPECT_EQ(w.bench().mode, Mode::RoughSketch);
   w.click(w.shoulder());
   EXPECT_EQ(w.bench().mode, Mode::CleanUp);
-  EXPECT_EQ(w.bench().tool, workbench::Tool::Select);
+  EXPECT_EQ(w.bench().tool, "select");
   w.click(w.shoulder());
   EXPECT_EQ(w.bench().mode, Mode::RoughSketch);
   EXPECT_TRUE(w.all<document::Stroke>().empty());  // the clicks were commands, not lines
@@ -899,13 +899,13 @@ TEST(NonDominantHand, NearItsShoulderSwitchesSketchAndEraserAndLeavesCleanUp) {
   const glm::dvec3 left_shoulder = s.shoulder(w.resources.get<input::EyePoints>(), false);
   w.click(w.icon("RIBBON"));
   aux_click(w, left_shoulder);
-  EXPECT_EQ(w.bench().tool, workbench::Tool::Eraser);
+  EXPECT_EQ(w.bench().tool, "eraser");
   aux_click(w, left_shoulder);
-  EXPECT_EQ(w.bench().tool, workbench::Tool::Ribbon);  // back to the sketch tool it was
+  EXPECT_EQ(w.bench().tool, "ribbon");  // back to the sketch tool it was
   w.to_clean_up();
   aux_click(w, left_shoulder);  // the paper: Clean Up is quit by the other hand's shoulder click
   EXPECT_EQ(w.bench().mode, Mode::RoughSketch);
-  EXPECT_EQ(w.bench().tool, workbench::Tool::Ribbon);
+  EXPECT_EQ(w.bench().tool, "ribbon");
   EXPECT_TRUE(w.all<document::Stroke>().empty());
 }
 
@@ -1013,7 +1013,7 @@ TEST(Menu, ToolMirrorAndLayerIcons) {
   w.pen({0, 0, 0}, false);
   w.pen({0, 0, 0}, false);
   w.click(w.icon("RIBBON"));
-  EXPECT_EQ(w.bench().tool, workbench::Tool::Ribbon);
+  EXPECT_EQ(w.bench().tool, "ribbon");
   w.click(w.icon("MIRROR"));
   EXPECT_TRUE(w.bench().mirror);
   EXPECT_TRUE(w.session.document().settings().mirror);  // recorded in the document
@@ -1390,7 +1390,7 @@ TEST(CleanUpCurve, ADoubleClickQueuedBehindSlowFramesStillFinishesTheCurve) {
   });
   World w(std::shared_ptr<input::TrackerSource>(std::move(source)));
   w.bench().mode = Mode::CleanUp;
-  w.bench().tool = workbench::Tool::Select;
+  w.bench().tool = "select";
   auto frames_until_drained = [&] {
     for (int k = 0; k < 12; ++k) {
       frame_t += 0.25;

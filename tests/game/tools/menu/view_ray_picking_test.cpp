@@ -297,7 +297,7 @@ TEST(ViewRayInTheWorld, AClickOnACurveAtAnotherDepthSelectsItAndStartsNoCurve) {
   World w;
   const document::ObjectId id = w.add_curve(curve_at(400.0));
   w.bench().mode = workbench::Mode::CleanUp;
-  w.bench().tool = workbench::Tool::Select;
+  w.bench().tool = "select";
   const glm::dvec3 tip = on_ray_at({400, 40, 0}, 100.0);
   // At the desktop it is the curve under the cursor.
   w.desktop();
@@ -313,7 +313,7 @@ TEST(ViewRayInTheWorld, AClickOnACurveAtAnotherDepthSelectsItAndStartsNoCurve) {
   World wall;
   wall.add_curve(curve_at(400.0));
   wall.bench().mode = workbench::Mode::CleanUp;
-  wall.bench().tool = workbench::Tool::Select;
+  wall.bench().tool = "select";
   EXPECT_EQ(wall.press(tip).action, game::SwitchAction::StartedCurve);
   EXPECT_EQ(wall.press(glm::dvec3(403, 40, 0)).action, game::SwitchAction::AddedCurvePoint);  // a draft is open
   EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
@@ -325,7 +325,7 @@ TEST(ViewRayInTheWorld, ThePassagePointUnderTheCursorIsGrabbedAtAnotherDepth) {
   World w;
   const document::ObjectId id = w.add_curve(curve_at(400.0));
   w.bench().mode = workbench::Mode::CleanUp;
-  w.bench().tool = workbench::Tool::Select;
+  w.bench().tool = "select";
   w.desktop();
   ASSERT_EQ(w.press(on_ray_at({400, 5, 0}, 100.0)).object, id);  // selected (on the curve, between points)
   // Press on the ray through the passage point (400, -30, 0), 300 mm in front of it, and drag up.

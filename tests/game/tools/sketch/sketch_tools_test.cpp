@@ -29,7 +29,6 @@ namespace spatial::tools {
 namespace {
 
 using workbench::Mode;
-using workbench::Tool;
 
 struct World : test::ToolWorld {
   using ToolWorld::ToolWorld;
@@ -78,7 +77,7 @@ double max_distance_to_curve(const geom::NurbsCurve& c, const std::vector<docume
 
 TEST(LineSketch, ADragBecomesOneFittedStrokeShownLiveWhileDrawing) {
   World w;
-  ASSERT_EQ(w.bench().tool, Tool::Line);
+  ASSERT_EQ(w.bench().tool, "line");
   for (int i = 0; i <= 30; ++i) w.pen(i / 120.0, wave(i / 60.0), true);
   // While drawing: a live stroke with drawables, nothing in the document yet.
   EXPECT_EQ(w.count<line_sketch::LiveStroke>(), 1u);
@@ -193,9 +192,9 @@ TEST(LineSketch, MirrorDrawsTheTwinInTheSameUndoStep) {
 
 TEST(LineSketch, OnlyInRoughSketchWithTheLineTool) {
   World w;
-  w.bench().tool = Tool::Eraser;
+  w.bench().tool = "eraser";
   w.drag(0.0, 20, wave);
-  w.bench().tool = Tool::Line;
+  w.bench().tool = "line";
   w.bench().mode = Mode::CleanUp;
   w.drag(1.0, 20, wave);
   EXPECT_TRUE(w.strokes().empty());
@@ -206,7 +205,7 @@ TEST(Eraser, RubbingTheMiddleSplitsTheStrokeAndUndoRestoresIt) {
   // A straight stroke, a sample every 2 mm from y = -100 to 100.
   double t = w.drag(0.0, 100, [](double u) { return glm::dvec3(50.0, -100.0 + 200.0 * u, 0.0); });
   ASSERT_EQ(w.strokes().size(), 1u);
-  w.bench().tool = Tool::Eraser;
+  w.bench().tool = "eraser";
   w.bench().eraser_radius_mm = 8.0;
   // Rub across y = -5 .. 5 at the stroke.
   for (int i = 0; i <= 10; ++i) w.pen(t + i / 120.0, {50.0, -5.0 + i, 1.0}, true);
@@ -229,7 +228,7 @@ TEST(Eraser, RubbingOneSideOfAMirroredStrokeSplitsBothSidesInOneStep) {
   double t = w.drag(0.0, 100, [](double u) { return glm::dvec3(50.0, -100.0 + 200.0 * u, 0.0); });
   ASSERT_EQ(w.strokes().size(), 2u);
   w.bench().mirror = false;  // the twins stay linked without it
-  w.bench().tool = Tool::Eraser;
+  w.bench().tool = "eraser";
   for (int i = 0; i <= 10; ++i) w.pen(t + i / 120.0, {50.0, -5.0 + i, 1.0}, true);
   w.pen(t + 11 / 120.0, {50.0, 5.0, 30.0}, false);
   EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
@@ -246,7 +245,7 @@ TEST(Eraser, RubbingOneSideOfAMirroredStrokeSplitsBothSidesInOneStep) {
 TEST(Eraser, RubbingAnEndShortensTheStroke) {
   World w;
   double t = w.drag(0.0, 50, [](double u) { return glm::dvec3(50.0, 100.0 * u, 0.0); });
-  w.bench().tool = Tool::Eraser;
+  w.bench().tool = "eraser";
   w.pen(t, {50.0, 100.0, 0.0}, true);
   w.pen(t + 1 / 120.0, {50.0, 100.0, 0.0}, false);
   ASSERT_EQ(w.strokes().size(), 1u);
@@ -258,7 +257,7 @@ TEST(Eraser, CannotSlipBetweenTheSamplesOfASparseStroke) {
   World w;
   // Samples 30 mm apart: the tip halfway between two of them is 15 mm from each, but on the line.
   double t = w.drag(0.0, 6, [](double u) { return glm::dvec3(50.0, 180.0 * u, 0.0); });
-  w.bench().tool = Tool::Eraser;
+  w.bench().tool = "eraser";
   w.pen(t, {50.0, 75.0, 0.0}, true);
   w.pen(t + 1 / 120.0, {50.0, 75.0, 0.0}, false);
   ASSERT_EQ(w.strokes().size(), 2u);  // split where it was rubbed
@@ -272,7 +271,7 @@ TEST(Eraser, ShowsItsCursorOnlyWhenChosen) {
   w.registry.view<const eraser::EraserCursor, const render::PointsDrawable>().each(
       [&](const eraser::EraserCursor&, const render::PointsDrawable& d) { visible = d.visible; });
   EXPECT_FALSE(visible);
-  w.bench().tool = Tool::Eraser;
+  w.bench().tool = "eraser";
   w.pen(0.02, {0, 0, 0}, false);
   w.pen(0.03, {0, 0, 0}, false);
   w.registry.view<const eraser::EraserCursor, const render::PointsDrawable>().each(
@@ -282,7 +281,7 @@ TEST(Eraser, ShowsItsCursorOnlyWhenChosen) {
 
 TEST(RibbonSketch, WidthFollowsSpeedAndDirectionFollowsThePen) {
   World w;
-  w.bench().tool = Tool::Ribbon;
+  w.bench().tool = "ribbon";
   // Up along Z: slowly (1 mm per frame, 120 mm/s) for 40 frames, then fast (6 mm per frame, 720 mm/s).
   double z = 0.0, t = 0.0;
   for (int i = 0; i < 80; ++i) {
@@ -325,7 +324,7 @@ TEST(RibbonSketch, WidthFollowsSpeedAndDirectionFollowsThePen) {
 // and live end together are the limit surface of the cage that is stored.
 TEST(RibbonSketch, ALongRibbonCostsTheSameEveryFrameAndIsTheStoredSurface) {
   World w;
-  w.bench().tool = Tool::Ribbon;
+  w.bench().tool = "ribbon";
   auto at = [](int i) {
     const double a = 0.015 * i;
     return glm::dvec3(100.0 + 10.0 * std::sin(7.0 * a), 100.0 * std::cos(a), 100.0 * std::sin(a));
@@ -375,7 +374,7 @@ TEST(RibbonSketch, ALongRibbonCostsTheSameEveryFrameAndIsTheStoredSurface) {
 
 TEST(RibbonSketch, TurningThePenTurnsTheRibbon) {
   World w;
-  w.bench().tool = Tool::Ribbon;
+  w.bench().tool = "ribbon";
   auto& pen = w.resources.get<input::PenState>();
   pen.orientation = glm::angleAxis(1.5707963267948966, glm::dvec3(0, 0, 1));  // +Y turns to -X
   double t = 0.0;
@@ -392,11 +391,11 @@ TEST(RibbonSketch, TurningThePenTurnsTheRibbon) {
 
 TEST(Eraser, RubsOutThePartOfARibbonItTouches) {
   World w;
-  w.bench().tool = Tool::Ribbon;
+  w.bench().tool = "ribbon";
   double t = 0.0;
   for (int i = 0; i <= 60; ++i, t += 1.0 / 120) w.pen(t, {50.0, 0.0, 2.0 * i}, true);
   w.pen(t, {50.0, 0.0, 120.0}, false);
-  w.bench().tool = Tool::Eraser;
+  w.bench().tool = "eraser";
   w.pen(t + 0.01, {50.0, 0.0, 60.0}, true);
   w.pen(t + 0.02, {50.0, 0.0, 60.0}, false);
   EXPECT_TRUE(w.errors.empty()) << (w.errors.empty() ? "" : w.errors[0]);
@@ -465,7 +464,7 @@ TEST(LineSketch, ALockedOrHiddenLayerRefusesThePressAndSaysWhy) {
   const document::ObjectId id = w.session.document().settings().active_layer;
   ASSERT_TRUE(w.session.editor().execute("layer.set_locked", {{"layer", id}, {"locked", true}}));
   w.session.apply(w.resources);  // the LayerState mirror
-  for (const workbench::Tool tool : {workbench::Tool::Line, workbench::Tool::Ribbon}) {
+  for (const char* tool : {"line", "ribbon"}) {
     w.bench().tool = tool;
     w.notices.clear();
     double t = w.drag(w.t, 30, [](double u) { return glm::dvec3(150.0, 100.0 * u, 20.0); });
@@ -476,7 +475,7 @@ TEST(LineSketch, ALockedOrHiddenLayerRefusesThePressAndSaysWhy) {
     EXPECT_EQ(w.visible_lines(), 0u);  // no preview either
     w.t = t;
   }
-  w.bench().tool = workbench::Tool::Line;
+  w.bench().tool = "line";
   ASSERT_TRUE(w.session.editor().execute("layer.set_locked", {{"layer", id}, {"locked", false}}));
   ASSERT_TRUE(w.session.editor().execute("layer.set_visible", {{"layer", id}, {"visible", false}}));
   w.session.apply(w.resources);

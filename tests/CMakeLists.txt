@@ -292,6 +292,16 @@ spatial_test(game_tools_clean_up_test
 spatial_link_all_tools(game_tools_clean_up_test)
 target_compile_definitions(game_tools_clean_up_test PRIVATE SPATIAL_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
+# Each tool's own tests (spatial_tool(... TESTS ...) in game/tools/<tool>/), through the tools' world.
+get_property(tool_tests GLOBAL PROPERTY SPATIAL_TOOL_TESTS)
+foreach(tool ${tool_tests})
+  get_property(sources GLOBAL PROPERTY SPATIAL_TOOL_TESTS_${tool})
+  spatial_test(${tool}_test
+    SOURCES ${sources}
+    DEPS game_workbench game_core game_registration engine_input)
+  spatial_link_all_tools(${tool}_test)
+endforeach()
+
 # The tools' golden image (the renderer's fixture, every tool linked).
 spatial_test(game_tools_golden_test
   SOURCES game/tools/tools_golden_test.cpp engine/render/test_scenes.cpp

@@ -412,7 +412,9 @@ class RunCommand final : public cli::Subcommand {
     };
     // Esc: cancels what is in progress, the innermost first, and says what it cancelled.
     auto cancel_in_progress = [&]() -> bool {
-      if (tools::clean_up_curve::cancel_curve_in_progress(resources)) {
+      if (const char* said = workbench::cancel_pen_tools(resources)) {
+        say(said, now_s_);
+      } else if (tools::clean_up_curve::cancel_curve_in_progress(resources)) {
         say("curve cancelled", now_s_);
       } else if (tools::surface_build::disarm(resources)) {
         say("surface function cancelled", now_s_);

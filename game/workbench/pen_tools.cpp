@@ -14,6 +14,13 @@ std::vector<const PenToolDescriptor*> pen_tools() {
   return tools;
 }
 
+const char* cancel_pen_tools(frame::Resources& resources) {
+  for (const PenToolDescriptor* t : pen_tools())
+    if (t->cancel)
+      if (const char* said = t->cancel(resources)) return said;
+  return nullptr;
+}
+
 const PenToolDescriptor* find_pen_tool(std::string_view id) {
   for (const PenToolDescriptor& t : PenToolRegistry::entries())
     if (t.id == id) return &t;

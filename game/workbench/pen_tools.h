@@ -7,7 +7,7 @@
 //
 //   SPATIAL_REGISTER_PEN_TOOL({.id = "tape", .label = "TAPE", .summary = "...",
 //                              .mode = workbench::Mode::RoughSketch, .role = workbench::PenRole::Draws,
-//                              .menu_order = 25, .key = '5', .glyph = tape_glyph()})
+//                              .menu_order = 100, .key = '5', .glyph = tape_glyph()})
 //
 // Who gets a press (the arbitration, in order; tools/command_switch):
 //   1. the floating menu's icons,  2. the selection's handle knobs,
@@ -24,6 +24,10 @@
 #include <vector>
 
 #include "engine/core/static_registry.h"
+
+namespace spatial::frame {
+class Resources;
+}
 
 namespace spatial::workbench {
 
@@ -53,13 +57,23 @@ struct PenToolDescriptor {
   std::string_view summary;  // one line for --help and the docs
   Mode mode{};               // choosing the tool sets this mode
   PenRole role = PenRole::Draws;
-  int menu_order = 100;  // its place in the menu's tool row (ascending; ties by id)
+  // Its place in the menu's tool row (ascending; ties by id). The built-in
+  // tools hold 10..90, where recorded traces click them: new tools come after
+  // (100 and on), and past the row's kMenuColumns icons on a row of their own
+  // at the menu's end.
+  int menu_order = 100;
   int key = 0;           // the desktop's key: a digit '1'..'9' (the letters are the application's), 0 for none
   IconGlyph glyph;       // empty: the menu's own glyph table (the built-in tools), else a blank icon
+  // Esc, between frames: drops what the tool has in progress and says what
+  // ("tape dropped"), or returns null when it had nothing. Null: nothing to drop.
+  const char* (*cancel)(frame::Resources& resources) = nullptr;
 };
 
 using PenToolRegistry = core::StaticRegistry<PenToolDescriptor>;
 
+// Esc: the first pen tool with something in progress drops it (its cancel
+// hook); what it said, or null when none had anything.
+const char* cancel_pen_tools(frame::Resources& resources);
 // Every pen tool, in menu order.
 std::vector<const PenToolDescriptor*> pen_tools();
 const PenToolDescriptor* find_pen_tool(std::string_view id);

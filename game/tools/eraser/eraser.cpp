@@ -105,4 +105,5 @@ SPATIAL_REGISTER_PEN_TOOL({.id = "eraser",
                            .role = spatial::workbench::PenRole::Erases,
                            .menu_order = 30,
                            .key = '3',
-                           .glyph = {}})  // the menu's own glyph (tools/menu/menu_glyphs.cpp)
+                           .glyph = {},  // the menu's own glyph (tools/menu/menu_glyphs.cpp)
+                           .cancel = nullptr})

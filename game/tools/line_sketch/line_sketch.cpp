@@ -188,4 +188,5 @@ SPATIAL_REGISTER_PEN_TOOL({.id = "line",
                            .role = spatial::workbench::PenRole::Draws,
                            .menu_order = 10,
                            .key = '1',
-                           .glyph = {}})  // the menu's own glyph (tools/menu/menu_glyphs.cpp)
+                           .glyph = {},  // the menu's own glyph (tools/menu/menu_glyphs.cpp)
+                           .cancel = nullptr})

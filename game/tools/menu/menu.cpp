@@ -18,12 +18,15 @@ std::vector<std::vector<workbench::MenuIcon>> default_icons() {
     i.colour = kPalette.panel;
     return i;
   };
-  // The first row: every pen tool, as its descriptor says (workbench/pen_tools.h).
-  std::vector<MenuIcon> tools;
-  for (const workbench::PenToolDescriptor* tool : workbench::pen_tools())
-    tools.push_back(icon("tool", std::string(tool->id), std::string(tool->label)));
-  return {
-      std::move(tools),
+  // The first row: the pen tools, as their descriptors say (workbench/pen_tools.h);
+  // those past kMenuColumns on rows of their own at the end.
+  std::vector<std::vector<MenuIcon>> tool_rows(1);
+  for (const workbench::PenToolDescriptor* tool : workbench::pen_tools()) {
+    if (tool_rows.back().size() == std::size_t(kMenuColumns)) tool_rows.emplace_back();
+    tool_rows.back().push_back(icon("tool", std::string(tool->id), std::string(tool->label)));
+  }
+  std::vector<std::vector<MenuIcon>> rows = {
+      std::move(tool_rows[0]),
       {icon("colour", {0.1, 0.1, 0.1, 1.0}, "BLACK"), icon("colour", {0.85, 0.15, 0.1, 1.0}, "RED"),
        icon("colour", {0.1, 0.35, 0.85, 1.0}, "BLUE"), icon("colour", {0.1, 0.6, 0.2, 1.0}, "GREEN"),
        icon("colour", {0.5, 0.5, 0.5, 1.0}, "GREY"), icon("colour", {0.95, 0.95, 0.95, 1.0}, "WHITE")},
@@ -46,6 +49,8 @@ std::vector<std::vector<workbench::MenuIcon>> default_icons() {
        icon("colour.hue", nullptr, "HUE"), icon("colour.lightness", nullptr, "LIGHT"),
        icon("colour.saturation", nullptr, "SAT")},
   };
+  rows.insert(rows.end(), std::make_move_iterator(tool_rows.begin() + 1), std::make_move_iterator(tool_rows.end()));
+  return rows;
 }
 
 void MenuSystem::run(frame::Context<MenuSystem>& ctx) {

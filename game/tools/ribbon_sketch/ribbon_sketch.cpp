@@ -239,4 +239,5 @@ SPATIAL_REGISTER_PEN_TOOL({.id = "ribbon",
                            .role = spatial::workbench::PenRole::Draws,
                            .menu_order = 20,
                            .key = '2',
-                           .glyph = {}})  // the menu's own glyph (tools/menu/menu_glyphs.cpp)
+                           .glyph = {},  // the menu's own glyph (tools/menu/menu_glyphs.cpp)
+                           .cancel = nullptr})

@@ -606,4 +606,5 @@ SPATIAL_REGISTER_PEN_TOOL({.id = "select",
                            .role = spatial::workbench::PenRole::Selects,
                            .menu_order = 90,
                            .key = '4',
-                           .glyph = {}})  // the menu's own glyph (tools/menu/menu_glyphs.cpp)
+                           .glyph = {},  // the menu's own glyph (tools/menu/menu_glyphs.cpp)
+                           .cancel = nullptr})

@@ -970,8 +970,9 @@ TEST(Menu, IconsFloatAsEntitiesWithLabels) {
         ++icons;
         labels += l.text.empty() ? 0 : 1;
       });
-  EXPECT_EQ(icons, 50u);  // game/tools/menu/menu.cpp's default_icons: 10 rows (tests/game/tools/menu checks them)
-  EXPECT_EQ(labels, 50u);
+  // game/tools/menu/menu.cpp's default_icons: 10 rows (tests/game/tools/menu checks them), one icon per pen tool.
+  EXPECT_EQ(icons, 46u + workbench::pen_tools().size());
+  EXPECT_EQ(labels, icons);
 }
 
 TEST(Menu, UnchangedPreviewsAreNotRebuilt) {

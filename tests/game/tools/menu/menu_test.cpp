@@ -52,7 +52,7 @@ TEST(MenuIcons, TheRowsTracesClickKeepTheirPlacesAndNewIconsComeAtTheEnds) {
   // scripts/story.py's icon(row, column), as the traces and e2e tests click them:
   // the first seven rows' first icons as they were, new ones after them and in new rows.
   const std::vector<std::vector<std::string>> expected = {
-      {"LINE", "RIBBON", "ERASE", "CLEAN"},
+      {"LINE", "RIBBON", "ERASE", "CLEAN", "TAPE"},  // the built-in tools, then the others (menu_order)
       {"BLACK", "RED", "BLUE", "GREEN", "GREY", "WHITE"},
       {"1 MM", "2 MM", "4 MM", "8 MM"},
       {"LAYER+", "LAYER>", "HIDE", "LOCK", "TO LAYER"},
@@ -437,7 +437,10 @@ TEST(MenuInTheWorld, EveryIconHasItsDrawablesInTheOverlayLayer) {
     }
     EXPECT_EQ(w.registry.try_get<render::LineDrawable>(e), nullptr);  // lines stay on the icons' entities
   });
-  EXPECT_EQ(icons, 50u);
+  std::size_t listed = 0;
+  for (const auto& row : default_icons()) listed += row.size();
+  EXPECT_EQ(icons, listed);  // 50 of the menu's own, and one per pen tool past the built-in four
+  EXPECT_EQ(icons, 46u + workbench::pen_tools().size());
   EXPECT_EQ(parts, icons + dot_sets);
   EXPECT_EQ(shown_dots, dot_sets);
 }

@@ -46,6 +46,7 @@ add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(calib)
 add_subdirectory(game)
+include(third_party/install.cmake)
 
 if(SPATIAL_BUILD_TESTS)
   enable_testing()

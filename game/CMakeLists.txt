@@ -65,10 +65,25 @@ foreach(dir ${tool_dirs})
   endif()
 endforeach()
 
+# Plugins: tools built outside the tree, loaded at start (plugins/plugin_loader.h).
+# The fingerprint a plugin must match is made from the headers at build time.
+file(GLOB_RECURSE spatial_api_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/*.h ${PROJECT_SOURCE_DIR}/game/*.h)
+string(REGEX MATCH "^[0-9]+" spatial_compiler_major "${CMAKE_CXX_COMPILER_VERSION}")
+set(spatial_fingerprint_header ${PROJECT_BINARY_DIR}/generated/spatial/plugin_fingerprint.h)
+add_custom_command(OUTPUT ${spatial_fingerprint_header}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${spatial_fingerprint_header}
+          -DCOMPILER=${CMAKE_CXX_COMPILER_ID}-${spatial_compiler_major} -P ${CMAKE_CURRENT_SOURCE_DIR}/plugins/fingerprint.cmake
+  DEPENDS ${spatial_api_headers} ${CMAKE_CURRENT_SOURCE_DIR}/plugins/fingerprint.cmake
+  COMMENT "The plugin fingerprint of the engine and game headers")
+spatial_module(game_plugins
+  SOURCES plugins/plugin_loader.cpp ${spatial_fingerprint_header}
+  DEPS game_workbench game_core
+  PRIVATE_DEPS ${CMAKE_DL_LIBS})
+
 spatial_module(game_app
   SOURCES app/scripted_pen.cpp app/smoke_command.cpp app/replay_command.cpp app/track_command.cpp
           app/run_command.cpp app/hud.cpp
-  DEPS game_core engine_input engine_cli game_registration game_gesture game_workbench engine_render
+  DEPS game_core engine_input engine_cli game_registration game_gesture game_workbench engine_render game_plugins
   PRIVATE_DEPS CLI11::CLI11 glfw)
 
 spatial_executable(spatial-sketch
@@ -76,3 +91,5 @@ spatial_executable(spatial-sketch
   DEPS engine_cli
   WHOLE game_app engine_geom_cli game_gesture_cli game_document_cli game_view_cli)
 spatial_link_all_tools(spatial-sketch)
+# Plugins resolve the engine's and the tools' symbols against the executable.
+set_target_properties(spatial-sketch PROPERTIES ENABLE_EXPORTS ON)

@@ -318,6 +318,12 @@ add_test(NAME e2e.replay_session COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/re
          $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_replay_session)
 set_tests_properties(e2e.replay_session PROPERTIES LABELS "e2e;gpu" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
 
+# A tool plugin built out of the tree against the installed package (examples/circle_tool), loaded with
+# --plugin and from the plugins folder and used through the menu; mismatched and foreign libraries refused.
+add_test(NAME e2e.plugin COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/plugin_test.sh
+         $<TARGET_FILE:spatial-sketch> ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_plugin)
+set_tests_properties(e2e.plugin PROPERTIES LABELS "e2e;gpu" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
+
 # OBJ guides through `replay --guide`: refused files fail the replay naming the line; faces of 50k-200k vertices import.
 add_test(NAME e2e.guide_import COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/guide_import_test.sh
          $<TARGET_FILE:spatial-sketch> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/e2e_guide_import)

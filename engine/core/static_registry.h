@@ -10,6 +10,7 @@
 // Libraries that register this way must be linked whole-archive (see
 // third_party/spatial_targets.cmake: spatial_link_whole), or the linker drops
 // the objects nobody references.
+#include <cstddef>
 #include <vector>
 
 namespace spatial::core {
@@ -22,6 +23,11 @@ class StaticRegistry {
     return true;
   }
   static const std::vector<Entry>& entries() { return storage(); }
+  // Drops the entries added after the first n: what a refused plugin added
+  // while it was loaded (game/plugins/plugin_loader.h). Not for anything else.
+  static void truncate(std::size_t n) {
+    if (n < storage().size()) storage().erase(storage().begin() + static_cast<std::ptrdiff_t>(n), storage().end());
+  }
 
  private:
   static std::vector<Entry>& storage() {

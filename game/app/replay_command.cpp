@@ -39,6 +39,7 @@
 #include "engine/render/scene_renderer.h"
 #include "game/app/calibration_files.h"
 #include "game/app/desktop_view.h"
+#include "game/app/plugin_options.h"
 #include "game/app/workbench_options.h"
 #include "game/core/tool_registry.h"
 #include "game/document/document_file.h"
@@ -70,6 +71,7 @@ class ReplayCommand final : public cli::Subcommand {
     app.add_option("--frames-every", frames_every_, "Also write DIR/frame_NNNNN.png every N frames (0: none)");
     files_.add_options(app);
     settings_.add_options(app);
+    plugins_.add_options(app);
   }
 
   int run() override {
@@ -106,6 +108,7 @@ class ReplayCommand final : public cli::Subcommand {
     input::install_tracker_input(builder, resources, source);
     install_registration(builder, resources);
     install_drag_gesture(builder, resources);
+    plugin_report_ = plugins_.load();  // before the tools are installed; a refusal is said on stderr
     if (const auto problems = workbench::check_pen_tools(); !problems.empty()) return fail("the pen tools: " + problems.front());
     workbench::install_workbench(builder, resources);
     install_all_tools(builder, resources);
@@ -280,6 +283,10 @@ class ReplayCommand final : public cli::Subcommand {
     for (const document::ObjectId id : doc.ids())
       if (const auto* o = doc.registry().try_get<document::DocObject>(doc.entity(id))) ++kinds[o->kind];
     summary["entities"] = kinds;
+    summary["plugins"] = PluginOptions::report_json(plugin_report_);
+    nlohmann::json pen_tools = nlohmann::json::array();
+    for (const workbench::PenToolDescriptor* t : workbench::pen_tools()) pen_tools.push_back(t->id);
+    summary["pen_tools"] = pen_tools;
     nlohmann::json systems = nlohmann::json::array();
     for (const auto& s : graph.timing_stats())
       systems.push_back({{"name", s.name},
@@ -307,6 +314,8 @@ class ReplayCommand final : public cli::Subcommand {
   std::uint64_t frames_every_ = 0;
   CalibrationFiles files_;
   WorkbenchOptions settings_;
+  PluginOptions plugins_;
+  plugin::PluginReport plugin_report_;
   bool fast_ = false;
   std::string aa_ = "4";
   double rate_hz_ = 90.0;

@@ -55,6 +55,7 @@
 #include "game/app/calibration_files.h"
 #include "game/app/desktop_view.h"
 #include "game/app/hud.h"
+#include "game/app/plugin_options.h"
 #include "game/app/workbench_options.h"
 #include "game/core/tool_registry.h"
 #include "game/document/document_file.h"
@@ -126,6 +127,7 @@ class RunCommand final : public cli::Subcommand {
                  "Recover unsaved work without asking (the default when not at a terminal)");
     files_.add_options(app);
     settings_.add_options(app);
+    plugins_.add_options(app);
   }
 
   int run() override {
@@ -362,6 +364,8 @@ class RunCommand final : public cli::Subcommand {
     input::install_tracker_input(builder, resources, source, nav);
     install_registration(builder, resources);
     install_drag_gesture(builder, resources);
+    const plugin::PluginReport plugins = plugins_.load();  // before the tools are installed
+    for (const std::string& why : plugins.refused) messages_.post("plugin " + why, 0.0);
     if (const auto problems = workbench::check_pen_tools(); !problems.empty()) return fail("the pen tools: " + problems.front());
     workbench::install_workbench(builder, resources);
     install_all_tools(builder, resources);
@@ -637,6 +641,7 @@ class RunCommand final : public cli::Subcommand {
   double nib_roll_deg_ = 0.0;
   CalibrationFiles files_;
   WorkbenchOptions settings_;
+  PluginOptions plugins_;
   Log log_;
   std::unique_ptr<document::store::DocumentStore> store_;
   std::string shown_store_error_;

@@ -39,7 +39,7 @@ inline constexpr double kClickTravelMm = 4.0;  // screen mm: a press that moves 
 inline constexpr double kDoubleClickS = 0.45;
 inline constexpr double kDoubleClickMm = 6.0;  // screen mm between the two clicks
 inline constexpr double kAxisSnapDeg = 4.0;
-inline constexpr std::size_t kMaxBendPoints = 8;  // passage points kept of a bend's path
+inline constexpr std::size_t kMaxBendPoints = 5;  // passage points kept of a bend's path
 
 struct Outbox : workbench::CommandOutbox {
   static constexpr std::string_view kTypeName = "tape_line.Outbox";

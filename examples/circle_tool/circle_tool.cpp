@@ -1,7 +1,7 @@
 // circle_tool: a pen tool from a plugin. Press where the circle's centre
 // goes and drag out to its radius; the release makes it a NURBS curve (in the
 // plane facing the viewer, through the point released at), in the pencil's
-// colour and width, mirrored when mirror drawing is on. Key 6, the menu's
+// colour and width, mirrored when mirror drawing is on. Key 7, the menu's
 // CIRCLE icon. Everything here is the tool API a tree tool uses too.
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -133,6 +133,6 @@ SPATIAL_REGISTER_PEN_TOOL({.id = "circle",
                            .mode = spatial::workbench::Mode::RoughSketch,
                            .role = spatial::workbench::PenRole::Draws,
                            .menu_order = 200,
-                           .key = '6',
+                           .key = '7',
                            .glyph = circle_tool::glyph(),
                            .cancel = nullptr})

@@ -17,7 +17,7 @@
 // undo, Ctrl+Y redo, [ / ] the previous / next alternative of the undo tree,
 // Ctrl+S save, Tab Rough Sketch / Clean Up, the digits choose the pen tools
 // (each tool's descriptor names its key: 1 line, 2 ribbon, 3 eraser, 4 select,
-// 5 tape; workbench/pen_tools.h), M mirror, R turn the desktop pen's nib 45 degrees, Z zebra on/off,
+// 5 tape, 6 section; workbench/pen_tools.h), M mirror, R turn the desktop pen's nib 45 degrees, Z zebra on/off,
 // Shift+Z zebra stripe density, G the floor grid, F frame all (also when a
 // document opens out of view), Home reset view (the home view: 1:1 at the
 // wall, 1:2 with the car package in view at the desktop), arrows /

@@ -40,11 +40,14 @@ enum class PenRole : std::uint8_t {
   Draws,    // makes strokes (line, ribbon, tape): the shoulder toggle goes back to the last one chosen
   Erases,   // the other side of the Rough Sketch shoulder toggle
   Selects,  // Clean Up's tool: the mode switch chooses it
+  Inspects, // looks at the model without drawing (the section plane): no switch goes back to it
 };
 
 // A menu icon's drawing: polylines and dots in [-1, 1]^2 (u right, v up) of
 // the icon's glyph box (game/tools/menu/menu_glyphs.h draws it in the menu's
-// ink and accent colours). Plain data, so a plugin can give one.
+// ink and accent colours). Plain data, so a plugin can give one. The lines are
+// one connected drawing: each meets another at its ends (never in its
+// middle: split a line where another begins); one that meets none is left out.
 struct IconGlyph {
   std::vector<std::vector<glm::vec2>> lines;
   std::vector<glm::vec2> dots;

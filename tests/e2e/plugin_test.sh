@@ -38,7 +38,7 @@ sys.path.insert(0, sys.argv[1])
 from story import Story, icon
 s = Story()
 s.hold(0.3)
-s.click(icon(0, 5))                                   # CIRCLE
+s.click(icon(10, 0))                                  # CIRCLE: the tool row is full, a row of its own at the end
 s.move_to([150, -120, 0])
 s.drag(lambda u: [150, -120 + 60 * u, 20 * u], 0.6)   # centre (-120, 0), out to the rim
 s.hold(0.3)

@@ -641,8 +641,26 @@ constexpr GlyphEntry kGlyphs[] = {
 Glyph described_tool(const workbench::MenuIcon& icon, const GlyphBox& box) {
   const auto* tool = workbench::find_pen_tool(icon.value.get<std::string>());
   Sketch s(box);
+  // The first line and those that meet it at their ends, through others (a glyph is one connected
+  // drawing; a line that meets none would be a jump the stroke cannot make, so it is left out).
+  std::vector<const std::vector<glm::vec2>*> lines;
   for (const auto& line : tool->glyph.lines)
-    if (line.size() >= 2) s.line(Curve(line.begin(), line.end()));
+    if (line.size() >= 2) lines.push_back(&line);
+  std::vector<bool> taken(lines.size(), false);
+  std::vector<vec2> ends;
+  auto meets = [&](vec2 p) {
+    return std::any_of(ends.begin(), ends.end(), [&](vec2 q) { return glm::distance(p, q) < 1e-4f; });
+  };
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      if (taken[i] || !(ends.empty() || meets(lines[i]->front()) || meets(lines[i]->back()))) continue;
+      taken[i] = grew = true;
+      ends.push_back(lines[i]->front());
+      ends.push_back(lines[i]->back());
+      s.line(Curve(lines[i]->begin(), lines[i]->end()));
+    }
+  }
   if (!tool->glyph.dots.empty()) s.dots(tool->glyph.dots, 0.12f, kPalette.accent);
   return s.done(kLine);
 }

@@ -276,7 +276,7 @@ TEST(TapeBend, ThinningKeepsAFewEvenlySpacedPointsAwayFromTheEnds) {
   const auto kept = thin_bend({0, -5, 0}, path, {0, 205, 0}, 2.0);
   ASSERT_EQ(kept.size(), kMaxBendPoints);
   EXPECT_LT(glm::distance(kept.front(), glm::dvec3(0, 0, 0)), 1e-9);  // the pressed point
-  for (std::size_t i = 1; i < kept.size(); ++i) EXPECT_NEAR(kept[i].y - kept[i - 1].y, 205.0 / 8.0, 1e-9);
+  for (std::size_t i = 1; i < kept.size(); ++i) EXPECT_NEAR(kept[i].y - kept[i - 1].y, 205.0 / double(kMaxBendPoints), 1e-9);
   // A short path near the start and the end keeps nothing of it.
   EXPECT_TRUE(thin_bend({0, 0, 0}, {{0, 0.5, 0}, {0, 1, 0}}, {0, 2, 0}, 2.0).empty());
   EXPECT_TRUE(thin_bend({0, 0, 0}, {}, {0, 2, 0}, 2.0).empty());

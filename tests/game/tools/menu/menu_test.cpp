@@ -52,7 +52,7 @@ TEST(MenuIcons, TheRowsTracesClickKeepTheirPlacesAndNewIconsComeAtTheEnds) {
   // scripts/story.py's icon(row, column), as the traces and e2e tests click them:
   // the first seven rows' first icons as they were, new ones after them and in new rows.
   const std::vector<std::vector<std::string>> expected = {
-      {"LINE", "RIBBON", "ERASE", "CLEAN", "TAPE"},  // the built-in tools, then the others (menu_order)
+      {"LINE", "RIBBON", "ERASE", "CLEAN", "TAPE", "SECTION"},  // the built-in tools, then the others (menu_order)
       {"BLACK", "RED", "BLUE", "GREEN", "GREY", "WHITE"},
       {"1 MM", "2 MM", "4 MM", "8 MM"},
       {"LAYER+", "LAYER>", "HIDE", "LOCK", "TO LAYER"},

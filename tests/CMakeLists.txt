@@ -31,8 +31,8 @@ spatial_test(engine_core_test
 
 spatial_test(engine_ecs_test
   SOURCES engine/ecs/sparse_set_test.cpp engine/ecs/registry_test.cpp engine/ecs/view_test.cpp
-          engine/ecs/command_buffer_test.cpp
-  DEPS engine_ecs)
+          engine/ecs/command_buffer_test.cpp engine/ecs/observer_hazards_test.cpp
+  DEPS engine_ecs engine_frame)
 
 spatial_test(engine_frame_test
   SOURCES engine/frame/frame_graph_test.cpp engine/frame/worker_pool_test.cpp
@@ -243,6 +243,14 @@ set_tests_properties(engine.render.window PROPERTIES LABELS "golden;gpu;window" 
 add_test(NAME e2e.render_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/render_cli_test.sh
          $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document ${CMAKE_CURRENT_BINARY_DIR}/e2e_render_cli)
 set_tests_properties(e2e.render_cli PROPERTIES LABELS "e2e;gpu" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
+
+# ThreadSanitizer over the ECS and the frame graph, in a build tree of its own
+# (tests/sanitizers/tsan_test.sh; `cmake --preset tsan` for the rest).
+if(NOT SPATIAL_SANITIZE AND NOT SPATIAL_SANITIZE_THREAD)
+  add_test(NAME tsan.frame_graph COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/tsan_test.sh
+           ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/tsan)
+  set_tests_properties(tsan.frame_graph PROPERTIES LABELS "tsan" TIMEOUT 1500)
+endif()
 
 # The Rough Sketch tools, driven through the workbench (and once through a replayed trace).
 spatial_test(game_tools_sketch_test

@@ -6,12 +6,31 @@ namespace spatial::ecs {
 
 Registry::~Registry() {
   // Destroy observers may look at other components: remove per entity so each
-  // observer sees a consistent entity, in slot order (deterministic).
-  for (std::uint32_t i = 0; i < versions_.size(); ++i) {
-    if (!alive_[i]) continue;
-    const Entity e(i, versions_[i]);
-    for (PoolBase* p : pool_order_) p->erase(*this, e);
+  // observer sees a consistent entity, in slot order (deterministic). Index
+  // loops: an observer may create entities or pools meanwhile.
+  for (std::uint32_t i = 0; i < versions_.size(); ++i)
+    if (alive_[i] == 1) destroy(Entity(i, versions_[i]));
+}
+
+void Registry::erase_all(Entity e) {
+  constexpr int kMaxPasses = 16;
+  for (int pass = 0; pass < kMaxPasses; ++pass) {
+    bool any = false;
+    for (std::size_t k = 0; k < pool_order_.size(); ++k)  // by index: observers may add pools
+      any = pool_order_[k]->erase(*this, e) || any;
+    if (!any) return;
   }
+  core::contract_violation("observers stop adding components to an entity being destroyed",
+                           "on_destroy observers kept adding components to an entity being destroyed (" +
+                               std::to_string(kMaxPasses) + " passes)",
+                           __FILE__, __LINE__);
+}
+
+void Registry::observer_took_component(const char* operation, std::string_view name) {
+  core::contract_violation("on_construct observers leave the entity and component",
+                           std::string(operation) + " " + std::string(name) +
+                               ": an on_construct observer destroyed the entity or removed the component being added",
+                           __FILE__, __LINE__);
 }
 
 void Registry::check_structural(const char* operation, std::string_view type) const {
@@ -45,7 +64,9 @@ Entity Registry::create() {
 void Registry::destroy(Entity e) {
   check_structural("destroy", {});
   SPATIAL_ASSERT(valid(e), "destroy() of an invalid (stale or null) entity handle");
-  for (PoolBase* p : pool_order_) p->erase(*this, e);
+  if (alive_[e.index()] == 2) return;  // an on_destroy observer of e destroying it again
+  alive_[e.index()] = 2;
+  erase_all(e);
   alive_[e.index()] = 0;
   ++versions_[e.index()];  // every outstanding handle becomes stale
   free_slots_.push_back(e.index());

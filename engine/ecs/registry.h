@@ -41,6 +41,10 @@ class Registry {
   Entity create();
   // Removes all components (observers fire) and invalidates every handle to e.
   // Destroying an invalid handle is a contract violation; use destroy_if_valid.
+  // While e is being destroyed its on_destroy observers still see it valid
+  // with its other components; one that destroys e again does nothing more,
+  // one that adds a component to it sees that component removed too (and
+  // observed) before e goes; observers may add pools (new component types).
   void destroy(Entity e);
   bool destroy_if_valid(Entity e);
   [[nodiscard]] bool valid(Entity e) const {
@@ -65,6 +69,8 @@ class Registry {
     if (inserted && !p.on_construct.empty()) {
       p.on_construct.fire(*this, e);
       value = p.find(e);  // an observer may have grown the pool
+      if (value == nullptr) [[unlikely]]
+        observer_took_component("emplace", core::type_name<T>());
     }
     return *value;
   }
@@ -165,9 +171,13 @@ class Registry {
       pool_type_mismatch(*pool, name);
   }
   [[noreturn]] static void pool_type_mismatch(const PoolBase& pool, std::string_view name);
+  // An on_construct observer destroyed the entity, or removed the component, being emplaced.
+  [[noreturn]] static void observer_took_component(const char* operation, std::string_view name);
+  // Erases every component of e, pass after pass while observers add more.
+  void erase_all(Entity e);
 
   std::vector<std::uint32_t> versions_;
-  std::vector<std::uint8_t> alive_;
+  std::vector<std::uint8_t> alive_;  // 0 free, 1 alive, 2 being destroyed (still valid)
   std::vector<std::uint32_t> free_slots_;
   std::size_t alive_count_ = 0;
   std::unordered_map<core::TypeId, std::unique_ptr<PoolBase>> pools_;

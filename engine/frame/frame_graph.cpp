@@ -63,6 +63,7 @@ struct FrameGraph::Impl {
     std::uint32_t begin = 0, end = 0;                    // range in nodes (serial order)
     std::vector<std::vector<std::uint32_t>> successors;  // local indices
     std::vector<std::uint32_t> indegree;
+    std::vector<std::uint8_t> main_thread;  // per local index: ThreadAffinity::Main (empty: none in the phase)
     double last_work_us = -1.0;  // summed system time last frame; < 0 before the first
   };
   struct Edge {
@@ -120,7 +121,7 @@ void FrameGraph::run_frame(ecs::Registry& registry, Resources& resources, const 
       const bool worth_parallel = plan.last_work_us < 0.0 || plan.last_work_us >= g.min_parallel_phase_us;
       if (g.pool && count > 1 && worth_parallel) {
         const std::function<void(std::uint32_t)> task = run_system;
-        g.pool->run_graph(plan.successors, plan.indegree, task);
+        g.pool->run_graph(plan.successors, plan.indegree, task, plan.main_thread);
       } else {
         for (std::uint32_t local = 0; local < count; ++local) run_system(local);
       }
@@ -178,6 +179,7 @@ void FrameGraph::write_timings_json(std::ostream& out) const {
     nlohmann::json s = stats_json(summarise(g.system_us[i], valid, last));
     s["name"] = g.nodes[i].desc.name;
     s["phase"] = std::string(phase_name(g.nodes[i].desc.phase));
+    if (g.nodes[i].desc.thread == ThreadAffinity::Main) s["thread"] = "main";
     systems.push_back(std::move(s));
   }
   doc["systems"] = std::move(systems);
@@ -420,6 +422,14 @@ Result<FrameGraph> FrameGraphBuilder::compile(const CompileOptions& options) {
   }
 
   for (std::uint32_t r : serial) impl->nodes.push_back({std::move(entries[r].desc), std::move(entries[r].fn), r});
+  for (FrameGraph::Impl::PhasePlan& plan : impl->phases) {
+    bool any = false;
+    for (std::uint32_t i = plan.begin; i < plan.end; ++i) any = any || impl->nodes[i].desc.thread == ThreadAffinity::Main;
+    if (!any) continue;
+    plan.main_thread.assign(plan.end - plan.begin, 0);
+    for (std::uint32_t i = plan.begin; i < plan.end; ++i)
+      plan.main_thread[i - plan.begin] = impl->nodes[i].desc.thread == ThreadAffinity::Main ? 1 : 0;
+  }
   for (auto& [from, to, label] : edge_list) impl->edges.push_back({position[from], position[to], label});
   impl->buffers.resize(n);
   impl->window = std::max<std::size_t>(1, options.timing_window);

@@ -41,12 +41,19 @@ struct FrameInfo {
   double delta_s = 0.0;     // time since the previous frame
 };
 
+// Where a system may run. Any: on whichever thread of the worker pool is free
+// (the default). Main: always on the thread that calls run_frame (the
+// application's main thread), as window, input device and GLFW polling must;
+// other systems of its phase still run beside it on the pool.
+enum class ThreadAffinity : std::uint8_t { Any, Main };
+
 struct SystemDesc {
   std::string name;
   Phase phase = Phase::Interaction;
   std::vector<AccessEntry> reads;
   std::vector<AccessEntry> writes;
   std::vector<std::string> after;  // names of systems of the same or an earlier phase
+  ThreadAffinity thread = ThreadAffinity::Any;
 };
 
 // What a running system sees. Untyped: checks declarations at run time.
@@ -186,10 +193,19 @@ struct AfterOf<S> {
   static std::vector<std::string> names() { return from(typename S::After{}); }
 };
 
+// A typed system declares its thread with `static constexpr frame::ThreadAffinity kThread = ...;` (default Any).
+template <class S>
+constexpr ThreadAffinity thread_of() {
+  if constexpr (requires { S::kThread; })
+    return S::kThread;
+  else
+    return ThreadAffinity::Any;
+}
+
 template <TypedSystem S>
 SystemDesc describe() {
-  return SystemDesc{std::string(S::kName), S::kPhase, access_entries(typename S::Reads{}),
-                    access_entries(typename S::Writes{}), AfterOf<S>::names()};
+  return SystemDesc{std::string(S::kName),         S::kPhase,           access_entries(typename S::Reads{}),
+                    access_entries(typename S::Writes{}), AfterOf<S>::names(), thread_of<S>()};
 }
 
 }  // namespace spatial::frame

@@ -27,8 +27,9 @@ class WorkerPool {
 
   // successors[i]: tasks that may start only after task i; indegree[i]: the
   // number of tasks that must finish before task i.
+  // caller_only[i] != 0: task i runs on the calling thread only (empty: any task anywhere).
   void run_graph(std::span<const std::vector<std::uint32_t>> successors, std::span<const std::uint32_t> indegree,
-                 const std::function<void(std::uint32_t)>& task);
+                 const std::function<void(std::uint32_t)>& task, std::span<const std::uint8_t> caller_only = {});
 
   [[nodiscard]] unsigned extra_threads() const { return static_cast<unsigned>(threads_.size()); }
 
@@ -38,7 +39,9 @@ class WorkerPool {
   // The caller's share: runs ready tasks until the job is finished. Lock held on entry and exit.
   void work(std::unique_lock<std::mutex>& lock, Job& job);
   // Pops one ready task, runs it unlocked, releases its successors. Lock held on entry and exit.
-  void run_one(std::unique_lock<std::mutex>& lock, Job& job);
+  void run_one(std::unique_lock<std::mutex>& lock, Job& job, bool caller);
+  // Whether a ready task is there that this thread may run.
+  static bool has_ready_for(const Job& job, bool caller);
 
   std::mutex mutex_;
   std::condition_variable work_cv_;

@@ -123,6 +123,8 @@ struct NavInput {
 struct TrackerInputSystem {
   static constexpr std::string_view kName = "input.tracker";
   static constexpr frame::Phase kPhase = frame::Phase::Input;
+  // Polls the sources: the desktop's window events (GLFW: main thread only), DTrack's socket, hidapi.
+  static constexpr frame::ThreadAffinity kThread = frame::ThreadAffinity::Main;
   using Reads = frame::TypeList<>;
   using Writes = frame::TypeList<TrackerInput, RawTrackerFrame, NavInput>;
 

@@ -68,6 +68,8 @@ class WindowSink final : public FrameSink {
 struct RenderFrameSystem {
   static constexpr std::string_view kName = "render.frame";
   static constexpr frame::Phase kPhase = frame::Phase::Render;
+  // Presents to the window's swapchain (GLFW's surface: the main thread).
+  static constexpr frame::ThreadAffinity kThread = frame::ThreadAffinity::Main;
   using Reads = frame::TypeList<RenderViews, RenderSettings>;
   using Writes = frame::TypeList<SceneGeometry, RenderedFrame>;
   void run(frame::Context<RenderFrameSystem>& ctx);

@@ -30,7 +30,7 @@ struct Log {
 
 SystemDesc desc(std::string name, Phase phase, std::vector<AccessEntry> reads, std::vector<AccessEntry> writes,
                 std::vector<std::string> after = {}) {
-  return SystemDesc{std::move(name), phase, std::move(reads), std::move(writes), std::move(after)};
+  return SystemDesc{std::move(name), phase, std::move(reads), std::move(writes), std::move(after), ThreadAffinity::Any};
 }
 
 SystemFn noop() {
@@ -356,6 +356,63 @@ TEST(FrameGraph, DeclaredPoolsExistBeforeSystemsRun) {
   Resources res;
   g->run_frame(r, res, {});
   EXPECT_TRUE(had_pool);
+}
+
+}  // namespace
+}  // namespace spatial::frame
+
+namespace spatial::frame {
+namespace {
+
+// Main-thread systems (window and input polling) run on the thread that calls run_frame,
+// while the other systems of their phase run on the pool beside them.
+TEST(FrameGraph, MainThreadSystemsRunOnTheCallersThreadOthersStillInParallel) {
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> on_caller{0}, main_runs{0}, other_runs{0};
+  FrameGraphBuilder b;
+  for (int i = 0; i < 4; ++i) {
+    SystemDesc d = desc("poll_" + std::to_string(i), Phase::Input, {}, {});
+    d.thread = ThreadAffinity::Main;
+    b.add(d, [&](SystemContext&) {
+      ++main_runs;
+      if (std::this_thread::get_id() == caller) ++on_caller;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    });
+  }
+  std::atomic<int> off_caller{0};
+  for (int i = 0; i < 4; ++i)
+    b.add(desc("work_" + std::to_string(i), Phase::Input, {}, {}), [&](SystemContext&) {
+      ++other_runs;
+      if (std::this_thread::get_id() != caller) ++off_caller;
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    });
+  auto g = b.compile({.worker_threads = 2, .min_parallel_phase_us = 0.0});
+  ASSERT_TRUE(g) << g.error().message;
+  ecs::Registry r;
+  Resources res;
+  for (std::uint64_t f = 0; f < 20; ++f) g->run_frame(r, res, {f, f / 90.0, 1 / 90.0});
+  EXPECT_EQ(main_runs.load(), 80);
+  EXPECT_EQ(on_caller.load(), 80);  // every one of them, every frame
+  EXPECT_EQ(other_runs.load(), 80);
+  EXPECT_GT(off_caller.load(), 0);  // the others went to the pool's threads
+  // The graph's description says so.
+  std::ostringstream json;
+  g->write_timings_json(json);
+  EXPECT_NE(json.str().find("\"thread\": \"main\""), std::string::npos) << json.str().substr(0, 400);
+}
+
+// The typed form: kThread.
+struct PollSystem {
+  static constexpr std::string_view kName = "test.poll";
+  static constexpr Phase kPhase = Phase::Input;
+  static constexpr ThreadAffinity kThread = ThreadAffinity::Main;
+  using Reads = TypeList<>;
+  using Writes = TypeList<>;
+  void run(Context<PollSystem>&) {}
+};
+TEST(FrameGraph, TypedSystemsDeclareTheirThread) {
+  EXPECT_EQ(describe<PollSystem>().thread, ThreadAffinity::Main);
+  EXPECT_EQ(describe<PollSystem>().name, "test.poll");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // workbench and every registered tool (optionally fed by a tracker source
 // through input and registration), the document on the same registry, and
 // Session::apply() after each frame. Shared by the tools' tests.
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,7 +41,10 @@ struct ToolWorld {
     }
     workbench::install_workbench(b, resources);
     game::install_all_tools(b, resources);
-    auto g = b.compile({.worker_threads = 0});
+    // Serial unless SPATIAL_WORKER_THREADS says otherwise (the ThreadSanitizer run: tests/sanitizers/tsan_test.sh).
+    const char* workers = std::getenv("SPATIAL_WORKER_THREADS");
+    auto g = b.compile({.worker_threads = workers ? unsigned(std::strtoul(workers, nullptr, 10)) : 0u,
+                        .min_parallel_phase_us = workers ? 0.0 : 50.0});
     SPATIAL_ASSERT(g.ok(), g.ok() ? "" : g.error().message);
     return std::move(g).value();
   }

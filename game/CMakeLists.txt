@@ -51,7 +51,7 @@ spatial_module(game_view_cli
 
 # What the tools share: the workbench (choices), the command queue, the session, previews.
 spatial_module(game_workbench
-  SOURCES workbench/workbench.cpp workbench/pen_tools.cpp workbench/workbench_state.cpp workbench/picking.cpp workbench/menu.cpp
+  SOURCES workbench/workbench.cpp workbench/session.cpp workbench/pen_tools.cpp workbench/workbench_state.cpp workbench/picking.cpp workbench/menu.cpp
           workbench/guides.cpp
   DEPS game_view game_switching engine_frame engine_render)
 

@@ -244,6 +244,10 @@ add_test(NAME e2e.render_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/render
          $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document ${CMAKE_CURRENT_BINARY_DIR}/e2e_render_cli)
 set_tests_properties(e2e.render_cli PROPERTIES LABELS "e2e;gpu" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
 
+# Tools include only the tool API (engine, game/workbench without the Session, ...), never the application.
+add_test(NAME tools.boundary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/tool_boundary_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools.boundary PROPERTIES LABELS unit TIMEOUT 60)
+
 # ThreadSanitizer over the ECS and the frame graph, in a build tree of its own
 # (tests/sanitizers/tsan_test.sh; `cmake --preset tsan` for the rest).
 if(NOT SPATIAL_SANITIZE AND NOT SPATIAL_SANITIZE_THREAD)

@@ -48,6 +48,7 @@
 #include "game/document/iges_export.h"
 #include "game/gesture/drag_gesture_system.h"
 #include "game/registration/registration_system.h"
+#include "game/workbench/session.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::game {

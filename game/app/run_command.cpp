@@ -73,6 +73,7 @@
 #include "game/workbench/car_package.h"
 #include "game/workbench/click.h"
 #include "game/workbench/menu.h"
+#include "game/workbench/session.h"
 #include "game/workbench/workbench.h"
 #include "game/workbench/workbench_state.h"
 

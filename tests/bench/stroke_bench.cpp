@@ -19,6 +19,7 @@
 #include "game/core/tool_registry.h"
 #include "game/tools/line_sketch/line_sketch.h"
 #include "game/tools/ribbon_sketch/ribbon_sketch.h"
+#include "game/workbench/session.h"
 #include "game/workbench/workbench.h"
 
 namespace {

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "game/document/journal.h"
+#include "game/workbench/session.h"
 #include "game/workbench/workbench.h"
 #include "tests/game/tools/tool_world.h"
 

@@ -12,6 +12,7 @@
 #include "engine/input/tracker_source.h"
 #include "game/core/tool_registry.h"
 #include "game/registration/registration_system.h"
+#include "game/workbench/session.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::tools::test {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "game/workbench/session.h"
 #include "game/workbench/workbench.h"
 
 namespace spatial::workbench {

@@ -19,6 +19,7 @@
 #include "game/tools/select/select.h"
 #include "game/tools/surface_build/surface_build.h"
 #include "game/workbench/guides.h"
+#include "game/workbench/session.h"
 #include "game/workbench/workbench.h"
 #include "tests/game/tools/tool_world.h"
 

@@ -13,14 +13,22 @@
 
 namespace spatial::workbench {
 
+// A knob of the selection's handle (select tool): turn the object about its
+// centre, or scale it. A typed event between command_switch (which finds the
+// knob under the press) and select (which drags it).
+enum class HandleKind : std::uint8_t { None, Rotate, Scale };
+[[nodiscard]] constexpr const char* to_string(HandleKind kind) {
+  return kind == HandleKind::Rotate ? "rotate" : kind == HandleKind::Scale ? "scale" : "none";
+}
+
 struct PenClick {
   static constexpr std::string_view kTypeName = "workbench.PenClick";
   game::SwitchAction action = game::SwitchAction::None;
   glm::dvec3 position_mm{0.0};  // document coordinates (through the workspace); screen frame for menu clicks
   document::ObjectId object = 0;  // for Selected
   double time_s = 0.0;
-  // A handle knob was pressed (action is then None): "rotate" or "scale".
-  std::string handle;
+  // A handle knob was pressed (action is then None).
+  HandleKind handle = HandleKind::None;
   // A menu icon was clicked (action is then None): its action and value.
   std::string menu_action;
   nlohmann::json menu_value;
@@ -34,7 +42,7 @@ struct PenClick {
 // command_switch tests presses against knobs right after the menu icons.
 struct HandleKnob {
   static constexpr std::string_view kTypeName = "workbench.HandleKnob";
-  std::string kind;                // "rotate" or "scale"
+  HandleKind kind = HandleKind::None;
   glm::dvec3 position_mm{0.0};     // the knob
   glm::dvec3 centre_mm{0.0};       // the selected object's centre
   double ring_radius_mm = 0.0;

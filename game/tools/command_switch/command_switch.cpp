@@ -67,14 +67,14 @@ void CommandSwitchSystem::run(frame::Context<CommandSwitchSystem>& ctx) {
   }
   // Then the selection's handle.
   ctx.view<const workbench::HandleKnob>().each([&](const workbench::HandleKnob& knob) {
-    if (!click.handle.empty() || !knob.visible) return;
+    if (click.handle != workbench::HandleKind::None || !knob.visible) return;
     const bool on_knob =
         along_ray ? workbench::nearest_point_on_ray(std::span(&knob.position_mm, 1),
                                                     screen_ray(bench, eyes, pen.position_mm), knob.knob_radius_mm) == 0
                   : glm::distance(knob.position_mm, pen.position_mm) <= knob.knob_radius_mm;
     if (on_knob) click.handle = knob.kind;
   });
-  if (!click.handle.empty()) {
+  if (click.handle != workbench::HandleKind::None) {
     click.position_mm = ctx.resource<const workbench::Workspace>().document_point(pen.position_mm);
     click.time_s = pen.sample_time_s;
     bench.pen_consumed = true;

@@ -169,7 +169,7 @@ std::vector<glm::dvec3> surface_boundary(const geom::NurbsSurface& s) {
 void HandleSystem::run(frame::Context<HandleSystem>& ctx) {
   if (!made_) {
     made_ = true;
-    for (const char* kind : {"rotate", "scale"}) {
+    for (const workbench::HandleKind kind : {workbench::HandleKind::Rotate, workbench::HandleKind::Scale}) {
       workbench::HandleKnob knob;
       knob.kind = kind;
       ctx.emplace(ctx.create(), knob);
@@ -242,7 +242,7 @@ void HandleSystem::run(frame::Context<HandleSystem>& ctx) {
   const render::ScreenRect& screen = ctx.resource<const render::ViewSetup>().screen;
   const auto [centre, radius] = object_extent(points);
   HandleLayout layout = handle_layout(centre, radius, eye, screen);
-  const bool handle_drag = sel.dragging && !sel.handle.empty();
+  const bool handle_drag = sel.dragging && sel.handle != workbench::HandleKind::None;
   const glm::dvec3 pen = ctx.resource<const input::PenState>().position_mm;
   const glm::dvec3 drag_centre = ws.screen_point(sel.centre_mm);
   if (handle_drag && !was_handle_drag_) drag_ring_mm_ = 0.0;
@@ -256,21 +256,21 @@ void HandleSystem::run(frame::Context<HandleSystem>& ctx) {
       // counter-clockwise from the rotate knob, as at rest).
       if (drag_ring_mm_ == 0.0) drag_ring_mm_ = std::max(knob.ring_radius_mm, 1.0);
       const glm::dvec3 off = pen - drag_centre;
-      const double ring = sel.handle == "scale" ? std::max(std::hypot(off.y, off.z), 1.0) : drag_ring_mm_;
+      const double ring = sel.handle == workbench::HandleKind::Scale ? std::max(std::hypot(off.y, off.z), 1.0) : drag_ring_mm_;
       knob.centre_mm = drag_centre;
       knob.ring_radius_mm = ring;
       if (knob.kind == sel.handle) {
         knob.position_mm = pen;
       } else {
         const double quarter = 1.5707963267948966;
-        const double a = std::atan2(off.z, off.y) + (sel.handle == "rotate" ? quarter : -quarter);
+        const double a = std::atan2(off.z, off.y) + (sel.handle == workbench::HandleKind::Rotate ? quarter : -quarter);
         knob.position_mm = drag_centre + ring * glm::dvec3(0.0, std::cos(a), std::sin(a));
       }
       return;
     }
     knob.centre_mm = centre;
     knob.ring_radius_mm = layout.ring_radius_mm;
-    knob.position_mm = knob.kind == "rotate" ? layout.rotate_mm : layout.scale_mm;
+    knob.position_mm = knob.kind == workbench::HandleKind::Rotate ? layout.rotate_mm : layout.scale_mm;
   });
 }
 
@@ -392,7 +392,7 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
       sel.grabbed_at_mm = click.position_mm;
       sel.aux_pick = true;
     }
-  } else if (!click.handle.empty() && sel.object != 0) {
+  } else if (click.handle != workbench::HandleKind::None && sel.object != 0) {
     // A handle drag: about the object's centre (the knobs hold it in the screen frame).
     sel.handle = click.handle;
     sel.dragging = true;
@@ -422,11 +422,11 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
     handle_click(ctx, sel);
   }
   const bool down = pen.tracked && pen.pressed(input::kPenPrimary);
-  if (sel.dragging && !sel.handle.empty()) {
+  if (sel.dragging && sel.handle != workbench::HandleKind::None) {
     const glm::dvec3 a = sel.handle_last_mm - sel.centre_mm, b = pen_doc - sel.centre_mm;
     glm::dmat4 step(1.0);
     bool change = false;
-    if (sel.handle == "rotate") {
+    if (sel.handle == workbench::HandleKind::Rotate) {
       // About the viewing axis (the screen's X) through the centre, by the knob's turn around it.
       const glm::dvec3 axis = glm::normalize(ws.document_vector(glm::dvec3(1.0, 0.0, 0.0)));
       const glm::dvec3 pa = a - glm::dot(a, axis) * axis, pb = b - glm::dot(b, axis) * axis;
@@ -456,7 +456,7 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
     }
     if (!down) {
       sel.dragging = false;
-      sel.handle.clear();
+      sel.handle = workbench::HandleKind::None;
     }
   } else if (sel.dragging && sel.point_i >= 0) {
     // Editing a point: follow the pen every frame, one undo step per drag. At the desktop the
@@ -516,7 +516,7 @@ void SelectSystem::run(frame::Context<SelectSystem>& ctx) {
   }
   // What is held, at the pen, only while an object or a point is dragged (a dragged knob shows itself).
   ctx.view<SelectionMarker>().each([&](SelectionMarker& m) {
-    m.visible = sel.object != 0 && sel.dragging && sel.handle.empty();
+    m.visible = sel.object != 0 && sel.dragging && sel.handle == workbench::HandleKind::None;
     m.at_mm = glm::vec3(pen.position_mm);
   });
 }
@@ -558,7 +558,7 @@ void show_handle(workbench::PreviewContext& p) {
     render::PointsDrawable knob;
     knob.points_mm = {glm::vec3(k.position_mm)};
     knob.diameter_mm = static_cast<float>(2.0 * k.knob_radius_mm);
-    knob.color = k.kind == "rotate" ? glm::vec4(0.95f, 0.75f, 0.1f, 1.0f) : glm::vec4(0.2f, 0.8f, 0.9f, 1.0f);
+    knob.color = k.kind == workbench::HandleKind::Rotate ? glm::vec4(0.95f, 0.75f, 0.1f, 1.0f) : glm::vec4(0.2f, 0.8f, 0.9f, 1.0f);
     knob.layer = render::DrawLayer::Overlay;
     knob.visible = k.visible;
     p.points(e, knob);
@@ -572,7 +572,7 @@ void show_handle(workbench::PreviewContext& p) {
     ring.flat = true;
     ring.color = {0.95f, 0.75f, 0.1f, 0.8f};
     ring.layer = render::DrawLayer::Transparent;
-    ring.visible = k.visible && k.kind == "rotate";  // one ring, drawn with the rotate knob
+    ring.visible = k.visible && k.kind == workbench::HandleKind::Rotate;  // one ring, drawn with the rotate knob
     p.line(e, ring);
   });
 }

@@ -71,8 +71,8 @@ struct Selection {
   // A grabbed passage point (curve: index i) or control point (surface: i, j); -1: none.
   int point_i = -1, point_j = -1;
   bool surface_point = false;
-  // A handle drag: "rotate" or "scale", about centre_mm (document coordinates).
-  std::string handle;
+  // A handle drag (Rotate or Scale, about centre_mm, document coordinates), or None.
+  workbench::HandleKind handle = workbench::HandleKind::None;
   glm::dvec3 centre_mm{0.0};
   glm::dvec3 handle_last_mm{0.0};
   game::Gesture last_gesture = game::Gesture::Undecided;  // of the last finished drag

@@ -389,7 +389,7 @@ TEST(Select, EscDeselects) {
   EXPECT_EQ(w.resources.get<select::Selection>().object, 0u);
   const workbench::HandleKnob* rotate = nullptr;
   w.registry.view<const workbench::HandleKnob>().each([&](const workbench::HandleKnob& k) {
-    if (k.kind == "rotate") rotate = &k;
+    if (k.kind == workbench::HandleKind::Rotate) rotate = &k;
   });
   ASSERT_NE(rotate, nullptr);
   EXPECT_FALSE(rotate->visible);
@@ -518,7 +518,7 @@ TEST(Select, MenuColourRestylesTheSelectedObject) {
 const workbench::HandleKnob* knob(World& w, const std::string& kind) {
   const workbench::HandleKnob* found = nullptr;
   w.registry.view<const workbench::HandleKnob>().each([&](const workbench::HandleKnob& k) {
-    if (k.kind == kind) found = &k;
+    if (workbench::to_string(k.kind) == kind) found = &k;
   });
   return found;
 }

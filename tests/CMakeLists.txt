@@ -244,6 +244,11 @@ add_test(NAME e2e.render_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/render
          $<TARGET_FILE:spatial-sketch> ${CMAKE_CURRENT_SOURCE_DIR}/e2e/document ${CMAKE_CURRENT_BINARY_DIR}/e2e_render_cli)
 set_tests_properties(e2e.render_cli PROPERTIES LABELS "e2e;gpu" TIMEOUT 300 ENVIRONMENT "${SPATIAL_GPU_TEST_ENV}")
 
+# The plugin loader's checks on foreign files and other builds' records (nothing loaded).
+spatial_test(game_plugins_test
+  SOURCES game/plugins/plugin_loader_test.cpp
+  DEPS game_plugins)
+
 # Tools include only the tool API (engine, game/workbench without the Session, ...), never the application.
 add_test(NAME tools.boundary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/tool_boundary_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools.boundary PROPERTIES LABELS unit TIMEOUT 60)

@@ -366,7 +366,7 @@ class RunCommand final : public cli::Subcommand {
     install_registration(builder, resources);
     install_drag_gesture(builder, resources);
     const plugin::PluginReport plugins = plugins_.load();  // before the tools are installed
-    for (const std::string& why : plugins.refused) messages_.post("plugin " + why, 0.0);
+    for (const std::string& why : plugins.refused_briefly) messages_.post("plugin refused: " + why, 0.0);
     if (const auto problems = workbench::check_pen_tools(); !problems.empty()) return fail("the pen tools: " + problems.front());
     workbench::install_workbench(builder, resources);
     install_all_tools(builder, resources);

@@ -147,6 +147,28 @@ std::filesystem::path default_plugin_folder() {
   return exe.parent_path().parent_path() / "lib" / "spatial-sketch" / "plugins";
 }
 
+std::string brief_refusal(const std::filesystem::path& file, const std::string& message) {
+  static const std::pair<const char*, const char*> kReasons[] = {
+      {"cannot be read", "cannot be read"},
+      {"not a Spatial Sketch plugin", "not a plugin"},
+      {"built for plugin ABI", "built for another version: rebuild it"},
+      {"built against other headers", "built for another build: rebuild it"},
+      {"its record is", "built for another version: rebuild it"},
+      {"cannot be loaded", "cannot be loaded (see the log)"},
+      {"already there", "its tool is already there"},
+      {"both claim the key", "its key is taken"},
+      {"two pen tools have the id", "its tool is already there"},
+      {"registers no tool", "has no tool"},
+      {"record is malformed", "damaged"},
+      {"not a shared library", "not a plugin"},
+      {"little-endian library", "not for this machine"},
+      {"ELF section", "damaged"},
+  };
+  for (const auto& [phrase, brief] : kReasons)
+    if (message.find(phrase) != std::string::npos) return file.filename().string() + ": " + brief;
+  return file.filename().string() + ": refused (see the log)";
+}
+
 PluginReport load_plugins(const std::vector<std::filesystem::path>& files, bool use_folder) {
   PluginReport report;
   std::vector<std::filesystem::path> all;
@@ -160,8 +182,10 @@ PluginReport load_plugins(const std::vector<std::filesystem::path>& files, bool 
     auto loaded = load_plugin(file);
     if (loaded)
       report.loaded.push_back(std::move(*loaded));
-    else
+    else {
       report.refused.push_back(loaded.error().message);
+      report.refused_briefly.push_back(brief_refusal(file, loaded.error().message));
+    }
   }
   return report;
 }

@@ -42,8 +42,12 @@ Result<LoadedPlugin> load_plugin(const std::filesystem::path& file);
 
 struct PluginReport {
   std::vector<LoadedPlugin> loaded;
-  std::vector<std::string> refused;  // one message per refused file
+  std::vector<std::string> refused;  // one message per refused file (the log's, stderr's)
+  std::vector<std::string> refused_briefly;  // the same for the HUD: "circle_tool.so: built for another build: rebuild it"
 };
+
+// A refusal in a few words, for the HUD: the file's name and why.
+std::string brief_refusal(const std::filesystem::path& file, const std::string& message);
 
 // The plugins folder's *.so files (sorted), or none when it does not exist.
 std::vector<std::filesystem::path> plugins_in_folder(const std::filesystem::path& folder);

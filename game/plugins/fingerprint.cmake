@@ -1,7 +1,8 @@
 # cmake -DSOURCE_DIR=... -DOUT=.../spatial/plugin_fingerprint.h -DCOMPILER=GNU-12 -P fingerprint.cmake
 # The build's plugin fingerprint (game/plugins/plugin_abi.h): a hash of every
-# engine and game header (their paths and contents), with the compiler. The
-# header is rewritten only when the fingerprint changes.
+# engine and game header (their paths and contents) and the compiler the
+# application was built with (the plugin's own compiler is compared apart, from
+# its record). The header is rewritten only when the fingerprint changes.
 file(GLOB_RECURSE headers RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/engine/*.h ${SOURCE_DIR}/game/*.h)
 list(SORT headers)
 set(all "")

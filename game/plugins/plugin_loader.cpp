@@ -39,15 +39,33 @@ struct RegistrySizes {
   }
 };
 
-// What the entries added since `before` clash with.
-std::string clashes(const RegistrySizes& before) {
-  const auto& tools = game::ToolRegistry::entries();
+// Names already taken in a registry's first `before` entries, and the first added after them that is taken.
+template <class Registry, class Name>
+std::string taken_name(std::size_t before, Name name, const char* what) {
+  const auto& entries = Registry::entries();
   std::set<std::string_view> names;
-  for (std::size_t i = 0; i < before.tools; ++i) names.insert(tools[i].name);
-  for (std::size_t i = before.tools; i < tools.size(); ++i)
-    if (!names.insert(tools[i].name).second)
-      return "its tool \"" + std::string(tools[i].name) + "\" is already there";
-  if (const auto problems = workbench::check_pen_tools(); !problems.empty()) return problems.front();
+  for (std::size_t i = 0; i < before && i < entries.size(); ++i) names.insert(name(entries[i]));
+  for (std::size_t i = before; i < entries.size(); ++i)
+    if (!names.insert(name(entries[i])).second)
+      return std::string("its ") + what + " \"" + std::string(name(entries[i])) + "\" is already there";
+  return {};
+}
+
+// What the entries added since `before` clash with: tool, outbox and preview
+// names, pen tool ids and keys (only problems the plugin brought: the tree's own are the start's).
+std::string clashes(const RegistrySizes& before, const std::vector<std::string>& problems_before) {
+  if (auto why = taken_name<game::ToolRegistry>(before.tools, [](const auto& t) { return t.name; }, "tool");
+      !why.empty())
+    return why;
+  if (auto why = taken_name<workbench::OutboxRegistry>(before.outboxes, [](const auto& o) { return o.name; }, "outbox");
+      !why.empty())
+    return why;
+  if (auto why =
+          taken_name<workbench::PreviewRegistry>(before.previews, [](const auto& p) { return p.name; }, "preview");
+      !why.empty())
+    return why;
+  for (const std::string& problem : workbench::check_pen_tools())
+    if (std::find(problems_before.begin(), problems_before.end(), problem) == problems_before.end()) return problem;
   return {};
 }
 
@@ -80,7 +98,7 @@ Result<PluginAbi> read_plugin_record(const std::filesystem::path& file) {
     in.clear();
     if (std::strcmp(name, SPATIAL_PLUGIN_SECTION) != 0) continue;
     PluginAbi record{};
-    if (section.sh_size < sizeof(std::uint32_t) * 2 + sizeof(record.magic) || !read_at(in, section.sh_offset, record) ||
+    if (section.sh_size < sizeof(PluginAbi) || !read_at(in, section.sh_offset, record) ||
         std::memcmp(record.magic, SPATIAL_PLUGIN_MAGIC, sizeof(SPATIAL_PLUGIN_MAGIC)) != 0)
       return make_error(where + ": its " SPATIAL_PLUGIN_SECTION " record is malformed");
     return record;
@@ -95,9 +113,13 @@ std::string record_mismatch(const PluginAbi& record) {
            std::to_string(SPATIAL_PLUGIN_ABI_VERSION);
   if (record.record_size != sizeof(PluginAbi)) return "its record is " + std::to_string(record.record_size) +
                                                       " bytes, this application's " + std::to_string(sizeof(PluginAbi));
+  const std::string their_compiler = text_of(record.compiler, sizeof(record.compiler));
+  if (their_compiler != SPATIAL_PLUGIN_COMPILER)
+    return "it was built with another compiler or C++ library ABI (" + their_compiler + ", this application " +
+           SPATIAL_PLUGIN_COMPILER + "): rebuild it with the application's compiler";
   const std::string theirs = text_of(record.fingerprint, sizeof(record.fingerprint));
   if (theirs != SPATIAL_PLUGIN_FINGERPRINT)
-    return "it was built against other headers or another compiler (its build " + theirs + ", this application's " +
+    return "it was built against other headers (its build " + theirs + ", this application's " +
            SPATIAL_PLUGIN_FINGERPRINT + "): rebuild it against this installation";
   return {};
 }
@@ -110,13 +132,14 @@ Result<LoadedPlugin> load_plugin(const std::filesystem::path& file) {
   const std::string who = file.string() + " (plugin " + plugin.name + " " + plugin.version + ")";
   if (const std::string why = record_mismatch(*record); !why.empty()) return make_error(who + " refused: " + why);
   const RegistrySizes before;
+  const std::vector<std::string> problems_before = workbench::check_pen_tools();
   void* handle = dlopen(std::filesystem::absolute(file).c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
     before.restore();
     const char* why = dlerror();
     return make_error(who + " cannot be loaded: " + (why ? why : "the dynamic loader gives no reason"));
   }
-  if (const std::string why = clashes(before); !why.empty()) {
+  if (const std::string why = clashes(before, problems_before); !why.empty()) {
     before.restore();  // the library stays mapped: its registrations are gone, so none of its code is called
     return make_error(who + " refused: " + why);
   }
@@ -124,8 +147,10 @@ Result<LoadedPlugin> load_plugin(const std::filesystem::path& file) {
   for (std::size_t i = before.tools; i < tools.size(); ++i) plugin.tools.emplace_back(tools[i].name);
   const auto& pens = workbench::PenToolRegistry::entries();
   for (std::size_t i = before.pen_tools; i < pens.size(); ++i) plugin.pen_tools.emplace_back(pens[i].id);
-  if (plugin.tools.empty() && plugin.pen_tools.empty())
+  if (plugin.tools.empty()) {
+    before.restore();  // its previews, outboxes and pen tools would run with no system of its own
     return make_error(who + " registers no tool (SPATIAL_REGISTER_TOOL): nothing to use");
+  }
   return plugin;
 }
 
@@ -153,6 +178,7 @@ std::string brief_refusal(const std::filesystem::path& file, const std::string& 
       {"not a Spatial Sketch plugin", "not a plugin"},
       {"built for plugin ABI", "built for another version: rebuild it"},
       {"built against other headers", "built for another build: rebuild it"},
+      {"built with another compiler", "built with another compiler: rebuild it"},
       {"its record is", "built for another version: rebuild it"},
       {"cannot be loaded", "cannot be loaded (see the log)"},
       {"already there", "its tool is already there"},

@@ -87,7 +87,7 @@ const PenToolDescriptor* default_pen_tool(Mode mode);
 const PenToolDescriptor* pen_tool_with_role(PenRole role);
 // What is wrong with the registered tools (duplicate ids or keys, empty ids), or empty.
 std::vector<std::string> check_pen_tools();
-// The ids joined for messages: "line, ribbon, eraser, tape or select".
+// The ids joined for messages, in menu order: "line, ribbon, eraser, select, tape or section".
 std::string pen_tool_ids_text();
 
 }  // namespace spatial::workbench

@@ -30,6 +30,15 @@ sed -i 's/#define SPATIAL_PLUGIN_FINGERPRINT "\([0-9a-f]*\)/#define SPATIAL_PLUG
   "$work/other/include/spatial-sketch/spatial/plugin_fingerprint.h"
 build_example "$work/other" "$work/circle_other" || fail "the example does not build against the other headers"
 
+# The same headers, another compiler (clang, where it is installed: the fuzzers' compiler): refused too.
+clang=$(command -v clang++-14 || command -v clang++ || true)
+if [ -n "$clang" ]; then
+  cmake -S "$src/examples/circle_tool" -B "$work/circle_clang" "${generator[@]}" -DCMAKE_PREFIX_PATH="$work/prefix" \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER="$clang" >"$work/circle_clang.log" 2>&1 &&
+    cmake --build "$work/circle_clang" >>"$work/circle_clang.log" 2>&1 ||
+    fail "the example does not build with $clang: $(tail -20 "$work/circle_clang.log")"
+fi
+
 # The session: choose CIRCLE in the menu's tool row (after the built-in tools and TAPE), drag out a circle;
 # then TAPE: two pins and a double-click.
 python3 - "$src/scripts" "$work/session.csv" <<'PY'
@@ -94,7 +103,7 @@ libm=$(ls /lib/x86_64-linux-gnu/libm.so.6 /usr/lib/x86_64-linux-gnu/libm.so.6 2>
 out="$work/refused"
 if "$sketch" replay "$work/session.csv" --fast --no-plugin-folder --plugin "$work/circle_other/circle_tool.so" \
     --plugin "$libm" --plugin "$work/no_such_plugin.so" --out "$out" --size 160x90 >"$work/refused.txt" 2>&1; then
-  grep -q "circle_other/circle_tool.so (plugin circle 1.0) refused: it was built against other headers or another compiler" \
+  grep -q "circle_other/circle_tool.so (plugin circle 1.0) refused: it was built against other headers" \
     "$work/refused.txt" || fail "no mismatch message: $(cat "$work/refused.txt")"
   grep -q "libm.so.6: not a Spatial Sketch plugin" "$work/refused.txt" || fail "no 'not a plugin' message: $(cat "$work/refused.txt")"
   grep -q "no_such_plugin.so: cannot be read" "$work/refused.txt" || fail "no 'cannot be read' message: $(cat "$work/refused.txt")"
@@ -106,6 +115,18 @@ assert s["entities"].get("curve") == 1, s["entities"]   # the tape only: no CIRC
 ' || fail "refused: $(head -c 1500 "$out/summary.json")"
 else
   fail "replay with refused plugins did not go on: $(cat "$work/refused.txt")"
+fi
+
+# 3b. Built with another compiler against the same headers.
+if [ -n "$clang" ] && [ -f "$work/circle_clang/circle_tool.so" ]; then
+  out="$work/clang"
+  if "$sketch" replay "$work/session.csv" --fast --no-plugin-folder --plugin "$work/circle_clang/circle_tool.so" \
+      --out "$out" --size 160x90 >"$work/clang.txt" 2>&1; then
+    grep -q "refused: it was built with another compiler or C++ library ABI (clang-" "$work/clang.txt" ||
+      fail "no compiler mismatch message: $(cat "$work/clang.txt")"
+  else
+    fail "replay with a clang-built plugin did not go on: $(cat "$work/clang.txt")"
+  fi
 fi
 
 # 4. A plugin whose pen tool clashes with one there (loaded twice from two files) is refused and taken back out.

@@ -151,16 +151,20 @@ void TapeLineSystem::run(frame::Context<TapeLineSystem>& ctx) {
     press_screen_mm = pen.position_mm;
     travel_mm_ = 0.0;
     held_path_mm_ = {snapped(pen.position_mm)};
+    dropped_at_press_ = draft.dropped;
     const bool double_click = !draft.empty() && pen.sample_time_s - last_click_s_ <= kDoubleClickS &&
                               glm::distance(pen.position_mm, last_click_screen_mm_) <= kDoubleClickMm;
-    if (double_click) {
+    // A locked or hidden layer: no pin, no end (the tape is kept), and the designer is told why.
+    if (const std::string why = workbench::drawing_refusal(bench, ctx.resource<const workbench::LayerState>());
+        !why.empty()) {
+      ctx.resource<Outbox>().notify(draft.empty() ? why : why + " (the tape is kept)");
+      press_ignored_ = true;
+    } else if (double_click) {
       finish(ctx, pen.sample_time_s);
       press_ignored_ = true;
-    } else if (const std::string why = workbench::drawing_refusal(bench, ctx.resource<const workbench::LayerState>());
-               !why.empty() && draft.empty()) {
-      ctx.resource<Outbox>().notify(why);
-      press_ignored_ = true;
     }
+  } else if (down && draft.dropped != dropped_at_press_) {  // Esc while held: this press lays nothing
+    press_ignored_ = true;
   } else if (down && !press_ignored_) {  // held
     travel_mm_ = std::max(travel_mm_, glm::distance(pen.position_mm, press_screen_mm));
     const glm::dvec3 p = snapped(pen.position_mm);
@@ -234,7 +238,9 @@ void TapeLineSystem::finish(frame::Context<TapeLineSystem>& ctx, double time_s) 
   TapeDraft& draft = ctx.resource<TapeDraft>();
   Outbox& outbox = ctx.resource<Outbox>();
   const std::vector<TapePiece> pieces = tape_pieces(draft);
+  const std::uint64_t dropped = draft.dropped;
   draft = TapeDraft{};
+  draft.dropped = dropped;
   last_click_s_ = -1e9;
   if (pieces.empty()) {
     outbox.notify("a tape needs two points: tape dropped");
@@ -255,7 +261,9 @@ void TapeLineSystem::finish(frame::Context<TapeLineSystem>& ctx, double time_s) 
 const char* cancel_tape(frame::Resources& resources) {
   auto* draft = resources.try_get<TapeDraft>();
   if (!draft || draft->empty()) return nullptr;
+  const std::uint64_t dropped = draft->dropped + 1;
   *draft = TapeDraft{};
+  draft->dropped = dropped;
   return "tape dropped";
 }
 

@@ -23,7 +23,9 @@
 //   exactly along it.
 // - Choosing another tool keeps the tape (drawn fainter; the next click with
 //   the tape goes on with it); Esc drops it (the descriptor's cancel hook).
-// - A locked or hidden layer refuses the first pin, and says why.
+// - A locked or hidden layer refuses every press (and the double-click's
+//   end), and says why; the tape is kept for when the layer is editable again.
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <string_view>
 #include <vector>
@@ -52,6 +54,7 @@ struct TapeDraft {
   static constexpr std::string_view kTypeName = "tape_line.Draft";
   std::vector<glm::dvec3> pins_mm;
   std::vector<std::vector<glm::dvec3>> bends_mm;
+  std::uint64_t dropped = 0;  // counts Esc's drops: a press held across one lays nothing on release
   [[nodiscard]] bool empty() const { return pins_mm.empty(); }
 };
 
@@ -103,6 +106,7 @@ struct TapeLineSystem {
   std::vector<glm::dvec3> held_path_mm_;   // document coordinates, snapped
   glm::dvec3 last_click_screen_mm_{1e300};
   double last_click_s_ = -1e9;
+  std::uint64_t dropped_at_press_ = 0;  // TapeDraft::dropped when the press began
 };
 
 // Esc: drops the tape being laid; "tape dropped", or null when there was none.

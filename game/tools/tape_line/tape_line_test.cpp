@@ -213,6 +213,41 @@ TEST(TapeLine, ALockedLayerRefusesTheFirstPinAndSaysWhy) {
   EXPECT_EQ(w.notices[0], "layer 'Wheels' is locked: unlock it to draw");
 }
 
+TEST(TapeLine, ALayerLockedMidTapeRefusesPinsAndTheEndAndKeepsTheTape) {
+  World w;
+  ASSERT_TRUE(w.session.editor().execute("layer.create", {{"name", "Body"}, {"activate", true}}));
+  w.session.apply(w.resources);
+  w.click({120, -100, 0});
+  w.click({120, 0, 0});
+  const document::ObjectId id = w.session.document().settings().active_layer;
+  ASSERT_TRUE(w.session.editor().execute("layer.set_locked", {{"layer", id}, {"locked", true}}));
+  w.session.apply(w.resources);
+  w.notices.clear();
+  w.click({120, 80, 0});
+  w.double_click({120, 80, 0});
+  EXPECT_EQ(w.draft().pins_mm.size(), 2u);  // kept, nothing added
+  EXPECT_TRUE(w.curves().empty());
+  EXPECT_TRUE(w.errors.empty());  // told on the HUD, not refused as a command
+  ASSERT_GE(w.notices.size(), 1u);
+  EXPECT_NE(w.notices[0].find("is locked: unlock it to draw (the tape is kept)"), std::string::npos) << w.notices[0];
+  ASSERT_TRUE(w.session.editor().execute("layer.set_locked", {{"layer", id}, {"locked", false}}));
+  w.session.apply(w.resources);
+  w.double_click({120, 80, 0});
+  EXPECT_EQ(w.curves().size(), 1u);  // unlocked: the kept tape ends
+}
+
+TEST(TapeLine, EscWhileThePenIsHeldDropsTheTapeAndTheReleaseLaysNothing) {
+  World w;
+  w.click({120, -100, 0});
+  const double t0 = w.t;
+  for (int i = 0; i <= 10; ++i) w.pen(t0 + i / 120.0, {120.0, -90.0 + 8.0 * i, 10.0}, true);
+  ASSERT_STREQ(workbench::cancel_pen_tools(w.resources), "tape dropped");
+  for (int i = 11; i <= 20; ++i) w.pen(t0 + i / 120.0, {120.0, -90.0 + 8.0 * i, 10.0}, true);
+  w.pen(t0 + 21 / 120.0, {120.0, 80.0, 10.0}, false);
+  EXPECT_TRUE(w.draft().empty());
+  EXPECT_TRUE(w.preview().live_mm.empty());
+}
+
 TEST(TapeLine, ADoubleClickWithOnePinDropsTheTapeAndSaysSo) {
   World w;
   w.double_click({120, 0, 0});

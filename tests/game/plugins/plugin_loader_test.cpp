@@ -23,6 +23,7 @@ PluginAbi this_build_record() {
   r.abi_version = SPATIAL_PLUGIN_ABI_VERSION;
   r.record_size = sizeof(PluginAbi);
   std::strncpy(r.fingerprint, SPATIAL_PLUGIN_FINGERPRINT, sizeof(r.fingerprint) - 1);
+  std::strncpy(r.compiler, SPATIAL_PLUGIN_COMPILER, sizeof(r.compiler) - 1);
   return r;
 }
 
@@ -61,10 +62,16 @@ TEST(PluginLoader, ARecordOfAnotherBuildIsNamedWhatDiffers) {
   PluginAbi other = record;
   other.fingerprint[0] = other.fingerprint[0] == '0' ? '1' : '0';
   const std::string why = record_mismatch(other);
-  EXPECT_NE(why.find("built against other headers or another compiler"), std::string::npos) << why;
+  EXPECT_NE(why.find("built against other headers"), std::string::npos) << why;
   EXPECT_NE(why.find(SPATIAL_PLUGIN_FINGERPRINT), std::string::npos);  // both builds named
   EXPECT_EQ(brief_refusal("/x/circle_tool.so", "/x/circle_tool.so (plugin circle 1.0) refused: " + why),
             "circle_tool.so: built for another build: rebuild it");
+  PluginAbi clang = record;  // the same headers, another compiler
+  std::strncpy(clang.compiler, "clang-14-cxx11abi1", sizeof(clang.compiler) - 1);
+  const std::string compiler_why = record_mismatch(clang);
+  EXPECT_NE(compiler_why.find("built with another compiler or C++ library ABI (clang-14-cxx11abi1"), std::string::npos)
+      << compiler_why;
+  EXPECT_EQ(brief_refusal("c.so", compiler_why), "c.so: built with another compiler: rebuild it");
   PluginAbi resized = record;
   resized.record_size = 12;
   EXPECT_NE(record_mismatch(resized).find("its record is 12 bytes"), std::string::npos);

@@ -66,15 +66,11 @@ struct CircleSystem {
     }
     const bool dragging = down && !refused_ && glm::distance(pen.position_mm, centre_) > 1.0;
     if (!down && was_down_ && !refused_ && last_radius_ > 1.0) {
-      std::vector<glm::dvec3> points = circle(centre_, rim_);
-      nlohmann::json params = workbench::style_params(bench, ws.scale), list = nlohmann::json::array();
-      for (const glm::dvec3& p : points) {
-        const glm::dvec3 q = ws.document_point(p);
-        list.push_back({q.x, q.y, q.z});
-      }
-      params["points"] = std::move(list);
-      params["degree"] = 3;
-      ctx.resource<Outbox>().push("curve.create", std::move(params), "", pen.sample_time_s, bench.mirror);
+      document::CurveCreate curve;  // a typed command (game/document/drawing_commands.h)
+      workbench::apply_style(bench, ws.scale, curve);
+      for (const glm::dvec3& p : circle(centre_, rim_)) curve.points.push_back(ws.document_point(p));
+      curve.degree = 3;
+      ctx.resource<Outbox>().submit(curve, pen.sample_time_s, bench.mirror);
     }
     if (down) {
       rim_ = pen.position_mm;

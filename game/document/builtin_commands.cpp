@@ -15,6 +15,7 @@
 #include "engine/geom/curve_query.h"
 #include "engine/geom/fit.h"
 #include "engine/geom/surface_construct.h"
+#include "game/document/drawing_commands.h"
 #include "game/document/editor.h"
 #include "game/document/object_kind.h"
 #include "game/document/ribbon_cage.h"
@@ -28,8 +29,7 @@ using nlohmann::json;
 // infinity too; a refusal names the field and the value.
 constexpr double kMaxCoordinateMm = param::kMaxCoordinateMm;       // |x|, |y|, |z| of a point or offset: a kilometre
 constexpr double kMinToleranceMm = 1e-3, kMaxToleranceMm = 100.0;  // stroke.draw's tolerance_mm (fit)
-constexpr double kMaxWidthMm = 1000.0;                             // width_mm, widths_mm in (0, 1000]
-constexpr std::size_t kMaxCurvePoints = 10'000;                    // passage points of a curve (and a sweep's path)
+// kMaxWidthMm, kMaxCurvePoints: drawing_commands.h
 constexpr double kMinAxisScale = 1e-3, kMaxAxisScale = 1e3;        // each axis of a matrix (object.move, workspace.set)
 constexpr double kMinAxisSine = 1e-3;  // |det| / (product of the axes' lengths): not (nearly) flat
 
@@ -70,19 +70,7 @@ Status check_unlocked(CommandContext& ctx, const json& obj) { return check_unloc
 
 using param::Rgba;
 
-// What a command that makes an object takes besides its geometry.
-struct NewObject {
-  std::optional<Rgba> colour;
-  std::optional<double> width_mm;
-  ObjectId layer = 0;  // 0: the active layer
-  static constexpr auto new_object_fields() {
-    return std::tuple{param::colour("colour", &NewObject::colour, "its colour (default near-black)"),
-                      param::number("width_mm", &NewObject::width_mm, "its width, mm (default 1)", 0.0, kMaxWidthMm,
-                                    /*above_lo=*/true),
-                      param::id("layer", &NewObject::layer,
-                                "the layer it goes on (default: the active layer, else a new 'Layer 1')")};
-  }
-};
+// NewObject and CurveCreate: drawing_commands.h (tools submit them typed).
 
 struct LayerCreate {
   std::optional<std::string> name;
@@ -163,18 +151,6 @@ struct RibbonErase {
     return std::tuple{param::id("ribbon", &RibbonErase::ribbon, "the ribbon").required(),
                       param::index("from", &RibbonErase::from, "the first sample rubbed out").required(),
                       param::index("to", &RibbonErase::to, "the last sample rubbed out").required()};
-  }
-};
-struct CurveCreate : NewObject {
-  std::vector<geom::Vec3> points;
-  int degree = 3;
-  static constexpr auto fields() {
-    return std::tuple_cat(
-        std::tuple{param::points("points", &CurveCreate::points, "the points it passes through, mm", kMaxCurvePoints)
-                       .required(),
-                   param::integer("degree", &CurveCreate::degree, "its degree (default 3)", 1,
-                                  geom::kInterpolationMaxDegree)},
-        new_object_fields());
   }
 };
 struct CurveMovePoint {

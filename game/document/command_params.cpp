@@ -239,4 +239,28 @@ Status unknown_parameter(const std::string& key, const std::vector<const char*>&
                     (known.empty() ? std::string(" (it takes none)") : " (it takes: " + list + ")"));
 }
 
+
+nlohmann::json write(bool v) { return v; }
+nlohmann::json write(const std::string& v) { return v; }
+nlohmann::json write(int v) { return v; }
+nlohmann::json write(double v) { return v; }
+nlohmann::json write(std::uint64_t v) { return v; }
+nlohmann::json write(const std::vector<ObjectId>& v) { return v; }
+nlohmann::json write(const geom::Vec3& v) { return {v.x, v.y, v.z}; }
+nlohmann::json write(const std::vector<geom::Vec3>& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const geom::Vec3& p : v) out.push_back({p.x, p.y, p.z});
+  return out;
+}
+nlohmann::json write(const std::vector<double>& v) { return v; }
+nlohmann::json write(const std::array<double, 4>& v) { return v; }
+nlohmann::json write(const std::array<double, 16>& v) { return v; }
+nlohmann::json write(const std::vector<PenSample>& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const PenSample& s : v)
+    out.push_back({s.t, s.position.x, s.position.y, s.position.z, s.orientation.w, s.orientation.x, s.orientation.y,
+                   s.orientation.z});
+  return out;
+}
+
 }  // namespace spatial::document::param

@@ -25,6 +25,7 @@
 // a list longer than its limit. An absent optional field keeps the struct's
 // default (std::optional members: std::nullopt, so "not given" is visible).
 #include <array>
+#include <concepts>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -205,6 +206,45 @@ Result<P> decode_params(const nlohmann::json& j) {
   };
   std::apply([&](const auto&... f) { (one(f), ...); }, P::fields());
   if (!status) return status.error();
+  return out;
+}
+
+// The JSON of one field's value (the inverse of read()).
+nlohmann::json write(bool v);
+nlohmann::json write(const std::string& v);
+nlohmann::json write(int v);
+nlohmann::json write(double v);
+nlohmann::json write(std::uint64_t v);
+nlohmann::json write(const std::vector<ObjectId>& v);
+nlohmann::json write(const geom::Vec3& v);
+nlohmann::json write(const std::vector<geom::Vec3>& v);
+nlohmann::json write(const std::vector<double>& v);
+nlohmann::json write(const std::array<double, 4>& v);
+nlohmann::json write(const std::array<double, 16>& v);
+nlohmann::json write(const std::vector<PenSample>& v);
+inline nlohmann::json write(const nlohmann::json& v) { return v; }
+
+// P's parameters as the JSON decode_params reads back into an equal P: the
+// required fields always, the others where they differ from P's default (an
+// optional where it holds a value). Tools submit typed commands this way.
+template <class P>
+nlohmann::json encode_params(const P& p) {
+  nlohmann::json out = nlohmann::json::object();
+  static const P defaults{};
+  auto one = [&](const auto& f) {
+    const auto& value = p.*(f.member);
+    using T = std::remove_cvref_t<decltype(value)>;
+    if constexpr (requires { value.has_value(); typename T::value_type; } && !std::is_same_v<T, nlohmann::json>) {
+      if (value.has_value()) out[f.name] = write(*value);
+    } else {
+      if constexpr (std::equality_comparable<T>) {
+        if (f.is_required || !(value == defaults.*(f.member))) out[f.name] = write(value);
+      } else {
+        out[f.name] = write(value);
+      }
+    }
+  };
+  std::apply([&](const auto&... f) { (one(f), ...); }, P::fields());
   return out;
 }
 

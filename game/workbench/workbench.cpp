@@ -35,6 +35,13 @@ nlohmann::json style_params(const Workbench& bench, double workspace_scale) {
   return p;
 }
 
+void apply_style(const Workbench& bench, double workspace_scale, document::NewObject& out) {
+  const double scale = workspace_scale > 0.0 ? workspace_scale : 1.0;
+  out.colour = document::param::Rgba{bench.colour.r, bench.colour.g, bench.colour.b, bench.colour.a};
+  out.width_mm = bench.width_mm / scale;
+  out.layer = bench.layer;
+}
+
 std::string drawing_refusal(const Workbench& bench, const LayerState& layers) {
   const document::ObjectId id = bench.layer != 0 ? bench.layer : layers.active;
   const LayerState::Entry* e = layers.find(id);

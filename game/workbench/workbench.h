@@ -36,6 +36,7 @@
 #include "engine/input/pen_state.h"
 #include "engine/render/drawables.h"
 #include "game/document/document.h"
+#include "game/document/drawing_commands.h"
 #include "game/workbench/car_package.h"
 #include "game/workbench/pen_tools.h"
 
@@ -199,7 +200,19 @@ struct CommandOutbox {
     requests.push_back({std::move(command), std::move(params), std::move(merge_key), time_s, mirror});
   }
   void notify(std::string text) { notices.push_back(std::move(text)); }
+  // A typed command (a parameter struct naming its command in kCommand:
+  // game/document/drawing_commands.h), encoded as its command decodes it.
+  template <class P>
+  void submit(const P& params, double time_s = 0.0, bool mirror = false, std::string merge_key = {}) {
+    push(std::string(P::kCommand), document::param::encode_params(params), std::move(merge_key), time_s, mirror);
+  }
 };
+
+// One step of a `compound` (several commands as one undo step), typed.
+template <class P>
+nlohmann::json command_step(const P& params) {
+  return {{"command", std::string(P::kCommand)}, {"params", document::param::encode_params(params)}};
+}
 
 struct CommandQueue : CommandOutbox {
   static constexpr std::string_view kTypeName = "workbench.CommandQueue";
@@ -223,6 +236,8 @@ void ensure_resources(frame::Resources& resources) {
 // (width / scale) and the view draws stored x scale, so a line keeps its
 // thickness on the model when the workspace is scaled (docs/ARCHITECTURE.md).
 nlohmann::json style_params(const Workbench& bench, double workspace_scale = 1.0);
+// The same into a typed command's fields (colour, width_mm, layer).
+void apply_style(const Workbench& bench, double workspace_scale, document::NewObject& out);
 
 // --- previews -----------------------------------------------------------------
 

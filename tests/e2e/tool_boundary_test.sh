@@ -9,7 +9,7 @@ src="$1"
 python3 - "$src" <<'PY'
 import os, re, sys
 src = sys.argv[1]
-allowed = [r"engine/", r"game/core/", r"game/workbench/(?!session\.h|workbench_state\.h)", r"game/document/document\.h",
+allowed = [r"engine/", r"game/core/", r"game/workbench/(?!session\.h|workbench_state\.h)", r"game/document/document\.h", r"game/document/drawing_commands\.h", r"game/document/command_params\.h",
            r"game/document/ribbon_cage\.h", r"game/switching/", r"game/gesture/", r"game/view/floor_grid\.h",
            r"game/plugins/plugin_abi\.h", r"tests/game/tools/tool_world\.h", r"tests/"]
 bad = []

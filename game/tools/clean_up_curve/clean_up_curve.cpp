@@ -48,12 +48,11 @@ void CleanUpCurveSystem::run(frame::Context<CleanUpCurveSystem>& ctx) {
     if (click.action == SwitchAction::FinishedCurve && verdict != Verdict::Point) {
       // The double-click's second click lands on the last point: it adds none.
       if (draft.points_mm.size() >= 2) {
-        nlohmann::json params = workbench::style_params(bench, ws.scale);
-        nlohmann::json points = nlohmann::json::array();
-        for (const glm::dvec3& p : draft.points_mm) points.push_back({p.x, p.y, p.z});
-        params["points"] = points;
-        params["degree"] = std::min<int>(3, static_cast<int>(draft.points_mm.size()) - 1);
-        ctx.resource<Outbox>().push("curve.create", params, "", click.time_s, bench.mirror);
+        document::CurveCreate curve;  // typed: game/document/drawing_commands.h
+        workbench::apply_style(bench, ws.scale, curve);
+        curve.points = draft.points_mm;
+        curve.degree = std::min<int>(3, static_cast<int>(draft.points_mm.size()) - 1);
+        ctx.resource<Outbox>().submit(curve, click.time_s, bench.mirror);
         ++curves_;
       }
       draft = CurveDraft{};

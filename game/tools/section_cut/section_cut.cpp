@@ -289,14 +289,11 @@ void SectionCutSystem::keep(frame::Context<SectionCutSystem>& ctx, const Section
   for (const auto& line : plane.lines_mm) {
     std::vector<glm::dvec3> points = resample(line, kKeptCurvePoints);
     if (points.size() < 2) continue;
-    nlohmann::json params = workbench::style_params(bench, ws.scale), list = nlohmann::json::array();
-    for (const glm::dvec3& p : points) {
-      const glm::dvec3 q = ws.document_point(p);
-      list.push_back({q.x, q.y, q.z});
-    }
-    params["points"] = std::move(list);
-    params["degree"] = 3;
-    steps.push_back({{"command", "curve.create"}, {"params", std::move(params)}});
+    document::CurveCreate curve;  // typed: game/document/drawing_commands.h
+    workbench::apply_style(bench, ws.scale, curve);
+    for (const glm::dvec3& p : points) curve.points.push_back(ws.document_point(p));
+    curve.degree = 3;
+    steps.push_back(workbench::command_step(curve));
   }
   if (steps.empty()) {
     outbox.notify("the section plane cuts nothing: no curve kept");

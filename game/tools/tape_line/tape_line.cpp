@@ -248,12 +248,11 @@ void TapeLineSystem::finish(frame::Context<TapeLineSystem>& ctx, double time_s) 
   }
   nlohmann::json steps = nlohmann::json::array();
   for (const TapePiece& piece : pieces) {
-    nlohmann::json params = workbench::style_params(bench, ws.scale);
-    nlohmann::json points = nlohmann::json::array();
-    for (const glm::dvec3& p : piece.points_mm) points.push_back({p.x, p.y, p.z});
-    params["points"] = std::move(points);
-    params["degree"] = piece.degree;
-    steps.push_back({{"command", "curve.create"}, {"params", std::move(params)}});
+    document::CurveCreate curve;  // typed: game/document/drawing_commands.h
+    workbench::apply_style(bench, ws.scale, curve);
+    curve.points = piece.points_mm;
+    curve.degree = piece.degree;
+    steps.push_back(workbench::command_step(curve));
   }
   outbox.push("compound", {{"name", "tape line"}, {"steps", std::move(steps)}}, "", time_s, bench.mirror);
 }

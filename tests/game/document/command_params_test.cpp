@@ -2,6 +2,7 @@
 // refusals that name the field, defaults and optionals, the generated
 // schemas, and every registered command typed.
 #include "game/document/command_params.h"
+#include "game/document/drawing_commands.h"
 
 #include <gtest/gtest.h>
 
@@ -149,6 +150,43 @@ TEST(CommandParams, EveryCommandIsTypedAndRefusesWhatItDoesNotTake) {
   EXPECT_GE(seen.size(), 30u);
   EXPECT_EQ(doc.size(), 0u) << "a refused command changes nothing";
   EXPECT_EQ(editor.history().size(), 0u);
+}
+
+}  // namespace
+}  // namespace spatial::document
+
+namespace spatial::document {
+namespace {
+
+// Typed submission (drawing_commands.h): a tool's struct encodes to the JSON its command decodes
+// back into an equal struct; fields left at their defaults stay out of the JSON.
+TEST(TypedCommands, EncodeThenDecodeGivesTheSameParameters) {
+  CurveCreate c;
+  c.points = {{0, 0, 0}, {10, 5, 0}, {20, 0, 3}};
+  c.degree = 1;
+  c.colour = param::Rgba{0.85, 0.15, 0.1, 1.0};
+  c.width_mm = 4.0;
+  const nlohmann::json j = param::encode_params(c);
+  EXPECT_EQ(j, nlohmann::json::parse(R"({"points": [[0,0,0],[10,5,0],[20,0,3]], "degree": 1,
+                                         "colour": [0.85,0.15,0.1,1.0], "width_mm": 4.0})"));
+  auto back = param::decode_params<CurveCreate>(j);
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_EQ(back->points, c.points);
+  EXPECT_EQ(back->degree, 1);
+  EXPECT_EQ(back->colour, c.colour);
+  EXPECT_EQ(back->width_mm, c.width_mm);
+  EXPECT_EQ(back->layer, 0u);
+  // The defaults: only the required points.
+  CurveCreate plain;
+  plain.points = {{0, 0, 0}, {1, 0, 0}};
+  EXPECT_EQ(param::encode_params(plain), nlohmann::json::parse(R"({"points": [[0,0,0],[1,0,0]]})"));
+  // The command takes it as any request.
+  ecs::Registry registry;
+  Document doc(registry);
+  Editor editor(doc);
+  auto done = editor.execute(std::string(CurveCreate::kCommand), param::encode_params(c));
+  ASSERT_TRUE(done) << done.error().message;
+  EXPECT_EQ(doc.registry().get<Curve>(doc.entity(done->created.at(0))).degree, 1);
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ using nlohmann::json;
 // The bounds of the commands' numbers. Every number is checked for NaN and
 // infinity too; a refusal names the field and the value.
 constexpr double kMaxCoordinateMm = param::kMaxCoordinateMm;       // |x|, |y|, |z| of a point or offset: a kilometre
-constexpr double kMinToleranceMm = 1e-3, kMaxToleranceMm = 100.0;  // stroke.draw's tolerance_mm (fit)
+// kMinToleranceMm, kMaxToleranceMm: drawing_commands.h
 // kMaxWidthMm, kMaxCurvePoints: drawing_commands.h
 constexpr double kMinAxisScale = 1e-3, kMaxAxisScale = 1e3;        // each axis of a matrix (object.move, workspace.set)
 constexpr double kMinAxisSine = 1e-3;  // |det| / (product of the axes' lengths): not (nearly) flat
@@ -111,18 +111,6 @@ struct LayerActive {
   }
 };
 
-struct StrokeDraw : NewObject {
-  std::vector<PenSample> samples;
-  double tolerance_mm = 0.5;
-  static constexpr auto fields() {
-    return std::tuple_cat(
-        std::tuple{param::samples("samples", &StrokeDraw::samples, "the pen's samples").required(),
-                   param::number("tolerance_mm", &StrokeDraw::tolerance_mm,
-                                 "how far the B-spline may stray from the samples, mm (default 0.5)", kMinToleranceMm,
-                                 kMaxToleranceMm)},
-        new_object_fields());
-  }
-};
 struct StrokeErase {
   ObjectId stroke = 0;
   std::size_t from = 0, to = 0;
@@ -130,18 +118,6 @@ struct StrokeErase {
     return std::tuple{param::id("stroke", &StrokeErase::stroke, "the stroke").required(),
                       param::index("from", &StrokeErase::from, "the first sample rubbed out").required(),
                       param::index("to", &StrokeErase::to, "the last sample rubbed out").required()};
-  }
-};
-struct RibbonDraw : NewObject {
-  std::vector<PenSample> samples;
-  std::vector<double> widths_mm;
-  static constexpr auto fields() {
-    return std::tuple_cat(
-        std::tuple{param::samples("samples", &RibbonDraw::samples, "the pen's samples, with its orientations").required(),
-                   param::numbers("widths_mm", &RibbonDraw::widths_mm, "the ribbon's width at each sample, mm", 0.0,
-                                  kMaxWidthMm, /*above_lo=*/true, param::kMaxSamples)
-                       .required()},
-        new_object_fields());
   }
 };
 struct RibbonErase {

@@ -237,7 +237,7 @@ nlohmann::json encode_params(const P& p) {
     if constexpr (requires { value.has_value(); typename T::value_type; } && !std::is_same_v<T, nlohmann::json>) {
       if (value.has_value()) out[f.name] = write(*value);
     } else {
-      if constexpr (std::equality_comparable<T>) {
+      if constexpr (std::equality_comparable<T> && !std::is_same_v<T, std::vector<PenSample>>) {  // samples: no ==
         if (f.is_required || !(value == defaults.*(f.member))) out[f.name] = write(value);
       } else {
         out[f.name] = write(value);

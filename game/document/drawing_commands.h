@@ -25,6 +25,7 @@ namespace spatial::document {
 
 inline constexpr double kMaxWidthMm = 1000.0;            // width_mm, widths_mm in (0, 1000]
 inline constexpr std::size_t kMaxCurvePoints = 10'000;   // passage points of a curve (and a sweep's path)
+inline constexpr double kMinToleranceMm = 1e-3, kMaxToleranceMm = 100.0;  // stroke.draw's tolerance_mm (fit)
 
 // What a command that makes an object takes besides its geometry.
 struct NewObject {
@@ -37,6 +38,36 @@ struct NewObject {
                                     /*above_lo=*/true),
                       param::id("layer", &NewObject::layer,
                                 "the layer it goes on (default: the active layer, else a new 'Layer 1')")};
+  }
+};
+
+// stroke.draw: a rough-sketch line from the pen's samples (fitted to tolerance_mm).
+struct StrokeDraw : NewObject {
+  static constexpr std::string_view kCommand = "stroke.draw";
+  std::vector<PenSample> samples;
+  double tolerance_mm = 0.5;
+  static constexpr auto fields() {
+    return std::tuple_cat(
+        std::tuple{param::samples("samples", &StrokeDraw::samples, "the pen's samples").required(),
+                   param::number("tolerance_mm", &StrokeDraw::tolerance_mm,
+                                 "how far the B-spline may stray from the samples, mm (default 0.5)", kMinToleranceMm,
+                                 kMaxToleranceMm)},
+        new_object_fields());
+  }
+};
+
+// ribbon.draw: a surface-sketch ribbon from the pen's samples and a width at each.
+struct RibbonDraw : NewObject {
+  static constexpr std::string_view kCommand = "ribbon.draw";
+  std::vector<PenSample> samples;
+  std::vector<double> widths_mm;
+  static constexpr auto fields() {
+    return std::tuple_cat(
+        std::tuple{param::samples("samples", &RibbonDraw::samples, "the pen's samples, with its orientations").required(),
+                   param::numbers("widths_mm", &RibbonDraw::widths_mm, "the ribbon's width at each sample, mm", 0.0,
+                                  kMaxWidthMm, /*above_lo=*/true, param::kMaxSamples)
+                       .required()},
+        new_object_fields());
   }
 };
 

@@ -128,19 +128,16 @@ void LineSketchSystem::finish(frame::Context<LineSketchSystem>& ctx, const workb
   ctx.view<LiveStrokePart>().each([&](ecs::Entity e, LiveStrokePart&) { ctx.destroy(e); });
   parts_unshown_ = false;
   if (samples_.size() < 2) return;  // a click, not a line
-  auto samples_json = [&]() {
-    nlohmann::json rows = nlohmann::json::array();
-    for (const Sample& s : samples_) rows.push_back({s.t, s.p.x, s.p.y, s.p.z, s.q.w, s.q.x, s.q.y, s.q.z});
-    return rows;
-  };
   const workbench::Workspace& ws = ctx.resource<const workbench::Workspace>();
-  nlohmann::json params = workbench::style_params(bench, ws.scale);  // the chosen width as seen now
-  params["tolerance_mm"] = bench.fit_tolerance_mm / ws.scale;
-  params["samples"] = samples_json();
+  document::StrokeDraw stroke;  // typed: game/document/drawing_commands.h
+  workbench::apply_style(bench, ws.scale, stroke);  // the chosen width as seen now
+  stroke.tolerance_mm = bench.fit_tolerance_mm / ws.scale;
+  stroke.samples.reserve(samples_.size());
+  for (const Sample& s : samples_) stroke.samples.push_back({s.t, s.p, s.q});
   const std::string key = "line_sketch-" + std::to_string(++strokes_);
   auto& queue = ctx.resource<Outbox>();
   // With mirror on, the Session adds the linked twin (object.mirror) in the same undo step.
-  queue.push("stroke.draw", params, key, samples_.back().t, bench.mirror);
+  queue.submit(stroke, samples_.back().t, bench.mirror, key);
 }
 
 namespace {

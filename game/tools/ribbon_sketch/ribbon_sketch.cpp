@@ -179,20 +179,15 @@ void RibbonSketchSystem::finish(frame::Context<RibbonSketchSystem>& ctx, const w
   ctx.view<LiveRibbonPart>().each([&](ecs::Entity e, LiveRibbonPart&) { ctx.destroy(e); });
   parts_unshown_ = false;
   if (samples_.size() < 2) return;
-  auto params = [&] {
-    nlohmann::json params = workbench::style_params(bench, ctx.resource<const workbench::Workspace>().scale);
-    nlohmann::json rows = nlohmann::json::array(), widths = nlohmann::json::array();
-    for (const Sample& s : samples_) {
-      rows.push_back({s.t, s.p.x, s.p.y, s.p.z, s.q.w, s.q.x, s.q.y, s.q.z});
-      widths.push_back(s.width);
-    }
-    params["samples"] = rows;
-    params["widths_mm"] = widths;
-    return params;
-  };
+  document::RibbonDraw ribbon;  // typed: game/document/drawing_commands.h
+  workbench::apply_style(bench, ctx.resource<const workbench::Workspace>().scale, ribbon);
+  for (const Sample& s : samples_) {
+    ribbon.samples.push_back({s.t, s.p, s.q});
+    ribbon.widths_mm.push_back(s.width);
+  }
   const std::string key = "ribbon_sketch-" + std::to_string(++ribbons_);
   auto& out = ctx.resource<Outbox>();
-  out.push("ribbon.draw", params(), key, samples_.back().t, bench.mirror);  // the Session adds the twin
+  out.submit(ribbon, samples_.back().t, bench.mirror, key);  // the Session adds the twin
 }
 
 namespace {

@@ -21,12 +21,7 @@ struct World : test::ToolWorld {
   using ToolWorld::ToolWorld;
   World() { EXPECT_TRUE(workbench::choose_tool(bench(), "section")); }
   explicit World(std::shared_ptr<input::TrackerSource> source) : ToolWorld(std::move(source)) {}
-  void click(glm::dvec3 p, double gap_s = 0.6) {
-    const double t0 = t;
-    pen(t0, p, true);
-    pen(t0 + 1.0 / 120, p, false);
-    pen(t0 + gap_s, p, false);
-  }
+  void click(glm::dvec3 p, double gap_s = 0.6) { click_and_rest(p, gap_s); }
   document::ObjectId make(const std::string& command, nlohmann::json params) {
     auto done = session.editor().execute(command, params);
     EXPECT_TRUE(done) << (done ? "" : done.error().message);

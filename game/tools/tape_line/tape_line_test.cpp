@@ -21,13 +21,7 @@ struct World : test::ToolWorld {
   using ToolWorld::ToolWorld;
   World() { EXPECT_TRUE(workbench::choose_tool(bench(), "tape")); }
   explicit World(std::shared_ptr<input::TrackerSource> source) : ToolWorld(std::move(source)) {}
-  // A click at p (press, release), then the pen rests there until `gap_s` later.
-  void click(glm::dvec3 p, double gap_s = 0.6) {
-    const double t0 = t;
-    pen(t0, p, true);
-    pen(t0 + 1.0 / 120, p, false);
-    pen(t0 + gap_s, p, false);
-  }
+  void click(glm::dvec3 p, double gap_s = 0.6) { click_and_rest(p, gap_s); }
   void double_click(glm::dvec3 p) {
     click(p, 0.15);
     click(p, 0.6);

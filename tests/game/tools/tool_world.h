@@ -68,6 +68,13 @@ struct ToolWorld {
     run(at);
   }
   void pen(glm::dvec3 p, bool pressed) { pen(t, p, pressed); }
+  // A click at p (press, release a frame later), then the pen rests there until `gap_s` after the press.
+  void click_and_rest(glm::dvec3 p, double gap_s = 0.6) {
+    const double t0 = t;
+    pen(t0, p, true);
+    pen(t0 + 1.0 / 120, p, false);
+    pen(t0 + gap_s, p, false);
+  }
   template <class T>
   std::vector<const T*> all() {
     std::vector<const T*> out;
